@@ -1,0 +1,113 @@
+"""``manigpt-bt eval …``: intent benchmarks, the paper's Table 1, closed-loop dialogues in simulation."""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+
+from manigpt_bt.errors import ModelError
+
+
+def load_model_policy(model_dir: str | None):
+    """The Mani-GPT policy from ``model_dir`` (``None``: the shipped default model)."""
+    try:
+        from manigpt_bt.model import load_policy
+    except ImportError as exc:
+        raise ModelError(f"this installation has no model loader (manigpt_bt.model.load_policy): {exc}") from None
+    return load_policy(model_dir)
+
+
+def _progress(label: str):
+    if not sys.stderr.isatty():
+        return None
+
+    def report(done: int, total: int) -> None:
+        print(f"\r{label}: {done}/{total}", end="" if done < total else "\n", file=sys.stderr, flush=True)
+
+    return report
+
+
+def _cmd_intents(args: argparse.Namespace) -> int:
+    from manigpt_bt.evaluation.baselines import make_baseline
+    from manigpt_bt.evaluation.intents import evaluate_intents
+    from manigpt_bt.evaluation.scoring import load_cases, write_predictions
+
+    cases = load_cases(args.file)
+    if args.baseline:
+        policy = make_baseline(args.baseline)
+        name = policy.name
+    else:
+        policy = load_model_policy(args.model)
+        name = f"Mani-GPT ({args.model or 'default model'})"
+    result = evaluate_intents(policy, cases, name=name, progress=_progress(name))
+    if args.out:
+        write_predictions(args.out, result.predictions)
+    print(json.dumps(result.to_json(), indent=2) if args.json else result.format())
+    return 0
+
+
+def _cmd_paper_table(args: argparse.Namespace) -> int:
+    from manigpt_bt.evaluation.paper_table import run_paper_table
+
+    table = run_paper_table(data_dir=args.data, model_dir=args.model, seed=args.seed,
+                            results_md=args.out_md, results_png=args.out_png, progress=_progress)
+    print(json.dumps(table.to_json(), indent=2) if args.json else table.format_text())
+    return 0
+
+
+def _cmd_dialogue(args: argparse.Namespace) -> int:
+    from manigpt_bt.evaluation.dialogue_eval import DialogueEvalConfig, run_dialogue_eval
+
+    cfg = DialogueEvalConfig(episodes=args.episodes, seed=args.seed, model_dir=args.model, data_dir=args.data,
+                             turn_timeout_s=args.turn_timeout, tree_path=args.tree)
+    summary = run_dialogue_eval(cfg, record_path=args.record, progress=_progress("episodes"))
+    print(json.dumps(summary.to_json(), indent=2) if args.json else summary.format_text())
+    return 0
+
+
+def _cmd_replay(args: argparse.Namespace) -> int:
+    from manigpt_bt.evaluation.dialogue_eval import format_transcript, load_episode
+
+    print(format_transcript(load_episode(args.file, args.episode)))
+    return 0
+
+
+def add_commands(sub: argparse._SubParsersAction, bench: argparse._SubParsersAction) -> None:
+    """Register ``eval intents``, ``eval paper-table``, ``eval dialogue`` and ``eval replay``."""
+    p = sub.add_parser("eval", help="evaluate the model: intent benchmarks, Table 1, closed-loop dialogues")
+    ev = p.add_subparsers(dest="eval_command", metavar="EVALUATION", required=True)
+
+    q = ev.add_parser("intents", help="score the model or a baseline on an eval-format JSONL file")
+    q.add_argument("file", help="eval-format JSONL file (see docs: eval-format.md)")
+    q.add_argument("--model", metavar="DIR", help="model folder (default: the shipped model)")
+    q.add_argument("--baseline", choices=["reclip", "ingress"], help="score a baseline instead of the model")
+    q.add_argument("--out", metavar="PRED.jsonl", help="write predictions here, one JSON object per line")
+    q.add_argument("--json", action="store_true", help="print the scores as JSON")
+    q.set_defaults(func=_cmd_intents)
+
+    t = ev.add_parser("paper-table", help="the paper's Table 1: direct/ambiguous/absent vs ReCLIP and INGRESS")
+    t.add_argument("--data", metavar="DIR", help="generated dataset folder (default: generate one, fixed seed)")
+    t.add_argument("--model", metavar="DIR", help="model folder (default: the shipped model)")
+    t.add_argument("--seed", type=int, default=0, help="seed for sampling the 3 x 50 test instructions")
+    t.add_argument("--out-md", default="docs/results.md", metavar="FILE", help="markdown table (docs/results.md)")
+    t.add_argument("--out-png", default="docs/results.png", metavar="FILE", help="bar chart (docs/results.png)")
+    t.add_argument("--json", action="store_true", help="print the table as JSON")
+    t.set_defaults(func=_cmd_paper_table)
+
+    d = ev.add_parser("dialogue", help="closed-loop dialogues with a simulated user, the whole tree in pybullet")
+    d.add_argument("--episodes", type=int, default=20, help="number of dialogues (default 20)")
+    d.add_argument("--seed", type=int, default=0, help="seed of the simulated users and scenes")
+    d.add_argument("--model", metavar="DIR", help="model folder (default: the shipped model)")
+    d.add_argument("--data", metavar="DIR", help="dataset folder whose manifest names the held-out scenarios")
+    d.add_argument("--tree", default=None, metavar="YAML", help="tree file (default trees/manigpt.yaml)")
+    d.add_argument("--turn-timeout", type=float, default=60.0, metavar="S",
+                   help="most seconds the robot may take for one turn, grasp and hand-over included")
+    d.add_argument("--record", metavar="FILE", help="write every episode to this JSONL file")
+    d.add_argument("--json", action="store_true", help="print the summary as JSON")
+    d.set_defaults(func=_cmd_dialogue)
+
+    r = ev.add_parser("replay", help="print the transcript of one recorded episode")
+    r.add_argument("file", help="episodes JSONL written by 'eval dialogue --record'")
+    r.add_argument("--episode", type=int, default=0, metavar="K", help="episode index (0-based)")
+    r.set_defaults(func=_cmd_replay)

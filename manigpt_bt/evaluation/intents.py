@@ -1,0 +1,83 @@
+"""Run a policy (the model or a baseline) over intent-benchmark cases and time each turn.
+
+A turn is what the person waits for: ``decide`` and then ``reply`` (with outcome ``done``,
+since no robot runs here). Its wall-clock time is the prediction's ``latency_ms``.
+"""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Callable
+from dataclasses import dataclass
+
+from manigpt_bt.dialogue import DONE
+from manigpt_bt.errors import ManiGptError, ModelError
+from manigpt_bt.evaluation.scoring import EvalCase, Prediction, Report, format_report, score
+from manigpt_bt.model.policy import Policy
+
+
+def predict(policy: Policy, case: EvalCase, clock: Callable[[], float] = time.perf_counter) -> Prediction:
+    """One timed turn of ``policy`` on ``case`` (history included)."""
+    ctx = case.context()
+    start = clock()
+    try:
+        decision = policy.decide(ctx)
+        response = policy.reply(ctx, decision.action, DONE)
+    except ManiGptError as exc:
+        raise ModelError(f"case {case.id!r} ({case.where}): {exc}") from None
+    latency_ms = (clock() - start) * 1000.0
+    return Prediction(case.id, decision.action.name, list(decision.action.objects), response, round(latency_ms, 3))
+
+
+def predict_all(policy: Policy, cases: list[EvalCase],
+                progress: Callable[[int, int], None] | None = None) -> list[Prediction]:
+    """Predictions for every case, in order; ``progress(done, total)`` after each."""
+    out = []
+    for i, case in enumerate(cases, start=1):
+        out.append(predict(policy, case))
+        if progress is not None:
+            progress(i, len(cases))
+    return out
+
+
+def percentile(values: list[float], q: float) -> float:
+    """The ``q``-th percentile (0–100) with linear interpolation; 0 for no values."""
+    if not values:
+        return 0.0
+    xs = sorted(values)
+    pos = (len(xs) - 1) * q / 100.0
+    lo = int(pos)
+    hi = min(lo + 1, len(xs) - 1)
+    return xs[lo] + (xs[hi] - xs[lo]) * (pos - lo)
+
+
+@dataclass
+class IntentResult:
+    """Scores and latencies of one policy on one case file."""
+
+    name: str
+    report: Report
+    predictions: list[Prediction]
+
+    @property
+    def latencies_ms(self) -> list[float]:
+        return [p.latency_ms for p in self.predictions]
+
+    def to_json(self) -> dict:
+        lat = self.latencies_ms
+        return {"policy": self.name, **self.report.to_json(),
+                "latency_ms": {"p50": round(percentile(lat, 50), 3), "p95": round(percentile(lat, 95), 3),
+                               "mean": round(sum(lat) / len(lat), 3) if lat else 0.0}}
+
+    def format(self) -> str:
+        lat = self.latencies_ms
+        return (format_report(self.report, title=f"{self.name}: {len(self.predictions)} cases")
+                + f"\nlatency per turn (decide + reply): p50 {percentile(lat, 50):.1f} ms, "
+                  f"p95 {percentile(lat, 95):.1f} ms")
+
+
+def evaluate_intents(policy: Policy, cases: list[EvalCase], name: str = "policy",
+                     progress: Callable[[int, int], None] | None = None) -> IntentResult:
+    """Predict every case with ``policy`` and score the predictions."""
+    predictions = predict_all(policy, cases, progress)
+    return IntentResult(name, score(cases, predictions), predictions)
