@@ -11,7 +11,15 @@ from evalkit import case, write_jsonl
 
 from manigpt_bt.errors import DataError
 from manigpt_bt.evaluation.scoring import (
-    Prediction, format_report, hallucinated, intent_correct, load_cases, parse_case, score, strict_correct)
+    Prediction,
+    format_report,
+    hallucinated,
+    intent_correct,
+    load_cases,
+    parse_case,
+    score,
+    strict_correct,
+)
 
 SHARED_EXAMPLES = Path("/work/shared/eval-examples.jsonl")
 
