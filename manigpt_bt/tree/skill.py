@@ -36,11 +36,15 @@ class Skill(py_trees.behaviour.Behaviour):
 
     spec: ClassVar[Any]  # set by @register
 
-    def __init__(self, name: str, services: Any = None, keys: dict[str, str] | None = None, **params: Any):
+    def __init__(self, name: str, services: Any = None, keys: dict[str, str] | None = None, *,
+                 spec: Any = None, **params: Any):
         super().__init__(name=name)
         self.services = services
         self.params = params
-        spec = type(self).spec
+        # ``spec`` is passed by the loader only for a class that was not registered itself
+        # (a test double substituted for a registered id); registered classes carry theirs.
+        spec = spec if spec is not None else type(self).spec
+        self.spec = spec
         self.keys = dict(spec.reads) | dict(spec.writes) | {"reason": REASON_KEY}
         self.keys.update(keys or {})
         self.bb = self.attach_blackboard_client(name=name)
