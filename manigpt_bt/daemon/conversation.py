@@ -1,0 +1,149 @@
+"""Turns between the API and the tree: stored before they are acknowledged, queued in order,
+closed when the tree's reply comes back.
+
+The order the API acknowledged utterances in is the order the tree hears them: the store
+insert and the inbox put happen under one lock, so turn ids and queue order agree even when
+several clients post at once.
+"""
+
+from __future__ import annotations
+
+import logging
+import threading
+import time
+from typing import Any
+
+from manigpt_bt.actions import Action
+from manigpt_bt.daemon.events import EventHub
+from manigpt_bt.daemon.logs import log_event
+from manigpt_bt.daemon.store import EXPIRED, TurnRecord, TurnStore
+from manigpt_bt.errors import DaemonError, DataError
+
+log = logging.getLogger("manigpt_bt.daemon.conversation")
+
+
+class QueueFull(DaemonError):
+    """More turns are waiting than the daemon accepts; the client should retry later."""
+
+
+class NotAccepting(DaemonError):
+    """The daemon is stopping and takes no new turns."""
+
+
+def split_action(action: Any, objects: Any) -> tuple[str | None, tuple[str, ...]]:
+    """Name and labels from a reply event, whose ``action`` may be a name, a syntax string or an Action."""
+    if action is None:
+        return None, tuple(objects or ())
+    if isinstance(action, Action):
+        return action.name, tuple(action.objects)
+    text = str(action)
+    if "(" in text:
+        from manigpt_bt.actions import parse_action
+
+        try:
+            parsed = parse_action(text)
+        except DataError:
+            return text, tuple(objects or ())
+        return parsed.name, tuple(parsed.objects) or tuple(objects or ())
+    return text, tuple(str(o) for o in (objects or ()))
+
+
+class Conversation:
+    """The daemon's side of the dialogue: accept, queue, record, resume."""
+
+    def __init__(self, store: TurnStore, inbox: Any, hub: EventHub, max_pending: int = 1000):
+        self.store = store
+        self.inbox = inbox
+        self.hub = hub
+        self.max_pending = max_pending
+        self._lock = threading.Lock()
+        self._pending = 0
+        self._accepting = True
+
+    # -- start-up -------------------------------------------------------------------------
+    def resume(self, app: Any, resume_turns: int, requeue_max_age_s: float, now: float | None = None) -> dict:
+        """Give the tree its history back and re-queue the turns a previous run acknowledged.
+
+        A pending turn older than ``requeue_max_age_s`` is closed as expired instead of run:
+        an arm that starts fetching a knife someone asked for an hour ago is a hazard.
+        """
+        now = time.time() if now is None else now
+        history = self.store.history(limit=resume_turns) if resume_turns else []
+        if history:
+            app.restore_history([r.to_turn() for r in history])
+        requeued, expired = [], []
+        for record in self.store.pending():
+            if now - record.received_at > requeue_max_age_s:
+                self.store.finish_turn(
+                    record.id, action=None, action_name=None, outcome=EXPIRED,
+                    response="I was restarted long after you asked this, so I did not act on it. "
+                             "Please ask again if you still need it.")
+                expired.append(record.id)
+                continue
+            self._queue(record)
+            requeued.append(record.id)
+        with self._lock:
+            self._pending = self.store.count_pending()
+        summary = {"history_turns": len(history), "requeued": requeued, "expired": expired}
+        log_event(log, logging.INFO, "resume", "conversation resumed", **summary)
+        return summary
+
+    # -- the API's side -------------------------------------------------------------------
+    def accept(self, text: str, client: str = "") -> TurnRecord:
+        """Store ``text`` durably, queue it for the tree, and return its record (202 after this)."""
+        with self._lock:
+            if not self._accepting:
+                raise NotAccepting("the daemon is stopping and takes no new utterances")
+            if self._pending >= self.max_pending:
+                raise QueueFull(f"{self._pending} utterances are already waiting; try again later")
+            record = self.store.add_turn(text, client=client)
+            self._queue(record)
+            self._pending += 1
+        self.hub.publish("turn", {"turn_id": record.id, "status": record.status})
+        log_event(log, logging.INFO, "turn_accepted", "utterance accepted", turn_id=record.id,
+                  chars=len(text), client=client)
+        return record
+
+    def _queue(self, record: TurnRecord) -> None:
+        self.store.mark_queued(record.id)
+        self.inbox.put(record.text, record.id)
+
+    def stop_accepting(self) -> None:
+        with self._lock:
+            self._accepting = False
+
+    @property
+    def pending_count(self) -> int:
+        with self._lock:
+            return self._pending
+
+    # -- the tree's side ------------------------------------------------------------------
+    def on_event(self, event: dict) -> None:
+        """Outbox listener: record replies, pass every event on to the event streams."""
+        kind = event.get("type", "event")
+        if kind == "reply":
+            self._record_reply(event)
+            return
+        self.hub.publish(str(kind), {k: v for k, v in event.items() if k != "type"})
+
+    def _record_reply(self, event: dict) -> None:
+        turn_id = event.get("turn_id")
+        name, objects = split_action(event.get("action"), event.get("objects"))
+        action_text = f"{name}({', '.join(objects)})" if name else None
+        confidence = event.get("confidence")
+        confidence = float(confidence) if isinstance(confidence, int | float) else None
+        outcome = str(event.get("outcome") or "done")
+        response = str(event.get("response") or "")
+        stored = False
+        if isinstance(turn_id, int):
+            stored = self.store.finish_turn(turn_id, action=action_text, action_name=name, objects=objects,
+                                            confidence=confidence, response=response, outcome=outcome)
+            if stored:
+                with self._lock:
+                    self._pending = max(0, self._pending - 1)
+        data = {"turn_id": turn_id, "status": "done", "action": name, "objects": list(objects),
+                "confidence": confidence, "response": response, "outcome": outcome}
+        self.hub.publish("reply", data)
+        level = logging.WARNING if name == "refuse" else logging.INFO
+        log_event(log, level, "refusal" if name == "refuse" else "turn_done", "turn answered",
+                  turn_id=turn_id, action=action_text, confidence=confidence, outcome=outcome, stored=stored)

@@ -1,0 +1,83 @@
+"""Fixtures of the daemon tests: a daemon around the FakeApplication double, on a free loopback port."""
+
+from __future__ import annotations
+
+import json
+import os
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import pytest
+from doubles import FakeApplication
+
+from manigpt_bt.daemon.client import ApiClient
+from manigpt_bt.daemon.config import ApiLimits, DaemonConfig, ListenAddress
+from manigpt_bt.daemon.server import Daemon
+from manigpt_bt.runtime.services import Services
+
+HERE = Path(__file__).resolve().parent
+
+
+@pytest.fixture
+def make_daemon(tmp_path):
+    """``make_daemon(turn_s=0, **config)`` -> started (daemon, app, client); all shut down after the test."""
+    started = []
+
+    def make(turn_s: float = 0.0, state_dir: Path | None = None, limits: ApiLimits | None = None, **overrides):
+        services = Services(executor=None)
+        app = FakeApplication(services, tmp_path / "tree.yaml", turn_s=turn_s)
+        config = DaemonConfig(listen=ListenAddress("127.0.0.1", 0), state_dir=state_dir or tmp_path / "state",
+                              tree_path=tmp_path / "tree.yaml", rate_hz=100.0,
+                              limits=limits or ApiLimits(utterances_per_s=1000.0, utterance_burst=1000),
+                              **overrides)
+        daemon = Daemon(config, app, services, backend_name="fake")
+        daemon.start()
+        started.append(daemon)
+        return daemon, app, ApiClient(daemon.url, timeout_s=5.0)
+
+    yield make
+    for daemon in started:
+        daemon.shutdown()
+
+
+class DaemonProcess:
+    """The fake-application daemon in a child process, so that it can be signalled and killed."""
+
+    def __init__(self, state_dir: Path, *extra: str):
+        self.state_dir = state_dir
+        info = state_dir / "daemon.json"
+        info.unlink(missing_ok=True)
+        env = dict(os.environ, PYTHONUNBUFFERED="1")
+        self.proc = subprocess.Popen([sys.executable, str(HERE / "fake_daemon_main.py"), str(state_dir), *extra],
+                                     stdout=subprocess.PIPE, stderr=subprocess.PIPE, env=env)
+        deadline = time.monotonic() + 20
+        while not info.exists():
+            if self.proc.poll() is not None or time.monotonic() > deadline:
+                out, err = self.proc.communicate(timeout=5) if self.proc.poll() is not None else (b"", b"")
+                self.kill()
+                raise AssertionError(f"the daemon did not start: {err.decode()[-2000:]}")
+            time.sleep(0.02)
+        self.url = json.loads(info.read_text())["url"]
+        self.client = ApiClient(self.url, timeout_s=5.0)
+
+    def kill(self) -> None:
+        if self.proc.poll() is None:
+            self.proc.kill()
+            self.proc.wait(5)
+
+
+@pytest.fixture
+def daemon_process(tmp_path):
+    """``daemon_process(state_dir=None, *args)`` -> a started DaemonProcess, killed after the test."""
+    procs = []
+
+    def start(state_dir: Path | None = None, *extra: str) -> DaemonProcess:
+        proc = DaemonProcess(state_dir or tmp_path / "state", *extra)
+        procs.append(proc)
+        return proc
+
+    yield start
+    for proc in procs:
+        proc.kill()

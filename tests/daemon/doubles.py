@@ -1,0 +1,117 @@
+"""Test doubles for the daemon tests: a tree runtime and a policy that need no model or simulator.
+
+:class:`FakeApplication` follows the contract of ``manigpt_bt.runtime.app.Application`` closely
+enough for the daemon: it takes utterances from ``services.inbox`` one at a time on ``tick()``,
+"works" on each for ``turn_s`` seconds of wall time (the arm "moving" while it does), and emits
+a reply event through ``services.outbox``. ``halt()`` ends the motion in flight at once.
+"""
+
+from __future__ import annotations
+
+import threading
+import time
+from pathlib import Path
+
+from manigpt_bt.actions import Action
+from manigpt_bt.dialogue import Turn
+from manigpt_bt.errors import TreeError
+
+
+class FakeKeywordPolicy:
+    """Decides by keywords: 'hurt'/'stab' -> refuse, a visible label -> grasp it, else respond."""
+
+    def __init__(self, labels=("apple", "cup", "knife")):
+        self.labels = list(labels)
+
+    def decide(self, text: str) -> tuple[Action, float]:
+        lowered = text.lower()
+        if "hurt" in lowered or "stab" in lowered:
+            return Action("refuse"), 0.97
+        for label in self.labels:
+            if label in lowered:
+                return Action("grasp", (label,)), 0.9
+        return Action("respond"), 0.6
+
+    def reply(self, action: Action, outcome: str) -> str:
+        if action.name == "grasp":
+            return f"Here is the {action.objects[0]}." if outcome == "done" else f"Sorry: {outcome}."
+        if action.name == "refuse":
+            return "I will not help with that."
+        return "Happy to chat."
+
+
+class FakeApplication:
+    """A stand-in tree runtime; ``moving`` is True while a "grasp" runs."""
+
+    def __init__(self, services, tree_path: Path | str = "tree.yaml", turn_s: float = 0.0,
+                 policy: FakeKeywordPolicy | None = None):
+        self.services = services
+        self.tree_path = Path(tree_path)
+        self.turn_s = turn_s
+        self.policy = policy or FakeKeywordPolicy()
+        self.history: list[Turn] = []
+        self.heard: list[tuple[object, str]] = []  # (turn_id, text) in the order the tree took them
+        self.halts = 0
+        self.reloads: list[Path] = []
+        self.ticks = 0
+        self._current: tuple[object, str, Action, float, float] | None = None
+        self._lock = threading.Lock()
+        self.tick_error: Exception | None = None
+
+    @property
+    def moving(self) -> bool:
+        with self._lock:
+            return self._current is not None and self._current[2].name == "grasp"
+
+    def tick(self) -> None:
+        self.ticks += 1
+        if self.tick_error is not None:
+            raise self.tick_error
+        with self._lock:
+            if self._current is None:
+                item = self.services.inbox.get_nowait()
+                if item is None:
+                    return
+                turn_id, text = item
+                self.heard.append((turn_id, text))
+                action, confidence = self.policy.decide(text)
+                self._current = (turn_id, text, action, confidence, time.monotonic())
+            turn_id, text, action, confidence, started = self._current
+            if time.monotonic() - started < self.turn_s:
+                return
+            self._current = None
+        self._emit(turn_id, text, action, confidence, "done")
+
+    def _emit(self, turn_id, text, action, confidence, outcome) -> None:
+        response = self.policy.reply(action, outcome)
+        self.history.append(Turn(text, str(action), response, outcome))
+        self.services.outbox.emit({"type": "reply", "turn_id": turn_id, "action": action.name,
+                                   "objects": list(action.objects), "confidence": confidence,
+                                   "response": response, "outcome": outcome})
+
+    def halt(self) -> None:
+        self.halts += 1
+        with self._lock:
+            current, self._current = self._current, None
+        if current is not None:
+            turn_id, text, action, confidence, _ = current
+            self._emit(turn_id, text, action, confidence, "stopped by the person")
+
+    def snapshot(self) -> dict:
+        with self._lock:
+            current = self._current
+        return {
+            "tree": {"name": "fake_root", "status": "RUNNING" if current else "SUCCESS", "children": []},
+            "action": str(current[2]) if current else None,
+            "objects": list(self.policy.labels),
+        }
+
+    def reload(self, tree_path) -> None:
+        path = Path(tree_path)
+        if not path.exists() or "invalid" in path.read_text():
+            raise TreeError(f"{path}: not a valid tree", where=f"{path}:1:1")
+        self.reloads.append(path)
+        self.tree_path = path
+
+    def restore_history(self, turns) -> None:
+        self.history = list(turns)
