@@ -1,0 +1,250 @@
+"""Constrained decoding of the action: only the four actions on labels in view can come out.
+
+The grammar of one context is the finite set of action strings the robot may take there:
+``respond()``, ``refuse()``, ``grasp(l)`` and ``confirm(l)`` for every visible label ``l``, and
+``grasp(a, b, …)`` for every set of up to ``max_objects`` visible labels. Each string, written as
+the model sees it after ``Action:`` (``" grasp(apple)\\n"``), is tokenised and put into a token
+trie. Decoding follows the trie: at every step the logits are masked to the trie's children of the
+prefix so far and renormalised, so an invalid action or an object that is not on the table has
+probability zero by construction, whatever the model prefers.
+
+Two modes:
+
+- ``exact`` (the default): every complete candidate is scored by the sum of its masked
+  log-probabilities, ``log P(c) = Σ_j log softmax(mask(z_j))[c_j]``. Because each candidate ends in
+  ``"\\n"``, which appears nowhere else, no candidate is a prefix of another: the trie's leaves are
+  the candidates and their probabilities sum to 1. The best candidate is the exact argmax, its
+  probability is the decision's confidence. Cost: one forward of the prompt, then the candidates'
+  tokens in batches of ``score_batch`` over a copy of the prompt's key/value cache.
+- ``greedy``: follow the masked argmax from the root to a leaf, one token per forward. Cheaper
+  for a huge grammar, may miss the best candidate; the probability is that of the path.
+"""
+
+from __future__ import annotations
+
+import copy
+import functools
+import inspect
+import itertools
+import math
+from collections.abc import Sequence
+from dataclasses import dataclass, field
+
+import torch
+
+from manigpt_bt.actions import Action
+from manigpt_bt.errors import ModelError
+from manigpt_bt.model.prompt import clean_utterance
+
+DECODING_MODES = ("exact", "greedy")
+
+
+def visible_labels(objects: Sequence[str]) -> list[str]:
+    """The labels a grammar can name: non-empty, first spelling kept of case-insensitive duplicates."""
+    seen: set[str] = set()
+    out = []
+    for label in objects:
+        key = clean_utterance(str(label), max_chars=200).lower()
+        if key and key not in seen:
+            seen.add(key)
+            out.append(label)
+    return out
+
+
+def candidate_actions(objects: Sequence[str], max_objects: int = 2) -> list[Action]:
+    """Every action allowed with ``objects`` in view, in a fixed order.
+
+    ``grasp`` takes sets of 1 to ``max_objects`` labels (in the order they are in view);
+    ``confirm`` names one object, the guess to offer.
+    """
+    if max_objects < 1:
+        raise ModelError(f"max_objects must be at least 1, got {max_objects}")
+    labels = visible_labels(objects)
+    out = [Action("respond"), Action("refuse")]
+    for label in labels:
+        out.append(Action("grasp", (label,)))
+        out.append(Action("confirm", (label,)))
+    for k in range(2, min(max_objects, len(labels)) + 1):
+        out.extend(Action("grasp", combo) for combo in itertools.combinations(labels, k))
+    return out
+
+
+def action_text(action: Action) -> str:
+    """The action as the model reads and writes it after ``Action:`` (one space, newline-terminated)."""
+    labels = ", ".join(clean_utterance(o, max_chars=200) for o in action.objects)
+    return f" {action.name}({labels})\n"
+
+
+def forward_step(model, input_ids: torch.Tensor, cache=None) -> tuple[torch.Tensor, object]:
+    """``(logits (B, T, V), cache)`` of one causal-LM call continuing ``cache``.
+
+    transformers 5 renamed ``past_key_values`` to ``cache`` (kwarg and output); both are accepted.
+    """
+    kwargs = {_cache_kwarg(type(model)): cache} if cache is not None else {}
+    out = model(input_ids=input_ids, use_cache=True, **kwargs)
+    new_cache = out["cache"] if "cache" in out else out.get("past_key_values")
+    return out["logits"], new_cache
+
+
+@functools.cache
+def _cache_kwarg(model_class: type) -> str:
+    params = inspect.signature(model_class.forward).parameters
+    return "past_key_values" if "past_key_values" in params and "cache" not in params else "cache"
+
+
+@dataclass
+class TrieNode:
+    children: dict[int, TrieNode] = field(default_factory=dict)
+    leaf: int | None = None  # index of the candidate that ends here
+
+
+class TokenTrie:
+    """A trie of token sequences; every sequence must end at a leaf with no children."""
+
+    def __init__(self, sequences: Sequence[Sequence[int]]):
+        self.root = TrieNode()
+        for index, seq in enumerate(sequences):
+            if not seq:
+                raise ModelError("an action tokenised to no tokens; the tokenizer cannot encode the grammar")
+            node = self.root
+            for tok in seq:
+                if node.leaf is not None:
+                    raise ModelError(f"candidate {index} extends candidate {node.leaf}: the grammar is ambiguous")
+                node = node.children.setdefault(int(tok), TrieNode())
+            if node.children or node.leaf is not None:
+                raise ModelError(f"candidate {index} is a prefix of another one: the grammar is ambiguous")
+            node.leaf = index
+
+    def node(self, prefix: Sequence[int]) -> TrieNode:
+        node = self.root
+        for tok in prefix:
+            node = node.children[int(tok)]
+        return node
+
+    def allowed(self, prefix: Sequence[int]) -> list[int]:
+        """Token ids that may follow ``prefix``."""
+        return list(self.node(prefix).children)
+
+
+def masked_logprob(logits: torch.Tensor, allowed: Sequence[int], token: int) -> float:
+    """``log softmax(logits restricted to allowed)[token]``; ``logits`` is (V,)."""
+    sub = logits[list(allowed)].float()  # (A,)
+    return float(sub[list(allowed).index(token)] - torch.logsumexp(sub, dim=0))
+
+
+@dataclass
+class ActionChoice:
+    """The decoded action, its probability under the constrained distribution and all scores."""
+
+    action: Action
+    probability: float
+    candidates: list[Action]
+    probabilities: list[float]  # one per candidate (exact) or only the chosen path (greedy: others 0)
+
+    def ranked(self, k: int | None = None) -> list[tuple[Action, float]]:
+        pairs = sorted(zip(self.candidates, self.probabilities, strict=True), key=lambda p: -p[1])
+        return pairs[:k] if k is not None else pairs
+
+
+class ConstrainedActionDecoder:
+    """Decodes the action of a prompt with any Hugging Face causal LM under the action grammar.
+
+    The model is called through :func:`forward_step` (logits (B, T, V) and a key/value cache);
+    ``tokenizer(text, add_special_tokens=False)["input_ids"]`` gives the ids.
+    """
+
+    def __init__(self, model, tokenizer, *, mode: str = "exact", max_objects: int = 2, score_batch: int = 32):
+        if mode not in DECODING_MODES:
+            raise ModelError(f"unknown decoding mode {mode!r}; expected one of {', '.join(DECODING_MODES)}")
+        self.model, self.tokenizer = model, tokenizer
+        self.mode, self.max_objects, self.score_batch = mode, max_objects, max(1, score_batch)
+
+    def encode(self, text: str) -> list[int]:
+        return list(self.tokenizer(text, add_special_tokens=False)["input_ids"])
+
+    def grammar(self, objects: Sequence[str]) -> tuple[list[Action], list[list[int]], TokenTrie]:
+        """Candidates, their token ids and their trie for the labels in view.
+
+        Candidates that read the same (a label ``"a, b"`` beside labels ``a`` and ``b``) keep the
+        first. A tokenizer that drops the newline (WordPiece) can make one candidate a prefix of
+        another; then every candidate ends with the end-of-text token instead.
+        """
+        candidates, token_ids, seen = [], [], set()
+        for action in candidate_actions(objects, self.max_objects):
+            text = action_text(action)
+            if text not in seen:
+                seen.add(text)
+                candidates.append(action)
+                token_ids.append(self.encode(text))
+        try:
+            return candidates, token_ids, TokenTrie(token_ids)
+        except ModelError:
+            eos = getattr(self.tokenizer, "eos_token_id", None)
+            if eos is None:
+                raise
+            token_ids = [ids + [eos] for ids in token_ids]
+            return candidates, token_ids, TokenTrie(token_ids)
+
+    def longest_candidate(self, objects: Sequence[str]) -> int:
+        """Tokens of the longest action string (the room the prompt must leave)."""
+        return max(len(ids) for ids in self.grammar(objects)[1])
+
+    @torch.inference_mode()
+    def decode(self, prompt_ids: Sequence[int], objects: Sequence[str]) -> ActionChoice:
+        """The action after ``prompt_ids`` (which end with ``Action:``)."""
+        if not prompt_ids:
+            raise ModelError("constrained decoding needs a non-empty prompt")
+        candidates, token_ids, trie = self.grammar(objects)
+        device = next(self.model.parameters()).device
+        prompt = torch.tensor([list(prompt_ids)], device=device)  # (1, T)
+        logits, cache = forward_step(self.model, prompt)
+        last = logits[0, -1]  # (V,) distribution of the first action token
+        if self.mode == "greedy":
+            return self._greedy(trie, candidates, cache, last, device)
+        logps = self._exact(trie, token_ids, cache, last, prompt, device)
+        probs = [math.exp(lp) for lp in logps]
+        best = max(range(len(candidates)), key=lambda i: logps[i])
+        return ActionChoice(candidates[best], probs[best], candidates, probs)
+
+    def _exact(self, trie, token_ids, cache, last, prompt, device) -> list[float]:
+        logps: list[float] = []
+        for start in range(0, len(token_ids), self.score_batch):
+            chunk = token_ids[start:start + self.score_batch]
+            logits = self._suffix_logits(chunk, cache, prompt, device)  # (b, L, V)
+            for row, seq in enumerate(chunk):
+                total, node = 0.0, trie.root
+                for j, tok in enumerate(seq):
+                    # Logits for token j come from the prompt's last position (j = 0) or suffix position j-1.
+                    z = last if j == 0 else logits[row, j - 1]
+                    total += masked_logprob(z, list(node.children), tok)
+                    node = node.children[tok]
+                logps.append(total)
+        return logps
+
+    def _suffix_logits(self, chunk, cache, prompt, device) -> torch.Tensor:
+        """Logits at every position of each candidate in ``chunk`` after the prompt: (b, L, V)."""
+        width = max(len(s) for s in chunk)
+        pad = chunk[0][0]  # right padding: padded positions come after the real ones and are never read
+        suffix = torch.tensor([s + [pad] * (width - len(s)) for s in chunk], device=device)  # (b, L)
+        b = len(chunk)
+        if cache is not None and hasattr(cache, "batch_repeat_interleave"):
+            past = copy.deepcopy(cache)
+            past.batch_repeat_interleave(b)
+            return forward_step(self.model, suffix, past)[0]
+        # A model without a repeatable cache: run prompt and suffix together.
+        full = torch.cat([prompt.expand(b, -1), suffix], dim=1)  # (b, T + L)
+        return forward_step(self.model, full)[0][:, prompt.shape[1]:]
+
+    def _greedy(self, trie, candidates, cache, last, device) -> ActionChoice:
+        node, logp, z = trie.root, 0.0, last
+        while node.leaf is None:
+            allowed = list(node.children)
+            tok = max(allowed, key=lambda t: float(z[t]))
+            logp += masked_logprob(z, allowed, tok)
+            node = node.children[tok]
+            if node.leaf is None:
+                logits, cache = forward_step(self.model, torch.tensor([[tok]], device=device), cache)
+                z = logits[0, -1]
+        probs = [0.0] * len(candidates)
+        probs[node.leaf] = math.exp(logp)
+        return ActionChoice(candidates[node.leaf], probs[node.leaf], candidates, probs)
