@@ -28,10 +28,10 @@ def make_daemon(tmp_path):
     def make(turn_s: float = 0.0, state_dir: Path | None = None, limits: ApiLimits | None = None, **overrides):
         services = Services(executor=None)
         app = FakeApplication(services, tmp_path / "tree.yaml", turn_s=turn_s)
-        config = DaemonConfig(listen=ListenAddress("127.0.0.1", 0), state_dir=state_dir or tmp_path / "state",
-                              tree_path=tmp_path / "tree.yaml", rate_hz=100.0,
+        settings = dict(listen=ListenAddress("127.0.0.1", 0), tree_path=tmp_path / "tree.yaml", rate_hz=100.0)
+        config = DaemonConfig(state_dir=state_dir or tmp_path / "state",
                               limits=limits or ApiLimits(utterances_per_s=1000.0, utterance_burst=1000),
-                              **overrides)
+                              **(settings | overrides))
         daemon = Daemon(config, app, services, backend_name="fake")
         daemon.start()
         started.append(daemon)

@@ -1,0 +1,122 @@
+"""Signals, restarts and crashes: SIGTERM stops within 2 s, SIGKILL loses no acknowledged turn,
+a restart resumes the conversation, SIGHUP reloads the tree only when it is valid."""
+
+from __future__ import annotations
+
+import json
+import signal
+import time
+
+import pytest
+
+from manigpt_bt.errors import DaemonError
+
+
+def wait_until(predicate, timeout_s: float = 10.0, poll_s: float = 0.02):
+    deadline = time.monotonic() + timeout_s
+    while time.monotonic() < deadline:
+        value = predicate()
+        if value:
+            return value
+        time.sleep(poll_s)
+    raise AssertionError(f"not true within {timeout_s} s")
+
+
+def log_lines(stderr: bytes) -> list[dict]:
+    return [json.loads(line) for line in stderr.decode().splitlines() if line.startswith("{")]
+
+
+def test_sigterm_during_a_motion_halts_and_exits_0_within_2_s(daemon_process):
+    proc = daemon_process(None, "--turn-s", "30")
+    turn_id = proc.client.say("hand me the apple")
+    wait_until(lambda: proc.client.status()["action"] == "grasp(apple)")
+    sent = time.monotonic()
+    proc.proc.send_signal(signal.SIGTERM)
+    rc = proc.proc.wait(5)
+    elapsed = time.monotonic() - sent
+    _, stderr = proc.proc.communicate()
+    assert rc == 0 and elapsed < 2.0, (rc, elapsed, stderr[-2000:])
+    events = [line.get("event") for line in log_lines(stderr)]
+    assert "stopping" in events and "stopped" in events
+    # The halt ended the turn, and the reply was written before the store closed.
+    from manigpt_bt.daemon.store import TurnStore
+    record = TurnStore(proc.state_dir).get(turn_id)
+    assert record.status == "done" and record.outcome == "stopped by the person"
+
+
+def test_acknowledged_turns_survive_sigkill_and_run_after_restart(daemon_process, tmp_path):
+    state = tmp_path / "state"
+    first = daemon_process(state, "--turn-s", "5")
+    ids = [first.client.say(f"the cup, number {i}") for i in range(5)]
+    first.proc.kill()  # SIGKILL: no handler, no cleanup
+    first.proc.wait(5)
+    second = daemon_process(state, "--turn-s", "0")
+    for turn_id in ids:
+        turn = second.client.wait_for_turn(turn_id, timeout_s=10)
+        assert turn["status"] == "done" and turn["action"] == "grasp"
+    assert [t["turn_id"] for t in second.client.history()] == ids
+    second.proc.send_signal(signal.SIGTERM)
+    assert second.proc.wait(5) == 0
+
+
+def test_restart_resumes_the_conversation(make_daemon, tmp_path):
+    state = tmp_path / "state"
+    daemon, app, client = make_daemon(state_dir=state)
+    for text in ("hello there", "the apple please"):
+        client.wait_for_turn(client.say(text), timeout_s=5)
+    daemon.shutdown()
+    daemon2, app2, client2 = make_daemon(state_dir=state)
+    assert [(t.human, t.action) for t in app2.history] == [("hello there", "respond()"),
+                                                           ("the apple please", "grasp(apple)")]
+    assert app2.history[1].ai == "Here is the apple."
+    later = client2.say("thanks")
+    assert later > 2  # turn ids are never reused
+    client2.wait_for_turn(later, timeout_s=5)
+    assert len(client2.history()) == 3
+
+
+def test_stale_pending_turns_are_expired_not_run(make_daemon, tmp_path):
+    from manigpt_bt.daemon.store import TurnStore
+
+    state = tmp_path / "state"
+    store = TurnStore(state)
+    old = store.add_turn("pass me the knife", received_at=time.time() - 3600)
+    fresh = store.add_turn("pass me the cup")
+    store.close()
+    daemon, app, client = make_daemon(state_dir=state, requeue_max_age_s=600)
+    expired = client.turn(old.id)
+    assert expired["status"] == "done" and expired["outcome"] == "expired"
+    assert client.wait_for_turn(fresh.id, timeout_s=5)["action"] == "grasp"
+    assert [text for _, text in app.heard] == ["pass me the cup"]
+
+
+def test_sighup_reloads_a_valid_tree_and_keeps_the_running_one_otherwise(daemon_process, tmp_path):
+    tree = tmp_path / "tree.yaml"
+    tree.write_text("root: ok\n")
+    proc = daemon_process(None, "--tree", str(tree))
+    tree.write_text("invalid tree\n")
+    proc.proc.send_signal(signal.SIGHUP)
+    time.sleep(0.5)
+    tree.write_text("root: better\n")
+    proc.proc.send_signal(signal.SIGHUP)
+    time.sleep(0.5)
+    assert proc.client.wait_for_turn(proc.client.say("still talking?"), timeout_s=5)["status"] == "done"
+    proc.proc.send_signal(signal.SIGTERM)
+    assert proc.proc.wait(5) == 0
+    events = [line for line in log_lines(proc.proc.communicate()[1]) if line.get("event", "").startswith("reload")]
+    assert [e["event"] for e in events] == ["reload_requested", "reload_rejected", "reload_requested", "reloaded"]
+    assert "not a valid tree" in events[1]["error"]
+
+
+def test_a_second_daemon_on_the_same_state_dir_is_refused(make_daemon, tmp_path):
+    make_daemon(state_dir=tmp_path / "state")
+    with pytest.raises(DaemonError, match="already uses the state directory"):
+        make_daemon(state_dir=tmp_path / "state")
+
+
+def test_a_busy_port_is_a_clear_error(make_daemon, tmp_path):
+    from manigpt_bt.daemon.config import ListenAddress
+
+    daemon, _, _ = make_daemon(state_dir=tmp_path / "a")
+    with pytest.raises(DaemonError, match="cannot listen on"):
+        make_daemon(state_dir=tmp_path / "b", listen=ListenAddress("127.0.0.1", daemon.server.bound.port))
