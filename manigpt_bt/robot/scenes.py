@@ -316,3 +316,20 @@ def _place_free(free: list[SceneEntry], fixed: list[PlacedObject], catalogue: Ca
         else:
             return None
     return placed
+
+
+@dataclass(frozen=True)
+class SceneObject:
+    """An object on the table as it is now: for collision worlds and ground truth.
+
+    ``base_T_object`` is the 4×4 pose of its centre in the base frame; ``extent_m`` (dx, dy, dz)
+    its size along its own axes (m); ``size_m`` and ``shape`` as in the catalogue.
+    """
+
+    label: str
+    shape: str
+    size_m: tuple[float, ...]
+    extent_m: tuple[float, float, float]
+    base_T_object: np.ndarray
+    mass_kg: float
+    graspable: bool

@@ -17,9 +17,9 @@ limits:
 named_poses:                      # rad, joint_1 .. joint_7
   home: [0.0, 0.26, 3.14, -2.27, 0.0, 0.96, 1.57]          # Kinova's Home
   retract: [0.0, -0.35, 3.14, -2.54, 0.0, -0.87, 1.57]     # Kinova's Retract
-  # Wrist camera 0.62 m above the table top over (0.48, 0) m, looking straight down, image "up"
+  # Wrist camera 0.66 m above the table top over (0.43, 0) m, looking straight down, image "up"
   # pointing away from the robot; solved with Pinocchio IK (README.md) and checked by tests.
-  observe: [0.017, 0.3019, 3.1188, -0.9526, 0.0071, -1.8871, 1.5682]
+  observe: [-0.0104, 0.2063, 3.162, -0.9459, -0.0046, -1.9895, 1.5786]
   # Tool at (0.45, -0.40, 0.35) m, gripper horizontal, pointing toward the front-right of the
   # table where a seated person reaches; fingers open vertically.
   handover: [0.7633, 0.5383, 3.0279, -2.2757, -0.1261, 1.2498, 0.0986]
@@ -57,6 +57,6 @@ table:
 workspace:
   # Where scenes place objects (object centres, base frame): the arm's comfortable top-down reach,
   # all of it in view from the observe pose.
-  x_range_m: [0.33, 0.63]
+  x_range_m: [0.33, 0.62]
   y_range_m: [-0.24, 0.24]
   min_gap_m: 0.02                 # free space kept between any two objects' footprints
