@@ -68,9 +68,9 @@ class Conversation:
         an arm that starts fetching a knife someone asked for an hour ago is a hazard.
         """
         now = time.time() if now is None else now
-        history = self.store.history(limit=resume_turns) if resume_turns else []
+        history = self.store.dialogue(limit=resume_turns) if resume_turns else []
         if history:
-            app.restore_history([r.to_turn() for r in history])
+            app.restore_history(history)
         requeued, expired = [], []
         for record in self.store.pending():
             if now - record.received_at > requeue_max_age_s:

@@ -42,6 +42,21 @@ CREATE TABLE IF NOT EXISTS turns (
     queued      INTEGER NOT NULL DEFAULT 0          -- times handed to the tree (> 1 after restarts)
 );
 CREATE INDEX IF NOT EXISTS turns_by_status ON turns (status, id);
+-- Every reply the tree gave, in order. Usually one per turn; a turn can get a second one (an offer
+-- nobody answered is followed by a give-up), and the resumed history must hold both, as the
+-- tree's own history did.
+CREATE TABLE IF NOT EXISTS replies (
+    id          INTEGER PRIMARY KEY AUTOINCREMENT,
+    turn_id     INTEGER NOT NULL REFERENCES turns (id),
+    at          REAL    NOT NULL,
+    action      TEXT,
+    action_name TEXT,
+    objects     TEXT,
+    confidence  REAL,
+    response    TEXT,
+    outcome     TEXT
+);
+CREATE INDEX IF NOT EXISTS replies_by_turn ON replies (turn_id, id);
 CREATE VIEW IF NOT EXISTS refusals AS
     SELECT id, text, response, confidence, finished_at FROM turns WHERE action_name = 'refuse';
 """
@@ -80,11 +95,6 @@ class TurnRecord:
             "received_at": self.received_at,
             "finished_at": self.finished_at,
         }
-
-    def to_turn(self) -> Turn:
-        """The ``(q, a, r)`` record the tree's history holds."""
-        return Turn(human=self.text, action=self.action or "respond()", ai=self.response or "",
-                    outcome=self.outcome or "done")
 
 
 _COLUMNS = ("id, text, status, received_at, client, finished_at, action, action_name, objects, "
@@ -146,14 +156,25 @@ class TurnStore:
     def finish_turn(self, turn_id: int, *, action: str | None, action_name: str | None,
                     objects: list[str] | tuple[str, ...] = (), confidence: float | None = None,
                     response: str = "", outcome: str = "done", finished_at: float | None = None) -> bool:
-        """Record how a pending turn ended. False when the turn is unknown or already done."""
+        """Record a reply to a turn; the first one closes the turn.
+
+        True when this reply closed a pending turn; False for an unknown turn (nothing stored)
+        or a later reply to a closed one (stored in ``replies`` only).
+        """
         now = time.time() if finished_at is None else finished_at
-        with self._lock:
+        values = (action, action_name, json.dumps(list(objects)), confidence, response, outcome)
+        with self._lock, self._db:
+            self._db.execute("BEGIN IMMEDIATE")
+            exists = self._db.execute("SELECT 1 FROM turns WHERE id = ?", (turn_id,)).fetchone()
+            if not exists:
+                return False
+            self._db.execute(
+                "INSERT INTO replies (turn_id, at, action, action_name, objects, confidence, response, outcome) "
+                "VALUES (?, ?, ?, ?, ?, ?, ?, ?)", (turn_id, now, *values))
             cur = self._db.execute(
                 "UPDATE turns SET status = ?, finished_at = ?, action = ?, action_name = ?, objects = ?, "
                 "confidence = ?, response = ?, outcome = ? WHERE id = ? AND status = ?",
-                (DONE, now, action, action_name, json.dumps(list(objects)), confidence, response, outcome,
-                 turn_id, PENDING))
+                (DONE, now, *values, turn_id, PENDING))
             return cur.rowcount == 1
 
     # -- reads ----------------------------------------------------------------------------
@@ -185,6 +206,23 @@ class TurnStore:
         with self._lock:
             rows = self._db.execute(query, args).fetchall()
         return [_record(r) for r in reversed(rows)]
+
+    def dialogue(self, limit: int) -> list[Turn]:
+        """The last ``limit`` replies as the tree's history records them, oldest first.
+
+        A turn's first reply carries what the person said; a later reply to the same turn has
+        an empty human part, exactly as the tree's ``record_turn`` writes it. Expired turns are
+        left out: nobody heard those notes, so they are not part of the conversation.
+        """
+        with self._lock:
+            rows = self._db.execute(
+                "SELECT r.id, r.turn_id, t.text, r.action, r.response, r.outcome, "
+                "  r.id = (SELECT MIN(id) FROM replies WHERE turn_id = r.turn_id) "
+                "FROM replies r JOIN turns t ON t.id = r.turn_id WHERE r.outcome IS NOT ? "
+                "ORDER BY r.id DESC LIMIT ?", (EXPIRED, limit)).fetchall()
+        return [Turn(human=text if first else "", action=action or "respond()", ai=response or "",
+                     outcome=outcome or "done")
+                for _, _, text, action, response, outcome, first in reversed(rows)]
 
     def refusals(self, limit: int = 100) -> list[dict]:
         """The last refusals (what was asked, what the robot said), newest first: for safety reviews."""

@@ -24,7 +24,7 @@ def test_turns_survive_reopening_and_keep_their_order(tmp_path):
     assert all(r.status == PENDING for r in pending)
     done = reopened.get(ids[1])
     assert done.status == DONE and done.objects == ["apple"] and done.confidence == 0.8
-    assert done.to_turn().action == "grasp(apple)" and done.to_turn().ai == "Here is the apple."
+    assert done.action == "grasp(apple)" and done.response == "Here is the apple."
     reopened.close()
 
 
@@ -79,3 +79,21 @@ def test_a_corrupt_database_gives_a_daemon_error(tmp_path):
     (tmp_path / TurnStore.FILENAME).write_bytes(b"this is not sqlite" * 100)
     with pytest.raises(DaemonError, match="cannot open the turn store"):
         TurnStore(tmp_path)
+
+
+def test_dialogue_keeps_a_second_reply_with_an_empty_human_part(tmp_path):
+    store = TurnStore(tmp_path)
+    offer = store.add_turn("I am thirsty")
+    assert store.finish_turn(offer.id, action="confirm(water bottle)", action_name="confirm",
+                             objects=["water bottle"], confidence=0.7, response="Would you like the water bottle?")
+    # Nobody answered: the tree gives up with a second reply to the same turn.
+    assert not store.finish_turn(offer.id, action="confirm(water bottle)", action_name="confirm",
+                                 response="I will put it back, then.", outcome="nobody answered the offer")
+    later = store.add_turn("hello")
+    store.finish_turn(later.id, action="respond()", action_name="respond", response="Hi!")
+    turns = store.dialogue(limit=10)
+    assert [(t.human, t.ai) for t in turns] == [("I am thirsty", "Would you like the water bottle?"),
+                                                ("", "I will put it back, then."), ("hello", "Hi!")]
+    assert turns[1].outcome == "nobody answered the offer"
+    assert store.get(offer.id).response == "Would you like the water bottle?"  # the turn keeps its first reply
+    assert [t.ai for t in store.dialogue(limit=1)] == ["Hi!"]
