@@ -4,6 +4,9 @@
 # decides with "confirm(x) → offer" in the history and maps "yes" to grasp(x), "no" to respond().
 # No answer within the timeout: this subtree fails with the timeout's reason, and the main tree
 # replies from it (a polite give-up) and records that reply.
+# Keys the main tree writes before this subtree runs; read only when this file is validated alone.
+blackboard:
+  provided: [/scene/description, /scene/objects, /dialogue/history, /dialogue/query, /dialogue/turn_id, /decision/action, /decision/confidence, /decision/target]
 root:
   name: Confirm and wait
   memory: true

@@ -1,0 +1,244 @@
+"""The robot application: a behaviour tree from YAML, ticked with the runtime's services.
+
+    services = build_services(backend="sim", scene="kitchen")
+    try:
+        app = Application(services, "trees/manigpt.yaml")
+        app.run(rate_hz=30, stop_event=stop)
+    finally:
+        app.close()
+        close_services(services)
+
+One thread ticks (``tick``/``run``); others may call ``snapshot``, ``reload``, ``halt`` and
+``history`` — a lock keeps them from interleaving with a tick. Slow work (the model, the
+planner, the arm) runs in ``services.executor``; a tick never waits for it.
+"""
+
+from __future__ import annotations
+
+import logging
+import threading
+import time
+from pathlib import Path
+from typing import Any
+
+import py_trees
+from py_trees.common import Access, Status
+
+from manigpt_bt.actions import Action
+from manigpt_bt.dialogue import Turn
+from manigpt_bt.errors import UsageError
+from manigpt_bt.runtime.services import Services
+from manigpt_bt.tree.loader import build_tree, parse_tree
+from manigpt_bt.tree.registry import Registry, default_registry
+from manigpt_bt.tree.treespec import TreeSpec
+
+log = logging.getLogger(__name__)
+
+#: The tree the robot runs unless told otherwise.
+DEFAULT_TREE = Path(__file__).resolve().parents[2] / "trees" / "manigpt.yaml"
+#: Backends :func:`build_services` knows.
+BACKENDS = ("sim",)
+
+_SCENE_KEY = "/scene/description"
+_OBJECTS_KEY = "/scene/objects"
+_HISTORY_KEY = "/dialogue/history"
+_ACTION_KEY = "/decision/action"
+
+
+def _node_snapshot(node: py_trees.behaviour.Behaviour) -> dict:
+    spec = getattr(node, "spec", None)
+    return {
+        "name": node.name,
+        "type": spec.id if spec is not None else type(node).__name__,
+        "status": node.status.value,
+        "feedback": node.feedback_message,
+        "children": [_node_snapshot(c) for c in node.children],
+    }
+
+
+class Application:
+    """A tree built from ``tree_path`` with ``services``; see the module docstring.
+
+    ``registry`` defaults to every skill in ``manigpt_bt.skills``; tests pass one with doubles.
+    """
+
+    def __init__(self, services: Services, tree_path: str | Path = DEFAULT_TREE, registry: Registry | None = None):
+        self.services = services
+        self.registry = registry if registry is not None else default_registry()
+        self._lock = threading.RLock()
+        self._bb = py_trees.blackboard.Client(name="Application")
+        for key in (_SCENE_KEY, _OBJECTS_KEY, _HISTORY_KEY, _ACTION_KEY):
+            self._bb.register_key(key=key, access=Access.WRITE)
+        self._bb.set(_HISTORY_KEY, [])  # a new application starts a new dialogue (restore_history resumes one)
+        self._bb.set(_SCENE_KEY, self._scene_description())
+        self.ticks = 0
+        self.spec, self.tree = self._build(Path(tree_path))
+        self.tree_path = Path(tree_path)
+        self._emit_status("started")
+
+    # -- building ----------------------------------------------------------------------------
+    def _scene_description(self) -> str:
+        scene = self.services.scene
+        if isinstance(scene, str):
+            return scene
+        described = getattr(self.services.backend, "scene_description", None)
+        return described if isinstance(described, str) else "a room"
+
+    def _build(self, path: Path) -> tuple[TreeSpec, py_trees.trees.BehaviourTree]:
+        spec = parse_tree(path, self.registry)
+        tree = py_trees.trees.BehaviourTree(build_tree(spec, self.services))
+        try:
+            # INFINITE: a finite timeout installs a signal handler, which only the main thread may do.
+            tree.setup(timeout=py_trees.common.Duration.INFINITE.value)
+        except Exception:
+            tree.shutdown()
+            _unregister(tree.root)
+            raise
+        return spec, tree
+
+    def _emit_status(self, event: str, **fields: Any) -> None:
+        self.services.outbox.emit({"type": "status", "event": event, "tree": str(self.tree_path), **fields})
+
+    # -- running -----------------------------------------------------------------------------
+    def tick(self) -> Status:
+        """Tick the tree once; returns the root's status."""
+        with self._lock:
+            self.tree.tick()
+            self.ticks += 1
+            return self.tree.root.status
+
+    def run(self, rate_hz: float, stop_event: threading.Event) -> None:
+        """Tick at ``rate_hz`` until ``stop_event`` is set; a slow tick is not made up for."""
+        if rate_hz <= 0:
+            raise UsageError(f"tick rate must be > 0 Hz, got {rate_hz}")
+        period = 1.0 / rate_hz
+        next_at = time.monotonic()
+        while not stop_event.is_set():
+            self.tick()
+            next_at += period
+            now = time.monotonic()
+            if next_at < now:  # fell behind: start the schedule again rather than burst
+                next_at = now
+            stop_event.wait(next_at - now)
+
+    def halt(self) -> None:
+        """Stop what is running: cancel the tree's work in flight and stop the arm.
+
+        The next tick starts a fresh turn (waiting for the person).
+        """
+        with self._lock:
+            self.tree.root.stop(Status.INVALID)
+        stop = getattr(self.services.backend, "stop", None)
+        if callable(stop):
+            stop()
+        self._emit_status("halted")
+
+    def reload(self, tree_path: str | Path) -> None:
+        """Switch to the tree in ``tree_path``; an invalid tree raises and the running one stays."""
+        path = Path(tree_path)
+        spec, tree = self._build(path)  # raises TreeError before anything is touched
+        with self._lock:
+            old = self.tree
+            old.root.stop(Status.INVALID)
+            old.shutdown()
+            _unregister(old.root)
+            self.spec, self.tree, self.tree_path = spec, tree, path
+        self._emit_status("reloaded")
+
+    def close(self) -> None:
+        """Cancel work in flight and shut the tree's behaviours down (services stay open)."""
+        with self._lock:
+            self.tree.root.stop(Status.INVALID)
+            self.tree.shutdown()
+            _unregister(self.tree.root)
+        self._bb.unregister(clear=False)
+
+    # -- looking -----------------------------------------------------------------------------
+    def snapshot(self) -> dict:
+        """Each node's name, type, status, feedback and children; the current action; the objects."""
+        with self._lock:
+            action = self._get(_ACTION_KEY)
+            objects = self._get(_OBJECTS_KEY) or []
+            return {
+                "tree": _node_snapshot(self.tree.root),
+                "tree_path": str(self.tree_path),
+                "ticks": self.ticks,
+                "tip": self.tree.tip().name if self.tree.tip() is not None else None,
+                "action": str(action) if isinstance(action, Action) else None,
+                "scene": self._get(_SCENE_KEY),
+                "objects": [_object_summary(o) for o in objects],
+                "turns": len(self._get(_HISTORY_KEY) or []),
+            }
+
+    def _get(self, key: str) -> Any:
+        try:
+            return self._bb.get(key)
+        except KeyError:
+            return None
+
+    @property
+    def history(self) -> list[Turn]:
+        """The finished turns of this dialogue, oldest first (a copy)."""
+        with self._lock:
+            return list(self._get(_HISTORY_KEY) or [])
+
+    def restore_history(self, turns: list[Turn]) -> None:
+        """Resume a dialogue: the model sees ``turns`` as the history from the next decision on."""
+        if not all(isinstance(t, Turn) for t in turns):
+            raise UsageError("restore_history needs a list of Turn")
+        with self._lock:
+            self._bb.set(_HISTORY_KEY, list(turns))
+
+
+def _object_summary(obj: Any) -> dict:
+    out: dict[str, Any] = {"label": getattr(obj, "label", str(obj))}
+    for attr in ("box", "score", "world_T_object", "position"):
+        value = getattr(obj, attr, None)
+        if value is not None:
+            out[attr] = value.tolist() if hasattr(value, "tolist") else value
+    return out
+
+
+def _unregister(root: py_trees.behaviour.Behaviour) -> None:
+    # The blackboard is process-wide; a replaced tree's clients would otherwise stay listed.
+    for node in root.iterate():
+        for client in getattr(node, "blackboards", []):
+            client.unregister(clear=False)
+
+
+def build_services(backend: str = "sim", scene: str = "kitchen", seed: int = 0, model_dir: str | None = None,
+                   robot_path: str | None = None, gui: bool = False) -> Services:
+    """Services for a real run: the robot backend (entered), detector, motion and the model.
+
+    The factories are imported here, not at module level, so loading and validating trees never
+    needs a simulator or a model. Call :func:`close_services` when done.
+    """
+    if backend not in BACKENDS:
+        raise UsageError(f"unknown backend {backend!r}; available: {', '.join(BACKENDS)}")
+    from manigpt_bt.model import load_policy
+    from manigpt_bt.motion.facade import Motion
+    from manigpt_bt.perception.sim_detector import SimDetector
+    from manigpt_bt.robot.config import load_robot_config
+    from manigpt_bt.robot.pybullet_backend import PyBulletBackend
+
+    robot = load_robot_config(robot_path)
+    policy = load_policy(model_dir)  # before the simulator starts: a missing model fails fast
+    sim = PyBulletBackend(robot, scene, seed=seed, gui=gui)
+    sim.__enter__()
+    try:
+        services = Services(backend=sim, policy=policy, detector=SimDetector(sim), robot=robot,
+                            motion=Motion(robot, sim), scene=sim.scene_description)
+    except BaseException:
+        sim.__exit__(None, None, None)
+        raise
+    services.settings.update({"backend": backend, "scene": scene, "seed": seed})
+    return services
+
+
+def close_services(services: Services) -> None:
+    """Stop the worker pool and leave the backend's context (disconnects the simulator)."""
+    services.executor.shutdown(wait=False, cancel_futures=True)
+    exit_ = getattr(services.backend, "__exit__", None)
+    if callable(exit_):
+        exit_(None, None, None)
+
