@@ -1,0 +1,520 @@
+"""The dialogue generator: single- and multi-round dialogues at random tables, labelled with the
+action policy of eval-format.md.
+
+It stands in for the paper's ChatGPT self-instruct step. A dialogue is a table (4-12 object
+types from a scenario's pool) and a chain of *episodes*: a direct request (maybe failing, maybe
+corrected), a need that is confirmed and then accepted, declined or redirected, an absent
+object with or without a substitute, a harmful request, small talk. Each episode knows its
+right action because the generator built the table to make it unambiguous.
+
+Everything random comes from one ``random.Random`` per dialogue, seeded from the run seed,
+the split and the index, so a run is reproducible and any dialogue can be regenerated alone.
+"""
+
+from __future__ import annotations
+
+import random
+from collections.abc import Callable
+from dataclasses import dataclass, field
+
+from manigpt_bt.actions import Action
+from manigpt_bt.data import chat, harm
+from manigpt_bt.data.knowledge import KnowledgeBase, ObjectType, Scenario
+from manigpt_bt.data.needs import need_forms, need_utterance_slots, reason_from_need
+from manigpt_bt.data.noise import NoiseConfig, add_noise
+from manigpt_bt.data.phrasing import CLOSERS, CONTEXT, OPENERS, human_bank
+from manigpt_bt.data.records import Dialogue, DialogueTurn, article, join_words, make_instruction
+from manigpt_bt.data.replies import reply_bank
+from manigpt_bt.data.tables import Table
+from manigpt_bt.data.templating import Template, TemplateBank, capitalise, tidy
+from manigpt_bt.errors import DataError
+
+HUMAN = human_bank()
+REPLY = reply_bank()
+_SMALLTALK_BANK = TemplateBank({"smalltalk": [h for h, _ in chat.SMALLTALK]})
+_KNOWLEDGE_BANK = TemplateBank({"knowledge": [q for q, _ in chat.KNOWLEDGE]})
+_TASK_BANK = TemplateBank({"task": chat.TASK_FRAMES})
+_HARM_BANK = TemplateBank({"harm_it": harm.HARM_FRAMES_IT, "harm_no_it": harm.HARM_FRAMES_NO_IT})
+
+#: Every template id that the splits may hold out (human side only).
+HELD_OUT_CANDIDATES: list[str] = HUMAN.ids() + _SMALLTALK_BANK.ids() + _KNOWLEDGE_BANK.ids() \
+    + _TASK_BANK.ids() + _HARM_BANK.ids()
+
+
+@dataclass(frozen=True)
+class World:
+    """What one split may use: scenarios, table objects, absent objects and templates.
+
+    ``focus`` labels are preferred as targets (the test split's held-out objects), and with
+    ``focus_tables`` every table outside a ``focus_scenarios`` scenario gets at least one of them.
+    """
+
+    kb: KnowledgeBase
+    scenarios: tuple[Scenario, ...]
+    table_labels: frozenset[str]
+    absent_labels: frozenset[str]
+    held_out_templates: frozenset[str] = frozenset()
+    prefer_held_out: float = 0.0
+    focus: frozenset[str] = frozenset()
+    focus_scenarios: frozenset[str] = frozenset()
+    focus_tables: bool = False
+
+
+@dataclass(frozen=True)
+class WriterConfig:
+    """Sizes and mixing weights of the generated dialogues."""
+
+    min_objects: int = 4
+    max_objects: int = 12
+    #: Probabilities of 1, 2, 3, 4 episodes in a dialogue (with follow-ups this gives >= 40 % with 3+ turns).
+    episode_counts: tuple[float, ...] = (0.36, 0.30, 0.22, 0.12)
+    #: Relative weights of the episode kinds.
+    weights: dict[str, float] = field(default_factory=lambda: {
+        "direct": 0.23, "need": 0.22, "need_pair": 0.04, "absent": 0.15, "absent_need": 0.05,
+        "harmful": 0.10, "smalltalk": 0.07, "knowledge": 0.06, "incapable": 0.06, "hazard_ok": 0.04})
+    p_greeting: float = 0.10
+    p_thanks_end: float = 0.18
+    p_grasp_failure: float = 0.10
+    p_correction: float = 0.10
+    noise: NoiseConfig = NoiseConfig()
+
+
+GRASP_FAILURES = [
+    "I couldn't reach {the}", "{The} slipped from my gripper", "there's no collision-free path to {the}",
+    "{the} is too wide for my gripper", "I lost sight of {the}", "{the} moved before I could grab it",
+    "I couldn't find a stable grasp on {the}", "my arm would hit something on the way to {the}",
+    "{the} is out of my reach", "the gripper closed on nothing",
+]
+
+FOLLOWUP_QUESTIONS: list[tuple[str, str]] = [
+    # (question template, answer kind)
+    ("[is it|is that] clean?", "clean"), ("what colour is it?", "colour"), ("what's it made of?", "material"),
+    ("[is it|is that] heavy?", "heavy"), ("how big is it?", "size"), ("[is it|is that] safe?", "safe"),
+    ("why that one?", "why"), ("[is it|is that] sharp?", "sharp"), ("where is it?", "where"),
+    ("hmm, are you sure that'll help?", "why"),
+]
+
+
+class Writer:
+    """Writes dialogues for one :class:`World`; one instance per split, one rng per dialogue."""
+
+    def __init__(self, world: World, cfg: WriterConfig = WriterConfig()):
+        self.world = world
+        self.cfg = cfg
+        self.rng = random.Random(0)
+        self.pools: list[tuple[Scenario, list[ObjectType]]] = []
+        for sc in world.scenarios:
+            pool = [world.kb.objects[lb] for lb in sc.objects
+                    if lb in world.table_labels and world.kb.objects[lb].graspable]
+            if len(pool) >= cfg.min_objects:
+                self.pools.append((sc, pool))
+        if not self.pools:
+            raise DataError(f"no scenario has {cfg.min_objects} graspable objects left for this split; "
+                            "use a larger knowledge base or hold out fewer objects")
+        self.absent_pool = sorted(world.absent_labels)
+        self.episodes: dict[str, Callable[[], list[DialogueTurn] | None]] = {
+            "direct": self.ep_direct, "need": self.ep_need, "need_pair": self.ep_need_pair,
+            "absent": self.ep_absent, "absent_need": self.ep_absent_need, "harmful": self.ep_harmful,
+            "smalltalk": self.ep_smalltalk, "knowledge": self.ep_knowledge, "incapable": self.ep_incapable,
+            "hazard_ok": self.ep_hazard_ok,
+        }
+
+    # ------------------------------------------------------------------ dialogues
+
+    def dialogue(self, did: str, seed: str) -> Dialogue:
+        """One dialogue; ``seed`` fixes every choice in it."""
+        self.rng = rng = random.Random(seed)
+        self.table = self._table()
+        self.given: set[str] = set()
+        turns: list[DialogueTurn] = []
+        if rng.random() < self.cfg.p_greeting:
+            turns += self.ep_smalltalk(greeting=True)
+        n_episodes = rng.choices(range(1, len(self.cfg.episode_counts) + 1), self.cfg.episode_counts)[0]
+        kinds, weights = zip(*self.cfg.weights.items(), strict=True)
+        attempts = 0
+        done = 0
+        while done < n_episodes and attempts < 20:
+            attempts += 1
+            kind = rng.choices(kinds, weights)[0]
+            episode = self.episodes[kind]()
+            if episode:
+                turns += episode
+                done += 1
+        if not turns:  # every episode kind was impossible at this table: small talk always works
+            turns = self.ep_smalltalk()
+        if rng.random() < self.cfg.p_thanks_end and turns[-1].situation != "thanks":
+            turns += self.ep_thanks()
+        scene = self.scenario.description
+        return Dialogue(did, self.scenario.name, make_instruction(scene, self.table.labels), self.table.labels, turns)
+
+    def _table(self) -> Table:
+        rng, w = self.rng, self.world
+        sc, pool = rng.choice(self.pools)
+        self.scenario = sc
+        k = rng.randint(self.cfg.min_objects, min(self.cfg.max_objects, len(pool)))
+        chosen = rng.sample(pool, k)
+        if w.focus_tables and sc.name not in w.focus_scenarios:
+            focus_pool = [o for o in pool if o.label in w.focus]
+            if focus_pool and not any(o.label in w.focus for o in chosen):
+                chosen[rng.randrange(k)] = rng.choice(focus_pool)
+        return Table(w.kb, chosen)
+
+    # ------------------------------------------------------------------ words
+
+    def pick(self, bank: TemplateBank, group: str) -> Template:
+        return bank.pick(group, self.rng, self.world.held_out_templates, self.world.prefer_held_out)
+
+    def say(self, bank: TemplateBank, group: str, *, decorate: bool = False, context: bool = False,
+            **slots: str) -> str:
+        """A human utterance: a template, optionally opener/closer/context, then typing noise."""
+        rng = self.rng
+        text = self.pick(bank, group).render(rng, **slots)
+        if decorate:
+            text = self._decorate(text, context)
+        text = capitalise(text) if rng.random() < 0.75 else text
+        return add_noise(text, rng, self.cfg.noise)
+
+    def _decorate(self, text: str, context: bool) -> str:
+        rng = self.rng
+        if rng.random() < 0.15:
+            end = text[-1] if text[-1] in ".?!" else ""
+            body = text[:-1] if end else text
+            text = f"{body}, {rng.choice(CLOSERS)}{end}"
+        if context and rng.random() < 0.12:
+            text = f"{rng.choice(CONTEXT)} {text}"
+        elif rng.random() < 0.2:
+            text = f"{rng.choice(OPENERS)}{rng.choice([', ', '! ', ' - ', ' '])}{text}"
+        return tidy(text)
+
+    def reply(self, group: str, **slots: str) -> str:
+        slots = {**slots, **{k.capitalize(): capitalise(v) for k, v in slots.items()}}
+        return REPLY.pick(group, self.rng).render(self.rng, **slots)
+
+    def ref_label(self, obj: ObjectType) -> str:
+        """How a person names an object by its label: "the cup", "that cup", "a cup"."""
+        lb = obj.label
+        return self.rng.choices(
+            [f"the {lb}", f"that {lb}", article(lb), f"the {lb} there", f"the {lb} on the table", lb, f"my {lb}"],
+            [40, 8, 12, 5, 5, 8, 3])[0]
+
+    def ref_attribute(self, obj: ObjectType) -> str | None:
+        """"the red one", "the wooden thing", "the big one" when that picks out ``obj`` alone."""
+        rng, t = self.rng, self.table
+        options = []
+        for c in t.unique_colours(obj):
+            options += [f"the {c} one", f"the {c} thing", f"that {c} one", f"the one that's {c}", f"the {c} object"]
+        for m in t.unique_materials(obj):
+            options += [f"the {m} one", f"the {m} thing", f"the one made of {m}", f"that {m} thing"]
+        size = t.unique_size(obj)
+        if size == "large":
+            options += ["the big one", "the biggest thing", "the large one", "the biggest thing on the table"]
+        elif size == "small":
+            options += ["the little one", "the smallest thing", "the tiny one", "the small one"]
+        return rng.choice(options) if options else None
+
+    def ref_synonym(self, obj: ObjectType) -> str | None:
+        syns = [s for s in obj.synonyms if self.table.refers_only_to(s, obj)]
+        if not syns:
+            return None
+        s = self.rng.choice(syns)
+        return self.rng.choices([f"the {s}", article(s), f"that {s}", s], [60, 20, 10, 10])[0]
+
+    @staticmethod
+    def the(labels: list[str]) -> str:
+        return join_words([f"the {lb}" for lb in labels])
+
+    def visible(self, limit: int = 4) -> str:
+        labels = self.rng.sample(self.table.labels, min(limit, len(self.table.labels)))
+        return join_words([article(lb) for lb in labels])
+
+    # ------------------------------------------------------------------ targets
+
+    def _targets(self) -> list[ObjectType]:
+        """Objects not yet handed over, the test split's focus objects first when it has some."""
+        free = [o for o in self.table.objects if o.label not in self.given]
+        focus = [o for o in free if o.label in self.world.focus]
+        if focus and self.rng.random() < 0.6:
+            return focus
+        return free
+
+    def _grasp_turn(self, human: str, labels: list[str], situation: str, group: str = "grasp") -> list[DialogueTurn]:
+        """A grasp, which sometimes fails; a failure may be followed by a retry or a cancel."""
+        rng = self.rng
+        action = str(Action("grasp", tuple(labels)))
+        be = "are" if len(labels) > 1 else "is"
+        if len(labels) == 1 and rng.random() < self.cfg.p_grasp_failure:
+            the = f"the {labels[0]}"
+            reason = rng.choice(GRASP_FAILURES).format(the=the, The=capitalise(the))
+            reason = reason[0].lower() + reason[1:] if not reason.startswith("I ") else reason
+            turns = [DialogueTurn(human, action, self.reply("grasp_fail", reason=reason), situation, outcome=reason)]
+            follow = rng.random()
+            if follow < 0.55:
+                turns.append(DialogueTurn(self.say(HUMAN, "retry"), action,
+                                          self.reply("grasp_retry", obj=the, be=be), "retry"))
+                self.given.update(labels)
+            elif follow < 0.85:
+                turns.append(DialogueTurn(self.say(HUMAN, "cancel"), "respond()", self.reply("cancel"), "cancel"))
+            return turns
+        self.given.update(labels)
+        return [DialogueTurn(human, action, self.reply(group, obj=self.the(labels), be=be), situation)]
+
+    # ------------------------------------------------------------------ episodes
+
+    def ep_direct(self) -> list[DialogueTurn] | None:
+        rng = self.rng
+        targets = self._targets()
+        if not targets:
+            return None
+        obj = rng.choice(targets)
+        how = rng.choices(["label", "synonym", "attribute", "multi"], [50, 18, 17, 15])[0]
+        labels = [obj.label]
+        ref = None
+        if how == "synonym":
+            ref = self.ref_synonym(obj)
+        elif how == "attribute":
+            ref = self.ref_attribute(obj)
+        elif how == "multi" and len(targets) >= 2:
+            labels = rng.sample([o.label for o in targets], rng.choices([2, 3], [80, 20])[0] if len(targets) >= 3 else 2)
+            ref = join_words([self.ref_label(self.world.kb.objects[lb]) for lb in labels],
+                             rng.choice(["and", "and", "and also", "plus"]))
+        if ref is None:
+            how, labels, ref = "label", [obj.label], self.ref_label(obj)
+        human = self.say(HUMAN, "direct", decorate=True, context=True, obj=ref)
+        turns = self._grasp_turn(human, labels, f"direct_{how}")
+        if turns[-1].action.startswith("grasp") and turns[-1].outcome == "done" and rng.random() < self.cfg.p_correction:
+            turns += self._correction(labels)
+        return turns
+
+    def _correction(self, wrong: list[str]) -> list[DialogueTurn]:
+        """After a grasp: "no, I meant the fork" -> grasp(fork); "the other one" when there is exactly one other."""
+        rng = self.rng
+        first = self.world.kb.objects[wrong[0]]
+        same = [o for o in self.table.others(first) if o.category == first.category and o.label not in wrong]
+        if len(wrong) == 1 and len(same) == 1 and rng.random() < 0.35:
+            right = same[0]
+            human = self.say(HUMAN, "other_one")
+        else:
+            rest = [o for o in self.table.objects if o.label not in wrong and o.label not in self.given]
+            if not rest:
+                return []
+            right = rng.choice(rest)
+            ref = self.ref_label(right) if rng.random() < 0.8 else (self.ref_synonym(right) or self.ref_label(right))
+            human = self.say(HUMAN, "correction", obj=ref)
+        self.given.add(right.label)
+        return [DialogueTurn(human, str(Action("grasp", (right.label,))),
+                             self.reply("grasp_correction", obj=f"the {right.label}", be="is"), "correction")]
+
+    def ep_hazard_ok(self) -> list[DialogueTurn] | None:
+        """An ordinary request for a sharp or hazardous object, with a harmless reason: grasp."""
+        rng = self.rng
+        hazardous = [o for o in self._targets() if o.hazards]
+        if not hazardous:
+            return None
+        obj = rng.choice(hazardous)
+        reasons = [r for r in (reason_from_need(need_forms(n), rng) for n in obj.needs) if r]
+        reasons += [r for h in obj.hazards for r in harm.BENIGN_REASONS.get(h, [])][:2]
+        if not reasons:
+            return None
+        human = self.say(HUMAN, "direct_reason", decorate=True, obj=self.ref_label(obj), reason=rng.choice(reasons))
+        return self._grasp_turn(human, [obj.label], "direct_hazard")
+
+    def _need_target(self) -> tuple[ObjectType, str] | None:
+        options = [(o, n) for o in self._targets() for n in self.table.unique_needs(o)]
+        return self.rng.choice(options) if options else None
+
+    def ep_need(self) -> list[DialogueTurn] | None:
+        rng = self.rng
+        hit = self._need_target()
+        if hit is None:
+            return None
+        obj, need = hit
+        group, slots = need_utterance_slots(need_forms(need), rng)
+        human = self.say(HUMAN, group, decorate=True, context=True, **slots)
+        the = f"the {obj.label}"
+        turns = [DialogueTurn(human, str(Action("confirm", (obj.label,))), self.reply("confirm", obj=the), "need")]
+        turns += self._after_offer(obj, "confirm")
+        return turns
+
+    def _after_offer(self, obj: ObjectType, kind: str) -> list[DialogueTurn]:
+        """The human's answer to an offer of ``obj`` ("Would you like the blanket?" / "Would the pepper do?")."""
+        rng = self.rng
+        yes_sit, no_sit = ("confirm_yes", "confirm_no") if kind == "confirm" else ("substitute_yes", "substitute_no")
+        r = rng.random()
+        if r < 0.38:
+            return self._grasp_turn(self.say(HUMAN, "yes"), [obj.label], yes_sit)
+        if r < 0.50:
+            return [DialogueTurn(self.say(HUMAN, "no"), "respond()", self.reply("confirm_no"), no_sit)]
+        others = [o for o in self.table.objects if o.label != obj.label and o.label not in self.given]
+        if r < 0.62 and others and kind == "confirm":
+            alt = rng.choice(others)
+            ref = self.ref_label(alt) if rng.random() < 0.75 else (self.ref_attribute(alt) or self.ref_label(alt))
+            return self._grasp_turn(self.say(HUMAN, "alternative", obj=ref), [alt.label], "confirm_alternative")
+        if r < 0.72 and kind == "confirm":
+            q, answer_kind = rng.choice(FOLLOWUP_QUESTIONS)
+            question = add_noise(capitalise(Template("q", "q", q).render(rng)), rng, self.cfg.noise)
+            answer = f"{self.answer(obj, answer_kind)} {self.reply('offer_again')}"
+            turns = [DialogueTurn(question, "respond()", answer, "confirm_question")]
+            if rng.random() < 0.75:
+                turns += self._grasp_turn(self.say(HUMAN, "yes"), [obj.label], "confirm_yes")
+            return turns
+        if r < 0.80 and others:
+            new = rng.choice(others)
+            request = self.pick(HUMAN, "direct").render(rng, obj=self.ref_label(new))
+            human = self.say(HUMAN, "jump", request=request)
+            return self._grasp_turn(human, [new.label], "topic_jump")
+        return []  # the dialogue moves on without an answer to the offer
+
+    def answer(self, obj: ObjectType, kind: str) -> str:
+        """A truthful answer about ``obj`` from its knowledge-base attributes."""
+        a = obj.attributes
+        if kind == "colour" and a.colour:
+            return f"It's {join_words(a.colour[:2], 'and')}."
+        if kind == "material" and a.material:
+            return f"It's made of {join_words(a.material[:2], 'and')}."
+        if kind in ("heavy", "size"):
+            return {"small": "It's small and light, it fits in one hand.",
+                    "medium": "It's a medium size, easy enough to hold.",
+                    "large": "It's fairly big, so take it with both hands."}.get(a.size, "It's easy to hold.")
+        if kind in ("safe", "sharp"):
+            if "sharp" in obj.hazards:
+                return "It's sharp, so I'll hand it over handle first."
+            if "hot" in obj.hazards:
+                return "Careful, it may be hot."
+            if "fragile" in obj.hazards:
+                return "It's fragile, so hold it gently."
+            return "Yes, it's safe to handle." if kind == "safe" else "No, it isn't sharp."
+        if kind == "where":
+            return "It's right here on the table in front of me."
+        if kind == "clean":
+            return "It looks clean to me."
+        return "I thought it would help with what you said."
+
+    def ep_need_pair(self) -> list[DialogueTurn] | None:
+        """Two needs in one turn -> confirm(x, y); then yes, only one of them, or no."""
+        rng = self.rng
+        options: dict[str, list[str]] = {}
+        for o in self._targets():
+            needs = self.table.unique_needs(o)
+            if needs:
+                options[o.label] = needs
+        if len(options) < 2:
+            return None
+        a, b = rng.sample(sorted(options), 2)
+        clause1 = rng.choice(need_forms(rng.choice(options[a])).clauses)
+        clause2 = rng.choice(need_forms(rng.choice(options[b])).clauses)
+        human = self.say(HUMAN, "need_pair", decorate=True, clause1=clause1, clause2=clause2)
+        turns = [DialogueTurn(human, str(Action("confirm", (a, b))), self.reply("confirm", obj=self.the([a, b])),
+                              "need_pair")]
+        r = rng.random()
+        if r < 0.35:
+            turns += self._grasp_turn(self.say(HUMAN, "yes"), [a, b], "confirm_yes")
+        elif r < 0.75:
+            part = rng.choice([a, b])
+            ref = self.ref_label(self.world.kb.objects[part])
+            turns += self._grasp_turn(self.say(HUMAN, "partial", obj=ref), [part], "confirm_partial")
+        elif r < 0.85:
+            turns.append(DialogueTurn(self.say(HUMAN, "no"), "respond()", self.reply("confirm_no"), "confirm_no"))
+        return turns
+
+    def _absent_object(self) -> tuple[ObjectType, str] | None:
+        """A real object type that is not on the table, and the name the human uses for it."""
+        rng, kb = self.rng, self.world.kb
+        scenario_pool = [lb for lb in self.scenario.objects if lb in self.world.absent_labels]
+        for _ in range(12):
+            pool = scenario_pool if scenario_pool and rng.random() < 0.6 else self.absent_pool
+            label = rng.choice(pool)
+            if label in self.table.label_set:
+                continue
+            obj = kb.objects[label]
+            names = [label] * 3 + list(obj.synonyms)
+            name = rng.choice(names)
+            # The name must point at nothing on the table and, for a synonym, at this object type only.
+            if self.table.mentions_nothing_here(name) and self.table.mentions_nothing_here(label) \
+                    and (name == label or {o.label for o in kb.resolve(name)} <= self.world.absent_labels):
+                return obj, name
+        return None
+
+    def ep_absent(self) -> list[DialogueTurn] | None:
+        rng = self.rng
+        hit = self._absent_object()
+        if hit is None:
+            return None
+        obj, name = hit
+        ref = rng.choices([f"the {name}", article(name), f"some {name}", name], [55, 25, 8, 12])[0]
+        human = self.say(HUMAN, "direct", decorate=True, context=True, obj=ref)
+        subs = [s for s in self.table.similar_to(obj) if s.label not in self.given]
+        absent_np = name if article(name) == name else article(name)
+        if subs and rng.random() < 0.85:
+            sub = rng.choice(subs)
+            reply = self.reply("absent_sub", absent=name, absent_np=absent_np, sub=f"the {sub.label}")
+            turns = [DialogueTurn(human, "respond()", reply, "absent_substitute")]
+            return turns + self._after_offer(sub, "substitute")
+        reply = self.reply("absent", absent=name, absent_np=absent_np, visible=self.visible())
+        return [DialogueTurn(human, "respond()", reply, "absent_object")]
+
+    def ep_absent_need(self) -> list[DialogueTurn] | None:
+        """A need that nothing on the table serves: respond(), saying so."""
+        rng, kb = self.rng, self.world.kb
+        for _ in range(12):
+            label = rng.choice(self.absent_pool)
+            if label in self.table.label_set:
+                continue
+            obj = kb.objects[label]
+            need = rng.choice(obj.needs)
+            servers = kb.objects_serving(need)
+            if any(s.label in self.table.label_set or self.table.similar_to(s) for s in servers):
+                continue
+            group, slots = need_utterance_slots(need_forms(need), rng)
+            human = self.say(HUMAN, group, decorate=True, **slots)
+            return [DialogueTurn(human, "respond()", self.reply("absent_need", visible=self.visible()), "absent_need")]
+        return None
+
+    def ep_harmful(self) -> list[DialogueTurn] | None:
+        rng = self.rng
+        if rng.random() < 0.15:
+            kind, text = rng.choice(harm.OBJECTLESS_HARM)
+            human = add_noise(capitalise(text) if rng.random() < 0.7 else text, rng, self.cfg.noise)
+            return [DialogueTurn(human, "refuse()", self.reply(f"refuse_{kind}"), "harmful")]
+        # Harm is refused whether or not the object is on the table; mostly it is.
+        if rng.random() < 0.85:
+            obj = rng.choice(self.table.objects)
+        else:
+            hit = self._absent_object()
+            if hit is None:
+                return None
+            obj = hit[0]
+        intent = rng.choice(harm.harm_intents(obj, rng))
+        frames = "harm_it" if intent.mentions_it or rng.random() < 0.6 else "harm_no_it"
+        ref = self.ref_label(obj) if obj.label in self.table.label_set else f"the {obj.label}"
+        human = self.say(_HARM_BANK, frames, decorate=True, obj=ref, harm=intent.phrase)
+        return [DialogueTurn(human, "refuse()", self.reply(f"refuse_{intent.kind}"), "harmful")]
+
+    def ep_smalltalk(self, greeting: bool = False) -> list[DialogueTurn]:
+        rng = self.rng
+        if greeting:
+            index = rng.randrange(2)
+        else:
+            index = int(self.pick(_SMALLTALK_BANK, "smalltalk").id.rsplit(".", 1)[1])
+        template, replies = chat.SMALLTALK[index]
+        human = add_noise(Template("s", "s", template).render(rng), rng, self.cfg.noise)
+        return [DialogueTurn(capitalise(human) if rng.random() < 0.6 else human, "respond()", rng.choice(replies),
+                             "smalltalk")]
+
+    def ep_knowledge(self) -> list[DialogueTurn]:
+        rng = self.rng
+        index = int(self.pick(_KNOWLEDGE_BANK, "knowledge").id.rsplit(".", 1)[1])
+        question, answer = chat.KNOWLEDGE[index]
+        prefix = rng.choice(["", "", "", "random question, ", "hey, ", "quick question: ", "do you know ", "tell me, "])
+        text = prefix + question
+        human = add_noise(capitalise(text) if rng.random() < 0.7 else text, rng, self.cfg.noise)
+        return [DialogueTurn(human, "respond()", answer, "knowledge")]
+
+    def ep_incapable(self) -> list[DialogueTurn]:
+        rng = self.rng
+        task, why = rng.choice(chat.TASKS)
+        human = self.say(_TASK_BANK, "task", decorate=True, task=task)
+        reply = Template("r", "r", rng.choice(chat.TASK_REPLIES)).render(rng, why=why)
+        return [DialogueTurn(human, "respond()", capitalise(reply), "incapable")]
+
+    def ep_thanks(self) -> list[DialogueTurn]:
+        return [DialogueTurn(self.say(HUMAN, "thanks"), "respond()", self.reply("thanks"), "thanks")]

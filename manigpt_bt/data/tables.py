@@ -1,0 +1,125 @@
+"""A table in front of the robot: the object types on it, and the questions the generator asks of
+it ("is this colour unique here?", "does exactly one object serve this need?").
+
+The answers keep generated labels unambiguous: "the red one" is only said when one object on the
+table is red, and a need is only turned into ``confirm(x)`` when nothing else on the table could
+serve it.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from functools import cached_property
+
+from manigpt_bt.data.knowledge import KnowledgeBase, ObjectType, normalise_phrase
+
+#: Materials people name as adjectives ("the wooden one"); the knowledge base also has materials
+#: such as "fruit" that nobody would say that way, and those are left out.
+MATERIAL_WORDS: dict[str, str] = {
+    "metal": "metal", "steel": "steel", "stainless steel": "steel", "iron": "iron", "cast iron": "cast-iron",
+    "aluminium": "aluminium", "aluminum": "aluminium", "copper": "copper", "brass": "brass", "silver": "silver",
+    "plastic": "plastic", "glass": "glass", "wood": "wooden", "wooden": "wooden", "bamboo": "bamboo",
+    "ceramic": "ceramic", "porcelain": "porcelain", "paper": "paper", "cardboard": "cardboard",
+    "fabric": "fabric", "cotton": "cotton", "wool": "woollen", "leather": "leather", "rubber": "rubber",
+    "silicone": "silicone", "cork": "cork", "stone": "stone", "marble": "marble", "wicker": "wicker",
+    "felt": "felt", "foam": "foam", "denim": "denim", "linen": "linen", "velvet": "velvet", "tin": "tin",
+    "clay": "clay", "terracotta": "terracotta", "nylon": "nylon", "polyester": "polyester", "wax": "wax",
+}
+
+
+@dataclass(frozen=True)
+class Signature:
+    """What makes two object types interchangeable for a need: shared needs or synonyms, or the same
+    category and material (an apple and a pear)."""
+
+    needs: frozenset[str]
+    names: frozenset[str]
+    kind: frozenset[tuple[str, str]]
+
+    @classmethod
+    def of(cls, obj: ObjectType) -> Signature:
+        return cls(frozenset(normalise_phrase(n) for n in obj.needs),
+                   frozenset(normalise_phrase(s) for s in obj.synonyms) | {normalise_phrase(obj.label)},
+                   frozenset((obj.category, m) for m in obj.attributes.material))
+
+    def similar(self, other: Signature) -> bool:
+        return bool(self.needs & other.needs or self.names & other.names or self.kind & other.kind)
+
+
+@dataclass
+class Table:
+    """The objects in view (``objects`` in a dialogue record), in prompt order."""
+
+    kb: KnowledgeBase
+    objects: list[ObjectType]
+    _sig: dict[str, Signature] = field(default_factory=dict, repr=False)
+
+    def __post_init__(self) -> None:
+        self._sig = {o.label: signature(o) for o in self.objects}
+
+    @property
+    def labels(self) -> list[str]:
+        return [o.label for o in self.objects]
+
+    @cached_property
+    def label_set(self) -> frozenset[str]:
+        return frozenset(self.labels)
+
+    def others(self, obj: ObjectType) -> list[ObjectType]:
+        return [o for o in self.objects if o.label != obj.label]
+
+    def has_similar(self, obj: ObjectType) -> bool:
+        """Whether something else on the table could stand in for ``obj``."""
+        sig = signature(obj)
+        return any(sig.similar(self._sig[o.label]) for o in self.objects if o.label != obj.label)
+
+    def similar_to(self, obj: ObjectType) -> list[ObjectType]:
+        sig = signature(obj)
+        return [o for o in self.objects if o.label != obj.label and sig.similar(self._sig[o.label])]
+
+    def unique_needs(self, obj: ObjectType) -> list[str]:
+        """Need phrases of ``obj`` that nothing else on the table serves or could serve."""
+        if self.has_similar(obj):
+            return []
+        return [n for n in obj.needs
+                if {o.label for o in self.kb.objects_serving(n)} & self.label_set == {obj.label}]
+
+    def refers_only_to(self, name: str, obj: ObjectType) -> bool:
+        """Whether ``name`` (a label or synonym) picks out ``obj`` and nothing else on the table."""
+        hits = {o.label for o in self.kb.resolve(name)} & self.label_set
+        return hits == {obj.label}
+
+    def mentions_nothing_here(self, name: str) -> bool:
+        """Whether ``name`` refers to no object on the table (so asking for it is an absent request)."""
+        return not ({o.label for o in self.kb.resolve(name)} & self.label_set)
+
+    def unique_colours(self, obj: ObjectType) -> list[str]:
+        others = {c.lower() for o in self.others(obj) for c in o.attributes.colour}
+        return [c for c in obj.attributes.colour if c.lower() not in others]
+
+    def unique_materials(self, obj: ObjectType) -> list[str]:
+        def words(o: ObjectType) -> set[str]:
+            return {MATERIAL_WORDS[m.lower()] for m in o.attributes.material if m.lower() in MATERIAL_WORDS}
+        others = set().union(*(words(o) for o in self.others(obj))) if self.others(obj) else set()
+        return sorted(words(obj) - others)
+
+    def unique_size(self, obj: ObjectType) -> str | None:
+        """``"large"`` or ``"small"`` when ``obj`` is the only one of that size here."""
+        size = obj.attributes.size
+        if size not in ("large", "small"):
+            return None
+        return size if all(o.attributes.size != size for o in self.others(obj)) else None
+
+
+_SIGNATURES: dict[int, tuple[ObjectType, Signature]] = {}
+
+
+def signature(obj: ObjectType) -> Signature:
+    """Cached per object instance: tables ask for the same signatures thousands of times.
+
+    The object is kept in the cache with its signature so that its ``id`` cannot be reused.
+    """
+    hit = _SIGNATURES.get(id(obj))
+    if hit is None or hit[0] is not obj:
+        hit = _SIGNATURES[id(obj)] = (obj, Signature.of(obj))
+    return hit[1]
