@@ -72,6 +72,10 @@ class ApiClient:
                 if response.getheader("Connection", "").lower() == "close":
                     self.close()
                 break
+            except ConnectionRefusedError:
+                self.close()
+                raise DaemonError(f"cannot reach the daemon at {self.url}: connection refused "
+                                  "(is `manigpt-bt daemon` running?)") from None
             except (ConnectionError, http.client.RemoteDisconnected, http.client.BadStatusLine) as exc:
                 self.close()
                 if attempt == 1 or not reused:

@@ -1,0 +1,280 @@
+"""``manigpt-bt daemon``, ``manigpt-bt chat`` and ``manigpt-bt bench api``."""
+
+from __future__ import annotations
+
+import argparse
+import json
+import logging
+import os
+import sys
+import threading
+from pathlib import Path
+
+from manigpt_bt import PROJECT_ROOT
+from manigpt_bt.errors import DaemonError, UsageError
+
+log = logging.getLogger("manigpt_bt.daemon")
+
+
+def add_commands(sub, bench) -> None:
+    p = sub.add_parser("daemon", help="run the robot: tick the tree and serve the local HTTP chat API",
+                       description="Tick the behaviour tree at a fixed rate and serve the chat API "
+                                   "(docs/daemon.md). SIGTERM stops safely, SIGHUP reloads the trees.")
+    p.add_argument("--backend", choices=("sim", "kortex"), default="sim",
+                   help="sim: pybullet; kortex: a real Kinova Gen3 through kortex_api")
+    p.add_argument("--scene", default="kitchen", help="scene name (sim backend) or description of the place (kortex)")
+    p.add_argument("--seed", type=int, default=0, help="scene layout seed (sim backend)")
+    p.add_argument("--tree", type=Path, default=PROJECT_ROOT / "trees" / "manigpt.yaml", help="the main tree file")
+    p.add_argument("--robot", type=Path, default=None, help="robot settings (default robots/kinova_gen3/robot.yaml)")
+    p.add_argument("--model", default=None, help="model directory (default: the shipped model)")
+    p.add_argument("--listen", default="127.0.0.1:8765",
+                   help="HOST:PORT to serve on; non-loopback needs --token-file (port 0: any free port)")
+    p.add_argument("--state-dir", type=Path, default=Path("state"),
+                   help="where turns (SQLite) and the daemon's lock and info files live")
+    p.add_argument("--token-file", type=Path, default=None, help="file holding the bearer token (mode 600)")
+    p.add_argument("--rate-hz", type=float, default=30.0, help="tree ticks per second")
+    p.add_argument("--utterance-rate", type=float, default=2.0, help="utterances per second per client (refill)")
+    p.add_argument("--utterance-burst", type=int, default=20, help="utterances a client may send at once")
+    p.add_argument("--resume-turns", type=int, default=50, help="finished turns given back to the tree on start")
+    p.add_argument("--kortex-address", default="192.168.1.10", help="the Gen3's IP address (kortex backend)")
+    p.add_argument("--kortex-credentials", type=Path, default=None,
+                   help="file with 'user:password' for the arm (mode 600; default Kinova's admin/admin)")
+    p.add_argument("--camera", choices=("none", "realsense"), default="none",
+                   help="wrist camera of the kortex backend")
+    p.add_argument("--log-level", default="info", choices=("debug", "info", "warning", "error"))
+    p.set_defaults(func=cmd_daemon)
+
+    c = sub.add_parser("chat", help="talk to a running daemon from the terminal",
+                       description="Type to the robot; its replies appear as they come. "
+                                   "Lines starting with / are commands: /stop /status /history /quit "
+                                   "(start a line with // to say something that begins with /).")
+    c.add_argument("--url", default=None, help="the daemon (default http://127.0.0.1:8765, or $MANIGPT_URL)")
+    c.add_argument("--token-file", type=Path, default=None, help="file holding the bearer token")
+    c.add_argument("-m", "--message", action="append", default=[],
+                   help="say this, print the reply, and exit (repeatable; no interactive prompt)")
+    c.add_argument("--timeout", type=float, default=120.0, help="seconds to wait for each reply with -m")
+    c.set_defaults(func=cmd_chat)
+
+    b = bench.add_parser("api", help="p95 latency of GET /v1/status and of accepting an utterance while a turn runs")
+    b.add_argument("--url", default=None, help="bench this running daemon instead of starting one")
+    b.add_argument("--token-file", type=Path, default=None, help="bearer token of the daemon at --url")
+    b.add_argument("--requests", type=int, default=200, help="requests per figure")
+    b.add_argument("--scene", default="kitchen", help="scene of the sim daemon started for the benchmark")
+    b.add_argument("--model", default=None, help="model directory of the daemon started for the benchmark")
+    b.add_argument("--json", action="store_true", help="print JSON")
+    b.set_defaults(func=cmd_bench_api)
+
+
+# -- daemon -------------------------------------------------------------------------------
+def cmd_daemon(args: argparse.Namespace) -> int:
+    from manigpt_bt.daemon.config import ApiLimits, DaemonConfig, ListenAddress
+    from manigpt_bt.daemon.logs import configure_json_logging
+    from manigpt_bt.daemon.server import Daemon
+
+    configure_json_logging(args.log_level)
+    config = DaemonConfig(
+        listen=ListenAddress.parse(args.listen), state_dir=args.state_dir, token_file=args.token_file,
+        tree_path=args.tree, rate_hz=args.rate_hz, resume_turns=args.resume_turns,
+        limits=ApiLimits(utterances_per_s=args.utterance_rate, utterance_burst=args.utterance_burst))
+    # Refuse bad settings before loading a model or connecting to an arm.
+    config.validate()
+    if not args.tree.is_file():
+        raise UsageError(f"--tree {args.tree}: no such file")
+    if args.token_file:
+        from manigpt_bt.daemon.auth import load_token
+
+        load_token(args.token_file)
+    services, app, closers = _build_runtime(args)
+    daemon = Daemon(config, app, services, backend_name=args.backend, on_close=closers)
+    try:
+        daemon.start()
+    except BaseException:
+        for close in closers:
+            close()
+        raise
+    status = daemon.serve_until_signalled()
+    _exit_without_waiting_for_workers(status)
+    return status
+
+
+def _build_runtime(args: argparse.Namespace):
+    """The services and the tree runtime; the callables that release them on shutdown."""
+    try:
+        from manigpt_bt.runtime.app import Application, build_services
+    except ImportError as exc:
+        raise DaemonError(f"the tree runtime (manigpt_bt.runtime.app) is not available: {exc}") from None
+    if args.backend == "sim":
+        services = build_services(backend="sim", scene=args.scene, seed=args.seed, model_dir=args.model,
+                                  robot_path=str(args.robot) if args.robot else None)
+    else:
+        from manigpt_bt.robot.kortex_backend import KortexConfig, connect_kortex
+
+        kortex = KortexConfig.from_args(args.kortex_address, args.kortex_credentials, args.camera)
+        backend = connect_kortex(kortex, robot_path=args.robot)
+        try:
+            services = build_services(backend=backend, scene=args.scene, seed=args.seed, model_dir=args.model,
+                                      robot_path=str(args.robot) if args.robot else None)
+        except BaseException:
+            backend.close()
+            raise
+    closers = []
+    backend = getattr(services, "backend", None)
+    if backend is not None and hasattr(backend, "close"):
+        closers.append(backend.close)
+    executor = getattr(services, "executor", None)
+    if executor is not None:
+        closers.append(lambda: executor.shutdown(wait=False, cancel_futures=True))
+    try:
+        app = Application(services, args.tree)
+    except BaseException:
+        for close in closers:
+            close()
+        raise
+    return services, app, closers
+
+
+def _exit_without_waiting_for_workers(status: int) -> None:
+    """Exit now if a worker thread (a model call, a planner) is still busy after shutdown.
+
+    Python waits for non-daemon threads at exit, and a decision in flight can take seconds: the
+    store is closed and the arm halted by now, so nothing is lost by not waiting.
+    """
+    busy = [t.name for t in threading.enumerate() if t is not threading.current_thread() and not t.daemon
+            and t.is_alive()]
+    if busy:
+        log.info("exiting without waiting for worker threads", extra={"fields": {"event": "exit", "busy": busy}})
+        for handler in logging.getLogger().handlers:
+            handler.flush()
+        sys.stdout.flush()
+        sys.stderr.flush()
+        os._exit(status)
+
+
+# -- chat ---------------------------------------------------------------------------------
+def _client(url: str | None, token_file: Path | None):
+    from manigpt_bt.daemon.auth import load_token
+    from manigpt_bt.daemon.client import DEFAULT_URL, ApiClient
+
+    token = load_token(token_file) if token_file else None
+    return ApiClient(url or os.environ.get("MANIGPT_URL") or DEFAULT_URL, token=token)
+
+
+def _describe(turn: dict) -> str:
+    action = turn.get("action") or "?"
+    objects = ", ".join(turn.get("objects") or [])
+    confidence = turn.get("confidence")
+    tail = f"{action}({objects})"
+    if isinstance(confidence, int | float):
+        tail += f" {confidence:.2f}"
+    if turn.get("outcome") not in (None, "done"):
+        tail += f"; {turn['outcome']}"
+    return f"robot> {turn.get('response') or ''}   [{tail}]"
+
+
+def cmd_chat(args: argparse.Namespace) -> int:
+    client = _client(args.url, args.token_file)
+    code, health = client.health()
+    if code not in (200, 503):
+        raise DaemonError(f"{client.url} does not look like a manigpt-bt daemon (healthz answered {code})")
+    if args.message:
+        for text in args.message:
+            turn = client.wait_for_turn(client.say(text), timeout_s=args.timeout)
+            print(_describe(turn), flush=True)
+        return 0
+    return _interactive_chat(client, health)
+
+
+def _interactive_chat(client, health: dict) -> int:
+    from manigpt_bt.daemon.client import ApiRequestError
+
+    print(f"connected to {client.url}{'' if health.get('ok') else ' (the robot reports a problem: /status)'}; "
+          "/quit to leave, /stop halts the arm", flush=True)
+
+    def follow() -> None:
+        try:
+            for event in client.events():
+                if event.type == "reply":
+                    print(f"\n{_describe(event.data)}\nyou> ", end="", flush=True)
+                elif event.type == "stop":
+                    print("\n[the arm was stopped]\nyou> ", end="", flush=True)
+                elif event.type == "daemon" and event.data.get("state") == "stopping":
+                    print("\n[the daemon is stopping]", flush=True)
+        except DaemonError as exc:
+            print(f"\n[event stream ended: {exc}]", flush=True)
+
+    threading.Thread(target=follow, name="events", daemon=True).start()
+    while True:
+        try:
+            line = input("you> ").strip()
+        except (EOFError, KeyboardInterrupt):
+            print()
+            return 0
+        if not line:
+            continue
+        try:
+            if line.startswith("//"):
+                client.say(line[1:])
+            elif line.startswith("/"):
+                if _chat_command(client, line) == "quit":
+                    return 0
+            else:
+                client.say(line)
+        except ApiRequestError as exc:
+            print(f"[{exc}]", flush=True)
+
+
+def _chat_command(client, line: str) -> str | None:
+    command = line.split()[0]
+    if command in ("/quit", "/exit"):
+        return "quit"
+    if command == "/stop":
+        print(f"[{'stopped' if client.stop()['stopped'] else 'the halt failed'}]", flush=True)
+    elif command == "/status":
+        status = client.status()
+        print(json.dumps({k: status.get(k) for k in ("action", "objects")} | {"daemon": status.get("daemon")},
+                         indent=2), flush=True)
+    elif command == "/history":
+        for turn in client.history(limit=20):
+            print(f"you> {turn['text']}\n{_describe(turn)}", flush=True)
+    else:
+        print("[commands: /stop /status /history /quit; start with // to say a line beginning with /]", flush=True)
+    return None
+
+
+# -- bench api ----------------------------------------------------------------------------
+def cmd_bench_api(args: argparse.Namespace) -> int:
+    from manigpt_bt.daemon.bench import P95_FLOOR_MS, DaemonUnderTest, measure
+
+    if args.requests < 10:
+        raise UsageError("--requests must be at least 10")
+    shutdown_s = None
+    if args.url:
+        result = measure(_client(args.url, args.token_file), args.requests)
+        result["daemon"] = args.url
+    else:
+        daemon_args = ["--backend", "sim", "--scene", args.scene]
+        if args.model:
+            daemon_args += ["--model", args.model]
+        under_test = DaemonUnderTest(daemon_args)
+        try:
+            result = measure(_client(under_test.url, None), args.requests)
+        finally:
+            shutdown_s = under_test.close()
+        result["daemon"] = f"sim scene {args.scene} (started for the benchmark)"
+        result["sigterm_exit_s"] = round(shutdown_s, 3) if shutdown_s is not None else None
+    result["cpus"] = os.cpu_count()
+    passed = result["status"]["p95_ms"] <= P95_FLOOR_MS and result["utterance"]["p95_ms"] <= P95_FLOOR_MS
+    result["floor_met"] = passed
+    if args.json:
+        print(json.dumps(result))
+    else:
+        for name in ("status", "utterance"):
+            f = result[name]
+            label = "GET /v1/status" if name == "status" else "POST /v1/utterances"
+            print(f"{label:<22} n={f['requests']}  p50 {f['p50_ms']:.2f} ms  p95 {f['p95_ms']:.2f} ms  "
+                  f"p99 {f['p99_ms']:.2f} ms  max {f['max_ms']:.2f} ms")
+        print(f"turn running throughout: {result['turn_running_throughout']}; floor p95 <= {P95_FLOOR_MS} ms: "
+              f"{'met' if passed else 'NOT met'}")
+        if shutdown_s is not None:
+            print(f"SIGTERM to exit: {shutdown_s:.3f} s")
+    return 0 if passed else 1
