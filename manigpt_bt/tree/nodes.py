@@ -116,6 +116,9 @@ class Guard(_ConditionReader, py_trees.decorators.Decorator):
         if self.status != Status.RUNNING:
             self._open = self._check()
             self.feedback_message = f"{self.condition.describe()}: {'yes' if self._open else 'no'}"
+            if not self._open and self.decorated.status != Status.INVALID:
+                # A closed guard shows its child as not run, not with a status from an earlier entry.
+                self.decorated.stop(Status.INVALID)
         if self._open:
             yield from self.decorated.tick()
         new_status = self.update()
