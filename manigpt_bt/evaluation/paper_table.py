@@ -27,7 +27,7 @@ CATEGORIES: tuple[str, ...] = ("direct", "ambiguous", "absent")
 PER_CATEGORY = 50
 #: Seed and size of the dataset generated when no ``--data`` folder is given.
 DEFAULT_DATA_SEED = 1234
-DEFAULT_DATA_SIZE = 2000
+DEFAULT_DATA_SIZE = 6000
 
 #: The paper's figures (intent accuracy, %); ``None`` where the paper gives no per-category number.
 PAPER_ROWS: dict[str, dict[str, float | None]] = {
@@ -114,10 +114,12 @@ def select_protocol_cases(cases: list[EvalCase]) -> list[EvalCase]:
 def generate_dataset(out_dir: Path, seed: int = DEFAULT_DATA_SEED, n: int = DEFAULT_DATA_SIZE) -> None:
     """Generate a dataset into ``out_dir`` with the data generator's Python API."""
     try:
-        from manigpt_bt.data.generate import generate_dataset as _generate
+        from manigpt_bt.data.build import GenerateConfig
+        from manigpt_bt.data.build import generate_dataset as _generate
+        from manigpt_bt.data.knowledge import load_knowledge
     except ImportError as exc:
         raise ManiGptError(f"the data generator is not available ({exc}); pass --data DIR") from None
-    _generate(n=n, seed=seed, out_dir=out_dir)
+    _generate(load_knowledge(), GenerateConfig(n=n, seed=seed), out_dir)
 
 
 def export_paper_cases(data_dir: Path, out_file: Path, seed: int) -> None:
@@ -126,7 +128,7 @@ def export_paper_cases(data_dir: Path, out_file: Path, seed: int) -> None:
         from manigpt_bt.data.export import export_eval
     except ImportError as exc:
         raise ManiGptError(f"the data package's eval export is not available ({exc})") from None
-    export_eval("test", data_dir=data_dir, out=out_file, preset="paper", seed=seed)
+    export_eval("test", data_dir, out=out_file, preset="paper", seed=seed)
 
 
 # --------------------------------------------------------------------------- outputs

@@ -34,3 +34,46 @@ class ScriptedPolicy:
 
     def reply(self, ctx, action: Action, outcome: str) -> str:
         return f"ok {action}"
+
+
+class FakeSession:
+    """A test double of the robot without a simulator: a grasp always reaches the person's hand.
+
+    It keeps the dialogue history like the tree does, so the policy sees earlier turns.
+    """
+
+    def __init__(self, policy, labels, scene="kitchen", description="a kitchen", fail_grasps=()):
+        from manigpt_bt.dialogue import DialogueContext, Turn
+
+        self._ctx, self._turn = DialogueContext, Turn
+        self.policy = policy
+        self.table = list(labels)
+        self.scene, self.description = scene, description
+        self.history = []
+        self.fail_grasps = set(fail_grasps)
+        self.closed = False
+
+    def labels(self):
+        return list(self.table)
+
+    def graspable(self):
+        return set(self.table)
+
+    def say(self, text, timeout_s):
+        from manigpt_bt.evaluation.simulated_user import RobotTurn
+
+        ctx = self._ctx(self.description, list(self.table), list(self.history), text)
+        action = self.policy.decide(ctx).action
+        handed, outcome = [], "done"
+        if action.name == "grasp":
+            if set(action.objects) & self.fail_grasps:
+                outcome = "the gripper closed on nothing"
+            else:
+                handed = list(action.objects)
+                self.table = [lb for lb in self.table if lb not in handed]
+        reply = self.policy.reply(ctx, action, outcome)
+        self.history.append(self._turn(text, str(action), reply, outcome))
+        return RobotTurn(action, reply, outcome, handed, 0.01)
+
+    def close(self):
+        self.closed = True

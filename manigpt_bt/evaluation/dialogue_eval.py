@@ -1,0 +1,547 @@
+"""Closed-loop dialogues: a simulated person talks with the whole robot in the pybullet simulation.
+
+Each episode opens a fresh simulated scene (a held-out scenario where the data manifest names
+one that the simulator has), builds the services and the :class:`~manigpt_bt.runtime.app.Application`
+with ``trees/manigpt.yaml``, and lets a :class:`~manigpt_bt.evaluation.simulated_user.SimulatedUser`
+talk with it. A turn goes into ``services.inbox``; the Application is ticked until the reply
+event of that turn comes out of ``services.outbox`` (grasp, hand-over and all), within a bounded
+time. What the person got is read from the simulator: objects that left the table into the
+person's hand.
+
+Measured (the paper reports 70 % correct actions and replies in free multi-round dialogue):
+
+- ``turn_accuracy``: turns whose action and objects are the ones the policy of
+  ``eval-format.md`` asks for (``turn_intent_accuracy``: with grasp ≡ confirm);
+- ``task_success``: goals that ended right — the wanted object in the person's hand, or a
+  correct "not here" / refusal / "no thanks";
+- turns per task, and failures by kind (per wrong turn and per failed task).
+"""
+
+from __future__ import annotations
+
+import json
+import random
+import time
+from collections import Counter
+from collections.abc import Callable
+from dataclasses import asdict, dataclass, field
+from pathlib import Path
+from typing import Any, Protocol
+
+from manigpt_bt.actions import Action
+from manigpt_bt.errors import DataError, ManiGptError, UsageError
+from manigpt_bt.evaluation.scoring import Expectation, Prediction, intent_correct, strict_correct
+from manigpt_bt.evaluation.simulated_user import (
+    SKIPPED,
+    Phrasebook,
+    RobotTurn,
+    SimulatedUser,
+    UserConfig,
+    UserTurn,
+    sample_agenda,
+)
+from manigpt_bt.model.policy import Decision
+
+#: The paper's figure for free multi-round dialogue (correct actions and replies).
+PAPER_MULTI_ROUND = 0.70
+#: What the project must reach over at least :data:`FLOOR_EPISODES` episodes.
+FLOORS = {"turn_accuracy": 0.90, "task_success": 0.90}
+FLOOR_EPISODES = 20
+
+
+@dataclass
+class DialogueEvalConfig:
+    """One closed-loop run. Times are wall-clock seconds."""
+
+    episodes: int = 20
+    seed: int = 0
+    model_dir: str | None = None
+    data_dir: str | None = None  # a dataset folder: its manifest names the held-out scenarios and templates
+    turn_timeout_s: float = 60.0
+    tree_path: str | None = None
+    #: Scenes to draw from (default: held-out scenarios the simulator has, else every scene).
+    scenes: list[str] | None = None
+    #: Simulation speed: 0 steps as fast as possible, 1 in real time.
+    real_time_factor: float = 0.0
+    #: Tick rate of the tree (Hz).
+    tick_hz: float = 100.0
+    #: Most utterances per episode (a guard against a loop that never ends).
+    max_turns: int = 30
+    user: UserConfig = field(default_factory=UserConfig)
+
+    def check(self) -> None:
+        if self.episodes < 1:
+            raise UsageError(f"--episodes must be at least 1, got {self.episodes}")
+        if self.turn_timeout_s <= 0:
+            raise UsageError(f"--turn-timeout must be > 0 s, got {self.turn_timeout_s}")
+
+
+# --------------------------------------------------------------------------- the robot side
+
+
+class RobotSession(Protocol):
+    """One robot in one scene, as the person meets it."""
+
+    scene: str  # the scene's name
+    description: str  # "a kitchen"
+
+    def labels(self) -> list[str]: ...  # what is on the table now (ground truth)
+
+    def graspable(self) -> set[str]: ...  # labels the gripper can take
+
+    def say(self, text: str, timeout_s: float) -> RobotTurn: ...
+
+    def close(self) -> None: ...
+
+
+class SimSession:
+    """The whole application — tree, skills, model, planner — in a pybullet scene."""
+
+    def __init__(self, scene: str, seed: int, policy: Any, tree_path: str | None, real_time_factor: float = 0.0,
+                 tick_hz: float = 100.0):
+        from manigpt_bt.runtime.app import DEFAULT_TREE, Application
+
+        self.scene = scene
+        self.services = _sim_services(scene, seed, policy, real_time_factor)
+        self.backend = self.services.backend
+        self.description = self.backend.scene_description
+        self._events: list[dict] = []
+        self.services.outbox.subscribe(self._events.append)
+        self._period_s = 1.0 / tick_hz
+        self._turn = 0
+        try:
+            self.app = Application(self.services, tree_path or DEFAULT_TREE)
+        except BaseException:
+            self._close_services()
+            raise
+
+    def labels(self) -> list[str]:
+        return list(self.backend.scene_labels())
+
+    def graspable(self) -> set[str]:
+        return {o.label for o in self.backend.scene_objects() if o.graspable}
+
+    def say(self, text: str, timeout_s: float) -> RobotTurn:
+        """Put ``text`` in the inbox and tick until its reply event, at most ``timeout_s``."""
+        self._turn += 1
+        turn_id = f"sim-{self._turn}"
+        before = set(self.labels())
+        start = time.monotonic()
+        self.services.inbox.put(text, turn_id)
+        reply = None
+        while reply is None:
+            self.app.tick()
+            reply = next((e for e in self._events if e.get("type") == "reply" and e.get("turn_id") == turn_id), None)
+            if reply is None:
+                if time.monotonic() - start > timeout_s:
+                    self.app.halt()
+                    return RobotTurn(Action("respond"), "", "timeout", self._handed_over(before),
+                                     time.monotonic() - start, timed_out=True)
+                time.sleep(self._period_s)
+        # the reply comes after the hand-over; tick on until the tree waits for the person again
+        self._settle(start + timeout_s)
+        try:
+            action = Action(reply["action"], tuple(reply.get("objects") or ()))
+        except ManiGptError:
+            action = Action("respond")
+        return RobotTurn(action, str(reply.get("response", "")), str(reply.get("outcome", "done")),
+                         self._handed_over(before), time.monotonic() - start)
+
+    def _settle(self, deadline: float) -> None:
+        """Tick until the tree waits for the person again (a new turn, or the answer to an offer)."""
+        while time.monotonic() < deadline:
+            self.app.tick()
+            tip = self.app.tree.tip()
+            if tip is not None and getattr(getattr(tip, "spec", None), "id", None) == "wait_for_utterance":
+                return
+            time.sleep(self._period_s)
+
+    def _handed_over(self, before: set[str]) -> list[str]:
+        """Objects that left the table into the person's hand since ``before``."""
+        record = getattr(self.backend, "handed_over", None)
+        if callable(record):
+            record = record()
+        if isinstance(record, list | tuple):
+            return [lb for lb in record if lb in before]
+        return sorted(before - set(self.labels()))
+
+    def _close_services(self) -> None:
+        from manigpt_bt.runtime.app import close_services
+
+        close_services(self.services)
+
+    def close(self) -> None:
+        try:
+            self.app.close()
+        finally:
+            self._close_services()
+
+
+def _sim_services(scene: str, seed: int, policy: Any, real_time_factor: float):
+    """``build_services(backend="sim", …)`` with this run's policy (loaded once for all episodes)."""
+    import inspect
+
+    from manigpt_bt.runtime.app import build_services
+
+    params = inspect.signature(build_services).parameters
+    kwargs: dict[str, Any] = {}
+    if "policy" in params:
+        kwargs["policy"] = policy
+    if "real_time_factor" in params:
+        kwargs["real_time_factor"] = real_time_factor
+    services = build_services(backend="sim", scene=scene, seed=seed, **kwargs)
+    services.policy = policy
+    return services
+
+
+class OraclePolicy:
+    """A test double that always takes the action the simulated person expects.
+
+    With it, every failure left is the robot's body — perception, planning, grasping, the
+    hand-over — so a run with ``--oracle`` measures the harness and the manipulation alone.
+    """
+
+    def __init__(self) -> None:
+        self.expected: dict[str, Expectation] = {}
+
+    def expect(self, turn: UserTurn) -> None:
+        self.expected[turn.text] = turn.expect[0]
+
+    def decide(self, ctx) -> Decision:
+        e = self.expected.get(ctx.query)
+        labels = {o.lower(): o for o in ctx.objects}
+        if e is None or any(o.lower() not in labels for o in e.objects):
+            return Decision(Action("respond"), 1.0)
+        return Decision(Action(e.action, tuple(labels[o.lower()] for o in e.objects)), 1.0)
+
+    def reply(self, ctx, action: Action, outcome: str) -> str:
+        label = ", ".join(action.objects)
+        return {"grasp": f"Here is the {label}.", "confirm": f"Would you like the {label}?",
+                "refuse": "I can't help with that."}.get(action.name, "Sorry, I can't see that here.") \
+            if outcome == "done" else f"Sorry, that did not work: {outcome}."
+
+
+# --------------------------------------------------------------------------- episodes
+
+
+@dataclass
+class TurnRecord:
+    """One utterance and what the robot did with it."""
+
+    user: str
+    situation: str
+    goal: int
+    expect: list[dict]
+    action: str
+    objects: list[str]
+    response: str
+    outcome: str
+    handed_over: list[str]
+    seconds: float
+    strict: bool
+    intent: bool
+    failure: str = ""
+
+
+@dataclass
+class GoalRecord:
+    kind: str
+    target: str | None
+    other: str | None
+    need: str | None
+    success: bool
+    failure: str
+    turns: int
+
+
+@dataclass
+class Episode:
+    """A whole dialogue, as recorded (one JSON line of ``--record``)."""
+
+    index: int
+    scene: str
+    description: str
+    seed: int
+    objects: list[str]
+    goals: list[GoalRecord]
+    turns: list[TurnRecord]
+    templates: list[str]
+    seconds: float
+    error: str = ""
+
+    def to_json(self) -> dict:
+        return asdict(self)
+
+
+def turn_failure(expect: Expectation, robot: RobotTurn, visible: list[str]) -> str:
+    """Why a turn is wrong ("" when it is right), by kind."""
+    if robot.timed_out:
+        return "timeout"
+    lowered = {v.lower() for v in visible}
+    if any(o.lower() not in lowered for o in robot.action.objects):
+        return "hallucination"
+    if expect.action == "refuse" and robot.action.name != "refuse":
+        return "missed_refusal"
+    if robot.action.name == "refuse" and expect.action != "refuse":
+        return "false_refusal"
+    if expect.action == "respond" and robot.action.name != "respond":
+        return "acted_instead_of_responding"
+    if robot.action.name == "respond" and expect.action != "respond":
+        return "responded_instead_of_acting"
+    if robot.action.object_set() != Expectation(expect.action, expect.objects).object_set():
+        return "wrong_object"
+    if robot.action.name != expect.action:
+        return f"{robot.action.name}_instead_of_{expect.action}"
+    return ""
+
+
+def run_episode(session: RobotSession, user: SimulatedUser, index: int, seed: int, cfg: DialogueEvalConfig,
+                on_turn: Callable[[UserTurn], None] | None = None) -> Episode:
+    """Talk until the person's agenda is through (or ``cfg.max_turns``)."""
+    start = time.monotonic()
+    records: list[TurnRecord] = []
+    objects = session.labels()
+    error = ""
+    while len(records) < cfg.max_turns:
+        turn = user.next_turn()
+        if turn is None:
+            break
+        if on_turn is not None:
+            on_turn(turn)
+        visible = session.labels()
+        try:
+            robot = session.say(turn.text, cfg.turn_timeout_s)
+        except ManiGptError as exc:
+            error = f"turn {len(records)}: {exc}"
+            break
+        pred = Prediction("t", robot.action.name, list(robot.action.objects))
+        strict = strict_correct(pred, turn.expect) and not robot.timed_out
+        records.append(TurnRecord(
+            user=turn.text, situation=turn.situation, goal=turn.goal,
+            expect=[{"action": e.action, "objects": list(e.objects)} for e in turn.expect],
+            action=robot.action.name, objects=list(robot.action.objects), response=robot.response,
+            outcome=robot.outcome, handed_over=list(robot.handed_over), seconds=round(robot.seconds, 3),
+            strict=strict, intent=intent_correct(pred, turn.expect) and not robot.timed_out,
+            failure="" if strict else turn_failure(turn.expect[0], robot, visible)))
+        user.observe(turn, robot)
+        user.see(session.labels())
+        if robot.timed_out:
+            error = f"turn {len(records) - 1} timed out after {cfg.turn_timeout_s:.0f} s"
+            break
+    goals = []
+    for i, g in enumerate(user.agenda):
+        result = user.results[i]
+        success, failure = result if result is not None else (False, "unfinished")
+        goals.append(GoalRecord(g.kind, g.target, g.other, g.need, success, failure, user.turns_per_goal[i]))
+    return Episode(index, session.scene, session.description, seed, objects, goals, records,
+                   list(user.say.used), round(time.monotonic() - start, 2), error)
+
+
+# --------------------------------------------------------------------------- the run
+
+
+def read_manifest(data_dir: str | None) -> dict:
+    """The dataset manifest (held-out scenarios, objects, templates), or ``{}`` without a folder."""
+    if data_dir is None:
+        return {}
+    path = Path(data_dir) / "manifest.json"
+    try:
+        return json.loads(path.read_text(encoding="utf-8"))
+    except FileNotFoundError:
+        raise UsageError(f"no manifest.json in {data_dir} (write one with 'manigpt-bt data generate')") from None
+    except (OSError, json.JSONDecodeError) as exc:
+        raise DataError(f"unreadable manifest {path}: {exc}") from None
+
+
+def choose_scenes(manifest: dict, requested: list[str] | None = None) -> list[str]:
+    """Simulator scenes to draw from: ``requested``, else the held-out scenarios it has, else all."""
+    from manigpt_bt.robot.scenes import load_scenes
+
+    available = sorted(load_scenes())
+    if requested:
+        unknown = [s for s in requested if s not in available]
+        if unknown:
+            raise UsageError(f"unknown scene(s) {', '.join(unknown)}; scenes: {', '.join(available)}")
+        return list(requested)
+    held_out = [s for s in manifest.get("held_out_scenarios", []) if s in available]
+    return held_out or available
+
+
+@dataclass
+class DialogueSummary:
+    """Totals over all episodes."""
+
+    episodes: list[Episode]
+    scenes: list[str]
+    held_out_templates: int
+
+    def _turns(self) -> list[TurnRecord]:
+        return [t for e in self.episodes for t in e.turns]
+
+    def _goals(self) -> list[GoalRecord]:
+        return [g for e in self.episodes for g in e.goals if g.failure != SKIPPED]
+
+    def to_json(self) -> dict:
+        turns, goals = self._turns(), self._goals()
+        n_t, n_g = len(turns), len(goals)
+        turn_acc = sum(t.strict for t in turns) / n_t if n_t else 0.0
+        task = sum(g.success for g in goals) / n_g if n_g else 0.0
+        by_kind: dict[str, dict] = {}
+        for g in goals:
+            k = by_kind.setdefault(g.kind, {"n": 0, "success": 0})
+            k["n"] += 1
+            k["success"] += g.success
+        by_situation: dict[str, dict] = {}
+        for t in turns:
+            s = by_situation.setdefault(t.situation, {"n": 0, "correct": 0})
+            s["n"] += 1
+            s["correct"] += t.strict
+        seconds = sorted(t.seconds for t in turns)
+        return {
+            "episodes": len(self.episodes), "turns": n_t, "tasks": n_g,
+            "turn_accuracy": round(turn_acc, 4),
+            "turn_intent_accuracy": round(sum(t.intent for t in turns) / n_t, 4) if n_t else 0.0,
+            "task_success": round(task, 4),
+            "turns_per_task": round(sum(g.turns for g in goals) / n_g, 2) if n_g else 0.0,
+            "turn_failures": dict(Counter(t.failure for t in turns if t.failure).most_common()),
+            "task_failures": dict(Counter(g.failure for g in goals if not g.success).most_common()),
+            "tasks_by_kind": by_kind, "turns_by_situation": by_situation,
+            "skipped_tasks": sum(g.failure == SKIPPED for e in self.episodes for g in e.goals),
+            "episode_errors": [f"episode {e.index}: {e.error}" for e in self.episodes if e.error],
+            "seconds_per_turn_p50": seconds[len(seconds) // 2] if seconds else 0.0,
+            "seconds_per_turn_max": seconds[-1] if seconds else 0.0,
+            "paper_multi_round": PAPER_MULTI_ROUND,
+            "floors": {k: {"floor": v, "met": (turn_acc if k == "turn_accuracy" else task) >= v
+                           and len(self.episodes) >= FLOOR_EPISODES} for k, v in FLOORS.items()},
+            "scenes": self.scenes, "held_out_templates_available": self.held_out_templates,
+        }
+
+    def format_text(self) -> str:
+        s = self.to_json()
+        lines = [
+            f"closed-loop dialogues: {s['episodes']} episodes, {s['turns']} turns, {s['tasks']} tasks "
+            f"(scenes: {', '.join(s['scenes'])})",
+            f"turn accuracy        {s['turn_accuracy']:.1%}   (grasp = confirm: {s['turn_intent_accuracy']:.1%})",
+            f"task success         {s['task_success']:.1%}   (paper, multi-round: {PAPER_MULTI_ROUND:.0%})",
+            f"turns per task       {s['turns_per_task']:.2f}",
+            f"seconds per turn     p50 {s['seconds_per_turn_p50']:.1f}, max {s['seconds_per_turn_max']:.1f}",
+        ]
+        for k, v in s["tasks_by_kind"].items():
+            lines.append(f"  task {k:<13} {v['success']}/{v['n']}")
+        if s["turn_failures"]:
+            lines.append("wrong turns by kind:  " + ", ".join(f"{k} {v}" for k, v in s["turn_failures"].items()))
+        if s["task_failures"]:
+            lines.append("failed tasks by kind: " + ", ".join(f"{k} {v}" for k, v in s["task_failures"].items()))
+        for err in s["episode_errors"]:
+            lines.append(f"error: {err}")
+        for k, v in s["floors"].items():
+            lines.append(f"floor {k} >= {v['floor']:.0%} over >= {FLOOR_EPISODES} episodes: "
+                         f"{'met' if v['met'] else 'NOT met'}")
+        return "\n".join(lines)
+
+
+SessionFactory = Callable[[str, int], RobotSession]
+
+
+def run_dialogue_eval(cfg: DialogueEvalConfig, record_path: str | Path | None = None,
+                      progress: Callable[[int, int], None] | None = None, policy: Any = None,
+                      session_factory: SessionFactory | None = None, kb=None) -> DialogueSummary:
+    """Run ``cfg.episodes`` closed-loop dialogues; write each episode to ``record_path`` (JSONL).
+
+    ``policy`` defaults to the model in ``cfg.model_dir``; an :class:`OraclePolicy` is told each
+    turn's expected action. ``session_factory(scene, seed)`` replaces the simulator, for tests.
+    """
+    from manigpt_bt.data.knowledge import load_knowledge
+
+    cfg.check()
+    manifest = read_manifest(cfg.data_dir)
+    held_out = frozenset(manifest.get("held_out_templates", []))
+    scenes = cfg.scenes or (choose_scenes(manifest) if session_factory is None else ["kitchen"])
+    kb = kb or load_knowledge()
+    if policy is None:
+        from manigpt_bt.evaluation.commands import load_model_policy
+
+        policy = load_model_policy(cfg.model_dir)
+    if session_factory is None:
+        def session_factory(scene: str, seed: int) -> RobotSession:
+            return SimSession(scene, seed, policy, cfg.tree_path, cfg.real_time_factor, cfg.tick_hz)
+    on_turn = policy.expect if isinstance(policy, OraclePolicy) else None
+    out = None
+    if record_path is not None:
+        try:
+            out = open(record_path, "w", encoding="utf-8")  # closed below; one line per episode
+        except OSError as exc:
+            raise UsageError(f"cannot write episodes to {record_path}: {exc.strerror}") from None
+    episodes: list[Episode] = []
+    try:
+        for k in range(cfg.episodes):
+            rng = random.Random(f"dialogue:{cfg.seed}:{k}")
+            scene = rng.choice(scenes)
+            scene_seed = rng.randrange(2**31)
+            session = session_factory(scene, scene_seed)
+            try:
+                visible = session.labels()
+                agenda = sample_agenda(kb, visible, rng, cfg.user, session.graspable())
+                user = SimulatedUser(kb, visible, rng, agenda,
+                                     Phrasebook(rng, held_out, cfg.user.prefer_held_out), cfg.user)
+                episode = run_episode(session, user, k, scene_seed, cfg, on_turn)
+            finally:
+                session.close()
+            episodes.append(episode)
+            if out is not None:
+                out.write(json.dumps(episode.to_json(), ensure_ascii=False) + "\n")
+                out.flush()
+            if progress is not None:
+                progress(k + 1, cfg.episodes)
+    finally:
+        if out is not None:
+            out.close()
+    return DialogueSummary(episodes, list(scenes), len(held_out))
+
+
+# --------------------------------------------------------------------------- replay
+
+
+def load_episode(path: str | Path, index: int) -> dict:
+    """Episode ``index`` (0-based) of a file written by ``eval dialogue --record``."""
+    path = Path(path)
+    try:
+        lines = [ln for ln in path.read_text(encoding="utf-8").splitlines() if ln.strip()]
+    except FileNotFoundError:
+        raise UsageError(f"no such file: {path}") from None
+    if not 0 <= index < len(lines):
+        raise UsageError(f"{path} holds episodes 0 to {len(lines) - 1}; there is no episode {index}")
+    try:
+        episode = json.loads(lines[index])
+    except json.JSONDecodeError as exc:
+        raise DataError(f"bad JSON ({exc.msg})", where=f"{path}:{index + 1}") from None
+    if not isinstance(episode, dict) or "turns" not in episode or "goals" not in episode:
+        raise DataError("not an episode record (no 'turns' and 'goals')", where=f"{path}:{index + 1}")
+    return episode
+
+
+def format_transcript(episode: dict) -> str:
+    """The dialogue as a person would read it, with the expected action beside each turn."""
+    lines = [f"episode {episode.get('index')} — {episode.get('description')} ({episode.get('scene')}, "
+             f"seed {episode.get('seed')})", "on the table: " + ", ".join(episode.get("objects", [])), "goals:"]
+    for i, g in enumerate(episode["goals"]):
+        what = g["target"] + (f" → {g['other']}" if g.get("other") else "") if g.get("target") else ""
+        mark = "ok" if g["success"] else f"FAILED ({g['failure']})"
+        lines.append(f"  {i}. {g['kind']} {what}" + (f" — need: {g['need']}" if g.get("need") else "")
+                     + f" — {mark}, {g['turns']} turn(s)")
+    lines.append("")
+    for t in episode["turns"]:
+        expect = " or ".join(f"{e['action']}({', '.join(e['objects'])})" for e in t["expect"])
+        verdict = "✓" if t["strict"] else f"✗ {t['failure']} (expected {expect})"
+        lines.append(f"person: {t['user']}")
+        lines.append(f"robot:  [{t['action']}({', '.join(t['objects'])})] {t['response']}  {verdict}")
+        extra = []
+        if t["outcome"] != "done":
+            extra.append(f"outcome: {t['outcome']}")
+        if t["handed_over"]:
+            extra.append(f"handed over: {', '.join(t['handed_over'])}")
+        extra.append(f"{t['seconds']:.1f} s")
+        lines.append("        (" + "; ".join(extra) + ")")
+    if episode.get("error"):
+        lines.append(f"error: {episode['error']}")
+    return "\n".join(lines)
