@@ -48,10 +48,13 @@ class Skill(py_trees.behaviour.Behaviour):
         self.keys = dict(spec.reads) | dict(spec.writes) | {"reason": REASON_KEY}
         self.keys.update(keys or {})
         self.bb = self.attach_blackboard_client(name=name)
+        written = {self.keys[port] for port in [*spec.writes, "reason"]}
+        # WRITE access also reads; a key registered both ways breaks py_trees' unregister.
         for port in spec.reads:
-            self.bb.register_key(key=self.keys[port], access=Access.READ)
-        for port in list(spec.writes) + ["reason"]:
-            self.bb.register_key(key=self.keys[port], access=Access.WRITE)
+            if self.keys[port] not in written:
+                self.bb.register_key(key=self.keys[port], access=Access.READ)
+        for key in written:
+            self.bb.register_key(key=key, access=Access.WRITE)
         self.last_error: str = ""
 
     # Blackboard access by port name, so remapping stays invisible to skill code.
