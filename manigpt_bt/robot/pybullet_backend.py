@@ -153,7 +153,8 @@ class PyBulletBackend:
         self._tool_link = links[robot.tool_frame]
         for finger in self._fingers:
             pb.changeDynamics(self._robot, finger, lateralFriction=robot.gripper.pad_friction,
-                              spinningFriction=0.003, physicsClientId=c)
+                              spinningFriction=0.003, contactStiffness=robot.gripper.pad_stiffness_n_m,
+                              contactDamping=robot.gripper.pad_damping_n_s_m, physicsClientId=c)
         # The robot starts at rest in the start pose with the gripper fully open.
         open_q = robot.gripper.max_width_m / 2.0
         for index, value in zip(self._arm, start_q, strict=True):
@@ -527,7 +528,23 @@ class PyBulletBackend:
             uid = self._require(label)
             pb.removeBody(uid, physicsClientId=self._client)
             del self._objects[label]
+            del self._object_specs[label]
             del self._labels_by_id[uid]
+            self._settle_until_s = self._sim_time_s + SETTLE_AFTER_S
+        self._wake.set()
+
+    def add_object(self, label: str, xy_m: tuple[float, float], yaw_rad: float = 0.0) -> None:
+        """Put catalogue object ``label`` on the table at ``xy_m`` (base frame, m), resting."""
+        spec = self.catalogue.get(label)
+        placed = PlacedObject(label, spec, (float(xy_m[0]), float(xy_m[1])), float(yaw_rad))
+        with self._lock:
+            self._check_open()
+            if label in self._objects:
+                raise RobotError(f"{label!r} is already in the scene; labels on one table must differ")
+            uid = self._spawn(placed)
+            self._objects[label] = uid
+            self._object_specs[label] = placed
+            self._labels_by_id[uid] = label
             self._settle_until_s = self._sim_time_s + SETTLE_AFTER_S
         self._wake.set()
 

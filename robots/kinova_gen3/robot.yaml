@@ -30,6 +30,13 @@ gripper:
   speed_m_s: 0.15                 # 2F-85: 0.020 to 0.150 m/s
   force_n: 100.0                  # 2F-85: 20 to 235 N; a moderate household setting
   pad_friction: 1.2
+  # Soft contact for the pads (rubber): without it pybullet squeezes thin objects out of a grasp.
+  pad_stiffness_n_m: 30000.0
+  pad_damping_n_s_m: 600.0
+  # Finger geometry for grasp planning, along the approach axis: the tool frame is this far past
+  # the palm (the gripper base's face), and the pad tips this far past the tool frame.
+  tool_past_palm_m: 0.035
+  pad_tip_past_tool_m: 0.0175
 
 camera:
   frame: camera_color_frame       # optical convention: z along the view, x right, y down in the image

@@ -8,13 +8,6 @@ import pinocchio as pin
 import pybullet as pb
 import pytest
 
-from manigpt_bt.robot.config import load_robot_config
-
-
-@pytest.fixture(scope="module")
-def robot():
-    return load_robot_config()
-
 
 @pytest.fixture(scope="module")
 def pin_arm(robot):
