@@ -57,11 +57,12 @@ def _cmd_paper_table(args: argparse.Namespace) -> int:
 
 
 def _cmd_dialogue(args: argparse.Namespace) -> int:
-    from manigpt_bt.evaluation.dialogue_eval import DialogueEvalConfig, run_dialogue_eval
+    from manigpt_bt.evaluation.dialogue_eval import DialogueEvalConfig, OraclePolicy, run_dialogue_eval
 
     cfg = DialogueEvalConfig(episodes=args.episodes, seed=args.seed, model_dir=args.model, data_dir=args.data,
-                             turn_timeout_s=args.turn_timeout, tree_path=args.tree)
-    summary = run_dialogue_eval(cfg, record_path=args.record, progress=_progress("episodes"))
+                             turn_timeout_s=args.turn_timeout, tree_path=args.tree, scenes=args.scene)
+    summary = run_dialogue_eval(cfg, record_path=args.record, progress=_progress("episodes"),
+                                policy=OraclePolicy() if args.oracle else None)
     print(json.dumps(summary.to_json(), indent=2) if args.json else summary.format_text())
     return 0
 
@@ -103,6 +104,10 @@ def add_commands(sub: argparse._SubParsersAction, bench: argparse._SubParsersAct
     d.add_argument("--tree", default=None, metavar="YAML", help="tree file (default trees/manigpt.yaml)")
     d.add_argument("--turn-timeout", type=float, default=60.0, metavar="S",
                    help="most seconds the robot may take for one turn, grasp and hand-over included")
+    d.add_argument("--scene", action="append", metavar="NAME",
+                   help="simulator scene to use (repeatable; default: the manifest's held-out scenarios, else all)")
+    d.add_argument("--oracle", action="store_true",
+                   help="decide with the person's expected action: measures the robot's body and the harness alone")
     d.add_argument("--record", metavar="FILE", help="write every episode to this JSONL file")
     d.add_argument("--json", action="store_true", help="print the summary as JSON")
     d.set_defaults(func=_cmd_dialogue)
