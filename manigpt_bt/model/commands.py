@@ -1,0 +1,107 @@
+"""``manigpt-bt train`` and ``manigpt-bt bench decide``."""
+
+from __future__ import annotations
+
+import argparse
+import json
+import logging
+import time
+from pathlib import Path
+
+from manigpt_bt import PROJECT_ROOT
+from manigpt_bt.errors import ConfigError, UsageError
+
+
+def add_commands(sub, bench) -> None:
+    p = sub.add_parser("train", help="train a Mani-GPT model from a YAML config")
+    p.add_argument("--config", required=True, help="YAML training config (family: embedded or hf_causal)")
+    p.add_argument("--resume", action="store_true", help="continue from the checkpoint in the output folder")
+    p.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
+                   help="override a config field (YAML value syntax), e.g. --set epochs=1")
+    p.set_defaults(func=cmd_train)
+
+    b = bench.add_parser("decide", help="latency of the decision and of the whole turn (decision + reply)")
+    b.add_argument("--model", default=None, help="model folder (default: the shipped model)")
+    b.add_argument("--data", default=str(PROJECT_ROOT / "data" / "seed" / "seed.jsonl"),
+                   help="dialogue JSONL whose turns are the benchmark contexts")
+    b.add_argument("--n", type=int, default=200, help="number of turns to time")
+    b.add_argument("--json", action="store_true", help="print JSON")
+    b.set_defaults(func=cmd_bench_decide)
+
+
+def load_train_config(path: str, overrides: list[str]):
+    """The typed config of the family named in the file, with ``--set`` overrides applied."""
+    from manigpt_bt.config import from_mapping, load_yaml, load_yaml_text
+
+    data = load_yaml(path)
+    if not isinstance(data, dict):
+        raise ConfigError(f"{path}: a training config is a mapping of options")
+    for item in overrides:
+        if "=" not in item:
+            raise UsageError(f"--set expects KEY=VALUE, got {item!r}")
+        key, value = item.split("=", 1)
+        data[key.strip()] = load_yaml_text(value, "--set")
+    family = data.get("family", "embedded")
+    if family == "embedded":
+        from manigpt_bt.model.train import EmbeddedTrainConfig
+
+        return from_mapping(EmbeddedTrainConfig, data, name=Path(path).name)
+    if family == "hf_causal":
+        from manigpt_bt.model.train_hf import HFTrainConfig
+
+        return from_mapping(HFTrainConfig, data, name=Path(path).name)
+    raise ConfigError(f"unknown model family {family!r}; expected embedded or hf_causal",
+                      where=data.where("family") if hasattr(data, "where") else None)
+
+
+def cmd_train(args: argparse.Namespace) -> int:
+    import dataclasses
+
+    logging.basicConfig(level=logging.INFO, format="%(asctime)s %(name)s: %(message)s")
+    cfg = load_train_config(args.config, args.set)
+    logging.getLogger("manigpt_bt.train").info("resolved config: %s", json.dumps(dataclasses.asdict(cfg)))
+    if cfg.family == "embedded":
+        from manigpt_bt.model.train import train_embedded
+
+        out = train_embedded(cfg, resume=args.resume)
+    else:
+        from manigpt_bt.model.train_hf import train_hf
+
+        out = train_hf(cfg, resume=args.resume)
+    print(f"model saved to {out}")
+    return 0
+
+
+def _percentile(values: list[float], q: float) -> float:
+    import numpy as np
+
+    return float(np.percentile(np.asarray(values), q)) if values else float("nan")
+
+
+def cmd_bench_decide(args: argparse.Namespace) -> int:
+    from manigpt_bt.model import load_policy
+    from manigpt_bt.model.examples import read_examples
+
+    policy = load_policy(args.model)
+    examples = read_examples(args.data)
+    if not examples:
+        raise UsageError(f"no turns in {args.data}")
+    policy.decide(examples[0].ctx)  # warm-up: first call builds caches
+    decide_ms, turn_ms = [], []
+    for i in range(args.n):
+        ctx = examples[i % len(examples)].ctx
+        t0 = time.perf_counter()
+        decision = policy.decide(ctx)
+        t1 = time.perf_counter()
+        policy.reply(ctx, decision.action, "done")
+        t2 = time.perf_counter()
+        decide_ms.append((t1 - t0) * 1000)
+        turn_ms.append((t2 - t0) * 1000)
+    result = {"n": args.n, "decide_p50_ms": _percentile(decide_ms, 50), "decide_p95_ms": _percentile(decide_ms, 95),
+              "turn_p50_ms": _percentile(turn_ms, 50), "turn_p95_ms": _percentile(turn_ms, 95)}
+    if args.json:
+        print(json.dumps(result))
+    else:
+        print(f"decision   p50 {result['decide_p50_ms']:.1f} ms   p95 {result['decide_p95_ms']:.1f} ms")
+        print(f"whole turn p50 {result['turn_p50_ms']:.1f} ms   p95 {result['turn_p95_ms']:.1f} ms   (n={args.n})")
+    return 0

@@ -1,0 +1,41 @@
+"""Configuration of the embedded Mani-GPT (frozen MiniLM encoder + trained head and reply decoder)."""
+
+from __future__ import annotations
+
+from transformers import PreTrainedConfig
+
+from manigpt_bt.model.features import HISTORY_TURNS, LABEL_FEATURES, MAX_QUERY_TOKENS
+
+
+class ManiGptConfig(PreTrainedConfig):
+    """Sizes of the trained parts. The encoder (all-MiniLM-L6-v2) is fixed and not stored.
+
+    ``reply_vocab`` lists the WordPiece ids the reply decoder can write from its vocabulary;
+    anything else it copies (labels in view, words of the query).
+    ``use_tokens``/``use_lexical``/``use_similarity`` switch input groups off for ablations.
+    """
+
+    model_type = "manigpt_embedded"
+
+    def __init__(self, d_model: int = 256, n_heads: int = 4, n_layers: int = 3, d_ff: int = 512,
+                 dec_layers: int = 2, dropout: float = 0.1, reply_vocab: list[int] | None = None,
+                 max_reply_tokens: int = 40, use_tokens: bool = True, use_lexical: bool = True,
+                 use_similarity: bool = True, label_features: int = LABEL_FEATURES,
+                 history_turns: int = HISTORY_TURNS, max_query_tokens: int = MAX_QUERY_TOKENS + 2,
+                 fallback_threshold: float = 0.0, **kwargs):
+        self.d_model = d_model
+        self.n_heads = n_heads
+        self.n_layers = n_layers
+        self.d_ff = d_ff
+        self.dec_layers = dec_layers
+        self.dropout = dropout
+        self.reply_vocab = list(reply_vocab or [])
+        self.max_reply_tokens = max_reply_tokens
+        self.use_tokens = use_tokens
+        self.use_lexical = use_lexical
+        self.use_similarity = use_similarity
+        self.label_features = label_features
+        self.history_turns = history_turns
+        self.max_query_tokens = max_query_tokens
+        self.fallback_threshold = fallback_threshold
+        super().__init__(**kwargs)

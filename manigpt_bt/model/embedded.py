@@ -1,0 +1,154 @@
+"""The embedded default Mani-GPT policy: frozen MiniLM + the trained head, on the CPU.
+
+Action decoding follows the grammar ``grasp(l+) | confirm(l+) | respond() | refuse()`` over
+the labels in view: the action is the argmax of four logits, and for grasp/confirm the
+objects are the labels whose "in the action" probability passes 0.5 (at least the most
+likely one). Labels are the model's inputs, never its vocabulary, so it cannot name an
+object that is not there.
+"""
+
+from __future__ import annotations
+
+import threading
+from pathlib import Path
+
+import torch
+
+from manigpt_bt.actions import ACTION_NAMES, OBJECT_ACTIONS, Action
+from manigpt_bt.dialogue import DONE, DialogueContext
+from manigpt_bt.errors import ModelError
+from manigpt_bt.model.encoder import shared_encoder
+from manigpt_bt.model.features import Embedder, featurize
+from manigpt_bt.model.modeling_manigpt import EOS, KIND_LABEL, KIND_QUERY, KIND_VOCAB, N_SPECIAL, ManiGptModel
+from manigpt_bt.model.policy import Decision
+from manigpt_bt.model.reply_text import detokenize
+
+MAX_OBJECTS = 4  # a hand-over of more than four things at once is not a request we act on
+
+
+def decode_action(act_logits: torch.Tensor, obj_logits: torch.Tensor, labels: list[str]) -> tuple[Action, float, dict]:
+    """Grammar-constrained decoding of one example; returns the action and its probability.
+
+    ``act_logits`` (4,), ``obj_logits`` (N,) over ``labels``.
+    """
+    p_act = act_logits.softmax(-1)
+    names = list(ACTION_NAMES)
+    if not labels:  # nothing in view: only respond/refuse are in the grammar
+        allowed = torch.tensor([n not in OBJECT_ACTIONS for n in names])
+        p_act = torch.where(allowed, p_act, torch.zeros_like(p_act))
+        p_act = p_act / p_act.sum()
+    a = int(p_act.argmax())
+    name = names[a]
+    scores = {n: float(p) for n, p in zip(names, p_act, strict=True)}
+    if name not in OBJECT_ACTIONS:
+        return Action(name), float(p_act[a]), scores
+    p_obj = obj_logits[: len(labels)].sigmoid()
+    order = torch.argsort(p_obj, descending=True)
+    chosen = [int(i) for i in order[:MAX_OBJECTS] if p_obj[i] > 0.5] or [int(order[0])]
+    p_set = 1.0
+    for i in range(len(labels)):
+        p_set *= float(p_obj[i]) if i in chosen else float(1 - p_obj[i])
+    for i in chosen:
+        scores[f"object:{labels[i]}"] = float(p_obj[i])
+    return Action(name, tuple(labels[i] for i in sorted(chosen))), float(p_act[a]) * p_set, scores
+
+
+class EmbeddedPolicy:
+    """Implements :class:`~manigpt_bt.model.policy.Policy` with a :class:`ManiGptModel`.
+
+    ``fallback_threshold``: below this confidence a ``grasp`` becomes ``confirm`` of the same
+    objects (ask before acting, KnowNo-style). ``refuse`` is never overridden.
+    """
+
+    def __init__(self, model: ManiGptModel, fallback_threshold: float | None = None, threads: int = 1):
+        # One intra-op thread: the head's matrices are small, and on a two-core robot computer
+        # shared with the tick loop and the planner, more threads spin-wait instead of working.
+        torch.set_num_threads(threads)
+        self.model = model.eval()
+        self.encoder = shared_encoder()
+        self.model.attach_word_embeddings(self.encoder.word_embeddings)
+        self.embedder = Embedder(self.encoder)
+        self.tokenizer = self.encoder.tokenizer
+        self.fallback_threshold = (model.config.fallback_threshold if fallback_threshold is None
+                                   else fallback_threshold)
+        self._lock = threading.Lock()
+        self._last: tuple | None = None  # stage-1 states of the last decision, reused by reply()
+
+    @classmethod
+    def from_dir(cls, path: str | Path, fallback_threshold: float | None = None) -> EmbeddedPolicy:
+        path = Path(path)
+        if not (path / "config.json").is_file():
+            raise ModelError(f"no model at {path}: expected config.json and model.safetensors "
+                             "(train one with `manigpt-bt train --config configs/embedded.yaml`)")
+        try:
+            model = ManiGptModel.from_pretrained(str(path), local_files_only=True)
+        except (OSError, ValueError) as exc:
+            raise ModelError(f"cannot load the model at {path}: {exc}") from None
+        return cls(model, fallback_threshold)
+
+    @torch.inference_mode()
+    def _stage1(self, ctx: DialogueContext):
+        feats = featurize(ctx)
+        batch = self.embedder.collate([feats])
+        act, obj, h, pad = self.model.decide_logits(batch)
+        return feats, batch, act[0], obj[0], h, pad
+
+    def decide(self, ctx: DialogueContext) -> Decision:
+        with self._lock:
+            feats, batch, act, obj, h, pad = self._stage1(ctx)
+            self._last = (ctx.query, tuple(ctx.objects), len(ctx.history), feats, batch, h, pad)
+        action, conf, scores = decode_action(act, obj, feats.labels)
+        if (action.name == "grasp" and conf < self.fallback_threshold):
+            return Decision(Action("confirm", action.objects), conf, fallback=True, top=action, scores=scores)
+        return Decision(action, conf, top=action, scores=scores)
+
+    @torch.inference_mode()
+    def reply(self, ctx: DialogueContext, action: Action, outcome: str = DONE) -> str:
+        with self._lock:
+            key = (ctx.query, tuple(ctx.objects), len(ctx.history))
+            if self._last is not None and self._last[:3] == key:
+                _, _, _, feats, batch, h, pad = self._last
+            else:
+                feats, batch, _, _, h, pad = self._stage1(ctx)
+            return self._generate(feats, batch, h, pad, action, outcome or DONE)
+
+    def _generate(self, feats, batch, h, pad, action: Action, outcome: str) -> str:
+        m = self.model
+        N = len(feats.labels)
+        lower = [lab.lower() for lab in feats.labels]
+        selected = torch.zeros(1, max(N, 1), dtype=torch.long)
+        for o in action.objects:
+            if o.lower() in lower:
+                selected[0, lower.index(o.lower())] = 1
+        self.embedder.add([outcome])
+        out_vec = self.embedder.sentence(outcome).unsqueeze(0)
+        failed = torch.tensor([0.0 if outcome == DONE else 1.0])
+        mem, mem_pad = m.memory(batch, h, pad, torch.tensor([ACTION_NAMES.index(action.name)]), selected,
+                                out_vec, failed)
+        V = m.vocab_size_reply
+        L = batch.q_tokens.shape[1]
+        kinds, idxs = [KIND_VOCAB], [1]  # BOS
+        pieces: list[str] = []
+        q_ids = batch.q_ids[0]
+        for _ in range(m.config.max_reply_tokens):
+            logits = m.reply_logits(batch, mem, mem_pad, h, torch.tensor([kinds]), torch.tensor([idxs]))[0, -1]
+            j = int(logits.argmax())
+            if j == EOS:
+                break
+            if j < V:
+                kinds.append(KIND_VOCAB)
+                idxs.append(j)
+                pieces.append(self.tokenizer.convert_ids_to_tokens(int(m.vocab_ids[j])))
+            elif j < V + batch.labels.shape[1]:
+                kinds.append(KIND_LABEL)
+                idxs.append(j - V)
+                pieces.append(feats.labels[j - V])
+            else:
+                pos = min(j - V - batch.labels.shape[1], L - 1)
+                kinds.append(KIND_QUERY)
+                idxs.append(pos)
+                pieces.append(self.tokenizer.convert_ids_to_tokens(int(q_ids[pos])))
+        return detokenize(pieces) or "Okay."
+
+
+__all__ = ["EmbeddedPolicy", "decode_action", "N_SPECIAL"]

@@ -1,0 +1,225 @@
+"""Turning a dialogue context into the embedded model's inputs.
+
+The frozen encoder gives token states of the query and sentence embeddings of the query,
+the scene, every visible label and every earlier turn. Lexical and history features per
+label (does the query name it, with a typo; was it in the last action; did the last reply
+offer it) are computed from the strings: they let the head ground references exactly and
+carry the dialogue state (a "yes" after ``confirm(x)`` means ``x``).
+"""
+
+from __future__ import annotations
+
+import difflib
+import re
+from dataclasses import dataclass
+
+import numpy as np
+import torch
+
+from manigpt_bt.actions import ACTION_NAMES, parse_action
+from manigpt_bt.dialogue import DONE, DialogueContext
+from manigpt_bt.errors import DataError
+from manigpt_bt.model.prompt import clean_utterance
+
+HISTORY_TURNS = 4  # turns of history the head sees, most recent first
+MAX_QUERY_TOKENS = 48
+MAX_LABELS = 24
+_PER_TURN = 3  # in_action, in_ai, in_human
+LABEL_FEATURES = 6 + _PER_TURN * HISTORY_TURNS
+
+_WORD = re.compile(r"[a-z0-9]+")
+
+
+def words(text: str) -> list[str]:
+    return _WORD.findall(text.lower())
+
+
+def _stem(w: str) -> str:
+    return w[:-1] if len(w) > 3 and w.endswith("s") and not w.endswith("ss") else w
+
+
+def shorten(text: str, head: int = 16, tail: int = 32) -> str:
+    """Long rambles keep their first and last words: requests sit at either end."""
+    text = clean_utterance(text)
+    parts = text.split()
+    if len(parts) <= head + tail:
+        return text
+    return " ".join(parts[:head] + ["…"] + parts[-tail:])
+
+
+def mention_score(label: str, text_words: set[str]) -> float:
+    """Share of the label's words found in ``text_words`` (plurals folded)."""
+    lw = [_stem(w) for w in words(label)]
+    if not lw:
+        return 0.0
+    return sum(w in text_words for w in lw) / len(lw)
+
+
+def lexical_features(label: str, query: str) -> list[float]:
+    """[exact phrase, word overlap, head-noun match, fuzzy (typo) match] of ``label`` in ``query``."""
+    q_words = words(query)
+    q_set = {_stem(w) for w in q_words}
+    l_words = words(label)
+    exact = 1.0 if re.search(r"\b" + re.escape(label.lower()) + r"s?\b", query.lower()) else 0.0
+    overlap = mention_score(label, q_set)
+    head = 1.0 if l_words and _stem(l_words[-1]) in q_set else 0.0
+    fuzzy = 0.0
+    for lw in l_words:
+        if len(lw) < 4:
+            continue
+        for qw in q_words:
+            if abs(len(qw) - len(lw)) <= 2 and qw[:1] == lw[:1]:
+                fuzzy = max(fuzzy, difflib.SequenceMatcher(None, lw, qw).ratio())
+    return [exact, overlap, head, fuzzy if fuzzy >= 0.75 else 0.0]
+
+
+@dataclass
+class Features:
+    """Inputs of one decision, encoder outputs still as texts to embed.
+
+    ``texts`` are embedded by the caller: index 0 is the query, 1 the scene, then the labels,
+    then the history (human, ai) pairs.
+    """
+
+    query: str
+    scene: str
+    labels: list[str]
+    hist_human: list[str]  # most recent first, len ≤ HISTORY_TURNS
+    hist_ai: list[str]
+    hist_action: list[int]  # action index, most recent first
+    hist_failed: list[float]
+    label_feats: np.ndarray  # (N, LABEL_FEATURES) without the cosine column filled
+
+
+def featurize(ctx: DialogueContext) -> Features:
+    """Strings and hand-computed features of a context (no encoder call)."""
+    labels = list(ctx.objects)[:MAX_LABELS]
+    query = shorten(ctx.query)
+    turns = list(reversed(ctx.history[-HISTORY_TURNS:]))
+    feats = np.zeros((len(labels), LABEL_FEATURES), dtype=np.float32)
+    acts, failed, hh, ha = [], [], [], []
+    turn_sets = []
+    for turn in turns:
+        try:
+            action = parse_action(turn.action)
+            act_idx, objs = ACTION_NAMES.index(action.name), {o.lower() for o in action.objects}
+        except DataError:
+            act_idx, objs = ACTION_NAMES.index("respond"), set()
+        acts.append(act_idx)
+        failed.append(0.0 if (turn.outcome or DONE) == DONE else 1.0)
+        hh.append(shorten(turn.human))
+        ha.append(shorten(turn.ai))
+        turn_sets.append((objs, {_stem(w) for w in words(turn.ai)}, {_stem(w) for w in words(turn.human)}))
+    for i, label in enumerate(labels):
+        feats[i, 1:5] = lexical_features(label, query)
+        feats[i, 5] = 1.0  # bias column: a real label (padding rows stay 0)
+        for k, (objs, ai_words, human_words) in enumerate(turn_sets):
+            base = 6 + _PER_TURN * k
+            feats[i, base] = 1.0 if label.lower() in objs else 0.0
+            feats[i, base + 1] = mention_score(label, ai_words)
+            feats[i, base + 2] = mention_score(label, human_words)
+    return Features(query, ctx.scene or "a room", labels, hh, ha, acts, failed, feats)
+
+
+@dataclass
+class Batch:
+    """Padded model inputs. B batch, L query tokens, N labels, K history turns, D=384.
+
+    q_tokens (B, L, D), q_mask (B, L), q_ids (B, L), q_sent (B, D), scene (B, D),
+    labels (B, N, D), label_mask (B, N), label_feats (B, N, F), hist_human/hist_ai (B, K, D),
+    hist_action (B, K) long, hist_failed (B, K), hist_mask (B, K).
+    """
+
+    q_tokens: torch.Tensor
+    q_mask: torch.Tensor
+    q_ids: torch.Tensor
+    q_sent: torch.Tensor
+    scene: torch.Tensor
+    labels: torch.Tensor
+    label_mask: torch.Tensor
+    label_feats: torch.Tensor
+    hist_human: torch.Tensor
+    hist_ai: torch.Tensor
+    hist_action: torch.Tensor
+    hist_failed: torch.Tensor
+    hist_mask: torch.Tensor
+
+
+class Embedder:
+    """Sentence/token encodings by text, cached; the one path to the encoder for features."""
+
+    def __init__(self, encoder, cache_size: int = 50_000):
+        self.encoder = encoder
+        self.cache: dict[str, tuple[torch.Tensor, torch.Tensor, torch.Tensor]] = {}
+        self.cache_size = cache_size
+
+    def add(self, texts: list[str], batch_size: int = 128, progress: bool = False) -> None:
+        """Encode every text not yet cached (longest first, so padding is small)."""
+        todo = sorted({t for t in texts if t not in self.cache}, key=len)
+        it = range(0, len(todo), batch_size)
+        if progress:
+            from tqdm import tqdm
+
+            it = tqdm(it, desc="encoding texts", unit="batch")
+        for start in it:
+            chunk = todo[start:start + batch_size]
+            enc = self.encoder.encode(chunk, max_tokens=MAX_QUERY_TOKENS + 2)
+            for j, text in enumerate(chunk):
+                n = int(enc.mask[j].sum())
+                self.cache[text] = (enc.sentence[j].to(torch.float16).clone(),
+                                    enc.tokens[j, :n].to(torch.float16).clone(),
+                                    enc.ids[j, :n].to(torch.int32).clone())
+        if len(self.cache) > self.cache_size and not progress:
+            # Inference-time bound: drop the oldest entries (dicts keep insertion order).
+            for key in list(self.cache)[: len(self.cache) - self.cache_size]:
+                del self.cache[key]
+
+    def sentence(self, text: str) -> torch.Tensor:
+        return self.cache[text][0].float()
+
+    def collate(self, items: list[Features]) -> Batch:
+        needed = []
+        for f in items:
+            needed += [f.query, f.scene, *f.labels, *f.hist_human, *f.hist_ai]
+        self.add(needed)
+        B = len(items)
+        D = 384
+        L = max(min(len(self.cache[f.query][1]), MAX_QUERY_TOKENS + 2) for f in items)
+        N = max(max(len(f.labels) for f in items), 1)
+        K = HISTORY_TURNS
+        q_tokens = torch.zeros(B, L, D)
+        q_mask = torch.zeros(B, L, dtype=torch.bool)
+        q_ids = torch.zeros(B, L, dtype=torch.long)
+        q_sent = torch.zeros(B, D)
+        scene = torch.zeros(B, D)
+        labels = torch.zeros(B, N, D)
+        label_mask = torch.zeros(B, N, dtype=torch.bool)
+        label_feats = torch.zeros(B, N, LABEL_FEATURES)
+        hist_human = torch.zeros(B, K, D)
+        hist_ai = torch.zeros(B, K, D)
+        hist_action = torch.zeros(B, K, dtype=torch.long)
+        hist_failed = torch.zeros(B, K)
+        hist_mask = torch.zeros(B, K, dtype=torch.bool)
+        for b, f in enumerate(items):
+            sent, toks, ids = self.cache[f.query]
+            n = min(len(toks), L)
+            q_tokens[b, :n] = toks[:n].float()
+            q_ids[b, :n] = ids[:n].long()
+            q_mask[b, :n] = True
+            q_sent[b] = sent.float()
+            scene[b] = self.sentence(f.scene)
+            nl = len(f.labels)
+            if nl:
+                labels[b, :nl] = torch.stack([self.sentence(x) for x in f.labels])
+                label_mask[b, :nl] = True
+                lf = torch.from_numpy(f.label_feats)
+                lf[:, 0] = labels[b, :nl] @ q_sent[b]  # frozen-encoder cosine similarity
+                label_feats[b, :nl] = lf
+            for k in range(len(f.hist_human)):
+                hist_human[b, k] = self.sentence(f.hist_human[k])
+                hist_ai[b, k] = self.sentence(f.hist_ai[k])
+                hist_action[b, k] = f.hist_action[k]
+                hist_failed[b, k] = f.hist_failed[k]
+                hist_mask[b, k] = True
+        return Batch(q_tokens, q_mask, q_ids, q_sent, scene, labels, label_mask, label_feats,
+                     hist_human, hist_ai, hist_action, hist_failed, hist_mask)

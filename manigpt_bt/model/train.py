@@ -1,0 +1,243 @@
+"""Training of the embedded Mani-GPT, top to bottom.
+
+    examples (one per dialogue turn) → features → frozen-encoder embeddings (cached once)
+    → for each batch: L = L_a + λ·L_r → AdamW step → checkpoint each epoch → save_pretrained
+
+Run with ``manigpt-bt train --config configs/embedded.yaml``; every option is a field of
+:class:`EmbeddedTrainConfig` (documented there) and can be overridden on the command line.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import json
+import logging
+import math
+import random
+import time
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import torch
+
+from manigpt_bt.actions import ACTION_NAMES
+from manigpt_bt.dialogue import DONE
+from manigpt_bt.errors import ConfigError, DataError
+from manigpt_bt.model.configuration_manigpt import ManiGptConfig
+from manigpt_bt.model.encoder import shared_encoder
+from manigpt_bt.model.examples import Example, read_examples
+from manigpt_bt.model.features import Embedder, featurize
+from manigpt_bt.model.modeling_manigpt import N_SPECIAL, ManiGptModel
+from manigpt_bt.model.reply_text import build_reply_vocab, make_targets, reply_steps
+
+log = logging.getLogger("manigpt_bt.train")
+
+
+@dataclass
+class EmbeddedTrainConfig:
+    """Options of embedded-model training (YAML keys; ``family: embedded``)."""
+
+    family: str = "embedded"  # which model family this config trains
+    data: str = "runs/data"  # folder with train.jsonl and validation.jsonl from `manigpt-bt data generate`
+    out: str = "runs/manigpt-embedded"  # where checkpoints and the final model go
+    extra_train: list[str] = field(default_factory=list)  # more dialogue JSONL files to train on (e.g. the seed set)
+    epochs: int = 4  # passes over the training examples
+    batch_size: int = 64  # examples per step
+    lr: float = 1e-3  # peak AdamW learning rate (cosine decay, linear warm-up)
+    warmup_steps: int = 200  # linear warm-up steps
+    weight_decay: float = 0.01  # AdamW weight decay
+    reply_weight: float = 0.5  # λ in L = L_a + λ·L_r
+    max_train_examples: int = 0  # 0 = all; otherwise a random subset of this size
+    max_val_examples: int = 3000  # validation examples scored after each epoch
+    time_budget_min: float = 55.0  # stop training (and save) after this many minutes
+    seed: int = 0  # shuffling and initialisation seed
+    threads: int = 1  # torch CPU threads (one is faster on a shared two-core machine: no spin-waiting)
+    d_model: int = 128  # head width
+    n_layers: int = 2  # head encoder layers
+    n_heads: int = 4  # attention heads
+    d_ff: int = 256  # feed-forward width
+    dec_layers: int = 1  # reply decoder layers
+    dropout: float = 0.0  # dropout in head and decoder (costly on CPU; the frozen encoder already regularises)
+    reply_vocab_size: int = 6000  # most WordPieces the decoder writes itself (the rest it copies)
+    use_tokens: bool = True  # ablation: feed the query's token states (False = sentence embedding only)
+    use_lexical: bool = True  # ablation: lexical/typo match features of labels in the query
+    use_similarity: bool = True  # ablation: frozen-encoder cosine of query and label
+    fallback_threshold: float = 0.0  # default confirm-fallback threshold stored with the model
+    log_every: int = 50  # steps between loss logs
+
+
+def _targets_of(ex: Example) -> tuple[int, list[bool]]:
+    lower = [o.lower() for o in ex.ctx.objects]
+    objs = [lab in {o.lower() for o in ex.action.objects} for lab in lower]
+    return ACTION_NAMES.index(ex.action.name), objs
+
+
+def _strict_correct(pred_name: str, pred_objs: tuple[str, ...], ex: Example) -> bool:
+    if pred_name != ex.action.name:
+        return False
+    return pred_name not in ("grasp", "confirm") or {o.lower() for o in pred_objs} == ex.action.object_set()
+
+
+class Trainer:
+    """Holds the data, the model and the optimiser; ``run()`` trains and saves."""
+
+    def __init__(self, cfg: EmbeddedTrainConfig, resume: bool = False):
+        self.cfg = cfg
+        self.resume = resume
+        torch.set_num_threads(cfg.threads)
+        random.seed(cfg.seed)
+        torch.manual_seed(cfg.seed)
+        self.out = Path(cfg.out)
+        data = Path(cfg.data)
+        train_files = [data / "train.jsonl", *map(Path, cfg.extra_train)]
+        for f in train_files + [data / "validation.jsonl"]:
+            if not f.is_file():
+                raise DataError(f"training data not found: {f} (make it with `manigpt-bt data generate --out {data}`)")
+        self.train = [ex for f in train_files for ex in read_examples(f)]
+        self.val = read_examples(data / "validation.jsonl")
+        rng = random.Random(cfg.seed)
+        if cfg.max_train_examples and len(self.train) > cfg.max_train_examples:
+            self.train = rng.sample(self.train, cfg.max_train_examples)
+        if len(self.val) > cfg.max_val_examples:
+            self.val = rng.sample(self.val, cfg.max_val_examples)
+        log.info("examples: %d train, %d validation", len(self.train), len(self.val))
+
+        self.encoder = shared_encoder()
+        self.embedder = Embedder(self.encoder, cache_size=10**9)
+        self.tok = self.encoder.tokenizer
+        t0 = time.time()
+        self.train_feats = [featurize(ex.ctx) for ex in self.train]
+        self.val_feats = [featurize(ex.ctx) for ex in self.val]
+        texts = set()
+        for f in self.train_feats + self.val_feats:
+            texts.update([f.query, f.scene, *f.labels, *f.hist_human, *f.hist_ai])
+        texts.update(ex.outcome for ex in self.train)
+        texts.add(DONE)
+        log.info("featurised in %.0f s; %d distinct texts to encode", time.time() - t0, len(texts))
+        t0 = time.time()
+        self.embedder.add(sorted(texts), progress=True)
+        log.info("encoded in %.0f s", time.time() - t0)
+        self.train_steps = [reply_steps(ex.reply, list(ex.ctx.objects), self.tok) for ex in self.train]
+
+        if resume and (self.out / "checkpoint" / "config.json").is_file():
+            self.model = ManiGptModel.from_pretrained(str(self.out / "checkpoint"))
+            log.info("resuming from %s", self.out / "checkpoint")
+        else:
+            vocab = build_reply_vocab(self.train_steps, max_size=cfg.reply_vocab_size)
+            mcfg = ManiGptConfig(d_model=cfg.d_model, n_heads=cfg.n_heads, n_layers=cfg.n_layers, d_ff=cfg.d_ff,
+                                 dec_layers=cfg.dec_layers, dropout=cfg.dropout, reply_vocab=vocab,
+                                 use_tokens=cfg.use_tokens, use_lexical=cfg.use_lexical,
+                                 use_similarity=cfg.use_similarity, fallback_threshold=cfg.fallback_threshold)
+            self.model = ManiGptModel(mcfg)
+        self.model.attach_word_embeddings(self.encoder.word_embeddings)
+        self.vocab_index = {wp: N_SPECIAL + i for i, wp in enumerate(self.model.config.reply_vocab)}
+        n_params = sum(p.numel() for p in self.model.parameters())
+        log.info("model: %.2fM trained parameters, reply vocabulary %d", n_params / 1e6, self.model.vocab_size_reply)
+
+    def batch(self, idx: list[int]):
+        exs = [self.train[i] for i in idx]
+        b = self.embedder.collate([self.train_feats[i] for i in idx])
+        gold = [_targets_of(ex) for ex in exs]
+        N = b.labels.shape[1]
+        gold_action = torch.tensor([g[0] for g in gold])
+        gold_objects = torch.zeros(len(idx), N, dtype=torch.bool)
+        for r, (_, objs) in enumerate(gold):
+            gold_objects[r, : len(objs)] = torch.tensor(objs[:N], dtype=torch.bool)
+        targets = make_targets([self.train_steps[i] for i in idx], b.q_ids, b.q_mask, N, self.vocab_index,
+                               self.model.vocab_size_reply, self.model.config.max_reply_tokens)
+        outcome = torch.stack([self.embedder.sentence(ex.outcome) for ex in exs])
+        failed = torch.tensor([0.0 if ex.outcome == DONE else 1.0 for ex in exs])
+        return b, gold_action, gold_objects, targets, outcome, failed
+
+    @torch.no_grad()
+    def validate(self) -> dict:
+        from manigpt_bt.model.embedded import decode_action
+
+        self.model.eval()
+        correct = 0
+        by_action: dict[str, list[int]] = {}
+        for start in range(0, len(self.val), 256):
+            feats = self.val_feats[start:start + 256]
+            b = self.embedder.collate(feats)
+            act, obj, _, _ = self.model.decide_logits(b)
+            for r, f in enumerate(feats):
+                ex = self.val[start + r]
+                action, _, _ = decode_action(act[r], obj[r], f.labels)
+                ok = _strict_correct(action.name, action.objects, ex)
+                correct += ok
+                by_action.setdefault(ex.action.name, [0, 0])
+                by_action[ex.action.name][0] += ok
+                by_action[ex.action.name][1] += 1
+        self.model.train()
+        return {"strict": correct / max(len(self.val), 1),
+                "by_action": {k: v[0] / v[1] for k, v in sorted(by_action.items())}}
+
+    def run(self) -> Path:
+        cfg = self.cfg
+        self.out.mkdir(parents=True, exist_ok=True)
+        (self.out / "train_config.json").write_text(json.dumps(dataclasses.asdict(cfg), indent=2))
+        steps_per_epoch = math.ceil(len(self.train) / cfg.batch_size)
+        total = steps_per_epoch * cfg.epochs
+        opt = torch.optim.AdamW(self.model.parameters(), lr=cfg.lr, weight_decay=cfg.weight_decay)
+        sched = torch.optim.lr_scheduler.LambdaLR(
+            opt, lambda s: min(1.0, (s + 1) / cfg.warmup_steps) * 0.5 * (1 + math.cos(math.pi * min(s / total, 1.0))))
+        state_path = self.out / "checkpoint" / "training_state.pt"
+        step, start_epoch = 0, 0
+        if self.resume and state_path.is_file():
+            state = torch.load(state_path, weights_only=False)
+            opt.load_state_dict(state["optimizer"])
+            sched.load_state_dict(state["scheduler"])
+            step, start_epoch = state["step"], state["epoch"]
+        from tqdm import tqdm
+
+        history = []
+        t_start = time.time()
+        self.model.train()
+        stopped_early = False
+        for epoch in range(start_epoch, cfg.epochs):
+            order = list(range(len(self.train)))
+            random.Random(cfg.seed + epoch).shuffle(order)
+            bar = tqdm(range(0, len(order), cfg.batch_size), desc=f"epoch {epoch + 1}/{cfg.epochs}", unit="step")
+            for start in bar:
+                losses = self.model.loss(*self._loss_args(order[start:start + cfg.batch_size]))
+                opt.zero_grad(set_to_none=True)
+                losses["loss"].backward()
+                torch.nn.utils.clip_grad_norm_(self.model.parameters(), 1.0)
+                opt.step()
+                sched.step()
+                step += 1
+                if step % cfg.log_every == 0:
+                    bar.set_postfix(loss_a=f"{float(losses['loss_a']):.3f}",
+                                    loss_r=f"{float(losses.get('loss_r', torch.tensor(0.0))):.3f}")
+                if (time.time() - t_start) / 60 > cfg.time_budget_min:
+                    stopped_early = True
+                    break
+            metrics = self.validate()
+            metrics.update(epoch=epoch + 1, step=step, minutes=(time.time() - t_start) / 60)
+            history.append(metrics)
+            log.info("epoch %d: validation strict %.4f %s", epoch + 1, metrics["strict"], metrics["by_action"])
+            self._checkpoint(opt, sched, step, epoch + 1)
+            if stopped_early:
+                log.info("time budget of %.0f min reached", cfg.time_budget_min)
+                break
+        self.model.save_pretrained(str(self.out))
+        (self.out / "train_log.json").write_text(json.dumps(
+            {"history": history, "train_examples": len(self.train), "minutes": (time.time() - t_start) / 60}, indent=2))
+        return self.out
+
+    def _loss_args(self, idx: list[int]):
+        b, ga, go, tg, oc, fl = self.batch(idx)
+        return b, ga, go, tg, oc, fl, self.cfg.reply_weight
+
+    def _checkpoint(self, opt, sched, step: int, epoch: int) -> None:
+        ck = self.out / "checkpoint"
+        self.model.save_pretrained(str(ck))
+        torch.save({"optimizer": opt.state_dict(), "scheduler": sched.state_dict(), "step": step, "epoch": epoch},
+                   ck / "training_state.pt")
+
+
+def train_embedded(cfg: EmbeddedTrainConfig, resume: bool = False) -> Path:
+    """Train (or resume) and return the folder of the saved model."""
+    if cfg.family != "embedded":
+        raise ConfigError(f"train_embedded got family {cfg.family!r}")
+    return Trainer(cfg, resume).run()
