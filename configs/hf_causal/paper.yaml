@@ -6,7 +6,7 @@ family: hf_causal
 # A local copy of EleutherAI/gpt-neo-2.7B (config.json, weights, tokenizer files): nothing is downloaded.
 model: /models/gpt-neo-2.7B
 train_file: data/dialogues/train.jsonl
-eval_file: data/dialogues/val.jsonl
+eval_file: data/dialogues/validation.jsonl
 output_dir: runs/hf_causal/gpt-neo-2.7b
 reply_weight: 1.0          # λ in L = L_a + λ·L_r
 epochs: 3

@@ -160,7 +160,7 @@ class ConstrainedActionDecoder:
         self.mode, self.max_objects, self.score_batch = mode, max_objects, max(1, score_batch)
 
     def encode(self, text: str) -> list[int]:
-        return list(self.tokenizer(text, add_special_tokens=False)["input_ids"])
+        return list(self.tokenizer(text, add_special_tokens=False, verbose=False)["input_ids"])
 
     def grammar(self, objects: Sequence[str]) -> tuple[list[Action], list[list[int]], TokenTrie]:
         """Candidates, their token ids and their trie for the labels in view.

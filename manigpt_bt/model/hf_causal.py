@@ -12,6 +12,7 @@ prompt ids + ids of ``" reply\\n"``) are exactly those :mod:`manigpt_bt.model.tr
 
 from __future__ import annotations
 
+import dataclasses
 import json
 import logging
 import threading
@@ -113,7 +114,7 @@ def max_positions(model, tokenizer) -> int:
 
 
 def encode(tokenizer, text: str) -> list[int]:
-    return list(tokenizer(text, add_special_tokens=False)["input_ids"])
+    return list(tokenizer(text, add_special_tokens=False, verbose=False)["input_ids"])
 
 
 def fit_prompt(tokenizer, ctx: DialogueContext, budget: int, max_turns: int = 8, suffix: str = "") -> list[int]:
@@ -160,9 +161,13 @@ class HFCausalPolicy:
         self._lock = threading.Lock()  # one model, called from skill workers
 
     @classmethod
-    def from_dir(cls, model_dir: str | Path, config: HFPolicyConfig | None = None) -> HFCausalPolicy:
-        config = config or HFPolicyConfig()
+    def from_dir(cls, model_dir: str | Path, config: HFPolicyConfig | None = None,
+                 fallback_threshold: float | None = None) -> HFCausalPolicy:
+        """Load from a folder; ``fallback_threshold`` overrides ``config.confirm_below``."""
+        config = dataclasses.replace(config) if config else HFPolicyConfig()
         config.model_dir = str(model_dir)
+        if fallback_threshold is not None:
+            config.confirm_below = fallback_threshold
         config.check()
         model, tokenizer = load_causal_lm(model_dir, config.device)
         log.info("hf_causal policy from %s (%s, %d positions): %s", model_dir, type(model).__name__,
