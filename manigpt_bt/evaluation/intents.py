@@ -31,7 +31,13 @@ def predict(policy: Policy, case: EvalCase, clock: Callable[[], float] = time.pe
 
 def predict_all(policy: Policy, cases: list[EvalCase],
                 progress: Callable[[int, int], None] | None = None) -> list[Prediction]:
-    """Predictions for every case, in order; ``progress(done, total)`` after each."""
+    """Predictions for every case, in order; ``progress(done, total)`` after each.
+
+    A policy with a ``warm_up()`` method (loading weights lazily) is warmed up first, untimed.
+    """
+    warm_up = getattr(policy, "warm_up", None)
+    if callable(warm_up):
+        warm_up()
     out = []
     for i, case in enumerate(cases, start=1):
         out.append(predict(policy, case))
