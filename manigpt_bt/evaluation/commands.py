@@ -81,8 +81,9 @@ def add_commands(sub: argparse._SubParsersAction, bench: argparse._SubParsersAct
 
     q = ev.add_parser("intents", help="score the model or a baseline on an eval-format JSONL file")
     q.add_argument("file", help="eval-format JSONL file (see docs: eval-format.md)")
-    q.add_argument("--model", metavar="DIR", help="model folder (default: the shipped model)")
-    q.add_argument("--baseline", choices=["reclip", "ingress"], help="score a baseline instead of the model")
+    who = q.add_mutually_exclusive_group()
+    who.add_argument("--model", metavar="DIR", help="model folder (default: the shipped model)")
+    who.add_argument("--baseline", choices=["reclip", "ingress"], help="score a baseline instead of the model")
     q.add_argument("--out", metavar="PRED.jsonl", help="write predictions here, one JSON object per line")
     q.add_argument("--json", action="store_true", help="print the scores as JSON")
     q.set_defaults(func=_cmd_intents)
