@@ -15,7 +15,7 @@ from pathlib import Path
 
 from manigpt_bt.errors import ManiGptError, UsageError
 
-FORMATS = ("unicode", "ascii", "dot", "png")
+FORMATS = ("unicode", "ascii", "dot", "png", "keys")
 
 
 def add_commands(sub: argparse._SubParsersAction, bench: argparse._SubParsersAction) -> None:
@@ -32,7 +32,8 @@ def add_commands(sub: argparse._SubParsersAction, bench: argparse._SubParsersAct
     show = tree_sub.add_parser("show", help="draw a tree")
     show.add_argument("file", metavar="FILE", help="tree YAML file")
     show.add_argument("--format", choices=FORMATS, default="unicode",
-                      help="unicode/ascii text, graphviz dot source, or png (needs graphviz's 'dot')")
+                      help="unicode/ascii text, graphviz dot source, png (needs graphviz's 'dot'), "
+                           "or keys: every blackboard key with the nodes that write and read it")
     show.add_argument("--out", metavar="PATH", help="write here instead of stdout (png: default FILE.png)")
     show.set_defaults(func=cmd_show)
 
@@ -70,10 +71,13 @@ def cmd_validate(args: argparse.Namespace) -> int:
 def cmd_show(args: argparse.Namespace) -> int:
     import py_trees
 
-    from manigpt_bt.tree.loader import load_tree
+    from manigpt_bt.tree.loader import build_tree, parse_tree
     from manigpt_bt.tree.registry import default_registry
 
-    root = load_tree(args.file, default_registry())
+    spec = parse_tree(args.file, default_registry())
+    if args.format == "keys":
+        return _print_or_write(_keys_table(spec), args.out)
+    root = build_tree(spec)
     if args.format == "png":
         out = Path(args.out) if args.out else Path(args.file).with_suffix(".png")
         _render_png(py_trees.display.dot_tree(root).to_string(), out)
@@ -85,12 +89,26 @@ def cmd_show(args: argparse.Namespace) -> int:
         text = py_trees.display.ascii_tree(root)
     else:
         text = py_trees.display.unicode_tree(root)
-    if args.out:
-        Path(args.out).write_text(text, encoding="utf-8")
-        print(f"wrote {args.out}")
+    return _print_or_write(text, args.out)
+
+
+def _print_or_write(text: str, out: str | None) -> int:
+    if out:
+        Path(out).write_text(text, encoding="utf-8")
+        print(f"wrote {out}")
     else:
         print(text)
     return 0
+
+
+def _keys_table(spec) -> str:
+    lines = []
+    for key, users in sorted(spec.blackboard().items()):
+        provided = " (provided)" if key in spec.provided else ""
+        lines.append(f"{key}{provided}")
+        lines.append(f"    written by: {', '.join(sorted(set(users['writers']))) or '-'}")
+        lines.append(f"    read by:    {', '.join(sorted(set(users['readers']))) or '-'}")
+    return "\n".join(lines)
 
 
 def _render_png(dot_source: str, out: Path) -> None:
