@@ -493,6 +493,11 @@ class PyBulletBackend:
         with self._lock:
             return sorted(self._objects)
 
+    def segmentation_labels(self) -> dict[int, str]:
+        """The segmentation ids of the objects in the scene and their labels."""
+        with self._lock:
+            return dict(self._labels_by_id)
+
     def _require(self, label: str) -> int:
         try:
             return self._objects[label]
