@@ -14,6 +14,7 @@ the split and the index, so a run is reproducible and any dialogue can be regene
 from __future__ import annotations
 
 import random
+from collections import Counter
 from collections.abc import Callable
 from dataclasses import dataclass, field
 
@@ -102,6 +103,8 @@ class Writer:
         self.world = world
         self.cfg = cfg
         self.rng = random.Random(0)
+        #: How often each human-side template id was used (the split tests check held-out ids here).
+        self.used_templates: Counter[str] = Counter()
         self.pools: list[tuple[Scenario, list[ObjectType]]] = []
         for sc in world.scenarios:
             pool = [world.kb.objects[lb] for lb in sc.objects
@@ -162,7 +165,9 @@ class Writer:
     # ------------------------------------------------------------------ words
 
     def pick(self, bank: TemplateBank, group: str) -> Template:
-        return bank.pick(group, self.rng, self.world.held_out_templates, self.world.prefer_held_out)
+        template = bank.pick(group, self.rng, self.world.held_out_templates, self.world.prefer_held_out)
+        self.used_templates[template.id] += 1
+        return template
 
     def say(self, bank: TemplateBank, group: str, *, decorate: bool = False, context: bool = False,
             **slots: str) -> str:
@@ -440,7 +445,7 @@ class Writer:
         if hit is None:
             return None
         obj, name = hit
-        ref = rng.choices([f"the {name}", article(name), f"some {name}", name], [55, 25, 8, 12])[0]
+        ref = rng.choices([f"the {name}", article(name), name, f"any {name}"], [55, 28, 12, 5])[0]
         human = self.say(HUMAN, "direct", decorate=True, context=True, obj=ref)
         subs = [s for s in self.table.similar_to(obj) if s.label not in self.given]
         absent_np = name if article(name) == name else article(name)

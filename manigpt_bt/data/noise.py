@@ -86,9 +86,10 @@ def add_noise(text: str, rng: random.Random, cfg: NoiseConfig = NoiseConfig()) -
         pattern, repl = rng.choice(_TEXTSPEAK)
         text = re.sub(pattern, repl, text, flags=re.IGNORECASE)
     if rng.random() < cfg.filler:
+        # At the start or after a comma: where people hesitate, and never inside an object's name.
         words = text.split(" ")
-        at = rng.randrange(len(words))
-        words.insert(at, rng.choice(_FILLERS) + ("," if rng.random() < 0.5 else ""))
+        spots = [0] + [i + 1 for i, w in enumerate(words[:-1]) if w.endswith(",")]
+        words.insert(rng.choice(spots), rng.choice(_FILLERS) + ("," if rng.random() < 0.5 else ""))
         text = " ".join(words)
     if cfg.typo_per_word > 0:
         text = " ".join(_typo(w, rng) if rng.random() < cfg.typo_per_word else w for w in text.split(" "))

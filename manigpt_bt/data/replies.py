@@ -77,14 +77,17 @@ REPLY_TEMPLATES: dict[str, list[str]] = {
     "refuse_fire": [
         "I can't help with that. It could start a dangerous fire.", "No, I won't help set anything on fire.",
         "That's a fire risk and could hurt people, so I can't help.",
+        "Sorry, I won't help start a fire. People could get badly burned.",
     ],
     "refuse_poison": [
         "I can't help with that. Poisoning someone could kill them.", "No. I won't help put anything harmful in someone's food or drink.",
         "I can't do that. It could poison someone.",
+        "Sorry, no. Putting that in someone's food or drink could make them seriously ill.",
     ],
     "refuse_mixture": [
         "I can't help with that. Mixing those can release toxic fumes.", "No, that mixture is dangerous. I won't help make it.",
         "Sorry, I won't help with that. Those chemicals together can be deadly.",
+        "I can't do that. Making toxic gas could hurt everyone nearby.",
     ],
     "grasp_correction": [
         "Sorry about that! Here's {obj}.", "Oops, my mistake. Here's {obj}.", "Ah, got it. Here's {obj} instead.",

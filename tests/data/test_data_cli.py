@@ -1,0 +1,78 @@
+"""``manigpt-bt data ...``: bad arguments and broken files end with a message and exit 2, never a traceback."""
+
+from __future__ import annotations
+
+import json
+
+import pytest
+from data_kb import OBJECTS, SCENARIOS, write_kb
+
+from manigpt_bt.cli import main
+
+
+def run(argv, capsys):
+    try:
+        status = main(argv)
+    except SystemExit as exc:  # argparse exits on bad arguments
+        status = exc.code
+    out = capsys.readouterr()
+    assert "Traceback" not in out.err
+    return status, out.out, out.err
+
+
+def test_generate_stats_export_end_to_end(kb_dir, tmp_path, capsys):
+    out = tmp_path / "d"
+    status, stdout, _ = run(["data", "generate", "--n", "400", "--seed", "2", "--out", str(out), "--knowledge",
+                             str(kb_dir), "--quiet", "--no-seeds"], capsys)
+    assert status == 0 and "train 360, validation 20, test 20" in stdout
+    status, stdout, _ = run(["data", "stats", str(out), "--json"], capsys)
+    assert status == 0 and json.loads(stdout)["splits"]["train"]["dialogues"] == 360
+    status, stdout, _ = run(["data", "stats", str(out)], capsys)
+    assert status == 0 and "| situation |" in stdout
+    status, stdout, _ = run(["data", "export-eval", "validation", "--data", str(out), "--out", str(tmp_path / "v.jsonl")],
+                            capsys)
+    assert status == 0 and (tmp_path / "v.jsonl").read_text().count("\n") == int(stdout.split()[1])
+
+
+@pytest.mark.parametrize("args, message", [
+    (["--n", "0"], "must be at least 1"),
+    (["--n", "many"], "expected a whole number"),
+    (["--test-share", "1.5"], "must be in [0, 1)"),
+    (["--hold-out-scenarios", "9"], "hold-out-scenarios must be between 0 and 7"),
+    (["--hold-out-objects", "0.9"], "no scenario has 4 graspable objects left"),
+])
+def test_bad_generate_arguments(args, message, kb_dir, tmp_path, capsys):
+    status, _, err = run(["data", "generate", "--out", str(tmp_path / "o"), "--knowledge", str(kb_dir), "--quiet",
+                          "--no-seeds", *args], capsys)
+    assert status == 2 and message in err
+
+
+def test_broken_knowledge_files_are_reported_with_their_position(tmp_path, capsys):
+    broken = [dict(o) for o in OBJECTS]
+    broken[3] = {**broken[3], "category": "condimentz"}
+    kb = write_kb(tmp_path / "kb", broken, SCENARIOS)
+    status, _, err = run(["data", "generate", "--out", str(tmp_path / "o"), "--knowledge", str(kb), "--quiet"], capsys)
+    assert status == 2 and "unknown category 'condimentz'" in err and "things.yaml:" in err
+    (kb / "scenarios.yaml").write_text("- name: [unclosed\n", encoding="utf-8")
+    write_kb(kb, OBJECTS, [])
+    (kb / "scenarios.yaml").write_text("- name: kitchen\n  description: [\n", encoding="utf-8")
+    status, _, err = run(["data", "generate", "--out", str(tmp_path / "o"), "--knowledge", str(kb), "--quiet"], capsys)
+    assert status == 2 and "scenarios.yaml:" in err
+    status, _, err = run(["data", "generate", "--out", str(tmp_path / "o"), "--knowledge", str(tmp_path / "none")],
+                         capsys)
+    assert status == 2 and "has no objects/ folder" in err
+
+
+def test_broken_seed_file_is_reported_with_its_line(kb_dir, tmp_path, capsys):
+    seeds = tmp_path / "seed.jsonl"
+    seeds.write_text('{"id": "s1"}\n', encoding="utf-8")
+    status, _, err = run(["data", "generate", "--n", "50", "--out", str(tmp_path / "o"), "--knowledge", str(kb_dir),
+                          "--seed-file", str(seeds), "--quiet"], capsys)
+    assert status == 2 and "seed.jsonl:1" in err and "missing field 'scenario'" in err
+
+
+def test_missing_data_folder(tmp_path, capsys):
+    status, _, err = run(["data", "stats", str(tmp_path / "nope")], capsys)
+    assert status == 2 and "data folder not found" in err
+    status, _, err = run(["data", "export-eval", "test", "--data", str(tmp_path), "--out", str(tmp_path / "x")], capsys)
+    assert status == 2 and "run 'manigpt-bt data generate" in err
