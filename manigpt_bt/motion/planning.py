@@ -1,0 +1,143 @@
+"""Joint-space motion planning with OMPL's RRTConnect, then path simplification.
+
+The OMPL objects are built inside :func:`plan_joint_path` and only plain numpy arrays leave
+it: OMPL's nanobind bindings warn about leaked instances when its objects outlive a call.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from dataclasses import dataclass
+
+import numpy as np
+
+from manigpt_bt.errors import PlanningError
+
+
+@dataclass(frozen=True)
+class PlannerOptions:
+    """Budgets and resolutions of :class:`JointPlanner`; angles rad, times s."""
+
+    time_limit_s: float = 1.0
+    range_rad: float = 1.5  # RRTConnect's longest tree edge (joint-space L2 norm)
+    validity_resolution_rad: float = 0.03  # edge checks every this much joint motion (L2); obstacles are padded to match
+    simplify_time_s: float = 0.02  # budget of OMPL's shortcutting after a solution is found
+    attempts: int = 3  # fresh RRTConnect runs, each with time_limit_s / attempts, before giving up
+
+
+def plan_joint_path(start: np.ndarray, goal: np.ndarray, is_valid: Callable[[np.ndarray], bool],
+                    lower_rad: np.ndarray, upper_rad: np.ndarray, options: PlannerOptions | None = None,
+                    seed: int | None = None) -> list[np.ndarray]:
+    """A collision-free joint path from ``start`` to ``goal`` (rad), simplified; raises :class:`PlanningError`.
+
+    ``is_valid(q) -> bool`` is called on numpy arrays. The path is a list of waypoints; the
+    straight segments between them are valid at ``validity_resolution_rad``.
+    """
+    from ompl import base as ob
+    from ompl import geometric as og
+    from ompl import util as ou
+
+    opts = options or PlannerOptions()
+    start = np.asarray(start, dtype=float)
+    goal = np.asarray(goal, dtype=float)
+    dof = len(start)
+    if seed is not None:
+        ou.RNG.setSeed(int(seed) + 1)  # OMPL rejects seed 0
+    ou.setLogLevel(ou.LOG_ERROR)
+    if _segment_valid(start, goal, is_valid, opts.validity_resolution_rad):
+        return [start.copy(), goal.copy()]  # the straight line is free: no search needed
+
+    space = ob.RealVectorStateSpace(dof)
+    bounds = ob.RealVectorBounds(dof)
+    for i in range(dof):
+        bounds.setLow(i, float(lower_rad[i]))
+        bounds.setHigh(i, float(upper_rad[i]))
+    space.setBounds(bounds)
+    setup = og.SimpleSetup(space)
+    buffer = np.empty(dof)
+
+    def valid(state) -> bool:
+        buffer[:] = state[0:dof]
+        return bool(is_valid(buffer))
+
+    setup.setStateValidityChecker(valid)
+    si = setup.getSpaceInformation()
+    si.setStateValidityCheckingResolution(opts.validity_resolution_rad / space.getMaximumExtent())
+    planner = og.RRTConnect(si)
+    planner.setRange(opts.range_rad)
+    setup.setPlanner(planner)
+    s = space.allocState()
+    g = space.allocState()
+    s[0:dof] = start.tolist()
+    g[0:dof] = goal.tolist()
+    setup.setStartAndGoalStates(s, g)
+    for _ in range(max(1, opts.attempts)):
+        setup.clear()
+        setup.solve(opts.time_limit_s / max(1, opts.attempts))
+        if setup.haveExactSolutionPath():  # an approximate solution stops short of the goal
+            setup.simplifySolution(opts.simplify_time_s)
+            path = setup.getSolutionPath()
+            return [np.array(path.getState(i)[0:dof]) for i in range(path.getStateCount())]
+    raise PlanningError(f"RRTConnect found no collision-free path in {opts.time_limit_s:.2f} s "
+                        f"({opts.attempts} attempts)", reason="I could not find a safe path")
+
+
+def _segment_valid(a: np.ndarray, b: np.ndarray, is_valid: Callable[[np.ndarray], bool], resolution: float) -> bool:
+    n = max(1, int(np.ceil(np.linalg.norm(b - a) / resolution)))
+    # Check the midpoint-first order OMPL uses: a blocked line usually fails in its middle.
+    order = _bisection_order(n)
+    return all(is_valid(a + (b - a) * (k / n)) for k in order)
+
+
+def _bisection_order(n: int) -> list[int]:
+    out, seen = [], set()
+    queue = [(0, n)]
+    while queue:
+        lo, hi = queue.pop(0)
+        if hi - lo < 1:
+            continue
+        mid = (lo + hi) // 2
+        for k in (mid,):
+            if k not in seen:
+                seen.add(k)
+                out.append(k)
+        if hi - lo > 1:
+            queue.append((lo, mid))
+            queue.append((mid, hi))
+    for k in range(n + 1):
+        if k not in seen:
+            out.append(k)
+    return out
+
+
+def path_length_rad(path: list[np.ndarray]) -> float:
+    """Sum of the joint-space (L2) lengths of the path's segments (rad)."""
+    return float(sum(np.linalg.norm(b - a) for a, b in zip(path[:-1], path[1:], strict=False)))
+
+
+class JointPlanner:
+    """Plans between joint configurations in a :class:`~manigpt_bt.motion.collision.CollisionWorld`."""
+
+    def __init__(self, world, options: PlannerOptions | None = None):
+        self.world = world
+        self.options = options or PlannerOptions()
+
+    def plan(self, q_start: np.ndarray, q_goal: np.ndarray, seed: int | None = None) -> list[np.ndarray]:
+        """A simplified collision-free path (list of waypoints, rad); raises :class:`PlanningError` saying why not."""
+        arm = self.world.arm
+        for what, q in (("start", q_start), ("goal", q_goal)):
+            q = np.asarray(q, dtype=float)
+            if q.shape != (arm.dof,):
+                raise PlanningError(f"the {what} configuration has shape {q.shape}; expected ({arm.dof},)")
+            if not arm.within_limits(q, tol_rad=1e-6):
+                bad = [i + 1 for i in range(arm.dof)
+                       if not arm.limits.lower_rad[i] - 1e-6 <= q[i] <= arm.limits.upper_rad[i] + 1e-6]
+                raise PlanningError(f"the {what} configuration is outside the limits of joints {bad}",
+                                    reason="that pose is outside my joint limits")
+            if not self.world.is_valid(np.clip(q, arm.limits.lower_rad, arm.limits.upper_rad)):
+                hit = self.world.describe(q)
+                raise PlanningError(f"the {what} configuration collides with {hit}",
+                                    reason=f"the arm would hit {hit}")
+        lo, hi = arm.limits.lower_rad, arm.limits.upper_rad
+        return plan_joint_path(np.clip(q_start, lo, hi), np.clip(q_goal, lo, hi), self.world.is_valid,
+                               lo, hi, self.options, seed=seed)
