@@ -201,7 +201,8 @@ class _Parser:
         if not isinstance(behaviour_id, str):
             raise TreeError(f"behaviour: expected a registered behaviour id, got {behaviour_id!r}", where=where)
         spec = self.registry.get(behaviour_id, where=where)
-        given = data.get("params") or PosDict()
+        given = data.get("params")
+        given = PosDict() if given is None else given
         if not isinstance(given, dict):
             raise TreeError(f"params of {behaviour_id!r}: expected a mapping, got {given!r}", where=data.where("params"))
         names = [p.name for p in spec.params]
@@ -223,7 +224,8 @@ class _Parser:
                     raise TreeError(f"behaviour {behaviour_id!r} needs parameter {param.describe()}", where=where)
                 params[param.name] = param.default
         keys = dict(spec.reads) | dict(spec.writes) | {"reason": REASON_KEY}
-        ports = data.get("ports") or {}
+        ports = data.get("ports")
+        ports = {} if ports is None else ports
         if not isinstance(ports, dict):
             raise TreeError(f"ports of {behaviour_id!r}: expected a mapping of port: key", where=data.where("ports"))
         for port, key in ports.items():
@@ -333,7 +335,8 @@ class _Parser:
         target = data["include"]
         if not isinstance(target, str) or not target.endswith((".yaml", ".yml")):
             raise TreeError(f"include: expected a .yaml file relative to this one, got {target!r}", where=where)
-        remap = data.get("remap") or {}
+        remap = data.get("remap")
+        remap = {} if remap is None else remap
         if not isinstance(remap, dict):
             raise TreeError("remap: expected a mapping of key: key, e.g. {/decision/target: /grasp/target}",
                             where=data.where("remap"))

@@ -72,15 +72,14 @@ class Condition:
         return f"{target} {self.op} {self.operand!r}"
 
 
-class _ConditionReader:
-    """Mixin: a READ blackboard client on the condition's key."""
+class _ConditionReader(py_trees.behaviour.Behaviour):
+    """Base of the condition nodes: a READ blackboard client on the condition's key."""
 
     condition: Condition
 
     def _attach_condition(self, condition: Condition) -> None:
         self.condition = condition
-        self._bb = typing.cast(py_trees.behaviour.Behaviour, self).attach_blackboard_client(
-            name=f"{typing.cast(py_trees.behaviour.Behaviour, self).name}.condition")
+        self._bb = self.attach_blackboard_client(name=f"{self.name}.condition")
         self._bb.register_key(key=condition.key, access=Access.READ)
 
     def _check(self) -> bool:
@@ -91,7 +90,7 @@ class _ConditionReader:
         return self.condition.holds(raw)
 
 
-class ConditionLeaf(_ConditionReader, py_trees.behaviour.Behaviour):
+class ConditionLeaf(_ConditionReader):
     """A leaf that succeeds when its blackboard condition holds and fails otherwise."""
 
     def __init__(self, name: str, condition: Condition):

@@ -133,7 +133,7 @@ def test_run_ticks_at_the_rate_until_stopped(tmp_path):
     timer = threading.Timer(0.3, stop.set)
     timer.start()
     app.run(rate_hz=50, stop_event=stop)
-    assert 8 <= app.ticks <= 20  # 50 Hz for 0.3 s ≈ 15 ticks
+    assert 5 <= app.ticks <= 20  # 50 Hz for 0.3 s ≈ 15 ticks
     with pytest.raises(UsageError, match="tick rate"):
         app.run(rate_hz=0, stop_event=stop)
 

@@ -96,6 +96,10 @@ def test_broken_tree(text, message, where):
     ("condition: {key: /reply/text, contains: hi}", "unknown key 'contains' in a condition", "3:33"),
     # two kinds in one node
     ("behaviour: say\nsequence: []", "node has more than one kind ('behaviour', 'sequence')", "4:3"),
+    # params that are not a mapping
+    ("behaviour: say\nparams: [prefix]", "params of 'say': expected a mapping", "4:3"),
+    # a port the behaviour does not have
+    ("behaviour: say\nports: {txt: /reply/offer}", "behaviour 'say' has no port 'txt'; did you mean 'text'?", "4:11"),
     # an empty composite
     ("memory: true\nselector: []", "selector: expected a non-empty list of child nodes", "4:3"),
 ])
