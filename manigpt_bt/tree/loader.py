@@ -25,6 +25,7 @@ from pathlib import Path
 from typing import Any
 
 import py_trees
+import yaml
 from py_trees.common import OneShotPolicy, ParallelPolicy
 
 from manigpt_bt.config import PosDict, PosList, did_you_mean, load_yaml, load_yaml_text
@@ -77,11 +78,21 @@ def _check_key(value: Any, what: str, where: str | None) -> str:
     return value
 
 
-def _as_tree_error(exc: ConfigError) -> TreeError:
-    message = str(exc)
-    if exc.where and message.endswith(f" at {exc.where}"):
-        message = message[: -len(f" at {exc.where}")]
-    return TreeError(message, where=exc.where)
+def _read_yaml(file: str, text: str | None = None) -> Any:
+    """YAML of a tree file (or ``text``), every failure a TreeError with a position."""
+    try:
+        return load_yaml(file) if text is None else load_yaml_text(text, file)
+    except ConfigError as exc:
+        message = str(exc)
+        if exc.where and message.endswith(f" at {exc.where}"):
+            message = message[: -len(f" at {exc.where}")]
+        raise TreeError(message, where=exc.where) from None
+    except yaml.YAMLError as exc:
+        # Reader errors (control characters, bad encoding) are not "marked" errors: the
+        # shared loader lets them through, so they are caught here.
+        position = getattr(exc, "position", None)
+        where = f"{file}:char {position}" if position is not None else file
+        raise TreeError(f"YAML error: {getattr(exc, 'reason', exc)}", where=where) from None
 
 
 class _Parser:
@@ -100,12 +111,7 @@ class _Parser:
             raise TreeError(f"include cycle: {chain}", where=where)
         if not path.is_file():
             raise TreeError(f"subtree file not found: {path}", where=where)
-        try:
-            data = load_yaml(path)
-        except TreeError:
-            raise
-        except ConfigError as exc:
-            raise _as_tree_error(exc) from None
+        data = _read_yaml(str(path))
         self.files.append(str(path))
         self.stack.append(resolved)
         try:
@@ -376,12 +382,7 @@ def parse_tree(path: str | Path, registry: Registry | None = None) -> TreeSpec:
     registry = registry if registry is not None else default_registry()
     if not path.is_file():
         raise TreeError(f"tree file not found: {path}")
-    try:
-        data = load_yaml(path)
-    except TreeError:
-        raise
-    except ConfigError as exc:
-        raise _as_tree_error(exc) from None
+    data = _read_yaml(str(path))
     parser = _Parser(registry)
     parser.files.append(str(path))
     parser.stack.append(path.resolve())
@@ -392,10 +393,7 @@ def parse_tree(path: str | Path, registry: Registry | None = None) -> TreeSpec:
 
 def parse_tree_text(text: str, registry: Registry, file: str = "<string>", base: str | Path = ".") -> TreeSpec:
     """Parse a tree from YAML text (tests, the daemon's upload); includes resolve against ``base``."""
-    try:
-        data = load_yaml_text(text, file)
-    except ConfigError as exc:
-        raise _as_tree_error(exc) from None
+    data = _read_yaml(file, text)
     parser = _Parser(registry)
     root, provided = parser.parse_document_body(data, file, Path(base) / file)
     _check_blackboard(root, provided)
