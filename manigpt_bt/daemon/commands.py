@@ -98,39 +98,49 @@ def cmd_daemon(args: argparse.Namespace) -> int:
 
 
 def _build_runtime(args: argparse.Namespace):
-    """The services and the tree runtime; the callables that release them on shutdown."""
+    """The services and the tree runtime; the callables that release them on shutdown, in order."""
     try:
-        from manigpt_bt.runtime.app import Application, build_services
+        from manigpt_bt.runtime.app import Application, build_services, close_services
     except ImportError as exc:
         raise DaemonError(f"the tree runtime (manigpt_bt.runtime.app) is not available: {exc}") from None
+    from manigpt_bt.daemon.conversation import DaemonInbox
+
     if args.backend == "sim":
         services = build_services(backend="sim", scene=args.scene, seed=args.seed, model_dir=args.model,
                                   robot_path=str(args.robot) if args.robot else None)
     else:
-        from manigpt_bt.robot.kortex_backend import KortexConfig, connect_kortex
-
-        kortex = KortexConfig.from_args(args.kortex_address, args.kortex_credentials, args.camera)
-        backend = connect_kortex(kortex, robot_path=args.robot)
-        try:
-            services = build_services(backend=backend, scene=args.scene, seed=args.seed, model_dir=args.model,
-                                      robot_path=str(args.robot) if args.robot else None)
-        except BaseException:
-            backend.close()
-            raise
-    closers = []
-    backend = getattr(services, "backend", None)
-    if backend is not None and hasattr(backend, "close"):
-        closers.append(backend.close)
-    executor = getattr(services, "executor", None)
-    if executor is not None:
-        closers.append(lambda: executor.shutdown(wait=False, cancel_futures=True))
+        services = _kortex_services(args)
+    # Before the tree is built: its wait_for_utterance takes the inbox in setup().
+    services.inbox = DaemonInbox()
     try:
         app = Application(services, args.tree)
     except BaseException:
-        for close in closers:
-            close()
+        close_services(services)
         raise
-    return services, app, closers
+    return services, app, [app.close, lambda: close_services(services)]
+
+
+def _kortex_services(args: argparse.Namespace):
+    """Services around a real Gen3: the shipped model, the arm through kortex_api, the motion facade."""
+    from manigpt_bt.model import load_policy
+    from manigpt_bt.robot.config import load_robot_config
+    from manigpt_bt.robot.kortex_backend import KortexBackend, KortexConfig
+    from manigpt_bt.runtime.services import Services
+
+    robot = load_robot_config(args.robot)
+    kortex = KortexConfig.from_args(args.kortex_address, args.kortex_credentials, args.camera)
+    policy = load_policy(args.model)  # before connecting: a missing model fails without touching the arm
+    backend = KortexBackend(robot, kortex).__enter__()
+    try:
+        from manigpt_bt.motion.facade import Motion
+
+        services = Services(backend=backend, policy=policy, robot=robot, motion=Motion(robot, backend),
+                            scene=args.scene)
+    except BaseException:
+        backend.close()
+        raise
+    services.settings.update({"backend": "kortex", "scene": args.scene})
+    return services
 
 
 def _exit_without_waiting_for_workers(status: int) -> None:

@@ -17,7 +17,9 @@ from manigpt_bt.actions import Action
 from manigpt_bt.daemon.events import EventHub
 from manigpt_bt.daemon.logs import log_event
 from manigpt_bt.daemon.store import EXPIRED, TurnRecord, TurnStore
+from manigpt_bt.dialogue import Turn
 from manigpt_bt.errors import DaemonError, DataError
+from manigpt_bt.runtime.services import Inbox
 
 log = logging.getLogger("manigpt_bt.daemon.conversation")
 
@@ -48,6 +50,32 @@ def split_action(action: Any, objects: Any) -> tuple[str | None, tuple[str, ...]
     return text, tuple(str(o) for o in (objects or ()))
 
 
+#: What the robot says when the person stops it in the middle of a turn.
+STOPPED_REPLY = "I stopped, as you asked."
+STOPPED_OUTCOME = "stopped by the person"
+
+
+class DaemonInbox(Inbox):
+    """The runtime's inbox, remembering which turn the tree took last (the one in flight).
+
+    The tree drops a turn it is halted in without replying; knowing which turn that was lets
+    the daemon close it ("stopped by the person") instead of leaving it pending forever.
+    """
+
+    def __init__(self) -> None:
+        super().__init__()
+        self.taken: Any = None
+        self.on_taken: Any = None  # called with the turn id on the tick thread
+
+    def get_nowait(self) -> tuple[Any, str] | None:
+        item = super().get_nowait()
+        if item is not None:
+            self.taken = item[0]
+            if self.on_taken is not None:
+                self.on_taken(item[0])
+        return item
+
+
 class Conversation:
     """The daemon's side of the dialogue: accept, queue, record, resume."""
 
@@ -55,6 +83,8 @@ class Conversation:
         self.store = store
         self.inbox = inbox
         self.hub = hub
+        if isinstance(inbox, DaemonInbox):
+            inbox.on_taken = self._on_taken
         self.max_pending = max_pending
         self._lock = threading.Lock()
         self._pending = 0
@@ -117,7 +147,42 @@ class Conversation:
         with self._lock:
             return self._pending
 
+    def in_flight(self) -> int | None:
+        """The turn the tree is working on, if the inbox can tell and it is not answered yet."""
+        turn_id = getattr(self.inbox, "taken", None)
+        if not isinstance(turn_id, int):
+            return None
+        record = self.store.get(turn_id)
+        return turn_id if record is not None and record.status == "pending" else None
+
+    def close_stopped(self, turn_id: int, app: Any, action: str | None) -> bool:
+        """Close a turn the person halted; put it in the tree's history so the model knows.
+
+        False when the turn had been answered meanwhile (the halt came after the reply).
+        """
+        name, objects = split_action(action, ())
+        action_text = f"{name}({', '.join(objects)})" if name else "respond()"
+        if not self.store.finish_turn(turn_id, action=action_text, action_name=name or "respond", objects=objects,
+                                      response=STOPPED_REPLY, outcome=STOPPED_OUTCOME):
+            return False
+        with self._lock:
+            self._pending = max(0, self._pending - 1)
+        record = self.store.get(turn_id)
+        try:
+            app.restore_history([*app.history, Turn(record.text, action_text, STOPPED_REPLY, STOPPED_OUTCOME)])
+        except Exception:  # the turn is recorded either way; the model just will not see it
+            log.error("could not add the stopped turn to the tree's history", exc_info=True)
+        self.hub.publish("reply", {"turn_id": turn_id, "status": "done", "action": name or "respond",
+                                   "objects": list(objects), "confidence": None, "response": STOPPED_REPLY,
+                                   "outcome": STOPPED_OUTCOME})
+        log_event(log, logging.WARNING, "turn_stopped", "turn stopped by the person", turn_id=turn_id,
+                  action=action_text)
+        return True
+
     # -- the tree's side ------------------------------------------------------------------
+    def _on_taken(self, turn_id: Any) -> None:
+        self.hub.publish("turn", {"turn_id": turn_id, "status": "started"})
+
     def on_event(self, event: dict) -> None:
         """Outbox listener: record replies, pass every event on to the event streams."""
         kind = event.get("type", "event")

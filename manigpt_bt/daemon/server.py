@@ -178,16 +178,28 @@ class Daemon:
         return self.tick_loop.request_reload(self.config.tree_path)
 
     def stop_motion(self, source: str = "") -> dict:
-        """Halt the arm now (``POST /v1/stop``). The arm holds; the tree reports the turn as stopped."""
+        """Halt the arm now (``POST /v1/stop``); it holds where it is.
+
+        The tree drops the turn it was in without a reply, so the daemon closes that turn as
+        stopped by the person: it must not stay pending and be run again after a restart.
+        """
         log_event(log, logging.WARNING, "stop", "stop requested: halting motion", source=source)
+        turn_id = self.conversation.in_flight() if self.conversation else None
+        try:
+            action = self.app.snapshot().get("action")  # fresh: the cached one may predate the decision
+        except Exception:
+            action = None
         error = None
         try:
             self.app.halt()
         except Exception as exc:  # report, do not raise: the caller must learn the halt failed
             error = f"{type(exc).__name__}: {exc}"
             log.error("halt failed", exc_info=True, extra={"fields": {"event": "halt_failed"}})
-        self.hub.publish("stop", {"source": source, "ok": error is None, "error": error})
-        return {"stopped": error is None, "error": error}
+        stopped_turn = None
+        if error is None and turn_id is not None and self.conversation.close_stopped(turn_id, self.app, action):
+            stopped_turn = turn_id
+        self.hub.publish("stop", {"source": source, "ok": error is None, "error": error, "turn_id": stopped_turn})
+        return {"stopped": error is None, "error": error, "turn_id": stopped_turn}
 
     def status(self) -> dict:
         """``GET /v1/status``: the last tree snapshot plus the daemon's own figures."""

@@ -14,6 +14,7 @@ from doubles import FakeApplication
 
 from manigpt_bt.daemon.client import ApiClient
 from manigpt_bt.daemon.config import ApiLimits, DaemonConfig, ListenAddress
+from manigpt_bt.daemon.conversation import DaemonInbox
 from manigpt_bt.daemon.server import Daemon
 from manigpt_bt.runtime.services import Services
 
@@ -26,7 +27,7 @@ def make_daemon(tmp_path):
     started = []
 
     def make(turn_s: float = 0.0, state_dir: Path | None = None, limits: ApiLimits | None = None, **overrides):
-        services = Services(executor=None)
+        services = Services(executor=None, inbox=DaemonInbox())
         app = FakeApplication(services, tmp_path / "tree.yaml", turn_s=turn_s)
         settings = dict(listen=ListenAddress("127.0.0.1", 0), tree_path=tmp_path / "tree.yaml", rate_hz=100.0)
         config = DaemonConfig(state_dir=state_dir or tmp_path / "state",

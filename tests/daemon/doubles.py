@@ -49,7 +49,7 @@ class FakeApplication:
         self.tree_path = Path(tree_path)
         self.turn_s = turn_s
         self.policy = policy or FakeKeywordPolicy()
-        self.history: list[Turn] = []
+        self._history: list[Turn] = []
         self.heard: list[tuple[object, str]] = []  # (turn_id, text) in the order the tree took them
         self.halts = 0
         self.reloads: list[Path] = []
@@ -57,6 +57,10 @@ class FakeApplication:
         self._current: tuple[object, str, Action, float, float] | None = None
         self._lock = threading.Lock()
         self.tick_error: Exception | None = None
+
+    @property
+    def history(self) -> list[Turn]:
+        return list(self._history)
 
     @property
     def moving(self) -> bool:
@@ -84,18 +88,16 @@ class FakeApplication:
 
     def _emit(self, turn_id, text, action, confidence, outcome) -> None:
         response = self.policy.reply(action, outcome)
-        self.history.append(Turn(text, str(action), response, outcome))
+        self._history.append(Turn(text, str(action), response, outcome))
         self.services.outbox.emit({"type": "reply", "turn_id": turn_id, "action": action.name,
                                    "objects": list(action.objects), "confidence": confidence,
                                    "response": response, "outcome": outcome})
 
     def halt(self) -> None:
+        """Drop the turn in flight without a reply, as the real Application's halt does."""
         self.halts += 1
         with self._lock:
-            current, self._current = self._current, None
-        if current is not None:
-            turn_id, text, action, confidence, _ = current
-            self._emit(turn_id, text, action, confidence, "stopped by the person")
+            self._current = None
 
     def snapshot(self) -> dict:
         with self._lock:
@@ -114,4 +116,4 @@ class FakeApplication:
         self.tree_path = path
 
     def restore_history(self, turns) -> None:
-        self.history = list(turns)
+        self._history = list(turns)

@@ -14,6 +14,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 from doubles import FakeApplication  # noqa: E402
 
 from manigpt_bt.daemon.config import ApiLimits, DaemonConfig, ListenAddress  # noqa: E402
+from manigpt_bt.daemon.conversation import DaemonInbox  # noqa: E402
 from manigpt_bt.daemon.logs import configure_json_logging  # noqa: E402
 from manigpt_bt.daemon.server import Daemon  # noqa: E402
 from manigpt_bt.runtime.services import Services  # noqa: E402
@@ -27,7 +28,7 @@ def main() -> int:
     parser.add_argument("--token-file", type=Path, default=None)
     args = parser.parse_args()
     configure_json_logging("info")
-    services = Services(executor=None)
+    services = Services(executor=None, inbox=DaemonInbox())
     app = FakeApplication(services, args.tree, turn_s=args.turn_s)
     config = DaemonConfig(listen=ListenAddress("127.0.0.1", 0), state_dir=args.state_dir, tree_path=args.tree,
                           token_file=args.token_file, rate_hz=50.0,

@@ -203,10 +203,15 @@ def test_stop_halts_the_motion_in_flight(make_daemon):
     while not app.moving and time.monotonic() < deadline:
         time.sleep(0.01)
     assert app.moving
-    assert client.stop() == {"stopped": True, "error": None}
+    assert client.stop() == {"stopped": True, "error": None, "turn_id": turn_id}
     assert not app.moving and app.halts == 1
-    turn = client.wait_for_turn(turn_id, timeout_s=5)
-    assert turn["outcome"] == "stopped by the person"
+    # The tree dropped the turn; the daemon closed it, so it is never re-run after a restart.
+    turn = client.turn(turn_id)
+    assert turn["status"] == "done" and turn["outcome"] == "stopped by the person"
+    assert turn["action"] == "grasp" and turn["objects"] == ["knife"]
+    assert (app.history[-1].human, app.history[-1].outcome) == ("give me the knife handle first",
+                                                                "stopped by the person")
+    assert client.stop()["turn_id"] is None  # nothing in flight any more
 
 
 def test_an_utterance_is_data_not_a_command(make_daemon):

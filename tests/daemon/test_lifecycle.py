@@ -38,10 +38,9 @@ def test_sigterm_during_a_motion_halts_and_exits_0_within_2_s(daemon_process):
     assert rc == 0 and elapsed < 2.0, (rc, elapsed, stderr[-2000:])
     events = [line.get("event") for line in log_lines(stderr)]
     assert "stopping" in events and "stopped" in events
-    # The halt ended the turn, and the reply was written before the store closed.
-    from manigpt_bt.daemon.store import TurnStore
-    record = TurnStore(proc.state_dir).get(turn_id)
-    assert record.status == "done" and record.outcome == "stopped by the person"
+    # A shutdown is not the person saying stop: the turn stays pending, to run after a restart.
+    again = daemon_process(proc.state_dir, "--turn-s", "0")
+    assert again.client.wait_for_turn(turn_id, timeout_s=10)["action"] == "grasp"
 
 
 def test_acknowledged_turns_survive_sigkill_and_run_after_restart(daemon_process, tmp_path):
