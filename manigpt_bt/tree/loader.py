@@ -388,7 +388,7 @@ def parse_tree(path: str | Path, registry: Registry | None = None) -> TreeSpec:
     parser.stack.append(path.resolve())
     root, provided = parser.parse_document_body(data, str(path), path)
     _check_blackboard(root, provided)
-    return TreeSpec(str(path), root, provided, tuple(parser.files))
+    return TreeSpec(str(path), root, provided, tuple(dict.fromkeys(parser.files)))
 
 
 def parse_tree_text(text: str, registry: Registry, file: str = "<string>", base: str | Path = ".") -> TreeSpec:
@@ -397,7 +397,7 @@ def parse_tree_text(text: str, registry: Registry, file: str = "<string>", base:
     parser = _Parser(registry)
     root, provided = parser.parse_document_body(data, file, Path(base) / file)
     _check_blackboard(root, provided)
-    return TreeSpec(file, root, provided, (file, *parser.files))
+    return TreeSpec(file, root, provided, tuple(dict.fromkeys([file, *parser.files])))
 
 
 # -- building -------------------------------------------------------------------------------

@@ -91,7 +91,9 @@ root:
     - include: speak.yaml
       remap: {/reply/text: /y}
 """)
-    leaves = parse_tree(main, make_registry()).leaves()
+    spec = parse_tree(main, make_registry())
+    assert spec.files == (str(main), str(tmp_path / "speak.yaml"))  # each file once
+    leaves = spec.leaves()
     assert [leaf.keys["text"] for leaf in leaves] == ["/x", "/y"]
     assert leaves[0] is not leaves[1]
 
