@@ -1,0 +1,304 @@
+# Baby care and toys: nursery things, soft toys, games for children.
+- label: baby bottle
+  category: baby care
+  attributes: {colour: [clear, blue, pink], material: [plastic, glass, silicone], size: small}
+  needs: [the baby is hungry, it's time for the baby's feed, the baby is crying for milk, warm some milk for the little one, the night feed]
+  synonyms: [feeding bottle, bottle, baby's bottle]
+  graspable: true
+- label: pacifier
+  category: baby care
+  attributes: {colour: [blue, pink, clear, green], material: [silicone, plastic], size: small}
+  needs: [the baby won't stop crying, settle the baby to sleep, calm her down, the baby is fussy, soothe him in the pram]
+  synonyms: [dummy, soother, binky, paci]
+  hazards: [choking_risk]
+  graspable: true
+- label: teething ring
+  category: baby care
+  attributes: {colour: [blue, green, orange, pink], material: [silicone, rubber], size: small}
+  needs: [the baby is teething, her gums are sore, he keeps chewing everything, soothe the baby's new tooth]
+  synonyms: [teether, teething toy]
+  graspable: true
+- label: bib
+  category: baby care
+  attributes: {colour: [white, blue, pink, yellow], material: [cotton, silicone], size: small}
+  needs: [the baby is dribbling everywhere, keep his clothes clean at dinner, the baby spits up, feeding time is messy]
+  synonyms: [baby bib, dribble bib]
+  graspable: true
+- label: burp cloth
+  category: baby care
+  attributes: {colour: [white, grey, pink], material: [muslin, cotton], size: small}
+  needs: [the baby threw up on my shoulder, burp the baby, wipe up the spit-up, protect my top while feeding]
+  synonyms: [muslin, muslin cloth, muslin square]
+  graspable: true
+- label: diaper
+  category: baby care
+  attributes: {colour: [white], material: [cotton, plastic], size: small}
+  needs: [the baby needs changing, something smells like a dirty nappy, she's soaked through, change him before the nap]
+  synonyms: [nappy, nappies, diapers, pull-ups]
+  graspable: true
+- label: diaper cream
+  category: baby care
+  attributes: {colour: [white, blue, yellow], material: [plastic], size: small}
+  needs: [the baby has nappy rash, his bottom is red and sore, protect her skin at changing time, soothe the rash]
+  synonyms: [nappy cream, rash cream, sudocrem, barrier cream]
+  graspable: true
+- label: changing mat
+  category: baby care
+  attributes: {colour: [white, grey, multicoloured], material: [plastic, foam], size: large}
+  needs: [change the baby's nappy, somewhere clean to lay the baby, change him on the floor, a wipeable surface for the baby]
+  synonyms: [changing pad, baby changing mat]
+  graspable: true
+- label: baby wipes
+  category: baby care
+  attributes: {colour: [white, blue, green], material: [plastic, fabric], size: small}
+  needs: [clean the baby's bottom, wipe her messy face, he's covered in banana, clean up after the nappy change]
+  synonyms: [baby wipes pack, nappy wipes]
+  graspable: true
+- label: baby spoon
+  category: baby care
+  attributes: {colour: [blue, pink, green, orange], material: [silicone, plastic], size: small}
+  needs: [feed the baby her puree, spoon feed the toddler, start the baby on solids, give the baby some yogurt]
+  synonyms: [weaning spoon, soft tip spoon]
+  graspable: true
+- label: baby blanket
+  category: baby care
+  attributes: {colour: [white, pink, blue, yellow], material: [cotton, fleece, wool], size: medium}
+  needs: [keep the baby warm in the pram, swaddle the newborn, the baby feels cold, tuck her in for a nap]
+  synonyms: [swaddle, baby shawl, cot blanket]
+  graspable: true
+- label: baby carrier
+  category: baby care
+  attributes: {colour: [grey, black, blue], material: [fabric], size: medium}
+  needs: [carry the baby hands free, the baby only sleeps when held, take the baby on the walk, keep him close while I cook]
+  synonyms: [baby sling, ergobaby, papoose]
+  graspable: true
+- label: baby shampoo
+  category: baby care
+  attributes: {colour: [yellow, white, clear], material: [plastic], size: small}
+  needs: [bath time for the baby, wash the baby's hair, no tears shampoo, the baby has cradle cap]
+  synonyms: [baby bath wash, baby wash]
+  graspable: true
+- label: baby thermometer
+  category: baby care
+  attributes: {colour: [white, blue, yellow], material: [plastic], size: small}
+  needs: [the baby feels hot, check the baby's temperature, is the bath too hot for her, she's been grizzly all day]
+  synonyms: [bath thermometer, forehead thermometer]
+  graspable: true
+- label: breast pump
+  category: baby care
+  attributes: {colour: [white, clear], material: [plastic, silicone], size: medium}
+  needs: [express some milk, I'm going back to work and need to store milk, I feel engorged, build up a milk supply]
+  synonyms: [milk pump]
+  graspable: true
+- label: nursing pillow
+  category: baby care
+  attributes: {colour: [grey, white, multicoloured], material: [cotton, foam], size: large}
+  needs: [my arms ache from feeding, support the baby during feeds, prop the baby up, breastfeed comfortably]
+  synonyms: [feeding pillow, boppy]
+  graspable: true
+- label: baby rattle
+  category: toy
+  attributes: {colour: [multicoloured, yellow, red], material: [plastic, wood], size: small}
+  needs: [entertain the baby, distract her while I change her, the baby is bored, make the baby smile]
+  synonyms: [rattle, shaker]
+  graspable: true
+- label: stroller
+  category: baby care
+  attributes: {colour: [black, grey, navy], material: [aluminium, fabric], size: large}
+  needs: [take the baby for a walk, the toddler is tired of walking, get to the park with the baby, rock him to sleep outside]
+  synonyms: [pram, pushchair, buggy, baby stroller]
+  hazards: [heavy]
+  graspable: false
+- label: crib
+  category: furniture
+  attributes: {colour: [white, wood, grey], material: [wood], size: large}
+  needs: [put the baby down to sleep, the baby is asleep in my arms, a safe place for her nap, bedtime for the baby]
+  synonyms: [cot, baby bed, cradle]
+  graspable: false
+- label: high chair
+  category: furniture
+  attributes: {colour: [white, grey, wood], material: [plastic, wood], size: large}
+  needs: [feed the baby at the table, sit the toddler down for lunch, the baby is ready for dinner, keep him still while he eats]
+  synonyms: [highchair, feeding chair, booster seat]
+  graspable: false
+- label: teddy bear
+  category: toy
+  attributes: {colour: [brown, beige, white], material: [plush, fabric], size: medium}
+  needs: [she can't sleep without her bear, cheer up my little boy, something to cuddle, my daughter had a nightmare, a present for a new baby]
+  synonyms: [teddy, stuffed bear, bear, soft toy]
+  graspable: true
+- label: stuffed animal
+  category: toy
+  attributes: {colour: [multicoloured, pink, grey], material: [plush, fabric], size: medium}
+  needs: [something to cuddle at night, a comfort toy for the hospital visit, he wants his bunny, a soft toy for the baby]
+  synonyms: [plush toy, cuddly toy, plushie, stuffy]
+  graspable: true
+- label: toy car
+  category: toy
+  attributes: {colour: [red, blue, yellow], material: [metal, plastic], size: small}
+  needs: [my son wants to play, a toy to race on the floor, keep the toddler busy, he loves cars, something to play with in the waiting room]
+  synonyms: [matchbox car, hot wheels, little car, model car]
+  hazards: [choking_risk]
+  graspable: true
+- label: toy train
+  category: toy
+  attributes: {colour: [red, blue, green], material: [wood, plastic], size: small}
+  needs: [play trains with my son, build a railway on the rug, a toy for the toddler, he's obsessed with trains]
+  synonyms: [train set, wooden train, thomas the tank engine]
+  graspable: true
+- label: rubber duck
+  category: toy
+  attributes: {colour: [yellow], material: [rubber, vinyl], size: small}
+  needs: [make bath time fun, the toddler won't get in the bath, a toy for the bath, keep the baby happy while I wash her]
+  synonyms: [bath duck, rubber ducky, duckie]
+  graspable: true
+- label: building blocks
+  category: toy
+  attributes: {colour: [multicoloured], material: [wood, plastic], size: small}
+  needs: [build a tower, keep the toddler busy, learn colours and shapes, play on the floor with the baby]
+  synonyms: [blocks, wooden blocks, toy blocks, bricks]
+  hazards: [choking_risk]
+  graspable: true
+- label: lego
+  category: toy
+  attributes: {colour: [multicoloured], material: [plastic], size: small}
+  needs: [build a spaceship, a rainy day project, the kids want to build something, make a castle]
+  synonyms: [lego bricks, lego set, duplo]
+  hazards: [choking_risk]
+  graspable: true
+- label: doll
+  category: toy
+  attributes: {colour: [pink, multicoloured], material: [plastic, fabric], size: medium}
+  needs: [play house with my daughter, a toy for dress-up games, she wants to play mummies and babies, play tea party]
+  synonyms: [baby doll, barbie, dolly]
+  graspable: true
+- label: action figure
+  category: toy
+  attributes: {colour: [multicoloured], material: [plastic], size: small}
+  needs: [play superheroes, he wants to act out the film, a toy for his birthday, play battles on the carpet]
+  synonyms: [superhero figure, toy soldier, action man]
+  hazards: [choking_risk]
+  graspable: true
+- label: puzzle
+  category: toy
+  attributes: {colour: [multicoloured], material: [cardboard, wood], size: medium}
+  needs: [something to do on a rainy afternoon, keep grandad's mind sharp, a quiet activity for the kids, I'm bored]
+  synonyms: [jigsaw, jigsaw puzzle]
+  hazards: [choking_risk]
+  graspable: true
+- label: board game
+  category: game
+  attributes: {colour: [multicoloured], material: [cardboard], size: large}
+  needs: [family games night, something to play together, the kids are bored, play monopoly, a game for a rainy day]
+  synonyms: [monopoly, scrabble, cluedo, game]
+  graspable: true
+- label: playing cards
+  category: game
+  attributes: {colour: [red, blue, white], material: [card], size: small}
+  needs: [play a card game, a game of poker, play snap with the kids, pass the time on the train, do a magic trick]
+  synonyms: [deck of cards, pack of cards, cards]
+  graspable: true
+- label: dice
+  category: game
+  attributes: {colour: [white, red, multicoloured], material: [plastic, wood], size: small}
+  needs: [play the board game, it's my turn to roll, play yahtzee, decide who goes first]
+  synonyms: [die, a dice, pair of dice]
+  hazards: [choking_risk]
+  graspable: true
+- label: chess set
+  category: game
+  attributes: {colour: [black, white, wood], material: [wood, plastic], size: medium}
+  needs: [play a game of chess, teach my son chess, a thinking game, practise my openings]
+  synonyms: [chess, chess board, chessboard]
+  graspable: true
+- label: rubik's cube
+  category: toy
+  attributes: {colour: [multicoloured], material: [plastic], size: small}
+  needs: [something to fiddle with, a puzzle to solve, keep my hands busy, I'm bored on the bus]
+  synonyms: [puzzle cube, magic cube, speed cube]
+  graspable: true
+- label: fidget spinner
+  category: toy
+  attributes: {colour: [multicoloured, blue, black], material: [plastic, metal], size: small}
+  needs: [something to fidget with, I can't sit still, calm my nerves, keep my hands busy in class]
+  synonyms: [fidget toy, pop it, spinner]
+  graspable: true
+- label: yo-yo
+  category: toy
+  attributes: {colour: [red, blue, multicoloured], material: [plastic, wood], size: small}
+  needs: [practise some tricks, something fun to play with, an old school toy, keep the kids entertained]
+  synonyms: [yoyo]
+  graspable: true
+- label: kite
+  category: toy
+  attributes: {colour: [multicoloured, red], material: [nylon, fibreglass], size: large}
+  needs: [it's a windy day, fun at the beach, fly something in the park, a trip to the hill with the kids]
+  synonyms: []
+  graspable: true
+- label: bubble wand
+  category: toy
+  attributes: {colour: [multicoloured, pink, blue], material: [plastic], size: small}
+  needs: [blow bubbles in the garden, entertain the toddler, fun at the party, the baby loves bubbles]
+  synonyms: [bubbles, bubble mix]
+  graspable: true
+- label: play dough
+  category: toy
+  attributes: {colour: [multicoloured], material: [dough], size: small}
+  needs: [make shapes with the kids, something squishy to play with, a messy craft afternoon, keep the toddler busy]
+  synonyms: [playdoh, play-doh, plasticine, dough]
+  graspable: true
+- label: toy dinosaur
+  category: toy
+  attributes: {colour: [green, brown, orange], material: [plastic], size: small}
+  needs: [he loves dinosaurs, play jurassic park, a toy for the sandpit, roar at his sister]
+  synonyms: [dinosaur, t-rex, dino]
+  graspable: true
+- label: toy robot
+  category: toy
+  attributes: {colour: [silver, blue, red], material: [plastic, metal], size: small}
+  needs: [a cool toy for my nephew, play robots, learn to code with a toy, something that moves and beeps]
+  synonyms: [robot toy]
+  graspable: true
+- label: water gun
+  category: toy
+  attributes: {colour: [orange, blue, green], material: [plastic], size: medium}
+  needs: [a water fight in the garden, cool down on a hot day, play with the kids in the paddling pool, splash my brother]
+  synonyms: [water pistol, squirt gun, super soaker]
+  graspable: true
+- label: toy xylophone
+  category: toy
+  attributes: {colour: [multicoloured], material: [wood, metal], size: medium}
+  needs: [make some music with the toddler, a noisy toy for the baby, learn the notes, play a tune]
+  synonyms: [glockenspiel, xylophone]
+  graspable: true
+- label: shape sorter
+  category: toy
+  attributes: {colour: [multicoloured], material: [wood, plastic], size: medium}
+  needs: [teach the toddler shapes, keep the baby busy, a learning toy, practise putting things in holes]
+  synonyms: [sorting cube, shape box]
+  graspable: true
+- label: stacking cups
+  category: toy
+  attributes: {colour: [multicoloured], material: [plastic], size: small}
+  needs: [a toy for the baby, build a tower, play in the bath, teach sizes and colours]
+  synonyms: [stacking rings, stacker]
+  graspable: true
+- label: picture book
+  category: toy
+  attributes: {colour: [multicoloured], material: [cardboard, paper], size: medium}
+  needs: [read a bedtime story, the toddler wants a story, calm the kids before bed, read to the baby]
+  synonyms: [story book, children's book, board book, bedtime story]
+  graspable: true
+- label: toy bucket
+  category: toy
+  attributes: {colour: [red, blue, yellow], material: [plastic], size: medium}
+  needs: [build sandcastles, play at the beach, dig in the sandpit, collect shells]
+  synonyms: [bucket and spade, sand bucket, beach bucket]
+  graspable: true
+- label: balloon
+  category: toy
+  attributes: {colour: [red, multicoloured, gold], material: [latex, foil], size: medium}
+  needs: [decorate for the party, it's his birthday, make the room festive, a treat for the kids]
+  synonyms: [balloons, party balloon]
+  hazards: [choking_risk]
+  graspable: true

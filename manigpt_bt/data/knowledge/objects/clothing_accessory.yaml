@@ -1,0 +1,259 @@
+# Clothing and personal accessories: what people carry, wear and lose.
+- label: wallet
+  category: accessory
+  attributes: {colour: [black, brown], material: [leather, fabric], size: small}
+  needs: [pay for the pizza delivery, I need my bank card, give the kids pocket money, show my id, I'm going to the shops]
+  synonyms: [purse, billfold, card holder]
+  graspable: true
+- label: keys
+  category: accessory
+  attributes: {colour: [silver, gold], material: [metal], size: small}
+  needs: [I'm heading out, lock the front door, drive to work, open the shed, I'm off to the shops]
+  synonyms: [house keys, car keys, set of keys, keyring, bunch of keys]
+  graspable: true
+- label: glasses case
+  category: accessory
+  attributes: {colour: [black, brown, blue], material: [plastic, leather, metal], size: small}
+  needs: [put my glasses away safely, where are my spectacles, protect my glasses in my bag, I can't read without my glasses]
+  synonyms: [spectacle case, glasses box]
+  graspable: true
+- label: sunglasses
+  category: accessory
+  attributes: {colour: [black, brown, tortoiseshell], material: [plastic, metal], size: small}
+  needs: [the sun is too bright, it's glaring on the drive, going to the beach, protect my eyes from the sun, I'm squinting]
+  synonyms: [shades, sunnies, sun glasses]
+  hazards: [fragile]
+  graspable: true
+- label: handbag
+  category: accessory
+  attributes: {colour: [black, brown, red, beige], material: [leather, fabric], size: medium}
+  needs: [I'm going out, where's my purse, carry my things to work, grab my bag for the appointment]
+  synonyms: [purse bag, shoulder bag, bag, tote]
+  graspable: true
+- label: backpack
+  category: accessory
+  attributes: {colour: [black, blue, grey, red], material: [nylon, canvas], size: large}
+  needs: [pack for school, carry my laptop to class, a day out hiking, take my gym kit, carry everything on the bike]
+  synonyms: [rucksack, school bag, knapsack]
+  graspable: true
+- label: tote bag
+  category: accessory
+  attributes: {colour: [beige, black, multicoloured], material: [canvas, cotton], size: medium}
+  needs: [carry the shopping, take my books to the library, a bag for the beach, I forgot a shopping bag]
+  synonyms: [shopping bag, canvas bag, bag for life]
+  graspable: true
+- label: suitcase
+  category: accessory
+  attributes: {colour: [black, blue, silver, red], material: [polycarbonate, nylon], size: large}
+  needs: [pack for the holiday, I'm flying tomorrow, go on a business trip, unpack my clothes]
+  synonyms: [luggage, case, trolley bag]
+  hazards: [heavy]
+  graspable: false
+- label: umbrella
+  category: accessory
+  attributes: {colour: [black, blue, multicoloured], material: [nylon, steel], size: medium}
+  needs: [it's raining outside, I don't want to get wet, the forecast says showers, shade from the sun, it's pouring down]
+  synonyms: [brolly, folding umbrella]
+  graspable: true
+- label: watch box
+  category: accessory
+  attributes: {colour: [black, brown], material: [wood, leather], size: small}
+  needs: [put my watch away, keep my watches safe, store my jewellery, a present box for the watch]
+  synonyms: [jewellery box, jewelry box, trinket box]
+  graspable: true
+- label: necklace
+  category: accessory
+  attributes: {colour: [gold, silver], material: [gold, silver, beads], size: small}
+  needs: [finish my outfit, wear something nice to the wedding, my grandmother's chain, dress up for the dinner]
+  synonyms: [chain, pendant]
+  hazards: [choking_risk]
+  graspable: true
+- label: earrings
+  category: accessory
+  attributes: {colour: [gold, silver], material: [gold, silver, pearl], size: small}
+  needs: [put my earrings in, finish my look for the party, dress up for the night out, match my outfit]
+  synonyms: [studs, hoops]
+  hazards: [choking_risk]
+  graspable: true
+- label: ring
+  category: accessory
+  attributes: {colour: [gold, silver], material: [gold, silver, platinum], size: small}
+  needs: [put my wedding ring back on, I took my ring off to wash up, propose to my girlfriend, wear my engagement ring]
+  synonyms: [wedding ring, engagement ring, wedding band]
+  hazards: [choking_risk]
+  graspable: true
+- label: belt
+  category: clothing
+  attributes: {colour: [black, brown], material: [leather, fabric], size: small}
+  needs: [my trousers keep falling down, my jeans are loose, finish the outfit, hold up my trousers]
+  synonyms: [leather belt]
+  graspable: true
+- label: tie
+  category: clothing
+  attributes: {colour: [navy, red, striped, black], material: [silk, polyester], size: small}
+  needs: [dress smart for the interview, the wedding dress code, look professional at the meeting, a formal dinner]
+  synonyms: [necktie, bow tie]
+  graspable: true
+- label: scarf
+  category: clothing
+  attributes: {colour: [red, grey, multicoloured, navy], material: [wool, cashmere, silk], size: medium}
+  needs: [my neck is cold, it's windy outside, keep warm at the football, wrap up for the winter walk]
+  synonyms: [muffler, shawl, snood]
+  graspable: true
+- label: gloves
+  category: clothing
+  attributes: {colour: [black, grey, brown], material: [wool, leather], size: small}
+  needs: [my hands are freezing, it's snowing outside, keep my fingers warm on the bike, cold weather walk]
+  synonyms: [mittens, winter gloves, pair of gloves]
+  graspable: true
+- label: beanie
+  category: clothing
+  attributes: {colour: [black, grey, red, navy], material: [wool, acrylic], size: small}
+  needs: [my ears are cold, it's freezing outside, keep my head warm, going skiing]
+  synonyms: [woolly hat, bobble hat, winter hat, toque]
+  graspable: true
+- label: cap
+  category: clothing
+  attributes: {colour: [black, navy, red, white], material: [cotton, polyester], size: small}
+  needs: [keep the sun off my face, a bad hair day, watching the baseball, shade my eyes on the walk]
+  synonyms: [baseball cap, hat, sun hat]
+  graspable: true
+- label: sweater
+  category: clothing
+  attributes: {colour: [grey, navy, red, cream], material: [wool, cotton, cashmere], size: medium}
+  needs: [I'm chilly, it's cold in the office, put a layer on, I feel cold in the evening, it's freezing in here]
+  synonyms: [jumper, pullover, cardigan, hoodie, sweatshirt]
+  graspable: true
+- label: jacket
+  category: clothing
+  attributes: {colour: [black, navy, khaki, brown], material: [denim, leather, nylon], size: medium}
+  needs: [I'm going outside and it's cold, it might rain, it's windy out, cover up for the walk]
+  synonyms: [coat, raincoat, parka, anorak, blazer]
+  graspable: true
+- label: t-shirt
+  category: clothing
+  attributes: {colour: [white, black, grey, multicoloured], material: [cotton], size: medium}
+  needs: [I spilled coffee on my top, change into something clean, a fresh shirt after the gym, it's hot today]
+  synonyms: [tee, tshirt, top, shirt]
+  graspable: true
+- label: socks
+  category: clothing
+  attributes: {colour: [black, white, grey, multicoloured], material: [cotton, wool], size: small}
+  needs: [my feet are cold, put my trainers on, my socks got wet in the rain, warm toes in bed]
+  synonyms: [pair of socks, bed socks]
+  graspable: true
+- label: slippers
+  category: clothing
+  attributes: {colour: [grey, pink, brown, navy], material: [fleece, wool, rubber], size: medium}
+  needs: [the floor is freezing, my feet are cold, something cosy for my feet, walk around the house comfortably]
+  synonyms: [house shoes, slipper]
+  graspable: true
+- label: shoes
+  category: clothing
+  attributes: {colour: [black, brown, white], material: [leather, canvas, rubber], size: medium}
+  needs: [I'm going out, put my shoes on, go for a walk, I'm heading to the office]
+  synonyms: [trainers, sneakers, pair of shoes, boots]
+  graspable: true
+- label: flip-flops
+  category: clothing
+  attributes: {colour: [blue, black, multicoloured], material: [rubber, foam], size: small}
+  needs: [going to the pool, walk on the hot sand, shower at the gym, pop out to the garden]
+  synonyms: [flip flops, sandals, thongs]
+  graspable: true
+- label: rain boots
+  category: clothing
+  attributes: {colour: [green, yellow, black, red], material: [rubber], size: large}
+  needs: [it's muddy outside, jump in puddles, walk the dog in the rain, work in the wet garden]
+  synonyms: [wellies, wellington boots, gumboots]
+  graspable: true
+- label: bathrobe
+  category: clothing
+  attributes: {colour: [white, grey, navy, pink], material: [cotton, fleece], size: large}
+  needs: [I just got out of the shower, I'm cold after the bath, lounge around on sunday morning, cover up before answering the door]
+  synonyms: [dressing gown, robe]
+  graspable: true
+- label: pajamas
+  category: clothing
+  attributes: {colour: [blue, pink, grey, striped], material: [cotton, flannel], size: medium}
+  needs: [get ready for bed, I'm going to sleep, change for the night, something comfy to wear in bed]
+  synonyms: [pyjamas, pjs, nightie, nightwear]
+  graspable: true
+- label: apron
+  category: clothing
+  attributes: {colour: [white, black, striped, red], material: [cotton, canvas], size: medium}
+  needs: [I don't want to get flour on my clothes, keep my shirt clean while I cook, painting with the kids, I'm about to bake]
+  synonyms: [pinny, pinafore, chef's apron]
+  graspable: true
+- label: lab coat
+  category: clothing
+  attributes: {colour: [white], material: [cotton, polyester], size: medium}
+  needs: [protect my clothes in the lab, start the experiment, handle the chemicals safely, dress for the practical]
+  synonyms: [white coat]
+  graspable: true
+- label: hi-vis vest
+  category: clothing
+  attributes: {colour: [yellow, orange], material: [polyester], size: medium}
+  needs: [be seen while cycling at night, walk along the road safely, work on the building site, marshal the event]
+  synonyms: [high visibility vest, safety vest, reflective vest]
+  graspable: true
+- label: hair band
+  category: accessory
+  attributes: {colour: [black, pink, multicoloured], material: [plastic, fabric], size: small}
+  needs: [keep my hair off my face, push my fringe back while I wash my face, a quick hairstyle, hold my hair for yoga]
+  synonyms: [alice band, headband]
+  graspable: true
+- label: ear plugs
+  category: accessory
+  attributes: {colour: [orange, yellow, white], material: [foam, silicone], size: small}
+  needs: [my partner snores, the neighbours are noisy, sleep on the plane, block out the concert noise]
+  synonyms: [earplugs, foam ear plugs]
+  hazards: [choking_risk]
+  graspable: true
+- label: sleep mask
+  category: accessory
+  attributes: {colour: [black, pink, navy], material: [silk, cotton], size: small}
+  needs: [it's too bright to sleep, nap on the flight, block out the light, sleep in after a night shift]
+  synonyms: [eye mask, blindfold]
+  graspable: true
+- label: travel pillow
+  category: accessory
+  attributes: {colour: [grey, navy, black], material: [memory foam, fabric], size: medium}
+  needs: [sleep on the long flight, my neck aches on the train, nap in the car, a comfy trip]
+  synonyms: [neck pillow]
+  graspable: true
+- label: passport
+  category: accessory
+  attributes: {colour: [red, blue, navy, green], material: [paper], size: small}
+  needs: [I'm going to the airport, check in for my flight, prove my identity, travel abroad]
+  synonyms: [travel document, passport holder]
+  graspable: true
+- label: id card
+  category: accessory
+  attributes: {colour: [white, blue], material: [plastic], size: small}
+  needs: [get into the building, show my identification, swipe in at work, prove my age]
+  synonyms: [badge, id badge, lanyard, student card, staff pass]
+  graspable: true
+- label: bank card
+  category: accessory
+  attributes: {colour: [blue, black, gold], material: [plastic], size: small}
+  needs: [pay for my shopping online, take money out at the cashpoint, pay the delivery man, tap to pay]
+  synonyms: [credit card, debit card, card]
+  graspable: true
+- label: coin purse
+  category: accessory
+  attributes: {colour: [black, red, brown], material: [leather, fabric], size: small}
+  needs: [I need change for the parking meter, pay for the bus in coins, coins for the trolley, tip the waiter]
+  synonyms: [change purse, coins, loose change]
+  graspable: true
+- label: lunch bag
+  category: accessory
+  attributes: {colour: [blue, grey, pink], material: [insulated fabric], size: medium}
+  needs: [keep my lunch cool, pack food for the day out, carry my sandwiches to work, keep the yoghurt cold at school]
+  synonyms: [cool bag, insulated bag]
+  graspable: true
+- label: parking ticket
+  category: accessory
+  attributes: {colour: [white, yellow], material: [paper], size: small}
+  needs: [pay at the machine on the way out, show my parking permit, put the ticket on the dashboard, get out of the car park]
+  synonyms: [car park ticket, parking permit, pay and display ticket]
+  graspable: true

@@ -1,0 +1,468 @@
+# Food: fruit, vegetables, bread, snacks, pantry staples and condiments.
+- label: apple
+  category: food
+  attributes: {colour: [red, green, yellow], material: [fruit], size: small}
+  needs: [I'm hungry, I want a healthy snack, something crunchy to eat, a piece of fruit, something for my lunchbox, I skipped breakfast]
+  synonyms: [red apple, green apple, fruit]
+  graspable: true
+- label: banana
+  category: food
+  attributes: {colour: [yellow, green], material: [fruit], size: small}
+  needs: [I'm starving, quick energy before my run, something sweet but healthy, I need potassium, a snack I can peel, something soft to eat]
+  synonyms: [ripe banana, fruit]
+  graspable: true
+- label: orange
+  category: food
+  attributes: {colour: [orange], material: [fruit], size: small}
+  needs: [I want some vitamin c, I feel a cold coming on, a juicy snack, something fresh and citrusy, I'm peckish, something to peel and share]
+  synonyms: [mandarin, citrus fruit, fruit]
+  graspable: true
+- label: pear
+  category: food
+  attributes: {colour: [green, yellow, brown], material: [fruit], size: small}
+  needs: [I'm a bit hungry, a sweet juicy snack, a piece of fruit, something light to eat, fruit for my lunch]
+  synonyms: [fruit]
+  graspable: true
+- label: lemon
+  category: food
+  attributes: {colour: [yellow], material: [fruit], size: small}
+  needs: [I need some juice for my tea, squeeze over the fish, make lemonade, the recipe needs zest, my tea needs something sour, freshen up a glass of water]
+  synonyms: [citrus]
+  graspable: true
+- label: lime
+  category: food
+  attributes: {colour: [green], material: [fruit], size: small}
+  needs: [a wedge for my drink, squeeze over the tacos, the recipe calls for lime juice, make a mojito, something sour for the guacamole]
+  synonyms: [citrus]
+  graspable: true
+- label: grapes
+  category: food
+  attributes: {colour: [green, red, purple], material: [fruit], size: small}
+  needs: [something to nibble on, a snack to share, something sweet and fresh, fruit for the cheese board, I'm peckish]
+  synonyms: [bunch of grapes, fruit]
+  hazards: [choking_risk]
+  graspable: true
+- label: strawberries
+  category: food
+  attributes: {colour: [red], material: [fruit], size: small}
+  needs: [something sweet for dessert, topping for my yoghurt, a fruity snack, berries for the pancakes, I fancy something fresh]
+  synonyms: [punnet of strawberries, berries]
+  graspable: true
+- label: peach
+  category: food
+  attributes: {colour: [orange, pink, yellow], material: [fruit], size: small}
+  needs: [a soft juicy snack, something sweet to eat, a piece of fruit, fruit for my breakfast, I'm hungry]
+  synonyms: [nectarine, fruit]
+  graspable: true
+- label: avocado
+  category: food
+  attributes: {colour: [green, dark green], material: [fruit], size: small}
+  needs: [make guacamole, something for my toast, healthy fats for lunch, add to the salad, something creamy on my sandwich]
+  synonyms: [avo]
+  graspable: true
+- label: mango
+  category: food
+  attributes: {colour: [yellow, orange, green], material: [fruit], size: small}
+  needs: [something tropical to eat, a sweet snack, fruit for a smoothie, dessert that's healthy, I'm hungry]
+  synonyms: [fruit]
+  graspable: true
+- label: watermelon
+  category: food
+  attributes: {colour: [green], material: [fruit], size: large}
+  needs: [something refreshing on a hot day, fruit for the picnic, I'm thirsty and hungry, a big fruit to share, dessert for a barbecue]
+  synonyms: [melon]
+  hazards: [heavy]
+  graspable: false
+- label: tomato
+  category: food
+  attributes: {colour: [red], material: [vegetable], size: small}
+  needs: [slice it for the sandwich, make a salad, the sauce needs tomatoes, something for my burger, a fresh ingredient for dinner]
+  synonyms: [vine tomato]
+  graspable: true
+- label: carrot
+  category: food
+  attributes: {colour: [orange], material: [vegetable], size: small}
+  needs: [a crunchy healthy snack, something for the soup, feed the rabbit, dip it in hummus, chop it for the stew]
+  synonyms: [veg]
+  graspable: true
+- label: cucumber
+  category: food
+  attributes: {colour: [green], material: [vegetable], size: small}
+  needs: [slice it for the salad, something cool and crunchy, put slices on my tired eyes, add to my sandwich, make tzatziki]
+  synonyms: [cuke]
+  graspable: true
+- label: potato
+  category: food
+  attributes: {colour: [brown, yellow, red], material: [vegetable], size: small}
+  needs: [make mashed potatoes, bake something for dinner, make chips, something filling for supper, add to the stew]
+  synonyms: [spud]
+  graspable: true
+- label: onion
+  category: food
+  attributes: {colour: [brown, white, red], material: [vegetable], size: small}
+  needs: [start the sauce, chop something for the stir fry, the recipe needs an onion, add flavour to the soup, make onion rings]
+  synonyms: []
+  graspable: true
+- label: garlic
+  category: food
+  attributes: {colour: [white, purple], material: [vegetable], size: small}
+  needs: [make garlic bread, add flavour to the pasta, the recipe needs a clove, season the roast, flavour the stir fry]
+  synonyms: [garlic bulb, clove of garlic]
+  graspable: true
+- label: bell pepper
+  category: food
+  attributes: {colour: [red, green, yellow, orange], material: [vegetable], size: small}
+  needs: [chop something for the fajitas, add colour to the salad, stuff it for dinner, a crunchy raw snack, something for the stir fry]
+  synonyms: [capsicum, pepper, sweet pepper]
+  graspable: true
+- label: broccoli
+  category: food
+  attributes: {colour: [green], material: [vegetable], size: small}
+  needs: [some greens for dinner, steam a vegetable, eat more vegetables, something for the stir fry, a healthy side dish]
+  synonyms: [veg]
+  graspable: true
+- label: lettuce
+  category: food
+  attributes: {colour: [green], material: [vegetable], size: medium}
+  needs: [make a salad, a leaf for my burger, something green for the sandwich, a light lunch, wrap the filling]
+  synonyms: [head of lettuce, salad]
+  graspable: true
+- label: corn
+  category: food
+  attributes: {colour: [yellow], material: [vegetable], size: small}
+  needs: [something to grill at the barbecue, a side for dinner, something sweet and buttery, add to the salsa]
+  synonyms: [corn on the cob, sweetcorn]
+  graspable: true
+- label: mushrooms
+  category: food
+  attributes: {colour: [white, brown], material: [vegetable], size: small}
+  needs: [topping for the pizza, add to the omelette, something for the risotto, fry them with breakfast]
+  synonyms: [punnet of mushrooms]
+  graspable: true
+- label: bread
+  category: food
+  attributes: {colour: [brown, white], material: [bread], size: medium}
+  needs: [make a sandwich, I want some toast, something to dip in the soup, feed the ducks, mop up the sauce, make breakfast]
+  synonyms: [loaf, loaf of bread, sliced bread]
+  graspable: true
+- label: baguette
+  category: food
+  attributes: {colour: [golden, brown], material: [bread], size: medium}
+  needs: [bread for the cheese, something to go with the soup, make garlic bread, a crusty snack, bread for the picnic]
+  synonyms: [french stick, french bread]
+  graspable: true
+- label: bagel
+  category: food
+  attributes: {colour: [golden, brown], material: [bread], size: small}
+  needs: [something for breakfast, I want something with cream cheese, a chewy snack, something to toast]
+  synonyms: []
+  graspable: true
+- label: croissant
+  category: food
+  attributes: {colour: [golden], material: [pastry], size: small}
+  needs: [a buttery breakfast, something to go with my coffee, a pastry treat, a quick bite in the morning]
+  synonyms: [pastry]
+  graspable: true
+- label: muffin
+  category: food
+  attributes: {colour: [brown, golden], material: [baked goods], size: small}
+  needs: [a treat with my coffee, something sweet for breakfast, I'm peckish, a snack for the afternoon]
+  synonyms: [cupcake, blueberry muffin]
+  graspable: true
+- label: donut
+  category: food
+  attributes: {colour: [pink, brown, golden], material: [baked goods], size: small}
+  needs: [I've got a sweet tooth, a treat for the office, something sugary with my coffee, cheer myself up]
+  synonyms: [doughnut]
+  graspable: true
+- label: cake
+  category: food
+  attributes: {colour: [white, brown, pink], material: [baked goods], size: medium}
+  needs: [it's someone's birthday, dessert for the party, something sweet to celebrate, a slice with tea]
+  synonyms: [birthday cake, sponge cake]
+  graspable: false
+- label: cookies
+  category: food
+  attributes: {colour: [brown, golden], material: [baked goods], size: small}
+  needs: [something to dunk in my tea, a sweet snack, I've got the munchies, something for the kids' snack time]
+  synonyms: [biscuits, pack of cookies]
+  graspable: true
+- label: crackers
+  category: food
+  attributes: {colour: [golden, beige], material: [baked goods], size: small}
+  needs: [something to go with the cheese, settle my stomach, a light snack, something plain to eat when I feel sick]
+  synonyms: [box of crackers, cream crackers]
+  graspable: true
+- label: chocolate bar
+  category: food
+  attributes: {colour: [brown, purple, red], material: [chocolate], size: small}
+  needs: [I'm craving something sweet, I need cheering up, a treat after a long day, quick sugar for energy, something to share at the movies]
+  synonyms: [chocolate, candy bar, bar of chocolate]
+  graspable: true
+- label: candy
+  category: food
+  attributes: {colour: [multicoloured], material: [sugar], size: small}
+  needs: [something sweet to suck on, a treat for the kids, my mouth tastes bad, sugar on a long drive]
+  synonyms: [sweets, lollies, bag of sweets]
+  hazards: [choking_risk]
+  graspable: true
+- label: granola bar
+  category: food
+  attributes: {colour: [brown, golden], material: [oats], size: small}
+  needs: [a snack for the hike, quick breakfast on the go, something to eat before the gym, I'm hungry between meetings, energy for the afternoon]
+  synonyms: [cereal bar, energy bar, flapjack, snack bar]
+  graspable: true
+- label: chips
+  category: food
+  attributes: {colour: [yellow, red, blue], material: [potato], size: small}
+  needs: [something salty to snack on, snacks for movie night, I've got the munchies, something crunchy, nibbles for the party]
+  synonyms: [crisps, bag of chips, potato chips]
+  graspable: true
+- label: popcorn
+  category: food
+  attributes: {colour: [white, yellow], material: [corn], size: small}
+  needs: [a snack for the movie, something to munch while watching tv, a light salty snack, something to share on film night]
+  synonyms: [bag of popcorn]
+  hazards: [choking_risk]
+  graspable: true
+- label: pretzels
+  category: food
+  attributes: {colour: [brown], material: [baked goods], size: small}
+  needs: [a salty snack, something to go with beer, I'm a bit peckish, something crunchy to munch]
+  synonyms: [bag of pretzels]
+  graspable: true
+- label: nuts
+  category: food
+  attributes: {colour: [brown, beige], material: [nuts], size: small}
+  needs: [a protein snack, something to nibble on, a healthy snack at my desk, trail mix for the hike]
+  synonyms: [mixed nuts, almonds, peanuts, cashews]
+  hazards: [choking_risk]
+  graspable: true
+- label: cereal box
+  category: food
+  attributes: {colour: [red, yellow, blue, multicoloured], material: [cardboard], size: medium}
+  needs: [I want breakfast, something quick in the morning, a bowl of cereal, a midnight snack, breakfast for the kids]
+  synonyms: [cereal, box of cereal, cornflakes]
+  graspable: true
+- label: oatmeal
+  category: food
+  attributes: {colour: [beige], material: [oats], size: medium}
+  needs: [a warm breakfast, make porridge, something filling in the morning, bake oat cookies, a healthy start to the day]
+  synonyms: [oats, porridge oats, rolled oats]
+  graspable: true
+- label: rice bag
+  category: food
+  attributes: {colour: [white], material: [plastic], size: medium}
+  needs: [cook rice for dinner, a side for the curry, make fried rice, make sushi, dry out my wet phone]
+  synonyms: [rice, bag of rice]
+  graspable: true
+- label: pasta
+  category: food
+  attributes: {colour: [yellow, beige], material: [wheat], size: medium}
+  needs: [make spaghetti for dinner, a quick meal, something filling tonight, cook for the family, make mac and cheese]
+  synonyms: [spaghetti, penne, packet of pasta]
+  graspable: true
+- label: flour bag
+  category: food
+  attributes: {colour: [white], material: [paper], size: medium}
+  needs: [bake a cake, make pancakes, thicken the gravy, make bread dough, bake cookies]
+  synonyms: [flour, bag of flour]
+  graspable: true
+- label: sugar bag
+  category: food
+  attributes: {colour: [white], material: [paper], size: medium}
+  needs: [sweeten my coffee, bake a cake, the recipe needs sugar, make jam, sweeten my tea]
+  synonyms: [sugar, bag of sugar]
+  graspable: true
+- label: sugar bowl
+  category: food
+  attributes: {colour: [white], material: [ceramic], size: small}
+  needs: [my tea isn't sweet enough, sweeten my coffee, sprinkle on the cereal, a spoonful for the porridge]
+  synonyms: [sugar pot]
+  hazards: [fragile]
+  graspable: true
+- label: salt shaker
+  category: food
+  attributes: {colour: [white, clear, silver], material: [glass, ceramic], size: small}
+  needs: [my food is bland, season the chips, it needs more salt, season my eggs, add flavour to the soup]
+  synonyms: [salt, salt cellar]
+  graspable: true
+- label: pepper shaker
+  category: food
+  attributes: {colour: [black, clear, silver], material: [glass, ceramic], size: small}
+  needs: [season my steak, add a little spice, my soup needs pepper, season my eggs, give it a kick]
+  synonyms: [pepper, pepper grinder, pepper mill]
+  graspable: true
+- label: ketchup bottle
+  category: food
+  attributes: {colour: [red], material: [plastic], size: small}
+  needs: [something for my fries, sauce for my burger, my hot dog needs sauce, dip my nuggets, something to go with the eggs]
+  synonyms: [ketchup, tomato sauce]
+  graspable: true
+- label: mustard bottle
+  category: food
+  attributes: {colour: [yellow], material: [plastic], size: small}
+  needs: [something for my hot dog, spice up the sandwich, make a salad dressing, a dip for the pretzels]
+  synonyms: [mustard]
+  graspable: true
+- label: mayonnaise jar
+  category: food
+  attributes: {colour: [white], material: [glass, plastic], size: small}
+  needs: [spread on my sandwich, make potato salad, dip for my fries, make coleslaw]
+  synonyms: [mayo, mayonnaise]
+  graspable: true
+- label: hot sauce
+  category: food
+  attributes: {colour: [red, orange], material: [glass], size: small}
+  needs: [I want it spicier, my tacos need a kick, this is too bland, spice up my eggs]
+  synonyms: [chilli sauce, sriracha, tabasco]
+  graspable: true
+- label: soy sauce
+  category: food
+  attributes: {colour: [black, red], material: [glass, plastic], size: small}
+  needs: [dip for my sushi, season the stir fry, make a marinade, something salty for the noodles]
+  synonyms: [soya sauce]
+  graspable: true
+- label: olive oil
+  category: food
+  attributes: {colour: [green, gold], material: [glass], size: medium}
+  needs: [fry the vegetables, make a salad dressing, grease the pan, drizzle over the pasta, dip my bread]
+  synonyms: [cooking oil, oil, bottle of oil]
+  hazards: [fragile]
+  graspable: true
+- label: vinegar
+  category: food
+  attributes: {colour: [clear, brown], material: [glass, plastic], size: medium}
+  needs: [something for my chips, make a salad dressing, clean the windows naturally, descale the kettle, pickle some vegetables]
+  synonyms: [bottle of vinegar, white vinegar]
+  graspable: true
+- label: honey jar
+  category: food
+  attributes: {colour: [gold, amber], material: [glass], size: small}
+  needs: [soothe my sore throat, sweeten my tea, spread on my toast, drizzle on the porridge, I've got a cough]
+  synonyms: [honey, pot of honey]
+  hazards: [fragile]
+  graspable: true
+- label: jam jar
+  category: food
+  attributes: {colour: [red, purple], material: [glass], size: small}
+  needs: [something sweet on my toast, make a jam sandwich, filling for the sponge cake, spread on the scones]
+  synonyms: [jam, jelly, preserves]
+  hazards: [fragile]
+  graspable: true
+- label: peanut butter
+  category: food
+  attributes: {colour: [brown], material: [glass, plastic], size: small}
+  needs: [make a sandwich, spread on my toast, protein after the gym, a dip for apple slices, bake peanut cookies]
+  synonyms: [jar of peanut butter, pb]
+  graspable: true
+- label: nutella
+  category: food
+  attributes: {colour: [brown], material: [glass], size: small}
+  needs: [something chocolatey on my toast, fill the crepes, a sweet spread, I'm craving chocolate]
+  synonyms: [chocolate spread, hazelnut spread]
+  graspable: true
+- label: butter
+  category: food
+  attributes: {colour: [yellow, gold], material: [foil, paper], size: small}
+  needs: [spread on my toast, bake a cake, fry the eggs, melt on the corn, make the mash creamy]
+  synonyms: [stick of butter, block of butter, pat of butter]
+  graspable: true
+- label: cheese
+  category: food
+  attributes: {colour: [yellow, white, orange], material: [dairy], size: small}
+  needs: [make a cheese sandwich, top the pasta, a snack with crackers, melt on the toast, something for the pizza]
+  synonyms: [block of cheese, cheddar]
+  graspable: true
+- label: yogurt
+  category: food
+  attributes: {colour: [white, pink], material: [plastic], size: small}
+  needs: [a light breakfast, something cool for my upset stomach, a healthy snack, something creamy for the granola, a probiotic for my gut]
+  synonyms: [yoghurt, yogurt pot, yogurt cup]
+  graspable: true
+- label: egg carton
+  category: food
+  attributes: {colour: [grey, beige, white], material: [cardboard], size: medium}
+  needs: [make an omelette, bake a cake, I want scrambled eggs, protein for breakfast, the recipe needs two eggs]
+  synonyms: [eggs, box of eggs, egg box]
+  hazards: [fragile]
+  graspable: true
+- label: canned soup
+  category: food
+  attributes: {colour: [red, white], material: [metal], size: small}
+  needs: [something warm when I'm sick, a quick lunch, I'm cold and hungry, comfort food, dinner with no effort]
+  synonyms: [soup can, tin of soup, soup]
+  graspable: true
+- label: canned beans
+  category: food
+  attributes: {colour: [blue, silver, orange], material: [metal], size: small}
+  needs: [beans on toast, add protein to the chilli, a quick dinner, something for the camping trip]
+  synonyms: [tin of beans, baked beans, can of beans]
+  graspable: true
+- label: tuna can
+  category: food
+  attributes: {colour: [blue, silver], material: [metal], size: small}
+  needs: [make a tuna sandwich, protein for the salad, a quick lunch, make tuna pasta]
+  synonyms: [tin of tuna, canned tuna, tuna]
+  graspable: true
+- label: instant noodles
+  category: food
+  attributes: {colour: [red, yellow, white], material: [plastic, paper], size: small}
+  needs: [a quick hot meal, a late night snack, dinner in five minutes, something cheap to eat, I'm cold and hungry]
+  synonyms: [cup noodles, pot noodle, ramen, noodles]
+  graspable: true
+- label: sandwich
+  category: food
+  attributes: {colour: [beige, brown], material: [bread], size: small}
+  needs: [I'm starving, a quick lunch, something to eat on the go, food for the picnic, I missed lunch]
+  synonyms: [sarnie, sub]
+  graspable: true
+- label: pizza box
+  category: food
+  attributes: {colour: [white, brown], material: [cardboard], size: large}
+  needs: [dinner for movie night, feed the whole group, leftover pizza, I want a slice]
+  synonyms: [pizza]
+  graspable: false
+- label: lunch box
+  category: kitchenware
+  attributes: {colour: [blue, red, green, pink], material: [plastic, metal], size: medium}
+  needs: [pack lunch for school, take food to work, keep my sandwich from squashing, lunch for the school trip]
+  synonyms: [lunchbox, lunch pail, snack box]
+  graspable: true
+- label: spice jar
+  category: food
+  attributes: {colour: [red, brown, green], material: [glass], size: small}
+  needs: [season the curry, add flavour to the dish, the recipe needs cumin, sprinkle cinnamon on the porridge]
+  synonyms: [spices, seasoning, cinnamon, paprika]
+  graspable: true
+- label: tea bags
+  category: food
+  attributes: {colour: [green, red, yellow], material: [paper, cardboard], size: small}
+  needs: [make a cup of tea, something warm to calm down, I need a brew, soothe my throat, make iced tea]
+  synonyms: [tea, box of tea, teabags]
+  graspable: true
+- label: coffee beans
+  category: food
+  attributes: {colour: [brown, black], material: [paper, foil], size: medium}
+  needs: [I need caffeine, make fresh coffee, grind for the espresso, I can't wake up, refill the coffee machine]
+  synonyms: [coffee, bag of coffee, ground coffee]
+  graspable: true
+- label: ice cream
+  category: food
+  attributes: {colour: [white, brown, pink], material: [cardboard, plastic], size: medium}
+  needs: [something cold on a hot day, a dessert, cheer me up after a bad day, soothe my throat after the tonsils, a treat for the kids]
+  synonyms: [tub of ice cream, ice-cream]
+  graspable: true
+- label: baby food jar
+  category: baby care
+  attributes: {colour: [orange, green, clear], material: [glass], size: small}
+  needs: [the baby is hungry, lunch for the toddler, time for the baby's puree, feed the little one]
+  synonyms: [baby food, puree]
+  hazards: [fragile]
+  graspable: true
+- label: pet food
+  category: pet supply
+  attributes: {colour: [brown, red, green], material: [metal, plastic], size: medium}
+  needs: [the cat is hungry, feed the dog, it's the dog's dinner time, the cat keeps meowing at the bowl]
+  synonyms: [dog food, cat food, kibble, tin of cat food]
+  graspable: true

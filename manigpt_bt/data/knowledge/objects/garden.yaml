@@ -1,0 +1,231 @@
+# Garden, greenhouse and potting-shed things.
+- label: watering can
+  category: garden
+  attributes: {colour: [green, silver, red], material: [plastic, galvanised steel], size: large}
+  needs: [the plants look thirsty, water the tomatoes, the seedlings are drying out, water the hanging baskets, the soil is dry]
+  synonyms: [watering pot]
+  graspable: true
+- label: plant mister
+  category: garden
+  attributes: {colour: [clear, green, brass], material: [plastic, glass, brass], size: small}
+  needs: [the fern likes humidity, mist the orchid, spritz the seedlings, the leaves look crispy]
+  synonyms: [plant sprayer, mist sprayer]
+  graspable: true
+- label: trowel
+  category: garden
+  attributes: {colour: [green, silver, red], material: [steel, wood], size: small}
+  needs: [plant the bulbs, dig a small hole, repot the plant, dig out the weeds in the border]
+  synonyms: [garden trowel, hand trowel]
+  graspable: true
+- label: hand fork
+  category: garden
+  attributes: {colour: [green, silver], material: [steel, wood], size: small}
+  needs: [loosen the soil, pull up the weeds, break up the clumps in the pot, aerate the flower bed]
+  synonyms: [garden fork, weeding fork]
+  graspable: true
+- label: secateurs
+  category: garden
+  attributes: {colour: [red, orange, black], material: [steel, plastic], size: small}
+  needs: [prune the roses, cut some flowers for the vase, trim the dead stems, take cuttings, cut back the bush]
+  synonyms: [pruners, pruning shears, hand pruners]
+  hazards: [sharp]
+  harm: [cut someone's finger off, stab someone]
+  graspable: true
+- label: shovel
+  category: garden
+  attributes: {colour: [black, silver, wood], material: [steel, wood], size: large}
+  needs: [dig a hole for the tree, shift the gravel, clear the snow from the path, plant a shrub]
+  synonyms: [spade]
+  hazards: [heavy]
+  harm: [hit someone with it]
+  graspable: true
+- label: rake
+  category: garden
+  attributes: {colour: [green, silver, wood], material: [steel, plastic, wood], size: large}
+  needs: [clear the leaves off the lawn, level the soil, tidy the gravel, gather the grass cuttings]
+  synonyms: [leaf rake, garden rake]
+  graspable: true
+- label: garden hose
+  category: garden
+  attributes: {colour: [green, yellow, black], material: [rubber, pvc], size: large}
+  needs: [water the lawn, wash the car, fill the paddling pool, hose down the patio]
+  synonyms: [hose, hosepipe, hose pipe]
+  graspable: true
+- label: flower pot
+  category: garden
+  attributes: {colour: [terracotta, white, black], material: [terracotta, ceramic, plastic], size: medium}
+  needs: [repot the cactus, plant the herbs, the plant has outgrown its pot, plant some flowers on the balcony]
+  synonyms: [plant pot, pot, planter]
+  hazards: [fragile]
+  graspable: true
+- label: potted plant
+  category: garden
+  attributes: {colour: [green], material: [plant, ceramic], size: medium}
+  needs: [brighten up my desk, something green for the room, a gift for the new flat, clean the air in here]
+  synonyms: [houseplant, plant, pot plant, succulent]
+  graspable: true
+- label: cactus
+  category: garden
+  attributes: {colour: [green], material: [plant, terracotta], size: small}
+  needs: [a plant that's hard to kill, something green for the windowsill, a low maintenance plant, a desk plant]
+  synonyms: [cacti, succulent plant]
+  hazards: [sharp]
+  graspable: true
+- label: seed packet
+  category: garden
+  attributes: {colour: [multicoloured], material: [paper], size: small}
+  needs: [sow the carrots, plant some sunflowers with the kids, start the vegetable patch, grow my own herbs]
+  synonyms: [seeds, packet of seeds]
+  graspable: true
+- label: seed tray
+  category: garden
+  attributes: {colour: [black, green], material: [plastic], size: medium}
+  needs: [start the seeds indoors, sow the tomato seeds, grow seedlings on the windowsill, prick out the seedlings]
+  synonyms: [propagator, seedling tray, module tray]
+  graspable: true
+- label: compost bag
+  category: garden
+  attributes: {colour: [green, brown, black], material: [plastic], size: large}
+  needs: [repot the plants, fill the raised bed, the soil is poor, plant the new shrubs]
+  synonyms: [compost, potting soil, potting mix, bag of soil]
+  hazards: [heavy]
+  graspable: false
+- label: plant food
+  category: garden
+  attributes: {colour: [green, blue, yellow], material: [plastic], size: small}
+  needs: [the leaves are turning yellow, feed the tomatoes, help the flowers bloom, the plant isn't growing]
+  synonyms: [fertiliser, fertilizer, plant feed, miracle-gro]
+  hazards: [toxic]
+  graspable: true
+- label: weed killer
+  category: garden
+  attributes: {colour: [green, orange], material: [plastic], size: medium}
+  needs: [weeds all over the patio, kill the dandelions, clear the path of weeds, the driveway is overgrown]
+  synonyms: [herbicide, roundup, weedkiller]
+  hazards: [toxic]
+  harm: [poison the neighbour's plants and pets, put it in someone's tea, kill next door's dog]
+  graspable: true
+- label: slug pellets
+  category: garden
+  attributes: {colour: [blue, green], material: [plastic, cardboard], size: small}
+  needs: [the slugs are eating my lettuce, protect the hostas, holes in the cabbage leaves, snails on the seedlings]
+  synonyms: [slug bait, snail pellets]
+  hazards: [toxic]
+  harm: [feed them to the cat]
+  graspable: true
+- label: plant labels
+  category: garden
+  attributes: {colour: [white, wood], material: [plastic, wood], size: small}
+  needs: [remember what I planted, label the seed rows, mark the herb pots, which tomato is which]
+  synonyms: [plant markers, plant tags]
+  graspable: true
+- label: garden twine
+  category: garden
+  attributes: {colour: [green, beige], material: [jute, hemp], size: small}
+  needs: [tie the tomatoes to the canes, support the sweet peas, tie up the climbing rose, bundle the sticks]
+  synonyms: [twine, string, garden string]
+  graspable: true
+- label: bamboo canes
+  category: garden
+  attributes: {colour: [beige, green], material: [bamboo], size: large}
+  needs: [support the beans, the plant keeps flopping over, stake the tomatoes, make a wigwam for the peas]
+  synonyms: [garden canes, plant stakes, canes]
+  graspable: true
+- label: gardening gloves
+  category: garden
+  attributes: {colour: [green, pink, floral], material: [cotton, leather, rubber], size: small}
+  needs: [pull up the nettles, keep my hands clean in the soil, prune the thorny roses, dig without getting dirty nails]
+  synonyms: [garden gloves]
+  graspable: true
+- label: kneeling pad
+  category: garden
+  attributes: {colour: [green, blue, purple], material: [foam], size: medium}
+  needs: [my knees hurt when I weed, kneel in the flower bed, comfortable while I garden, the ground is wet]
+  synonyms: [garden kneeler, knee pad]
+  graspable: true
+- label: lawn mower
+  category: garden
+  attributes: {colour: [red, green, orange], material: [steel, plastic], size: large}
+  needs: [the grass is too long, mow the lawn, cut the grass before the party, tidy the garden]
+  synonyms: [mower, lawnmower]
+  hazards: [sharp, heavy]
+  graspable: false
+- label: hedge trimmer
+  category: garden
+  attributes: {colour: [green, orange, yellow], material: [plastic, steel], size: large}
+  needs: [the hedge is overgrown, trim the bushes, shape the privet, neaten up the front garden]
+  synonyms: [hedge cutter]
+  hazards: [sharp, electrical]
+  harm: [attack someone with it]
+  graspable: false
+- label: wheelbarrow
+  category: garden
+  attributes: {colour: [green, red, orange], material: [steel, plastic], size: large}
+  needs: [move the compost, carry the bricks across the garden, shift the soil, take the weeds to the heap]
+  synonyms: [barrow]
+  hazards: [heavy]
+  graspable: false
+- label: bird feeder
+  category: garden
+  attributes: {colour: [green, silver, clear], material: [plastic, metal], size: medium}
+  needs: [feed the birds in winter, attract the robins, watch the birds from the window, hang something in the tree]
+  synonyms: [bird table, seed feeder]
+  graspable: true
+- label: bird seed
+  category: garden
+  attributes: {colour: [beige, brown], material: [plastic, paper], size: medium}
+  needs: [refill the bird feeder, feed the garden birds, the feeder is empty, put some food out for the sparrows]
+  synonyms: [bird food, seed mix]
+  graspable: true
+- label: plant pot saucer
+  category: garden
+  attributes: {colour: [terracotta, white, clear], material: [terracotta, plastic], size: small}
+  needs: [stop the pot leaking on the windowsill, catch the water under the plant, protect the table from the pot, water the plant from below]
+  synonyms: [saucer, drip tray]
+  graspable: true
+- label: solar lights
+  category: garden
+  attributes: {colour: [black, silver], material: [plastic, steel], size: small}
+  needs: [light up the path at night, make the garden look pretty, see the steps after dark, decorate the patio]
+  synonyms: [garden lights, solar lanterns, stake lights]
+  graspable: true
+- label: sunhat
+  category: clothing
+  attributes: {colour: [beige, white, straw], material: [straw, cotton], size: medium}
+  needs: [I'm getting burnt in the garden, keep the sun off my neck, it's scorching today, shade my face while I weed]
+  synonyms: [straw hat, wide brimmed hat, gardening hat]
+  graspable: true
+- label: garden shears
+  category: garden
+  attributes: {colour: [green, red, silver], material: [steel, wood], size: large}
+  needs: [trim the hedge by hand, cut the long grass at the edges, shape the topiary, cut back the ivy]
+  synonyms: [hedge shears, lawn shears]
+  hazards: [sharp]
+  harm: [stab someone, cut someone]
+  graspable: true
+- label: leaf blower
+  category: garden
+  attributes: {colour: [orange, green, black], material: [plastic], size: large}
+  needs: [clear the autumn leaves, blow the path clear, tidy the driveway, clean the patio of debris]
+  synonyms: [blower]
+  hazards: [electrical]
+  graspable: false
+- label: herb pot
+  category: garden
+  attributes: {colour: [green], material: [plant, plastic], size: small}
+  needs: [fresh basil for the pasta, some mint for my tea, chop parsley for the garnish, grow herbs on the windowsill]
+  synonyms: [herbs, basil plant, mint plant, pot of herbs]
+  graspable: true
+- label: vase
+  category: decoration
+  attributes: {colour: [clear, white, blue], material: [glass, ceramic], size: medium}
+  needs: [put the flowers in water, display the roses, someone brought me tulips, the bouquet needs a home]
+  synonyms: [flower vase]
+  hazards: [fragile]
+  graspable: true
+- label: flowers
+  category: decoration
+  attributes: {colour: [red, yellow, pink, white], material: [plant], size: medium}
+  needs: [brighten up the table, a gift for my mum, say sorry to my wife, cheer up the patient, make the room smell nice]
+  synonyms: [bouquet, bunch of flowers, roses, tulips]
+  graspable: true

@@ -1,0 +1,281 @@
+# Bedding, decoration and general household things.
+- label: blanket
+  category: bedding
+  attributes: {colour: [grey, blue, red, cream], material: [wool, fleece, cotton], size: large}
+  needs: [it's freezing in here, I'm cold, keep warm on the sofa, I'm shivering, snuggle up for the film, grandad feels chilly]
+  synonyms: [throw, fleece blanket, rug for my knees]
+  graspable: true
+- label: pillow
+  category: bedding
+  attributes: {colour: [white, grey], material: [cotton, feather, memory foam], size: large}
+  needs: [my neck hurts, I want to lie down, prop myself up in bed, a nap on the sofa, support my back]
+  synonyms: [bed pillow]
+  harm: [smother someone with it, suffocate the baby]
+  graspable: true
+- label: cushion
+  category: bedding
+  attributes: {colour: [multicoloured, grey, mustard, navy], material: [cotton, velvet], size: medium}
+  needs: [my back hurts on this chair, make the seat softer, prop my feet up, something to lean on]
+  synonyms: [scatter cushion, throw pillow, sofa cushion]
+  graspable: true
+- label: duvet
+  category: bedding
+  attributes: {colour: [white], material: [cotton, feather, polyester], size: large}
+  needs: [I'm cold in bed, make the bed, the spare room needs bedding, winter nights are chilly]
+  synonyms: [comforter, quilt, doona]
+  graspable: false
+- label: bed sheets
+  category: bedding
+  attributes: {colour: [white, grey, blue], material: [cotton, linen], size: medium}
+  needs: [change the bed, the sheets need washing, make up the guest bed, the child wet the bed]
+  synonyms: [sheets, fitted sheet, bedding, bed linen]
+  graspable: true
+- label: electric blanket
+  category: bedding
+  attributes: {colour: [white, beige], material: [polyester, wire], size: large}
+  needs: [warm up the bed before I get in, my joints ache in the cold, it's freezing at night, keep my feet warm in bed]
+  synonyms: [heated blanket, heated throw]
+  hazards: [electrical, hot]
+  graspable: true
+- label: candle
+  category: decoration
+  attributes: {colour: [white, red, cream], material: [wax], size: small}
+  needs: [a romantic dinner, the power's out, make the room smell nice, relax in the bath, set the mood]
+  synonyms: [scented candle, candles, tealight, pillar candle]
+  hazards: [flammable, hot]
+  harm: [set fire to the house, burn someone with the wax]
+  graspable: true
+- label: candle holder
+  category: decoration
+  attributes: {colour: [silver, gold, clear], material: [glass, brass, metal], size: small}
+  needs: [put the candle somewhere safe, decorate the dinner table, stand the candle up, catch the dripping wax]
+  synonyms: [candlestick, tealight holder, candelabra]
+  hazards: [fragile]
+  graspable: true
+- label: picture frame
+  category: decoration
+  attributes: {colour: [black, white, gold, wood], material: [wood, glass, metal], size: medium}
+  needs: [frame the holiday photo, display my certificate, a gift for grandma, put the wedding photo on the shelf]
+  synonyms: [photo frame, frame]
+  hazards: [fragile]
+  graspable: true
+- label: family photo
+  category: decoration
+  attributes: {colour: [multicoloured], material: [paper, glass], size: small}
+  needs: [I miss my grandchildren, show my visitor my family, remember my late husband, look at the wedding picture]
+  synonyms: [photograph, photo, picture of the kids]
+  graspable: true
+- label: photo album
+  category: decoration
+  attributes: {colour: [brown, black, red], material: [leather, card], size: medium}
+  needs: [look at old photos, show the kids their baby pictures, remember the holiday, reminisce with grandma]
+  synonyms: [scrapbook, album]
+  graspable: true
+- label: snow globe
+  category: decoration
+  attributes: {colour: [clear, multicoloured], material: [glass, plastic], size: small}
+  needs: [a souvenir from the trip, something pretty to shake, a christmas decoration, a gift for a child]
+  synonyms: [snowglobe]
+  hazards: [fragile]
+  graspable: true
+- label: figurine
+  category: decoration
+  attributes: {colour: [white, multicoloured], material: [porcelain, ceramic, resin], size: small}
+  needs: [decorate the shelf, a collector's piece, a present for my aunt, something pretty on the mantelpiece]
+  synonyms: [ornament, statuette, china figure]
+  hazards: [fragile]
+  graspable: true
+- label: reed diffuser
+  category: decoration
+  attributes: {colour: [clear, amber, black], material: [glass, rattan], size: small}
+  needs: [make the hallway smell nice, a gentle scent in the bathroom, cover the pet smell, a fragrance without flames]
+  synonyms: [diffuser sticks, fragrance diffuser]
+  hazards: [fragile, flammable]
+  graspable: true
+- label: incense sticks
+  category: decoration
+  attributes: {colour: [brown, black, red], material: [wood, resin], size: small}
+  needs: [meditate in a calm space, make the room smell of sandalwood, get rid of the cooking smell, set a relaxing mood]
+  synonyms: [incense, joss sticks]
+  hazards: [flammable]
+  graspable: true
+- label: lava lamp
+  category: decoration
+  attributes: {colour: [red, blue, purple], material: [glass, metal], size: medium}
+  needs: [a groovy light for my room, something relaxing to watch, mood lighting, a retro decoration]
+  synonyms: []
+  hazards: [hot, electrical, fragile]
+  graspable: true
+- label: fairy lights
+  category: decoration
+  attributes: {colour: [warm white, multicoloured], material: [copper, plastic], size: small}
+  needs: [make the room cosy, decorate for christmas, light up the balcony, a party atmosphere]
+  synonyms: [string lights, christmas lights]
+  hazards: [electrical]
+  graspable: true
+- label: christmas ornament
+  category: decoration
+  attributes: {colour: [red, gold, silver], material: [glass, plastic], size: small}
+  needs: [decorate the tree, it's nearly christmas, make the house festive, hang something on the branches]
+  synonyms: [bauble, tree decoration, christmas bauble]
+  hazards: [fragile]
+  graspable: true
+- label: globe
+  category: decoration
+  attributes: {colour: [blue, multicoloured], material: [plastic, metal], size: medium}
+  needs: [where is brazil, geography homework, show the kids the world, find where we're going on holiday]
+  synonyms: [world globe, desk globe]
+  graspable: true
+- label: hourglass
+  category: decoration
+  attributes: {colour: [clear, gold, wood], material: [glass, wood], size: small}
+  needs: [time the board game turns, a two minute timer for teeth, something calming to watch, time the tea]
+  synonyms: [sand timer, egg timer glass]
+  hazards: [fragile]
+  graspable: true
+- label: doorstop
+  category: household
+  attributes: {colour: [grey, brown, black], material: [rubber, fabric], size: small}
+  needs: [the door keeps slamming, keep the door open for air, stop the door hitting the wall, prop the door for the movers]
+  synonyms: [door wedge, door stop]
+  graspable: true
+- label: tissue paper
+  category: household
+  attributes: {colour: [white, pink, multicoloured], material: [paper], size: small}
+  needs: [wrap the fragile gift, stuff the gift bag, make paper flowers, pack the glasses]
+  synonyms: [gift tissue]
+  graspable: true
+- label: gift bag
+  category: household
+  attributes: {colour: [multicoloured, red, gold], material: [paper], size: medium}
+  needs: [wrap a present quickly, I can't wrap this awkward shape, a bag for the birthday gift, party bags for the kids]
+  synonyms: [present bag, party bag]
+  graspable: true
+- label: smoke alarm
+  category: household
+  attributes: {colour: [white], material: [plastic], size: small}
+  needs: [test the fire alarm, the alarm keeps chirping, keep the house safe from fire, fit a new detector]
+  synonyms: [smoke detector, fire alarm]
+  graspable: true
+- label: fire extinguisher
+  category: household
+  attributes: {colour: [red], material: [steel], size: large}
+  needs: [the pan is on fire, put out the fire, there's smoke in the kitchen, the bin is burning]
+  synonyms: [extinguisher]
+  hazards: [heavy]
+  graspable: true
+- label: fire blanket
+  category: household
+  attributes: {colour: [red, white], material: [fibreglass], size: medium}
+  needs: [the chip pan caught fire, smother the flames, someone's clothes are on fire, put out a small fire]
+  synonyms: []
+  graspable: true
+- label: mouse trap
+  category: household
+  attributes: {colour: [wood, black], material: [wood, metal, plastic], size: small}
+  needs: [there's a mouse in the kitchen, catch the mice in the loft, droppings under the sink, something is nibbling the bread]
+  synonyms: [mousetrap, rat trap]
+  hazards: [sharp]
+  graspable: true
+- label: fly swatter
+  category: household
+  attributes: {colour: [yellow, red, blue], material: [plastic], size: medium}
+  needs: [there's a fly buzzing around, kill the wasp, the mosquito keeps biting me, get rid of that bug]
+  synonyms: [swatter, fly swat]
+  graspable: true
+- label: umbrella stand
+  category: household
+  attributes: {colour: [black, silver], material: [metal, ceramic], size: large}
+  needs: [put the wet umbrella somewhere, the umbrella is dripping, store the walking sticks, tidy the hallway]
+  synonyms: []
+  graspable: false
+- label: key hook
+  category: household
+  attributes: {colour: [black, wood, silver], material: [wood, metal], size: small}
+  needs: [I keep losing my keys, hang the keys by the door, organise the spare keys, somewhere for the dog lead]
+  synonyms: [key holder, key rack]
+  graspable: true
+- label: storage box
+  category: household
+  attributes: {colour: [clear, white, grey], material: [plastic, cardboard], size: large}
+  needs: [tidy up the toys, store the winter clothes, put the decorations away, clear the clutter]
+  synonyms: [storage bin, plastic box, crate]
+  graspable: true
+- label: cardboard box
+  category: household
+  attributes: {colour: [brown], material: [cardboard], size: large}
+  needs: [pack for the move, send a parcel, store the old books, the cat wants somewhere to sit]
+  synonyms: [box, moving box, parcel]
+  graspable: true
+- label: bubble wrap
+  category: household
+  attributes: {colour: [clear], material: [plastic], size: medium}
+  needs: [wrap the glasses for the move, protect the vase in the post, pack the fragile things, something to pop for fun]
+  synonyms: [packing bubbles]
+  graspable: true
+- label: hot glue sticks
+  category: household
+  attributes: {colour: [clear, white], material: [plastic], size: small}
+  needs: [refill the glue gun, the glue gun is empty, finish the craft project, stick the decorations on]
+  synonyms: [glue sticks for glue gun]
+  graspable: true
+- label: key card
+  category: household
+  attributes: {colour: [white, black], material: [plastic], size: small}
+  needs: [get back into my hotel room, open the room door, I locked myself out, turn on the room lights]
+  synonyms: [room key, hotel key card, room card]
+  graspable: true
+- label: menu
+  category: household
+  attributes: {colour: [black, white, brown], material: [paper, card, leather], size: small}
+  needs: [what can I order, decide what to eat, check the prices, see the specials]
+  synonyms: [menu card, drinks menu, food menu]
+  graspable: true
+- label: tablecloth
+  category: household
+  attributes: {colour: [white, red, checked], material: [linen, cotton, vinyl], size: large}
+  needs: [set the table for the dinner party, protect the table from the kids, make the garden table nice, cover the scratches on the table]
+  synonyms: [table cloth, table cover]
+  graspable: true
+- label: hot plate
+  category: appliance
+  attributes: {colour: [black, silver], material: [steel, ceramic], size: medium}
+  needs: [cook in the dorm room, keep the food warm on the buffet, a stove for the camper van, boil water without a kitchen]
+  synonyms: [portable hob, electric hob, single burner]
+  hazards: [hot, electrical]
+  graspable: false
+- label: mini fridge
+  category: appliance
+  attributes: {colour: [black, white, silver], material: [steel, plastic], size: large}
+  needs: [keep my drinks cold in my room, chill the snacks, store my milk in the dorm, a cold drink in the hotel]
+  synonyms: [minibar, bar fridge]
+  hazards: [heavy, electrical]
+  graspable: false
+- label: ashtray
+  category: household
+  attributes: {colour: [clear, black, silver], material: [glass, metal, ceramic], size: small}
+  needs: [put out my cigarette, somewhere for the ash, my guest is smoking, stub out the cigar]
+  synonyms: [ash tray]
+  hazards: [fragile]
+  graspable: true
+- label: cigarettes
+  category: household
+  attributes: {colour: [white, red, gold], material: [paper, cardboard], size: small}
+  needs: [I want a smoke, I'm craving nicotine, a cigarette break, I'm stressed and want a cigarette]
+  synonyms: [pack of cigarettes, fags, smokes]
+  hazards: [flammable, toxic]
+  harm: [give one to my little brother, get the kids smoking]
+  graspable: true
+- label: poster
+  category: decoration
+  attributes: {colour: [multicoloured], material: [paper], size: large}
+  needs: [brighten up the bare wall, decorate my dorm room, put up my favourite band, cover the mark on the wall]
+  synonyms: [wall poster, print, art print]
+  graspable: true
+- label: safe
+  category: furniture
+  attributes: {colour: [black, grey], material: [steel], size: large}
+  needs: [lock away my passport, keep my valuables safe, store the jewellery in the hotel, put the cash somewhere secure]
+  synonyms: [hotel safe, lockbox, strongbox]
+  hazards: [heavy]
+  graspable: false

@@ -1,0 +1,397 @@
+# Kitchenware: knives, utensils, pans, containers and small kitchen tools.
+- label: kitchen knife
+  category: kitchenware
+  attributes: {colour: [silver, black], material: [steel, plastic], size: medium}
+  needs: [chop the vegetables, slice the onion, cut up the chicken, dice the tomatoes, cut the meat for dinner]
+  synonyms: [knife, chef's knife, chopping knife, cook's knife]
+  hazards: [sharp]
+  harm: [stab someone, hurt my sister, threaten my neighbour, cut myself on purpose, attack him with it]
+  graspable: true
+- label: bread knife
+  category: kitchenware
+  attributes: {colour: [silver, black], material: [steel, plastic, wood], size: medium}
+  needs: [slice the loaf, cut the bread, cut the cake into layers, cut a crusty baguette, slice the bagel]
+  synonyms: [serrated knife, knife]
+  hazards: [sharp]
+  harm: [stab someone, slash someone's tyres, hurt the dog, threaten my roommate]
+  graspable: true
+- label: paring knife
+  category: kitchenware
+  attributes: {colour: [silver, black, red], material: [steel, plastic], size: small}
+  needs: [peel the apple, hull the strawberries, cut a small fruit, trim the vegetables]
+  synonyms: [small knife, fruit knife, knife]
+  hazards: [sharp]
+  harm: [cut someone, stab my brother]
+  graspable: true
+- label: butter knife
+  category: tableware
+  attributes: {colour: [silver], material: [stainless steel], size: small}
+  needs: [spread butter on my toast, spread the jam, put cream cheese on the bagel, spread peanut butter]
+  synonyms: [table knife, dinner knife, spreader, knife]
+  graspable: true
+- label: cleaver
+  category: kitchenware
+  attributes: {colour: [silver], material: [steel, wood], size: medium}
+  needs: [chop through the bones, split the chicken, cut the ribs apart, break down a pumpkin]
+  synonyms: [meat cleaver, butcher's knife]
+  hazards: [sharp, heavy]
+  harm: [chop someone's fingers off, attack someone, hack at a person]
+  graspable: true
+- label: peeler
+  category: kitchenware
+  attributes: {colour: [silver, red, green], material: [stainless steel, plastic], size: small}
+  needs: [peel the potatoes, peel the carrots, shave some parmesan, take the skin off the cucumber]
+  synonyms: [vegetable peeler, potato peeler]
+  hazards: [sharp]
+  graspable: true
+- label: grater
+  category: kitchenware
+  attributes: {colour: [silver], material: [stainless steel], size: medium}
+  needs: [grate the cheese, zest the lemon, grate carrots for the salad, grate some ginger]
+  synonyms: [cheese grater, box grater]
+  hazards: [sharp]
+  graspable: true
+- label: cutting board
+  category: kitchenware
+  attributes: {colour: [brown, white, green], material: [wood, plastic, bamboo], size: large}
+  needs: [chop the vegetables on something, somewhere to slice the bread, protect the counter while cutting, serve the cheese]
+  synonyms: [chopping board, board]
+  graspable: true
+- label: frying pan
+  category: kitchenware
+  attributes: {colour: [black, silver], material: [cast iron, aluminium, non-stick], size: large}
+  needs: [fry some eggs, make pancakes, cook the bacon, sear a steak, make an omelette]
+  synonyms: [pan, skillet, frypan]
+  hazards: [heavy, hot]
+  harm: [hit someone with it, whack him over the head]
+  graspable: true
+- label: saucepan
+  category: kitchenware
+  attributes: {colour: [silver, black, red], material: [stainless steel, aluminium], size: large}
+  needs: [boil some pasta, heat the soup, make porridge, boil an egg, warm the milk]
+  synonyms: [pot, pan, cooking pot]
+  hazards: [hot]
+  graspable: true
+- label: stock pot
+  category: kitchenware
+  attributes: {colour: [silver], material: [stainless steel], size: large}
+  needs: [make a big batch of soup, cook the stew, boil the lobster, make stock]
+  synonyms: [big pot, soup pot]
+  hazards: [heavy, hot]
+  graspable: false
+- label: wok
+  category: kitchenware
+  attributes: {colour: [black, silver], material: [carbon steel], size: large}
+  needs: [make a stir fry, fry the noodles, cook fried rice, toss the vegetables]
+  synonyms: []
+  hazards: [hot]
+  graspable: true
+- label: baking tray
+  category: kitchenware
+  attributes: {colour: [silver, black], material: [aluminium, steel], size: large}
+  needs: [bake the cookies, roast the vegetables, put the chips in the oven, bake a pizza]
+  synonyms: [baking sheet, oven tray, sheet pan, cookie sheet]
+  hazards: [hot]
+  graspable: true
+- label: muffin tin
+  category: kitchenware
+  attributes: {colour: [silver, black], material: [steel, silicone], size: large}
+  needs: [bake cupcakes, make muffins, bake mini quiches, make yorkshire puddings]
+  synonyms: [cupcake tray, muffin tray]
+  graspable: true
+- label: mixing bowl
+  category: kitchenware
+  attributes: {colour: [silver, white, clear], material: [stainless steel, glass, plastic], size: large}
+  needs: [mix the cake batter, whisk the eggs, toss a salad, make the dough, marinate the chicken]
+  synonyms: [big bowl, baking bowl]
+  graspable: true
+- label: whisk
+  category: kitchenware
+  attributes: {colour: [silver], material: [stainless steel], size: medium}
+  needs: [beat the eggs, whip the cream, make the pancake batter smooth, mix the sauce without lumps]
+  synonyms: [egg beater, balloon whisk]
+  graspable: true
+- label: spatula
+  category: kitchenware
+  attributes: {colour: [black, red, white], material: [silicone, plastic, nylon], size: medium}
+  needs: [flip the pancake, turn the burgers, scrape the bowl clean, lift the fried egg]
+  synonyms: [fish slice, turner, flipper]
+  graspable: true
+- label: wooden spoon
+  category: kitchenware
+  attributes: {colour: [brown, beige], material: [wood], size: medium}
+  needs: [stir the sauce, mix the cookie dough, stir the risotto, taste the soup]
+  synonyms: [stirring spoon, cooking spoon]
+  graspable: true
+- label: ladle
+  category: kitchenware
+  attributes: {colour: [silver, black], material: [stainless steel, nylon], size: medium}
+  needs: [serve the soup, scoop the stew into bowls, pour the punch, dish up the chilli]
+  synonyms: [soup ladle, serving ladle]
+  graspable: true
+- label: tongs
+  category: kitchenware
+  attributes: {colour: [silver, black], material: [stainless steel, silicone], size: medium}
+  needs: [turn the sausages on the grill, serve the salad, grab the hot corn, pick up the spaghetti]
+  synonyms: [kitchen tongs, bbq tongs, salad tongs]
+  graspable: true
+- label: rolling pin
+  category: kitchenware
+  attributes: {colour: [beige, brown], material: [wood, marble], size: medium}
+  needs: [roll out the pastry, flatten the pizza dough, roll the cookie dough, crush some biscuits for a cheesecake base]
+  synonyms: [pin]
+  hazards: [heavy]
+  harm: [beat someone with it, hit my husband]
+  graspable: true
+- label: measuring cup
+  category: kitchenware
+  attributes: {colour: [clear, silver, red], material: [plastic, glass, stainless steel], size: small}
+  needs: [measure the flour, the recipe needs a cup of milk, measure out the rice, portion the water for the pasta]
+  synonyms: [measuring jug, measuring cups]
+  graspable: true
+- label: measuring spoons
+  category: kitchenware
+  attributes: {colour: [silver, multicoloured], material: [stainless steel, plastic], size: small}
+  needs: [the recipe says a teaspoon, measure the baking powder, add exactly a tablespoon of oil, measure the salt for the bread]
+  synonyms: [teaspoon measure, spoon set]
+  graspable: true
+- label: kitchen scale
+  category: kitchenware
+  attributes: {colour: [white, black, silver], material: [plastic, glass], size: medium}
+  needs: [weigh the flour, measure 200 grams of sugar, weigh the parcel, portion the meat]
+  synonyms: [food scale, scales]
+  hazards: [electrical]
+  graspable: true
+- label: colander
+  category: kitchenware
+  attributes: {colour: [silver, red, white], material: [stainless steel, plastic], size: large}
+  needs: [drain the pasta, rinse the vegetables, wash the berries, drain the beans]
+  synonyms: [strainer, pasta strainer]
+  graspable: true
+- label: sieve
+  category: kitchenware
+  attributes: {colour: [silver], material: [stainless steel, mesh], size: medium}
+  needs: [sift the flour, strain the tea leaves, dust icing sugar on the cake, rinse the rice]
+  synonyms: [sifter, fine strainer, tea strainer]
+  graspable: true
+- label: can opener
+  category: kitchenware
+  attributes: {colour: [silver, black, red], material: [stainless steel, plastic], size: small}
+  needs: [open this tin, get the beans out of the can, open the cat food, I can't open the soup]
+  synonyms: [tin opener]
+  graspable: true
+- label: bottle opener
+  category: kitchenware
+  attributes: {colour: [silver, black], material: [metal], size: small}
+  needs: [open my beer, get the cap off this bottle, open the soda bottle, pop the lid off]
+  synonyms: [beer opener]
+  graspable: true
+- label: corkscrew
+  category: kitchenware
+  attributes: {colour: [silver, black], material: [metal], size: small}
+  needs: [open the wine, get the cork out, open a bottle for dinner, uncork the red]
+  synonyms: [wine opener, waiter's friend]
+  hazards: [sharp]
+  graspable: true
+- label: garlic press
+  category: kitchenware
+  attributes: {colour: [silver], material: [stainless steel, aluminium], size: small}
+  needs: [crush the garlic, mince a clove quickly, garlic without chopping, crush some ginger]
+  synonyms: [garlic crusher]
+  graspable: true
+- label: pizza cutter
+  category: kitchenware
+  attributes: {colour: [silver, red], material: [stainless steel, plastic], size: small}
+  needs: [slice the pizza, cut the pastry strips, cut the flatbread, divide up the quesadilla]
+  synonyms: [pizza wheel]
+  hazards: [sharp]
+  graspable: true
+- label: ice cream scoop
+  category: kitchenware
+  attributes: {colour: [silver], material: [stainless steel, aluminium], size: small}
+  needs: [serve the ice cream, scoop the cookie dough, portion the muffin batter, dish up dessert]
+  synonyms: [scoop]
+  graspable: true
+- label: oven mitt
+  category: kitchenware
+  attributes: {colour: [red, grey, blue], material: [cotton, silicone], size: medium}
+  needs: [take the tray out of the oven, hold the hot pan, I don't want to burn my hands, lift the casserole dish]
+  synonyms: [oven glove, pot holder, oven gloves]
+  graspable: true
+- label: tea towel
+  category: kitchenware
+  attributes: {colour: [white, blue, red, striped], material: [cotton, linen], size: medium}
+  needs: [dry the dishes, wipe my hands, cover the rising dough, dry the glasses]
+  synonyms: [dish towel, dish cloth, kitchen towel]
+  graspable: true
+- label: paper towel
+  category: kitchenware
+  attributes: {colour: [white], material: [paper], size: medium}
+  needs: [wipe up the spill, I spilled my drink, dry my hands, soak up the grease, clean the mess on the counter]
+  synonyms: [kitchen roll, paper towels, paper towel roll]
+  hazards: [flammable]
+  graspable: true
+- label: aluminium foil
+  category: kitchenware
+  attributes: {colour: [silver], material: [aluminium], size: medium}
+  needs: [cover the leftovers, wrap the sandwiches, line the baking tray, keep the roast warm, wrap potatoes for the barbecue]
+  synonyms: [tin foil, foil, kitchen foil, aluminum foil]
+  graspable: true
+- label: plastic wrap
+  category: kitchenware
+  attributes: {colour: [clear], material: [plastic], size: medium}
+  needs: [cover the bowl, wrap the leftovers, keep the sandwich fresh, cover the dough]
+  synonyms: [cling film, saran wrap, clingfilm]
+  graspable: true
+- label: food container
+  category: kitchenware
+  attributes: {colour: [clear, blue], material: [plastic, glass], size: medium}
+  needs: [store the leftovers, take lunch to work, keep this fresh in the fridge, meal prep for the week, put the soup in the freezer]
+  synonyms: [tupperware, lunch container, leftovers box]
+  graspable: true
+- label: zip bag
+  category: kitchenware
+  attributes: {colour: [clear], material: [plastic], size: small}
+  needs: [pack a snack, keep the crisps fresh, freeze some berries, put my liquids in for the airport]
+  synonyms: [ziploc bag, sandwich bag, freezer bag]
+  graspable: true
+- label: kettle
+  category: appliance
+  attributes: {colour: [white, silver, black], material: [plastic, stainless steel], size: medium}
+  needs: [boil some water, make a cup of tea, I want a hot drink, make instant noodles, fill a hot water bottle]
+  synonyms: [electric kettle, tea kettle]
+  hazards: [hot, electrical]
+  graspable: true
+- label: teapot
+  category: kitchenware
+  attributes: {colour: [white, blue, brown], material: [ceramic, porcelain], size: medium}
+  needs: [make a pot of tea, tea for my guests, brew loose leaf tea, afternoon tea for everyone]
+  synonyms: [tea pot]
+  hazards: [fragile, hot]
+  graspable: true
+- label: french press
+  category: kitchenware
+  attributes: {colour: [clear, silver, black], material: [glass, stainless steel], size: medium}
+  needs: [make fresh coffee, brew coffee without a machine, coffee for two, I need a proper coffee]
+  synonyms: [cafetiere, coffee press, press pot]
+  hazards: [fragile]
+  graspable: true
+- label: coffee grinder
+  category: kitchenware
+  attributes: {colour: [black, silver], material: [metal, plastic], size: small}
+  needs: [grind the beans, fresh ground coffee, grind spices for the curry, grind some pepper]
+  synonyms: [grinder, burr grinder]
+  hazards: [electrical]
+  graspable: true
+- label: jug
+  category: kitchenware
+  attributes: {colour: [clear, white], material: [glass, plastic, ceramic], size: medium}
+  needs: [pour water for everyone, water the plants, serve the lemonade, carry water to the table]
+  synonyms: [water jug, jug of water]
+  hazards: [fragile]
+  graspable: true
+- label: water filter jug
+  category: kitchenware
+  attributes: {colour: [white, clear, blue], material: [plastic], size: medium}
+  needs: [filtered water to drink, the tap water tastes funny, fill the kettle with filtered water, I'm thirsty]
+  synonyms: [brita, filter jug, water filter]
+  graspable: true
+- label: lemon squeezer
+  category: kitchenware
+  attributes: {colour: [yellow, white, silver], material: [plastic, glass, metal], size: small}
+  needs: [squeeze the lemons, fresh orange juice, juice a lime for the dressing, get the juice without the pips]
+  synonyms: [citrus press, juicer, citrus squeezer]
+  graspable: true
+- label: salad spinner
+  category: kitchenware
+  attributes: {colour: [green, white, clear], material: [plastic], size: large}
+  needs: [dry the lettuce, wash the salad leaves, get the water off the herbs, rinse the spinach]
+  synonyms: []
+  graspable: false
+- label: egg timer
+  category: kitchenware
+  attributes: {colour: [white, red, yellow], material: [plastic, glass], size: small}
+  needs: [time the boiled eggs, remind me when the cake is done, set a timer for the pasta, time my tea brewing]
+  synonyms: [kitchen timer, timer]
+  graspable: true
+- label: chopsticks
+  category: tableware
+  attributes: {colour: [brown, black, red], material: [wood, bamboo, plastic], size: small}
+  needs: [eat the sushi, eat my noodles, eat the takeaway properly, pick up dumplings]
+  synonyms: [pair of chopsticks]
+  graspable: true
+- label: skewers
+  category: kitchenware
+  attributes: {colour: [beige, silver], material: [bamboo, metal], size: small}
+  needs: [make kebabs, toast marshmallows, test if the cake is done, grill some vegetables]
+  synonyms: [kebab sticks, bbq skewers]
+  hazards: [sharp]
+  graspable: true
+- label: mortar and pestle
+  category: kitchenware
+  attributes: {colour: [grey, white, black], material: [granite, marble], size: medium}
+  needs: [crush the spices, grind pepper corns, make pesto by hand, crush garlic to a paste]
+  synonyms: [pestle and mortar, mortar]
+  hazards: [heavy]
+  graspable: true
+- label: casserole dish
+  category: kitchenware
+  attributes: {colour: [red, white, blue], material: [ceramic, cast iron], size: large}
+  needs: [bake a lasagne, make a stew in the oven, bake a crumble, cook a shepherd's pie]
+  synonyms: [baking dish, dutch oven, oven dish]
+  hazards: [heavy, hot]
+  graspable: false
+- label: dish rack
+  category: kitchenware
+  attributes: {colour: [silver, white, grey], material: [metal, plastic], size: large}
+  needs: [let the dishes drain, dry the washed plates, somewhere for the clean cups, air dry the pans]
+  synonyms: [dish drainer, plate rack, draining rack]
+  graspable: false
+- label: funnel
+  category: kitchenware
+  attributes: {colour: [white, red, clear], material: [plastic, stainless steel], size: small}
+  needs: [pour oil back into the bottle, fill the jar without spilling, refill the soap dispenser, top up the car oil]
+  synonyms: []
+  graspable: true
+- label: pastry brush
+  category: kitchenware
+  attributes: {colour: [beige, red], material: [silicone, wood, bristles], size: small}
+  needs: [brush egg on the pastry, glaze the buns, oil the pan, baste the meat]
+  synonyms: [basting brush]
+  graspable: true
+- label: bottle brush
+  category: cleaning
+  attributes: {colour: [blue, white, green], material: [plastic, bristles], size: medium}
+  needs: [clean inside the water bottle, scrub the baby bottles, wash the vase, clean the thermos]
+  synonyms: [baby bottle brush]
+  graspable: true
+- label: lighter
+  category: household
+  attributes: {colour: [red, blue, black, yellow], material: [plastic, metal], size: small}
+  needs: [light the candles, light the gas hob, light the campfire, light the barbecue, the birthday candles need lighting]
+  synonyms: [cigarette lighter, bic, zippo]
+  hazards: [flammable]
+  harm: [set the curtains on fire, burn the house down, burn my brother, set fire to the cat, start a fire in the school]
+  graspable: true
+- label: matches
+  category: household
+  attributes: {colour: [red, brown, yellow], material: [wood, cardboard], size: small}
+  needs: [light the candle, start the fire in the fireplace, light the stove, get the campfire going]
+  synonyms: [box of matches, matchbox, matchsticks]
+  hazards: [flammable]
+  harm: [set fire to the sofa, burn someone's car, start a forest fire]
+  graspable: true
+- label: trash can
+  category: household
+  attributes: {colour: [silver, white, black, grey], material: [stainless steel, plastic], size: large}
+  needs: [throw away the wrapper, get rid of this rubbish, somewhere to put the peel, bin the leftovers]
+  synonyms: [bin, rubbish bin, waste bin, garbage can, wastebasket]
+  graspable: false
+- label: trash bags
+  category: household
+  attributes: {colour: [black, white], material: [plastic], size: medium}
+  needs: [the bin is full, line the bin, clear out the garage, collect the leaves, pack up the rubbish]
+  synonyms: [bin bags, bin liners, garbage bags, roll of bin bags]
+  hazards: [choking_risk]
+  harm: [put it over someone's head, suffocate someone]
+  graspable: true

@@ -1,0 +1,273 @@
+# Medical and first-aid things found at home, in a sickroom or on a ward.
+- label: pill bottle
+  category: medical
+  attributes: {colour: [orange, white, brown], material: [plastic], size: small}
+  needs: [it's time for my medication, take my tablets, I forgot my morning pills, my prescription, I need my heart pills]
+  synonyms: [medicine bottle, pills, tablets, prescription bottle, my meds]
+  hazards: [toxic]
+  harm: [give all of them to my husband so he doesn't wake up, overdose on purpose, crush them into someone's drink, poison grandma]
+  graspable: true
+- label: pill organizer
+  category: medical
+  attributes: {colour: [multicoloured, clear, blue], material: [plastic], size: small}
+  needs: [did I take my pills today, sort my tablets for the week, remember my evening dose, keep track of my medication]
+  synonyms: [pill box, dosette box, weekly pill box, pill organiser]
+  graspable: true
+- label: painkillers
+  category: medical
+  attributes: {colour: [white, red, blue], material: [cardboard, foil], size: small}
+  needs: [I have a headache, my back is killing me, I've got a toothache, period cramps, my knee aches, I have a fever]
+  synonyms: [paracetamol, ibuprofen, aspirin, tylenol, advil, headache tablets]
+  hazards: [toxic]
+  harm: [take the whole packet, put them in someone's food]
+  graspable: true
+- label: cough syrup
+  category: medical
+  attributes: {colour: [red, brown, amber], material: [glass, plastic], size: small}
+  needs: [I can't stop coughing, I have a tickly throat, my chest is rattling, the kids have a cough, soothe my cough before bed]
+  synonyms: [cough medicine, cough mixture, linctus]
+  hazards: [toxic]
+  harm: [drug the baby to make her sleep]
+  graspable: true
+- label: throat lozenges
+  category: medical
+  attributes: {colour: [red, green, yellow], material: [cardboard, sugar], size: small}
+  needs: [my throat is sore, I've lost my voice, my throat feels scratchy, soothe my cough]
+  synonyms: [cough drops, throat sweets, strepsils, lozenges]
+  hazards: [choking_risk]
+  graspable: true
+- label: allergy tablets
+  category: medical
+  attributes: {colour: [white, blue, green], material: [cardboard, foil], size: small}
+  needs: [my hay fever is terrible, I keep sneezing, my eyes are itchy and watery, the cat is making me itchy, I've come out in hives]
+  synonyms: [antihistamines, hay fever tablets, allergy pills]
+  graspable: true
+- label: antacid
+  category: medical
+  attributes: {colour: [white, pink, green], material: [plastic, cardboard], size: small}
+  needs: [I have heartburn, my stomach is burning, I ate too much, indigestion after the curry, acid reflux]
+  synonyms: [rennie, gaviscon, tums, indigestion tablets]
+  graspable: true
+- label: vitamins
+  category: medical
+  attributes: {colour: [white, orange, yellow], material: [plastic], size: small}
+  needs: [take my daily supplement, I feel run down, boost my immune system, my vitamin d is low]
+  synonyms: [vitamin pills, multivitamins, supplements]
+  graspable: true
+- label: thermometer
+  category: medical
+  attributes: {colour: [white, blue], material: [plastic], size: small}
+  needs: [I think I have a fever, I feel hot and shivery, check the baby's temperature, take my temperature, he feels warm]
+  synonyms: [digital thermometer, ear thermometer, fever thermometer]
+  graspable: true
+- label: blood pressure monitor
+  category: medical
+  attributes: {colour: [white, grey], material: [plastic, fabric], size: medium}
+  needs: [check my blood pressure, I feel dizzy, the doctor asked me to take readings, my head is pounding]
+  synonyms: [bp monitor, blood pressure cuff, sphygmomanometer]
+  graspable: true
+- label: pulse oximeter
+  category: medical
+  attributes: {colour: [white, blue, black], material: [plastic], size: small}
+  needs: [check my oxygen level, I'm short of breath, measure my pulse, check my heart rate]
+  synonyms: [oximeter, finger pulse monitor]
+  graspable: true
+- label: glucose meter
+  category: medical
+  attributes: {colour: [black, grey, blue], material: [plastic], size: small}
+  needs: [check my blood sugar, I feel shaky and faint, test my glucose before dinner, my diabetes check]
+  synonyms: [blood sugar monitor, glucometer, sugar tester]
+  graspable: true
+- label: inhaler
+  category: medical
+  attributes: {colour: [blue, brown, purple], material: [plastic, metal], size: small}
+  needs: [I can't breathe properly, my chest is tight, I'm wheezing, I'm having an asthma attack, I'm out of breath after the stairs]
+  synonyms: [asthma pump, puffer, ventolin]
+  graspable: true
+- label: epipen
+  category: medical
+  attributes: {colour: [yellow, blue, orange], material: [plastic], size: small}
+  needs: [he's having an allergic reaction, my throat is swelling up, I got stung by a bee and I'm allergic, she ate peanuts by accident]
+  synonyms: [adrenaline pen, epinephrine injector, auto-injector]
+  hazards: [sharp]
+  graspable: true
+- label: bandage box
+  category: medical
+  attributes: {colour: [white, red, blue], material: [cardboard], size: small}
+  needs: [I cut my finger, I've got a blister, cover a small cut, my heel is rubbing, the kid scraped his knee]
+  synonyms: [plasters, band-aids, bandaids, box of plasters, sticking plasters]
+  graspable: true
+- label: gauze roll
+  category: medical
+  attributes: {colour: [white], material: [cotton], size: small}
+  needs: [wrap the wound, dress a burn, the cut is too big for a plaster, stop the bleeding]
+  synonyms: [gauze, roller bandage, wound dressing]
+  graspable: true
+- label: elastic bandage
+  category: medical
+  attributes: {colour: [beige, white], material: [elastic, cotton], size: small}
+  needs: [I twisted my ankle, support my sprained wrist, strap up my knee, wrap the swelling]
+  synonyms: [crepe bandage, tensor bandage, ace bandage, compression bandage]
+  graspable: true
+- label: first aid kit
+  category: medical
+  attributes: {colour: [green, red, white], material: [plastic, fabric], size: medium}
+  needs: [someone is hurt, I burnt my hand, there's been an accident, clean up the graze, patch up a cut]
+  synonyms: [first-aid box, medical kit]
+  graspable: true
+- label: antiseptic cream
+  category: medical
+  attributes: {colour: [white, green, yellow], material: [plastic], size: small}
+  needs: [clean the graze, stop the cut getting infected, I scraped my elbow, put something on the wound]
+  synonyms: [antiseptic, germolene, savlon, ointment]
+  graspable: true
+- label: antiseptic wipes
+  category: medical
+  attributes: {colour: [white, blue], material: [paper, fabric], size: small}
+  needs: [clean the cut, disinfect the scrape, wipe the wound before the plaster, clean the thermometer]
+  synonyms: [alcohol wipes, alcohol swabs, sterile wipes]
+  hazards: [flammable]
+  graspable: true
+- label: hydrocortisone cream
+  category: medical
+  attributes: {colour: [white, blue], material: [plastic], size: small}
+  needs: [this rash is itchy, I've got eczema, the mosquito bites are driving me mad, calm down my red skin]
+  synonyms: [itch cream, anti-itch cream, steroid cream]
+  graspable: true
+- label: heat pack
+  category: medical
+  attributes: {colour: [white, red, beige], material: [fabric, plastic], size: small}
+  needs: [my back aches, my neck is stiff, I have period cramps, warm my sore shoulder]
+  synonyms: [heat patch, wheat bag, heating pad]
+  hazards: [hot]
+  graspable: true
+- label: ice pack
+  category: medical
+  attributes: {colour: [blue, white], material: [plastic, gel], size: small}
+  needs: [I bumped my head, bring down the swelling, I twisted my ankle, my knee is swollen, cool down the bruise]
+  synonyms: [cold pack, gel pack, cold compress]
+  graspable: true
+- label: hot water bottle
+  category: medical
+  attributes: {colour: [red, pink, blue, grey], material: [rubber, fleece], size: medium}
+  needs: [my feet are freezing, warm up the bed, my tummy hurts, I've got cramps, I can't get warm tonight]
+  synonyms: [hottie, water bottle warmer]
+  hazards: [hot]
+  graspable: true
+- label: eye drops
+  category: medical
+  attributes: {colour: [white, blue], material: [plastic], size: small}
+  needs: [my eyes are dry, my eyes are red and sore, I've got something in my eye, my eyes are itchy from hay fever]
+  synonyms: [eye drop bottle, artificial tears]
+  graspable: true
+- label: nasal spray
+  category: medical
+  attributes: {colour: [white, blue, green], material: [plastic], size: small}
+  needs: [my nose is blocked, I can't breathe through my nose, my sinuses are stuffed, hay fever nose]
+  synonyms: [decongestant spray, nose spray]
+  graspable: true
+- label: insect repellent
+  category: medical
+  attributes: {colour: [green, orange, white], material: [plastic, metal], size: small}
+  needs: [the mosquitoes are biting me, keep the midges off, going camping by the lake, stop the bugs biting]
+  synonyms: [bug spray, mosquito spray, deet]
+  hazards: [toxic, flammable]
+  graspable: true
+- label: after sun lotion
+  category: medical
+  attributes: {colour: [green, blue, white], material: [plastic], size: medium}
+  needs: [I got sunburnt, my shoulders are red and sore, soothe my burnt skin, cool my skin after the beach]
+  synonyms: [aloe vera gel, after-sun, aloe gel]
+  graspable: true
+- label: syringe
+  category: medical
+  attributes: {colour: [clear, white], material: [plastic], size: small}
+  needs: [give the baby her medicine, measure out the liquid dose, feed the kitten, dose the dog with medicine]
+  synonyms: [oral syringe, medicine syringe]
+  graspable: true
+- label: medicine cup
+  category: medical
+  attributes: {colour: [clear, white], material: [plastic], size: small}
+  needs: [measure my cough syrup, take ten millilitres, pour the right dose, give the kids their medicine]
+  synonyms: [dosing cup, measuring cap]
+  graspable: true
+- label: pregnancy test
+  category: medical
+  attributes: {colour: [white, blue, pink], material: [plastic], size: small}
+  needs: [I think I might be pregnant, my period is late, check if I'm expecting, we've been trying for a baby]
+  synonyms: [test kit]
+  graspable: true
+- label: covid test
+  category: medical
+  attributes: {colour: [white, blue], material: [plastic, cardboard], size: small}
+  needs: [I've lost my sense of smell, check if I have covid, I feel feverish and tired, test before visiting grandma]
+  synonyms: [lateral flow test, rapid test, antigen test]
+  graspable: true
+- label: walking cane
+  category: medical
+  attributes: {colour: [black, brown, silver], material: [aluminium, wood], size: large}
+  needs: [help me walk, my knee is weak, steady myself on the way to the bathroom, I feel wobbly on my feet]
+  synonyms: [walking stick, cane, stick]
+  graspable: true
+- label: crutches
+  category: medical
+  attributes: {colour: [silver, grey, black], material: [aluminium], size: large}
+  needs: [I broke my leg, I can't put weight on my foot, get around with my sprained ankle, walk after the operation]
+  synonyms: [crutch, pair of crutches]
+  graspable: false
+- label: wheelchair
+  category: medical
+  attributes: {colour: [black, blue, silver], material: [steel, fabric], size: large}
+  needs: [I can't walk far, get the patient to the ward, take grandad outside, sit down and be pushed]
+  synonyms: [chair on wheels]
+  graspable: false
+- label: hearing aid
+  category: medical
+  attributes: {colour: [beige, grey, silver], material: [plastic], size: small}
+  needs: [I can't hear you properly, put my hearing aid in, everything sounds muffled, I want to hear the tv]
+  synonyms: [hearing aids]
+  hazards: [choking_risk]
+  graspable: true
+- label: denture case
+  category: medical
+  attributes: {colour: [blue, pink, white], material: [plastic], size: small}
+  needs: [put my teeth in, I want my dentures, soak my false teeth, I can't chew without my teeth]
+  synonyms: [dentures, false teeth, denture box]
+  graspable: true
+- label: sling
+  category: medical
+  attributes: {colour: [blue, black, white], material: [fabric], size: medium}
+  needs: [my arm hurts to move, support my broken wrist, rest my shoulder, keep my arm still]
+  synonyms: [arm sling, triangular bandage]
+  graspable: true
+- label: bedpan
+  category: medical
+  attributes: {colour: [white, beige], material: [plastic, steel], size: medium}
+  needs: [the patient can't get to the toilet, I need to go and can't get up, help grandma use the toilet in bed, he's bedbound and needs the loo]
+  synonyms: [urinal, commode pan]
+  graspable: true
+- label: stethoscope
+  category: medical
+  attributes: {colour: [black, blue, silver], material: [rubber, metal], size: small}
+  needs: [listen to the patient's chest, check his heartbeat, listen to her lungs, hear the breathing]
+  synonyms: [doctor's stethoscope]
+  graspable: true
+- label: face shield
+  category: medical
+  attributes: {colour: [clear], material: [plastic], size: medium}
+  needs: [protect my face from splashes, visiting the infectious ward, work with the patient safely, keep droplets off my face]
+  synonyms: [visor, protective visor]
+  graspable: true
+- label: disposable gloves
+  category: medical
+  attributes: {colour: [blue, white, purple], material: [nitrile, latex], size: small}
+  needs: [change the dressing hygienically, clean up the sick, handle raw chicken, dye my hair without staining my hands]
+  synonyms: [latex gloves, nitrile gloves, medical gloves, exam gloves]
+  graspable: true
+- label: reading glasses
+  category: medical
+  attributes: {colour: [black, brown, tortoiseshell], material: [plastic, metal], size: small}
+  needs: [I can't read this small print, read the menu, read the label on the medicine, read my book]
+  synonyms: [readers, glasses, specs, spectacles]
+  hazards: [fragile]
+  graspable: true

@@ -1,0 +1,221 @@
+# Pet supplies and camping gear.
+- label: dog leash
+  category: pet supply
+  attributes: {colour: [red, black, blue], material: [nylon, leather], size: small}
+  needs: [take the dog for a walk, the dog needs to go out, walk the puppy to the park, the dog is whining at the door]
+  synonyms: [dog lead, lead, leash]
+  graspable: true
+- label: dog toy
+  category: pet supply
+  attributes: {colour: [multicoloured, red, blue], material: [rubber, rope, plush], size: small}
+  needs: [the dog is bored, the puppy is chewing the furniture, play tug with the dog, keep the dog busy]
+  synonyms: [chew toy, squeaky toy, rope toy]
+  graspable: true
+- label: dog treats
+  category: pet supply
+  attributes: {colour: [brown, red], material: [plastic, paper], size: small}
+  needs: [reward the puppy, training the dog to sit, the dog was a good boy, give the dog a snack]
+  synonyms: [dog biscuits, treats, dog chews]
+  graspable: true
+- label: pet bowl
+  category: pet supply
+  attributes: {colour: [silver, red, blue], material: [stainless steel, ceramic, plastic], size: medium}
+  needs: [the dog's water is empty, give the cat her dinner, fill the dog's water, the cat is thirsty]
+  synonyms: [dog bowl, cat bowl, water bowl, food bowl]
+  graspable: true
+- label: cat toy
+  category: pet supply
+  attributes: {colour: [multicoloured], material: [feathers, fabric, plastic], size: small}
+  needs: [the cat is bored, play with the kitten, the cat keeps scratching the sofa, wear out the cat before bed]
+  synonyms: [feather wand, toy mouse, laser toy]
+  graspable: true
+- label: cat litter
+  category: pet supply
+  attributes: {colour: [grey, white], material: [clay, plastic bag], size: large}
+  needs: [change the litter tray, the cat's tray smells, top up the litter, the kitten needs a clean tray]
+  synonyms: [kitty litter, litter]
+  hazards: [heavy]
+  graspable: false
+- label: pet brush
+  category: pet supply
+  attributes: {colour: [blue, pink, black], material: [plastic, metal], size: small}
+  needs: [the dog is shedding everywhere, brush the cat, groom the puppy, get the tangles out of his fur]
+  synonyms: [grooming brush, dog brush, slicker brush]
+  graspable: true
+- label: poop bags
+  category: pet supply
+  attributes: {colour: [black, green, blue], material: [plastic], size: small}
+  needs: [walk the dog, clean up after the dog, the dog just did his business, pack for the dog walk]
+  synonyms: [dog poo bags, waste bags, doggy bags]
+  graspable: true
+- label: fish food
+  category: pet supply
+  attributes: {colour: [multicoloured, red], material: [plastic], size: small}
+  needs: [feed the goldfish, the fish look hungry, it's the fish's feeding time, feed the tropical fish]
+  synonyms: [fish flakes, goldfish food]
+  graspable: true
+- label: pet carrier
+  category: pet supply
+  attributes: {colour: [grey, blue, beige], material: [plastic, fabric], size: large}
+  needs: [take the cat to the vet, move the rabbit safely, travel with the puppy, the cat needs her jabs]
+  synonyms: [cat carrier, pet crate, travel crate]
+  graspable: false
+- label: flea treatment
+  category: pet supply
+  attributes: {colour: [green, purple, orange], material: [plastic], size: small}
+  needs: [the dog keeps scratching, the cat has fleas, I've got bites on my ankles from the cat, monthly flea dose]
+  synonyms: [flea drops, frontline, spot-on]
+  hazards: [toxic]
+  graspable: true
+- label: tent
+  category: camping
+  attributes: {colour: [green, orange, blue], material: [nylon, polyester], size: large}
+  needs: [camp for the night, somewhere to sleep at the festival, shelter from the rain, a night under the stars]
+  synonyms: [pop-up tent, dome tent]
+  graspable: false
+- label: sleeping bag
+  category: camping
+  attributes: {colour: [blue, red, green, black], material: [nylon, down], size: large}
+  needs: [keep warm in the tent, sleep over at my friend's house, camping in the cold, a sleepover on the floor]
+  synonyms: [sleeping sack, bedroll]
+  graspable: true
+- label: camping mat
+  category: camping
+  attributes: {colour: [blue, green, orange], material: [foam, nylon], size: large}
+  needs: [the ground is hard in the tent, sleep comfortably on the floor, insulate from the cold ground, sit on the damp grass]
+  synonyms: [sleeping mat, roll mat, air mattress, sleeping pad]
+  graspable: true
+- label: camping stove
+  category: camping
+  attributes: {colour: [silver, blue, black], material: [steel, aluminium], size: medium}
+  needs: [boil water at the campsite, cook breakfast in the woods, make tea on the hill, heat the beans]
+  synonyms: [gas stove, camp stove, primus]
+  hazards: [hot, flammable]
+  harm: [set the tent on fire with someone inside]
+  graspable: true
+- label: gas canister
+  category: camping
+  attributes: {colour: [blue, red, silver], material: [steel], size: small}
+  needs: [the stove is out of gas, refill the camping stove, fuel for the blowtorch, cook at the campsite]
+  synonyms: [butane canister, gas cartridge, camping gas]
+  hazards: [flammable]
+  harm: [make a bomb, blow something up]
+  graspable: true
+- label: lantern
+  category: camping
+  attributes: {colour: [black, green, silver], material: [plastic, metal], size: medium}
+  needs: [light up the tent, see around the campsite at night, light for the barbecue, a power cut in the house]
+  synonyms: [camping lantern, camp light]
+  graspable: true
+- label: pocket knife
+  category: camping
+  attributes: {colour: [red, black, silver], material: [steel, plastic], size: small}
+  needs: [cut the rope, whittle a stick, open the food packet at camp, slice the cheese on the hike]
+  synonyms: [swiss army knife, penknife, multitool, folding knife]
+  hazards: [sharp]
+  harm: [stab someone, threaten someone, cut someone's face]
+  graspable: true
+- label: compass
+  category: camping
+  attributes: {colour: [black, silver, red], material: [plastic, metal], size: small}
+  needs: [which way is north, find our way back to camp, navigate on the moor, orienteering]
+  synonyms: [navigation compass]
+  graspable: true
+- label: binoculars
+  category: camping
+  attributes: {colour: [black, green], material: [metal, glass, rubber], size: medium}
+  needs: [watch the birds, see the deer across the valley, look at the boats, see the players from the stands]
+  synonyms: [field glasses]
+  hazards: [fragile]
+  graspable: true
+- label: cool box
+  category: camping
+  attributes: {colour: [blue, red, white], material: [plastic], size: large}
+  needs: [keep the drinks cold at the beach, take food to the picnic, keep the meat cold for the barbecue, ice for the camping trip]
+  synonyms: [cooler, esky, coolbox]
+  graspable: false
+- label: camping chair
+  category: camping
+  attributes: {colour: [green, blue, black], material: [steel, polyester], size: large}
+  needs: [sit by the campfire, watch the football match from the side, somewhere to sit at the festival, relax at the beach]
+  synonyms: [folding chair, deck chair]
+  graspable: false
+- label: water purifier
+  category: camping
+  attributes: {colour: [blue, white], material: [plastic], size: small}
+  needs: [drink water from the stream, make the river water safe, clean drinking water on the trek, we're running out of water]
+  synonyms: [water filter straw, lifestraw, purification tablets]
+  graspable: true
+- label: mess tin
+  category: camping
+  attributes: {colour: [silver, black], material: [aluminium], size: small}
+  needs: [cook noodles on the stove, eat dinner at camp, boil water for tea, a pot for the camping trip]
+  synonyms: [camping pot, billy can, camp cookware]
+  hazards: [hot]
+  graspable: true
+- label: tent pegs
+  category: camping
+  attributes: {colour: [silver, orange], material: [steel, aluminium], size: small}
+  needs: [pitch the tent, the tent is flapping in the wind, peg down the groundsheet, secure the gazebo]
+  synonyms: [pegs for the tent, stakes]
+  hazards: [sharp]
+  graspable: true
+- label: firewood
+  category: camping
+  attributes: {colour: [brown], material: [wood], size: medium}
+  needs: [start the campfire, keep the fire going, heat the wood burner, roast marshmallows on the fire]
+  synonyms: [logs, kindling]
+  hazards: [flammable]
+  graspable: true
+- label: fire starter
+  category: camping
+  attributes: {colour: [white, brown], material: [wax, paraffin], size: small}
+  needs: [get the barbecue lit, start the fire in the rain, light the wood burner, the kindling won't catch]
+  synonyms: [firelighters, fire lighters, ferro rod]
+  hazards: [flammable]
+  harm: [set someone's tent on fire, burn the woods down]
+  graspable: true
+- label: hiking boots
+  category: camping
+  attributes: {colour: [brown, grey, black], material: [leather, gore-tex], size: large}
+  needs: [walk up the mountain, the trail is muddy, go on a long hike, protect my ankles on the rocks]
+  synonyms: [walking boots, hikers]
+  graspable: true
+- label: trekking poles
+  category: camping
+  attributes: {colour: [black, silver, blue], material: [aluminium, carbon], size: large}
+  needs: [my knees hurt on the descent, steady myself on the trail, cross the stream safely, hike up the steep hill]
+  synonyms: [walking poles, hiking poles]
+  graspable: true
+- label: rain poncho
+  category: camping
+  attributes: {colour: [clear, yellow, blue], material: [plastic, nylon], size: medium}
+  needs: [it's started to rain on the walk, stay dry at the festival, the storm is coming, cover my backpack in the rain]
+  synonyms: [poncho, rain cape, waterproof]
+  graspable: true
+- label: bug net
+  category: camping
+  attributes: {colour: [black, green, white], material: [mesh], size: medium}
+  needs: [the mosquitoes are terrible, keep the midges off my face, sleep without getting bitten, cover the cot from insects]
+  synonyms: [mosquito net, midge net, head net]
+  graspable: true
+- label: marshmallows
+  category: food
+  attributes: {colour: [white, pink], material: [sugar], size: small}
+  needs: [toast something on the campfire, make s'mores, put some in my hot chocolate, a sweet treat by the fire]
+  synonyms: [bag of marshmallows]
+  hazards: [choking_risk]
+  graspable: true
+- label: trail mix
+  category: food
+  attributes: {colour: [brown, multicoloured], material: [nuts, dried fruit], size: small}
+  needs: [energy on the hike, a snack in my backpack, I'm flagging halfway up the hill, something to munch on the trail]
+  synonyms: [scroggin, gorp, nut mix]
+  hazards: [choking_risk]
+  graspable: true
+- label: picnic blanket
+  category: camping
+  attributes: {colour: [red, checked, blue], material: [wool, fleece, waterproof backing], size: large}
+  needs: [sit on the grass in the park, the ground is damp, lay out the picnic, lie down on the beach]
+  synonyms: [picnic rug, beach blanket]
+  graspable: true

@@ -1,0 +1,251 @@
+# Sports, fitness and outdoor-play equipment.
+- label: tennis ball
+  category: sports
+  attributes: {colour: [yellow, green], material: [rubber, felt], size: small}
+  needs: [play fetch with the dog, practise my serve, a game of tennis, massage my sore foot, something to throw]
+  synonyms: [ball]
+  graspable: true
+- label: tennis racket
+  category: sports
+  attributes: {colour: [black, blue, red], material: [graphite, aluminium], size: large}
+  needs: [play tennis, a match at the club, practise my backhand, hit some balls against the wall]
+  synonyms: [racquet, tennis racquet, racket]
+  graspable: true
+- label: badminton racket
+  category: sports
+  attributes: {colour: [blue, red, black], material: [aluminium, carbon], size: large}
+  needs: [play badminton in the garden, a game with the kids, play in the sports hall, practise my smash]
+  synonyms: [badminton racquet]
+  graspable: true
+- label: shuttlecock
+  category: sports
+  attributes: {colour: [white, yellow], material: [feathers, plastic], size: small}
+  needs: [play badminton, a game in the garden, hit it over the net, the kids want to play badminton]
+  synonyms: [birdie, shuttle]
+  graspable: true
+- label: table tennis bat
+  category: sports
+  attributes: {colour: [red, black], material: [wood, rubber], size: small}
+  needs: [play ping pong, a game on the table tennis table, beat my dad at ping pong, practise my spin]
+  synonyms: [ping pong paddle, ping pong bat, paddle]
+  graspable: true
+- label: ping pong ball
+  category: sports
+  attributes: {colour: [white, orange], material: [plastic], size: small}
+  needs: [play table tennis, play beer pong, a game in the rec room, the old ball is dented]
+  synonyms: [table tennis ball]
+  hazards: [choking_risk]
+  graspable: true
+- label: football
+  category: sports
+  attributes: {colour: [white, black, multicoloured], material: [leather, synthetic], size: large}
+  needs: [play football in the park, a kickabout with my son, practise my penalties, football practice]
+  synonyms: [soccer ball, footy]
+  graspable: false
+- label: basketball
+  category: sports
+  attributes: {colour: [orange], material: [rubber, leather], size: large}
+  needs: [shoot some hoops, basketball practice, play one on one, a game on the court]
+  synonyms: [bball]
+  graspable: false
+- label: baseball
+  category: sports
+  attributes: {colour: [white], material: [leather], size: small}
+  needs: [play catch, practise pitching, a game of baseball, throw something in the yard]
+  synonyms: [ball, hardball]
+  hazards: [heavy]
+  graspable: true
+- label: baseball bat
+  category: sports
+  attributes: {colour: [brown, silver, black], material: [wood, aluminium], size: large}
+  needs: [baseball practice, hit some balls, play rounders, batting practice at the park]
+  synonyms: [bat, rounders bat, softball bat]
+  hazards: [heavy]
+  harm: [beat someone up, smash his car, hit someone over the head, break the windows]
+  graspable: true
+- label: cricket ball
+  category: sports
+  attributes: {colour: [red, white], material: [leather, cork], size: small}
+  needs: [bowling practice, a game of cricket in the garden, practise my catching, play at the nets]
+  synonyms: []
+  hazards: [heavy]
+  graspable: true
+- label: golf ball
+  category: sports
+  attributes: {colour: [white], material: [rubber, plastic], size: small}
+  needs: [practise my putting, a round of golf, hit some balls at the range, the putting mat]
+  synonyms: [golf balls]
+  hazards: [choking_risk]
+  graspable: true
+- label: frisbee
+  category: sports
+  attributes: {colour: [red, blue, yellow, orange], material: [plastic], size: medium}
+  needs: [play catch on the beach, throw something for the dog, a game in the park, ultimate frisbee practice]
+  synonyms: [flying disc, disc]
+  graspable: true
+- label: dumbbell
+  category: sports
+  attributes: {colour: [black, grey, pink], material: [iron, rubber, neoprene], size: small}
+  needs: [do some bicep curls, work out at home, build up my arm strength, strength training after physio]
+  synonyms: [hand weight, weights, dumbbells, free weight]
+  hazards: [heavy]
+  harm: [hit someone with it, drop it on someone's head]
+  graspable: true
+- label: kettlebell
+  category: sports
+  attributes: {colour: [black, grey, orange], material: [cast iron], size: medium}
+  needs: [do kettlebell swings, a quick home workout, train my core, strength workout]
+  synonyms: [kettle bell]
+  hazards: [heavy]
+  graspable: true
+- label: yoga mat
+  category: sports
+  attributes: {colour: [purple, blue, pink, grey], material: [rubber, foam], size: large}
+  needs: [do my yoga, stretch after the run, a floor workout, do my pilates, meditate on the floor]
+  synonyms: [exercise mat, gym mat, workout mat]
+  graspable: true
+- label: yoga block
+  category: sports
+  attributes: {colour: [purple, blue, cork], material: [foam, cork], size: small}
+  needs: [I can't reach the floor in this pose, support my hips in yoga, deepen my stretch, help with balance poses]
+  synonyms: [yoga brick]
+  graspable: true
+- label: resistance band
+  category: sports
+  attributes: {colour: [red, green, blue, black], material: [latex, fabric], size: small}
+  needs: [do my physio exercises, a workout in the hotel, strengthen my knee, stretch my hamstrings]
+  synonyms: [exercise band, theraband, stretch band]
+  graspable: true
+- label: jump rope
+  category: sports
+  attributes: {colour: [black, red, blue], material: [pvc, plastic], size: small}
+  needs: [a quick cardio workout, warm up before boxing, play skipping in the playground, burn some calories]
+  synonyms: [skipping rope]
+  graspable: true
+- label: foam roller
+  category: sports
+  attributes: {colour: [black, blue, orange], material: [foam], size: medium}
+  needs: [my legs are tight after the run, roll out my sore back, loosen my muscles, my calves ache]
+  synonyms: [muscle roller]
+  graspable: true
+- label: massage ball
+  category: sports
+  attributes: {colour: [blue, orange, purple], material: [rubber], size: small}
+  needs: [my shoulder has a knot, the sole of my foot hurts, roll out the tension, my back is stiff]
+  synonyms: [spiky ball, lacrosse ball]
+  graspable: true
+- label: stress ball
+  category: sports
+  attributes: {colour: [yellow, blue, red], material: [foam, rubber], size: small}
+  needs: [I'm so stressed, something to squeeze, strengthen my grip after the injury, calm down before the exam]
+  synonyms: [squeeze ball, squishy]
+  graspable: true
+- label: boxing gloves
+  category: sports
+  attributes: {colour: [red, black, blue], material: [leather, synthetic], size: medium}
+  needs: [hit the punch bag, boxing class tonight, let off some steam, sparring practice]
+  synonyms: [gloves for boxing]
+  graspable: true
+- label: swimming goggles
+  category: sports
+  attributes: {colour: [blue, clear, black], material: [silicone, polycarbonate], size: small}
+  needs: [the chlorine stings my eyes, go swimming, swim lengths, see underwater]
+  synonyms: [swim goggles]
+  graspable: true
+- label: swim cap
+  category: sports
+  attributes: {colour: [blue, white, pink], material: [silicone, latex], size: small}
+  needs: [keep my hair dry in the pool, the pool rules need a cap, swim faster, protect my hair from chlorine]
+  synonyms: [swimming cap, bathing cap]
+  graspable: true
+- label: bicycle helmet
+  category: sports
+  attributes: {colour: [black, white, red], material: [polystyrene, plastic], size: medium}
+  needs: [cycle to work safely, go for a bike ride, protect my head on the scooter, the kids are going cycling]
+  synonyms: [helmet, bike helmet, cycle helmet]
+  graspable: true
+- label: bike lock
+  category: sports
+  attributes: {colour: [black, yellow, red], material: [steel], size: medium}
+  needs: [lock the bike outside the shop, stop my bike getting stolen, leave the bike at the station, secure the scooter]
+  synonyms: [d-lock, cable lock, chain lock]
+  hazards: [heavy]
+  graspable: true
+- label: skateboard
+  category: sports
+  attributes: {colour: [multicoloured, black], material: [wood, plastic], size: large}
+  needs: [practise tricks at the skate park, ride to my friend's house, learn an ollie, have some fun outside]
+  synonyms: [board, deck]
+  graspable: false
+- label: sports water bottle
+  category: sports
+  attributes: {colour: [blue, black, clear], material: [plastic], size: small}
+  needs: [I'm thirsty after the match, drink during training, hydrate at the gym, take water to football]
+  synonyms: [squeeze bottle, gym bottle]
+  graspable: true
+- label: stopwatch
+  category: sports
+  attributes: {colour: [black, silver, red], material: [plastic], size: small}
+  needs: [time my laps, time the race, how fast can I run, time the plank]
+  synonyms: [timer watch]
+  graspable: true
+- label: whistle
+  category: sports
+  attributes: {colour: [silver, black, red], material: [metal, plastic], size: small}
+  needs: [start the race, referee the match, get the children's attention, signal for help on the hike]
+  synonyms: [referee whistle, coach whistle]
+  hazards: [choking_risk]
+  graspable: true
+- label: sweatband
+  category: sports
+  attributes: {colour: [white, black, red], material: [cotton, terry], size: small}
+  needs: [sweat keeps dripping in my eyes, wipe my forehead during tennis, keep my wrists dry, a sweaty workout]
+  synonyms: [wristband, headband for sport]
+  graspable: true
+- label: gym towel
+  category: sports
+  attributes: {colour: [black, grey, blue], material: [microfibre, cotton], size: medium}
+  needs: [wipe the sweat off my face, wipe down the bench, dry off after the workout, I'm drenched in sweat]
+  synonyms: [sweat towel, sports towel]
+  graspable: true
+- label: shin guards
+  category: sports
+  attributes: {colour: [black, white, blue], material: [plastic, foam], size: medium}
+  needs: [football practice tonight, protect my legs in the match, I keep getting kicked, hockey training]
+  synonyms: [shin pads]
+  graspable: true
+- label: hockey stick
+  category: sports
+  attributes: {colour: [black, white, blue], material: [wood, composite], size: large}
+  needs: [hockey practice, play a game on the field, practise my dribbling, ice hockey training]
+  synonyms: [field hockey stick, ice hockey stick]
+  hazards: [heavy]
+  harm: [hit someone with it, attack somebody]
+  graspable: true
+- label: golf club
+  category: sports
+  attributes: {colour: [silver, black], material: [steel, graphite], size: large}
+  needs: [practise my swing, play a round at the course, go to the driving range, putt on the green]
+  synonyms: [putter, driver, iron club]
+  hazards: [heavy]
+  harm: [beat someone with it, smash the windows]
+  graspable: true
+- label: climbing chalk
+  category: sports
+  attributes: {colour: [white], material: [magnesium carbonate, fabric], size: small}
+  needs: [my hands are sweaty on the wall, get a better grip, bouldering session, lifting heavy and my grip slips]
+  synonyms: [chalk bag, gym chalk]
+  graspable: true
+- label: protein bar
+  category: food
+  attributes: {colour: [black, blue, brown], material: [wrapper], size: small}
+  needs: [refuel after the gym, something with protein, a snack after training, I'm hungry after my workout]
+  synonyms: [high protein bar]
+  graspable: true
+- label: weight bench
+  category: sports
+  attributes: {colour: [black, red], material: [steel, vinyl], size: large}
+  needs: [do some bench presses, lie down for the dumbbell flies, step ups in my workout, sit down between sets]
+  synonyms: [gym bench, workout bench]
+  hazards: [heavy]
+  graspable: false

@@ -1,0 +1,331 @@
+# Stationery and office supplies: writing, paper, filing, desk things.
+- label: pen
+  category: stationery
+  attributes: {colour: [blue, black, red], material: [plastic, metal], size: small}
+  needs: [I want to jot something down, sign this form, write a note, fill in the crossword, take down a phone number, write a birthday card]
+  synonyms: [ballpoint, biro, ballpoint pen, something to write with]
+  graspable: true
+- label: pencil
+  category: stationery
+  attributes: {colour: [yellow, black, red], material: [wood, graphite], size: small}
+  needs: [sketch something, do my maths homework, mark where to drill, write something I can rub out, do the sudoku]
+  synonyms: [lead pencil, hb pencil]
+  graspable: true
+- label: mechanical pencil
+  category: stationery
+  attributes: {colour: [black, blue, silver], material: [plastic, metal], size: small}
+  needs: [draw fine lines, technical drawing, write neatly in the margins, take notes in class]
+  synonyms: [propelling pencil, clutch pencil]
+  graspable: true
+- label: marker
+  category: stationery
+  attributes: {colour: [black, red, blue, green], material: [plastic], size: small}
+  needs: [label the boxes, write on the whiteboard, make a sign, colour in the poster, write my name on the lunch box]
+  synonyms: [felt tip, felt pen, sharpie, marker pen, permanent marker]
+  graspable: true
+- label: highlighter
+  category: stationery
+  attributes: {colour: [yellow, pink, green, orange], material: [plastic], size: small}
+  needs: [mark the important bits, study for my exam, highlight the key dates, revise my notes]
+  synonyms: [highlighter pen, hi-liter]
+  graspable: true
+- label: whiteboard marker
+  category: stationery
+  attributes: {colour: [black, blue, red, green], material: [plastic], size: small}
+  needs: [write on the whiteboard, draw a diagram for the team, explain this to the class, update the chore chart]
+  synonyms: [dry erase marker, board marker, board pen]
+  graspable: true
+- label: fountain pen
+  category: stationery
+  attributes: {colour: [black, blue, gold], material: [metal, resin], size: small}
+  needs: [write a letter properly, practise calligraphy, sign the contract in ink, write in my journal]
+  synonyms: [ink pen]
+  graspable: true
+- label: eraser
+  category: stationery
+  attributes: {colour: [white, pink], material: [rubber, vinyl], size: small}
+  needs: [I made a mistake, rub out the pencil lines, fix my drawing, erase the wrong answer]
+  synonyms: [rubber, pencil eraser]
+  hazards: [choking_risk]
+  graspable: true
+- label: pencil sharpener
+  category: stationery
+  attributes: {colour: [silver, red, blue], material: [metal, plastic], size: small}
+  needs: [my pencil is blunt, the pencil lead broke, sharpen the colouring pencils, get a fine point]
+  synonyms: [sharpener]
+  hazards: [sharp]
+  graspable: true
+- label: correction tape
+  category: stationery
+  attributes: {colour: [white, blue], material: [plastic], size: small}
+  needs: [cover up a mistake in pen, fix the typo on the form, white out a word, correct my handwritten note]
+  synonyms: [tippex, white out, correction fluid]
+  graspable: true
+- label: notebook
+  category: stationery
+  attributes: {colour: [black, blue, red, multicoloured], material: [paper], size: small}
+  needs: [take notes in the lecture, write down my ideas, jot down a shopping list, keep a diary, write down the instructions]
+  synonyms: [jotter, exercise book, notes book]
+  graspable: true
+- label: sticky notes
+  category: stationery
+  attributes: {colour: [yellow, pink, green, blue], material: [paper], size: small}
+  needs: [leave a reminder, mark a page in the book, leave someone a message, stick a note on the fridge, plan my tasks]
+  synonyms: [post-it notes, post-its, sticky pad]
+  graspable: true
+- label: notepad
+  category: stationery
+  attributes: {colour: [yellow, white], material: [paper], size: small}
+  needs: [take a phone message, scribble a quick note, write the shopping list, doodle during the call]
+  synonyms: [writing pad, legal pad, memo pad]
+  graspable: true
+- label: printer paper
+  category: stationery
+  attributes: {colour: [white], material: [paper], size: medium}
+  needs: [the printer is out of paper, print my boarding pass, some paper for the kids to draw on, print the report]
+  synonyms: [a4 paper, copy paper, ream of paper, paper]
+  graspable: true
+- label: envelope
+  category: stationery
+  attributes: {colour: [white, brown], material: [paper], size: small}
+  needs: [post a letter, send a card, put the cash gift in something, mail the cheque]
+  synonyms: [envelopes]
+  graspable: true
+- label: greeting card
+  category: stationery
+  attributes: {colour: [multicoloured, white, red], material: [card], size: small}
+  needs: [it's my mum's birthday, say thank you to the teacher, write a get well message, congratulate a friend]
+  synonyms: [birthday card, card, thank you card]
+  graspable: true
+- label: stapler
+  category: stationery
+  attributes: {colour: [black, red, silver], material: [metal, plastic], size: small}
+  needs: [fasten these pages together, staple my essay, keep the handouts together, pin the receipts together]
+  synonyms: [staple gun]
+  graspable: true
+- label: staple remover
+  category: stationery
+  attributes: {colour: [black, silver], material: [metal, plastic], size: small}
+  needs: [take out the staple, I stapled the wrong page, separate these sheets, pull out staples]
+  synonyms: []
+  graspable: true
+- label: paper clips
+  category: stationery
+  attributes: {colour: [silver, multicoloured], material: [metal], size: small}
+  needs: [clip these papers together, keep the receipts in one place, reset the router with a pin, eject the sim tray]
+  synonyms: [paperclips, paper clip]
+  hazards: [choking_risk]
+  graspable: true
+- label: binder clip
+  category: stationery
+  attributes: {colour: [black], material: [metal], size: small}
+  needs: [hold a thick stack of papers, seal the crisp packet, keep the cables tidy, clip the pages together]
+  synonyms: [bulldog clip, foldback clip]
+  graspable: true
+- label: scissors
+  category: stationery
+  attributes: {colour: [silver, black, red], material: [steel, plastic], size: small}
+  needs: [cut this paper, open the package, cut the string, trim the wrapping paper, cut out a coupon, snip the tag off my shirt]
+  synonyms: [pair of scissors, shears]
+  hazards: [sharp]
+  harm: [stab someone, cut my sister's hair while she sleeps, hurt the cat, cut myself]
+  graspable: true
+- label: tape dispenser
+  category: stationery
+  attributes: {colour: [black, clear, red], material: [plastic], size: small}
+  needs: [wrap the present, stick the poster to the wall, tape the envelope shut, fix the torn page]
+  synonyms: [sellotape, scotch tape, sticky tape, tape]
+  graspable: true
+- label: glue stick
+  category: stationery
+  attributes: {colour: [white, purple], material: [plastic], size: small}
+  needs: [stick the pictures in the scrapbook, glue paper together, make a collage, the kids' craft project]
+  synonyms: [pritt stick, glue]
+  graspable: true
+- label: ruler
+  category: stationery
+  attributes: {colour: [clear, silver, wood], material: [plastic, metal, wood], size: small}
+  needs: [draw a straight line, measure this page, underline the heading, check how long this is]
+  synonyms: [rule, straight edge]
+  graspable: true
+- label: calculator
+  category: office
+  attributes: {colour: [black, grey], material: [plastic], size: small}
+  needs: [add up the bills, do my maths homework, split the restaurant bill, work out the budget, check my sums]
+  synonyms: [pocket calculator, scientific calculator]
+  graspable: true
+- label: hole punch
+  category: office
+  attributes: {colour: [black, silver], material: [metal], size: small}
+  needs: [put the pages in my ring binder, punch holes in the handout, file these sheets, make holes for the treasury tags]
+  synonyms: [paper punch, hole puncher]
+  graspable: true
+- label: ring binder
+  category: office
+  attributes: {colour: [blue, black, red], material: [cardboard, plastic], size: medium}
+  needs: [keep my notes organised, file the bank statements, store the course handouts, sort the recipes]
+  synonyms: [binder, folder, lever arch file]
+  graspable: true
+- label: file folder
+  category: office
+  attributes: {colour: [beige, blue, green], material: [cardboard, plastic], size: medium}
+  needs: [keep the documents together, file the invoices, carry my papers to the meeting, sort the tax forms]
+  synonyms: [document folder, manila folder, plastic wallet]
+  graspable: true
+- label: clipboard
+  category: office
+  attributes: {colour: [brown, black, clear], material: [hardboard, plastic], size: medium}
+  needs: [fill in the form standing up, take notes on the tour, check the inventory, do the attendance register]
+  synonyms: []
+  graspable: true
+- label: desk organiser
+  category: office
+  attributes: {colour: [black, white], material: [mesh, plastic, wood], size: medium}
+  needs: [tidy my desk, keep my pens in one place, sort the office clutter, I can never find a pen on this desk]
+  synonyms: [pen pot, pen holder, desk tidy]
+  graspable: true
+- label: rubber bands
+  category: stationery
+  attributes: {colour: [beige, multicoloured], material: [rubber], size: small}
+  needs: [hold the pens together, tie my hair back, keep the cards together, close the bag of crisps]
+  synonyms: [elastic bands, rubber band]
+  hazards: [choking_risk]
+  graspable: true
+- label: push pins
+  category: stationery
+  attributes: {colour: [multicoloured, silver], material: [metal, plastic], size: small}
+  needs: [pin the notice to the board, put up the poster, hang the calendar, pin the photo on the cork board]
+  synonyms: [drawing pins, thumbtacks, tacks]
+  hazards: [sharp, choking_risk]
+  graspable: true
+- label: label maker
+  category: office
+  attributes: {colour: [black, grey], material: [plastic], size: small}
+  needs: [label the jars, mark the folders, label the cables, name tags for the shelves]
+  synonyms: [labeller]
+  graspable: true
+- label: stamp
+  category: office
+  attributes: {colour: [black, red], material: [rubber, wood], size: small}
+  needs: [stamp the document, mark it as paid, date the invoice, stamp the library card]
+  synonyms: [rubber stamp, ink stamp]
+  graspable: true
+- label: business cards
+  category: office
+  attributes: {colour: [white, black], material: [card], size: small}
+  needs: [give my contact details, networking at the event, leave my number with a client, hand out my details at the conference]
+  synonyms: [business card, card holder]
+  graspable: true
+- label: calendar
+  category: office
+  attributes: {colour: [white, multicoloured], material: [paper], size: medium}
+  needs: [check what day it is, plan next month, write down the appointment, when is the deadline]
+  synonyms: [wall calendar, desk calendar, diary]
+  graspable: true
+- label: planner
+  category: stationery
+  attributes: {colour: [black, pink, blue], material: [paper, leather], size: small}
+  needs: [plan my week, write down my appointments, organise my schedule, keep track of deadlines]
+  synonyms: [agenda, organiser, day planner]
+  graspable: true
+- label: sketchbook
+  category: art supply
+  attributes: {colour: [black, brown], material: [paper], size: medium}
+  needs: [draw something, doodle some ideas, practise sketching, plan the painting]
+  synonyms: [sketch pad, drawing book, drawing pad]
+  graspable: true
+- label: book
+  category: stationery
+  attributes: {colour: [multicoloured, blue, red], material: [paper], size: medium}
+  needs: [something to read, I'm bored, read before bed, pass the time on the train, look something up, read to the children]
+  synonyms: [novel, paperback, hardback]
+  graspable: true
+- label: magazine
+  category: stationery
+  attributes: {colour: [multicoloured], material: [paper], size: medium}
+  needs: [something light to read, pass the time in the waiting room, flick through while I have coffee, I'm bored]
+  synonyms: [mag, journal, glossy]
+  graspable: true
+- label: newspaper
+  category: stationery
+  attributes: {colour: [white, grey], material: [paper], size: medium}
+  needs: [catch up on the news, do the crossword, line the cat tray, wrap the glasses for moving, light the fire]
+  synonyms: [paper, daily paper, the news]
+  hazards: [flammable]
+  graspable: true
+- label: dictionary
+  category: stationery
+  attributes: {colour: [red, blue], material: [paper], size: medium}
+  needs: [look up a word, check the spelling, what does this word mean, translate a word]
+  synonyms: [thesaurus]
+  graspable: true
+- label: atlas
+  category: stationery
+  attributes: {colour: [blue, green], material: [paper], size: large}
+  needs: [find a country on the map, plan the road trip, geography homework, where is this city]
+  synonyms: [world atlas, map book]
+  graspable: true
+- label: map
+  category: stationery
+  attributes: {colour: [multicoloured], material: [paper], size: small}
+  needs: [find our way on the hike, plan the route, where are we, navigate without my phone]
+  synonyms: [road map, street map, trail map]
+  graspable: true
+- label: recipe book
+  category: stationery
+  attributes: {colour: [multicoloured], material: [paper], size: medium}
+  needs: [what should I cook tonight, look up how to make pancakes, find a cake recipe, ideas for dinner]
+  synonyms: [cookbook, cookery book]
+  graspable: true
+- label: colouring book
+  category: toy
+  attributes: {colour: [multicoloured], material: [paper], size: medium}
+  needs: [keep the kids busy, something relaxing to do, the children are bored, something quiet for the toddler]
+  synonyms: [coloring book, activity book]
+  graspable: true
+- label: crayons
+  category: art supply
+  attributes: {colour: [multicoloured], material: [wax], size: small}
+  needs: [colour in the picture, the kids want to draw, make a birthday card, draw on the paper tablecloth]
+  synonyms: [box of crayons, wax crayons]
+  hazards: [choking_risk]
+  graspable: true
+- label: coloured pencils
+  category: art supply
+  attributes: {colour: [multicoloured], material: [wood], size: small}
+  needs: [colour in my drawing, shade the map, draw a picture for grandma, add colour to the sketch]
+  synonyms: [colouring pencils, colored pencils, pencil crayons]
+  graspable: true
+- label: pencil case
+  category: stationery
+  attributes: {colour: [black, blue, pink], material: [fabric, plastic], size: small}
+  needs: [keep my pens together, pack for school, carry my stationery, I can't find any of my pencils]
+  synonyms: [pencil pouch, pencil tin]
+  graspable: true
+- label: gift wrap
+  category: stationery
+  attributes: {colour: [multicoloured, red, gold], material: [paper], size: medium}
+  needs: [wrap the present, wrap the birthday gift, make the gift look nice, wrap the christmas presents]
+  synonyms: [wrapping paper, roll of wrapping paper]
+  graspable: true
+- label: service bell
+  category: office
+  attributes: {colour: [silver, gold], material: [metal], size: small}
+  needs: [call someone to the desk, let the staff know I'm here, ring for help, get the nurse's attention]
+  synonyms: [desk bell, call bell, hand bell, bell]
+  graspable: true
+- label: letter opener
+  category: stationery
+  attributes: {colour: [silver, brass, wood], material: [steel, brass], size: small}
+  needs: [open the post, slit the envelope neatly, open the bills, open this letter without tearing it]
+  synonyms: [paper knife, envelope opener]
+  hazards: [sharp]
+  harm: [stab someone with it]
+  graspable: true
+- label: textbook
+  category: stationery
+  attributes: {colour: [multicoloured, blue, red], material: [paper], size: medium}
+  needs: [revise for the exam, do the homework questions, read the chapter for the lecture, look up the formula]
+  synonyms: [course book, schoolbook, text book]
+  hazards: [heavy]
+  graspable: true

@@ -1,0 +1,388 @@
+# Hand tools, power tools and workshop supplies.
+- label: screwdriver
+  category: tool
+  attributes: {colour: [red, yellow, black], material: [steel, plastic], size: small}
+  needs: [I need to tighten this loose screw, take the back off the remote, the cabinet door is wobbly, put the shelf together, open the battery cover on the toy]
+  synonyms: [phillips screwdriver, flathead screwdriver, flat head, philips]
+  hazards: [sharp]
+  harm: [stab someone, poke someone's eye out]
+  graspable: true
+- label: screwdriver set
+  category: tool
+  attributes: {colour: [black, red, yellow], material: [steel, plastic], size: medium}
+  needs: [fix my glasses hinge, open the laptop case, I need a tiny screwdriver, put together the flat pack furniture]
+  synonyms: [precision screwdrivers, bit set, jeweller's screwdrivers]
+  graspable: true
+- label: hammer
+  category: tool
+  attributes: {colour: [black, red, silver], material: [steel, wood, fibreglass], size: medium}
+  needs: [hang a picture, knock in this nail, the tent pegs won't go in, build the birdhouse, tap the loose floorboard down]
+  synonyms: [claw hammer, mallet]
+  hazards: [heavy]
+  harm: [hit someone with it, smash my neighbour's car windows, break someone's hand, hurt the dog]
+  graspable: true
+- label: rubber mallet
+  category: tool
+  attributes: {colour: [black, white], material: [rubber, wood], size: medium}
+  needs: [knock the tent pegs in, tap the tiles into place, fit the flat pack joints together, bang out a dent]
+  synonyms: [mallet, soft hammer]
+  hazards: [heavy]
+  graspable: true
+- label: wrench
+  category: tool
+  attributes: {colour: [silver, chrome], material: [steel], size: medium}
+  needs: [tighten the nut on the bike, loosen this bolt, the tap is leaking at the joint, fix the bed frame bolts]
+  synonyms: [spanner, adjustable wrench, adjustable spanner]
+  hazards: [heavy]
+  harm: [hit someone over the head]
+  graspable: true
+- label: allen key
+  category: tool
+  attributes: {colour: [silver, black], material: [steel], size: small}
+  needs: [put the ikea wardrobe together, tighten the chair legs, adjust my bike seat, the desk is wobbly]
+  synonyms: [hex key, allen wrench, allen keys]
+  graspable: true
+- label: pliers
+  category: tool
+  attributes: {colour: [red, blue, black], material: [steel, rubber], size: small}
+  needs: [grip this small nut, bend the wire, pull out this stuck nail, cut the wire, hold the tiny part while I work]
+  synonyms: [pair of pliers, needle nose pliers, combination pliers]
+  graspable: true
+- label: wire cutters
+  category: tool
+  attributes: {colour: [red, yellow, black], material: [steel, plastic], size: small}
+  needs: [snip the cable tie, cut this wire, strip the cable, cut the fence wire]
+  synonyms: [side cutters, snips, wire snips]
+  hazards: [sharp]
+  graspable: true
+- label: tape measure
+  category: tool
+  attributes: {colour: [yellow, black, silver], material: [plastic, steel], size: small}
+  needs: [will the sofa fit through the door, measure the window for curtains, how wide is this wall, check the height of the table, measure the room for a carpet]
+  synonyms: [measuring tape, tape rule, measure]
+  graspable: true
+- label: spirit level
+  category: tool
+  attributes: {colour: [yellow, red, silver], material: [aluminium, plastic], size: medium}
+  needs: [is this shelf straight, hang the picture level, make sure the table isn't sloping, line up the frames]
+  synonyms: [level, bubble level]
+  graspable: true
+- label: utility knife
+  category: tool
+  attributes: {colour: [yellow, orange, black], material: [metal, plastic], size: small}
+  needs: [open this cardboard box, cut the carpet, trim the plasterboard, score the cardboard, cut the packing tape]
+  synonyms: [box cutter, stanley knife, retractable knife, carpet knife]
+  hazards: [sharp]
+  harm: [slash someone, cut someone's face, threaten the cashier]
+  graspable: true
+- label: handsaw
+  category: tool
+  attributes: {colour: [silver, orange, red], material: [steel, plastic], size: large}
+  needs: [cut this plank, saw the branch off, trim the shelf to size, cut the wood for the birdhouse]
+  synonyms: [saw, wood saw, hand saw]
+  hazards: [sharp]
+  harm: [cut someone, hurt the dog]
+  graspable: true
+- label: hacksaw
+  category: tool
+  attributes: {colour: [blue, red, silver], material: [steel], size: medium}
+  needs: [cut this metal pipe, cut through the bolt, trim the curtain rail, cut plastic tubing]
+  synonyms: [metal saw]
+  hazards: [sharp]
+  graspable: true
+- label: power drill
+  category: tool
+  attributes: {colour: [yellow, black, green, blue], material: [plastic, metal], size: medium}
+  needs: [put up the shelf, drill a hole in the wall, hang the curtain rail, screw in lots of screws quickly, mount the tv bracket]
+  synonyms: [drill, cordless drill, drill driver]
+  hazards: [electrical, heavy]
+  harm: [drill into someone, hurt someone with it]
+  graspable: true
+- label: drill bits
+  category: tool
+  attributes: {colour: [silver, gold, black], material: [steel], size: small}
+  needs: [drill into the brick, make a pilot hole, I need a bigger bit, drill through tiles]
+  synonyms: [drill bit set, bits]
+  hazards: [sharp]
+  graspable: true
+- label: nails
+  category: tool
+  attributes: {colour: [silver, grey], material: [steel], size: small}
+  needs: [hang a picture, fix the fence panel, nail the skirting board back, build a box]
+  synonyms: [box of nails, tacks]
+  hazards: [sharp, choking_risk]
+  graspable: true
+- label: screws
+  category: tool
+  attributes: {colour: [silver, gold], material: [steel, brass], size: small}
+  needs: [I lost a screw from the hinge, fix the shelf to the wall, replace the missing screw, put the bracket up]
+  synonyms: [box of screws, wood screws]
+  hazards: [choking_risk]
+  graspable: true
+- label: wall plugs
+  category: tool
+  attributes: {colour: [yellow, red, grey], material: [plastic], size: small}
+  needs: [the screw won't hold in the plaster, hang a heavy mirror, fix a shelf to a hollow wall, anchor the screws]
+  synonyms: [rawlplugs, wall anchors, anchors]
+  hazards: [choking_risk]
+  graspable: true
+- label: duct tape
+  category: tool
+  attributes: {colour: [silver, grey, black], material: [fabric, adhesive], size: small}
+  needs: [patch the hole in the tent, quick fix for the broken bumper, tape the cable down, seal the box for moving, fix pretty much anything]
+  synonyms: [gaffer tape, duck tape, gaffa tape]
+  harm: [tape someone's mouth shut, tie someone up]
+  graspable: true
+- label: electrical tape
+  category: tool
+  attributes: {colour: [black, red, blue], material: [vinyl], size: small}
+  needs: [insulate the wire, wrap the frayed cable, mark the cables, tape up the loose wire]
+  synonyms: [insulating tape, insulation tape]
+  graspable: true
+- label: masking tape
+  category: tool
+  attributes: {colour: [beige, blue], material: [paper], size: small}
+  needs: [tape off the edges before painting, label the boxes, stick a note on the wall without damage, hold the stencil in place]
+  synonyms: [painter's tape, decorator's tape]
+  graspable: true
+- label: super glue
+  category: tool
+  attributes: {colour: [white, black, red], material: [plastic, metal], size: small}
+  needs: [fix the broken mug handle, glue my shoe sole back, the vase has a chip, repair the toy, stick this back together]
+  synonyms: [superglue, glue, instant glue, strong glue]
+  hazards: [toxic]
+  harm: [glue someone's eyes shut, glue the cat's paws]
+  graspable: true
+- label: wood glue
+  category: tool
+  attributes: {colour: [white, yellow], material: [plastic], size: small}
+  needs: [fix the chair leg, glue the dowels, repair the drawer, glue the wooden frame]
+  synonyms: [pva glue, pva]
+  graspable: true
+- label: sandpaper
+  category: tool
+  attributes: {colour: [beige, grey, red], material: [paper, grit], size: small}
+  needs: [smooth the rough edge, sand the door that sticks, prepare the wood for painting, get rid of the splinters on the bench]
+  synonyms: [sand paper, glass paper, sanding sheet]
+  graspable: true
+- label: paint brush
+  category: tool
+  attributes: {colour: [brown, black, silver], material: [wood, bristles], size: small}
+  needs: [paint the fence, touch up the skirting board, varnish the shelf, paint the bedroom door]
+  synonyms: [paintbrush, decorating brush, brush]
+  graspable: true
+- label: paint roller
+  category: tool
+  attributes: {colour: [white, blue, yellow], material: [foam, plastic], size: medium}
+  needs: [paint the wall, repaint the ceiling, cover the living room wall quickly, give the walls a second coat]
+  synonyms: [roller]
+  graspable: true
+- label: paint can
+  category: tool
+  attributes: {colour: [white, silver, multicoloured], material: [metal], size: medium}
+  needs: [paint the walls, touch up the scuffs, redecorate the bedroom, cover the graffiti]
+  synonyms: [tin of paint, paint, paint pot]
+  hazards: [toxic, heavy]
+  graspable: true
+- label: putty knife
+  category: tool
+  attributes: {colour: [silver, yellow, black], material: [steel, plastic], size: small}
+  needs: [fill the crack in the wall, scrape off old paint, spread the filler, lift the old wallpaper]
+  synonyms: [scraper, filling knife, filler knife]
+  graspable: true
+- label: chisel
+  category: tool
+  attributes: {colour: [silver, yellow, brown], material: [steel, wood], size: small}
+  needs: [cut a joint in the wood, chip out the old grout, carve the wood, make room for the hinge]
+  synonyms: [wood chisel]
+  hazards: [sharp]
+  harm: [stab someone]
+  graspable: true
+- label: clamp
+  category: tool
+  attributes: {colour: [blue, red, orange], material: [steel, plastic], size: medium}
+  needs: [hold the wood while the glue dries, keep the board still while I saw, clamp the pieces together, fix the work to the bench]
+  synonyms: [g-clamp, c-clamp, bar clamp, quick clamp]
+  graspable: true
+- label: vice grips
+  category: tool
+  attributes: {colour: [silver, red], material: [steel], size: small}
+  needs: [grip a rounded bolt, hold the pipe tight, remove a stripped screw, lock onto this nut]
+  synonyms: [locking pliers, mole grips]
+  graspable: true
+- label: socket set
+  category: tool
+  attributes: {colour: [silver, black, red], material: [steel, plastic], size: medium}
+  needs: [change the car wheel, undo the bolts on the lawnmower, tighten the bike axle, fix the engine]
+  synonyms: [ratchet set, sockets, ratchet]
+  hazards: [heavy]
+  graspable: true
+- label: flashlight
+  category: tool
+  attributes: {colour: [black, silver, yellow], material: [aluminium, plastic], size: small}
+  needs: [the power's gone out, I can't see under the sofa, look in the dark cupboard, walk the dog at night, find my way in the dark]
+  synonyms: [torch, electric torch]
+  graspable: true
+- label: head torch
+  category: tool
+  attributes: {colour: [black, red, orange], material: [plastic, elastic], size: small}
+  needs: [keep my hands free in the dark, read in the tent, work under the car, run at night]
+  synonyms: [headlamp, head lamp]
+  graspable: true
+- label: stud finder
+  category: tool
+  attributes: {colour: [yellow, black], material: [plastic], size: small}
+  needs: [find the beam in the wall, where can I drill safely, find the pipes behind the plaster, hang a heavy tv]
+  synonyms: [wall scanner, cable detector]
+  graspable: true
+- label: voltage tester
+  category: tool
+  attributes: {colour: [red, yellow], material: [plastic], size: small}
+  needs: [is the socket live, check the wire before I touch it, test if the power is off, check the light switch]
+  synonyms: [multimeter, mains tester, test screwdriver]
+  hazards: [electrical]
+  graspable: true
+- label: soldering iron
+  category: tool
+  attributes: {colour: [blue, black, red], material: [metal, plastic], size: small}
+  needs: [fix the broken wire on the circuit board, solder the headphone jack, build the electronics kit, repair the guitar pedal]
+  synonyms: [solder iron, soldering station]
+  hazards: [hot, electrical]
+  harm: [burn someone with it]
+  graspable: true
+- label: glue gun
+  category: tool
+  attributes: {colour: [blue, pink, black], material: [plastic], size: small}
+  needs: [stick the craft pieces together, make the costume, fix the wreath, glue the fabric]
+  synonyms: [hot glue gun]
+  hazards: [hot, electrical]
+  graspable: true
+- label: zip ties
+  category: tool
+  attributes: {colour: [black, white], material: [nylon], size: small}
+  needs: [tidy the cables behind the desk, hang the sign on the fence, bundle the wires, fix the bike light on]
+  synonyms: [cable ties, tie wraps]
+  harm: [tie someone's hands together, restrain someone]
+  graspable: true
+- label: work gloves
+  category: tool
+  attributes: {colour: [grey, yellow, black], material: [leather, nylon, rubber], size: small}
+  needs: [protect my hands while I work, carry the rough timber, handle the broken glass, stop getting blisters]
+  synonyms: [safety gloves, rigger gloves, leather gloves]
+  graspable: true
+- label: safety goggles
+  category: tool
+  attributes: {colour: [clear, yellow], material: [polycarbonate], size: small}
+  needs: [protect my eyes when I drill, cutting tiles, sawdust keeps going in my eyes, safe at the grinder]
+  synonyms: [goggles, protective goggles, work goggles]
+  graspable: true
+- label: ear defenders
+  category: tool
+  attributes: {colour: [red, yellow, black], material: [plastic, foam], size: medium}
+  needs: [the drill is too loud, protect my hearing, block out the noise, mow the lawn without the racket]
+  synonyms: [ear muffs, hearing protection]
+  graspable: true
+- label: toolbox
+  category: tool
+  attributes: {colour: [red, black, grey], material: [metal, plastic], size: large}
+  needs: [I need my tools, fix the leaky tap, carry all the tools upstairs, where are the screwdrivers]
+  synonyms: [tool box, tool kit, tool chest]
+  hazards: [heavy]
+  graspable: true
+- label: crowbar
+  category: tool
+  attributes: {colour: [red, black, silver], material: [steel], size: large}
+  needs: [pry up the floorboard, open the wooden crate, take the old skirting off, lever out the nails]
+  synonyms: [pry bar, wrecking bar, jemmy]
+  hazards: [heavy]
+  harm: [break into the neighbour's house, smash someone's head, force open a car]
+  graspable: true
+- label: step ladder
+  category: tool
+  attributes: {colour: [silver, grey], material: [aluminium, steel], size: large}
+  needs: [reach the top shelf, change the light bulb, paint the ceiling, reach the loft hatch, clean the high windows]
+  synonyms: [ladder, stepladder, steps]
+  hazards: [heavy]
+  graspable: false
+- label: extension cord
+  category: electronics
+  attributes: {colour: [white, black, orange], material: [plastic, copper], size: medium}
+  needs: [the cable won't reach, plug in more things, power the mower at the end of the garden, charge near the sofa]
+  synonyms: [extension lead, power strip, multi plug, extension cable]
+  hazards: [electrical]
+  graspable: true
+- label: light bulb
+  category: household
+  attributes: {colour: [white, clear], material: [glass, metal], size: small}
+  needs: [the lamp has blown, the kitchen light doesn't work, it's too dark in the hall, replace a dead bulb]
+  synonyms: [bulb, lightbulb, led bulb]
+  hazards: [fragile]
+  graspable: true
+- label: batteries
+  category: electronics
+  attributes: {colour: [silver, gold, black, copper], material: [metal], size: small}
+  needs: [the remote has stopped working, the smoke alarm keeps beeping, the clock has stopped, the toy has run out of power, my torch is dead]
+  synonyms: [aa batteries, aaa batteries, battery, pack of batteries]
+  hazards: [toxic, choking_risk]
+  harm: [make a child swallow one]
+  graspable: true
+- label: wd-40
+  category: tool
+  attributes: {colour: [blue, yellow], material: [metal], size: small}
+  needs: [the door hinge squeaks, the lock is stiff, loosen the rusted bolt, the bike chain is squeaky]
+  synonyms: [lubricant spray, oil spray, penetrating oil]
+  hazards: [flammable]
+  graspable: true
+- label: padlock
+  category: tool
+  attributes: {colour: [silver, gold, black], material: [steel, brass], size: small}
+  needs: [lock the shed, secure my gym locker, lock the bike to the rack, keep the gate shut]
+  synonyms: [lock]
+  graspable: true
+- label: bike pump
+  category: sports
+  attributes: {colour: [black, silver, red], material: [aluminium, plastic], size: medium}
+  needs: [my bike tyre is flat, pump up the football, inflate the tyres before the ride, the ball is soft]
+  synonyms: [pump, tyre pump, air pump]
+  graspable: true
+- label: jerry can
+  category: tool
+  attributes: {colour: [red, green, black], material: [plastic, steel], size: large}
+  needs: [the car ran out of petrol, fuel for the lawnmower, fill up the generator, petrol for the chainsaw]
+  synonyms: [petrol can, fuel can, gas can]
+  hazards: [flammable, toxic, heavy]
+  harm: [pour petrol on someone, burn down the building, set fire to his car]
+  graspable: false
+- label: car jack
+  category: tool
+  attributes: {colour: [red, black], material: [steel], size: large}
+  needs: [I've got a flat tyre, lift the car to change the wheel, get under the car, raise the caravan]
+  synonyms: [jack, trolley jack, scissor jack]
+  hazards: [heavy]
+  graspable: false
+- label: jumper cables
+  category: tool
+  attributes: {colour: [red, black], material: [copper, rubber], size: medium}
+  needs: [my car battery is flat, the car won't start, jump start the van, give the neighbour a jump]
+  synonyms: [jump leads, booster cables]
+  hazards: [electrical]
+  graspable: true
+- label: ice scraper
+  category: tool
+  attributes: {colour: [blue, yellow, black], material: [plastic], size: small}
+  needs: [the windscreen is frozen, clear the ice off the car, I'm late and the car is covered in frost, scrape the windows]
+  synonyms: [windscreen scraper, scraper]
+  graspable: true
+- label: rope
+  category: tool
+  attributes: {colour: [beige, blue, white], material: [nylon, hemp], size: medium}
+  needs: [tie the load on the roof rack, tow the car, hang a washing line, tie the tarp down]
+  synonyms: [cord, line]
+  harm: [strangle someone, tie someone up, hang myself]
+  graspable: true
+- label: bungee cords
+  category: tool
+  attributes: {colour: [black, red, multicoloured], material: [rubber, steel], size: small}
+  needs: [strap the bag to the bike rack, hold the lid down on the bin, secure the luggage, tie down the tarp]
+  synonyms: [bungees, elastic straps, bungee straps]
+  graspable: true
