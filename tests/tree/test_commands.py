@@ -73,3 +73,9 @@ def test_tick_benchmark_meets_the_floor(tmp_path):
     assert result["nodes"] == 43
     assert result["ticks_per_s"] >= result["floor_ticks_per_s"] == 200
     assert "perceive" in result["stand_ins"] and "wait_for_utterance" not in result["stand_ins"]
+
+
+def test_show_keys_lists_writers_and_readers(capsys):
+    assert main(["tree", "show", REFUSE, "--format", "keys"]) == 0
+    out = capsys.readouterr().out
+    assert "/dialogue/query (provided)\n    written by: -\n    read by:    Refuse" in out
