@@ -191,8 +191,11 @@ class Application:
 
 
 def _object_summary(obj: Any) -> dict:
+    to_dict = getattr(obj, "to_dict", None)
+    if callable(to_dict):  # a Detection knows its own JSON-ready summary (no mask)
+        return to_dict()
     out: dict[str, Any] = {"label": getattr(obj, "label", str(obj))}
-    for attr in ("box", "score", "world_T_object", "position"):
+    for attr in ("bbox", "score", "position", "extent"):
         value = getattr(obj, attr, None)
         if value is not None:
             out[attr] = value.tolist() if hasattr(value, "tolist") else value
