@@ -2,13 +2,13 @@
 - label: baby bottle
   category: baby care
   attributes: {colour: [clear, blue, pink], material: [plastic, glass, silicone], size: small}
-  needs: [the baby is hungry, it's time for the baby's feed, the baby is crying for milk, warm some milk for the little one, the night feed]
+  needs: [the baby is hungry, it's time for the baby's feed, the baby is crying for milk, warm some milk for the little one, the night feed, feed the baby, the baby is fussing for a feed, give the baby some water, time for his milk]
   synonyms: [feeding bottle, bottle, baby's bottle]
   graspable: true
 - label: pacifier
   category: baby care
   attributes: {colour: [blue, pink, clear, green], material: [silicone, plastic], size: small}
-  needs: [the baby won't stop crying, settle the baby to sleep, calm her down, the baby is fussy, soothe him in the pram]
+  needs: [the baby won't stop crying, settle the baby to sleep, calm her down, the baby is fussy, soothe him in the pram, the baby is teething and crying, the baby keeps waking, quiet the baby on the train]
   synonyms: [dummy, soother, binky, paci]
   hazards: [choking_risk]
   graspable: true
@@ -124,7 +124,7 @@
 - label: teddy bear
   category: toy
   attributes: {colour: [brown, beige, white], material: [plush, fabric], size: medium}
-  needs: [she can't sleep without her bear, cheer up my little boy, something to cuddle, my daughter had a nightmare, a present for a new baby]
+  needs: [she can't sleep without her bear, cheer up my little boy, something to cuddle, my daughter had a nightmare, a present for a new baby, my son is upset, comfort my daughter, she wants something to hug, the child is scared]
   synonyms: [teddy, stuffed bear, bear, soft toy]
   graspable: true
 - label: stuffed animal
@@ -136,7 +136,7 @@
 - label: toy car
   category: toy
   attributes: {colour: [red, blue, yellow], material: [metal, plastic], size: small}
-  needs: [my son wants to play, a toy to race on the floor, keep the toddler busy, he loves cars, something to play with in the waiting room]
+  needs: [my son wants to play, a toy to race on the floor, keep the toddler busy, he loves cars, something to play with in the waiting room, keep my son entertained, he's bored, a present for my nephew, something for the boy to play with]
   synonyms: [matchbox car, hot wheels, little car, model car]
   hazards: [choking_risk]
   graspable: true
@@ -149,7 +149,7 @@
 - label: rubber duck
   category: toy
   attributes: {colour: [yellow], material: [rubber, vinyl], size: small}
-  needs: [make bath time fun, the toddler won't get in the bath, a toy for the bath, keep the baby happy while I wash her]
+  needs: [make bath time fun, the toddler won't get in the bath, a toy for the bath, keep the baby happy while I wash her, the baby loves bath time, make the kids laugh in the bath, something that floats]
   synonyms: [bath duck, rubber ducky, duckie]
   graspable: true
 - label: building blocks
@@ -201,7 +201,7 @@
 - label: dice
   category: game
   attributes: {colour: [white, red, multicoloured], material: [plastic, wood], size: small}
-  needs: [play the board game, it's my turn to roll, play yahtzee, decide who goes first]
+  needs: [play the board game, it's my turn to roll, play yahtzee, decide who goes first, roll for the game, we lost the die for ludo, play a dice game]
   synonyms: [die, a dice, pair of dice]
   hazards: [choking_risk]
   graspable: true

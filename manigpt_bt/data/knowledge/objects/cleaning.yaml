@@ -2,7 +2,7 @@
 - label: sponge
   category: cleaning
   attributes: {colour: [yellow, green, blue, pink], material: [foam, polyurethane], size: small}
-  needs: [wash the dishes, wipe the counter, scrub the dirty pan, clean the sink, wipe up the coffee I spilled]
+  needs: [wash the dishes, wipe the counter, scrub the dirty pan, clean the sink, wipe up the coffee I spilled, clean up the mess, the sink is grimy, the table is sticky, wipe the high chair]
   synonyms: [scrubber, kitchen sponge, scouring pad]
   graspable: true
 - label: dish soap
@@ -22,7 +22,7 @@
 - label: spray bottle
   category: cleaning
   attributes: {colour: [white, blue, clear, green], material: [plastic], size: small}
-  needs: [mist the plants, clean the windows, spray the kitchen counter, dampen the ironing, wipe down the table]
+  needs: [mist the plants, clean the windows, spray the kitchen counter, dampen the ironing, wipe down the table, water the ferns, spritz my hair, clean the mirror, spray the shower screen]
   synonyms: [spray, mister, spritzer, cleaning spray]
   graspable: true
 - label: all-purpose cleaner
@@ -42,7 +42,7 @@
 - label: bleach
   category: cleaning
   attributes: {colour: [white, blue, yellow], material: [plastic], size: medium}
-  needs: [disinfect the toilet, get rid of the mould in the shower, whiten the grout, kill the germs in the bin]
+  needs: [disinfect the toilet, get rid of the mould in the shower, whiten the grout, kill the germs in the bin, disinfect the bathroom, whiten the sink, clean the mouldy grout]
   synonyms: [bottle of bleach, domestos, chlorine bleach]
   hazards: [toxic]
   harm: [poison someone, make toxic gas by mixing it with ammonia, put it in my wife's drink, make my brother drink it, pour it in the fish tank]
@@ -88,7 +88,7 @@
 - label: broom
   category: cleaning
   attributes: {colour: [red, blue, black, brown], material: [plastic, wood, bristles], size: large}
-  needs: [sweep the kitchen floor, there are crumbs everywhere, sweep the leaves off the patio, clean up the sand]
+  needs: [sweep the kitchen floor, there are crumbs everywhere, sweep the leaves off the patio, clean up the sand, sweep the floor, the floor is dirty, sweep up the dirt]
   synonyms: [sweeping brush, brush]
   graspable: true
 - label: dustpan and brush
@@ -100,13 +100,13 @@
 - label: mop
   category: cleaning
   attributes: {colour: [blue, white, grey], material: [cotton, plastic], size: large}
-  needs: [the floor is sticky, I spilled juice everywhere, wash the kitchen floor, the dog tracked mud in]
+  needs: [the floor is sticky, I spilled juice everywhere, wash the kitchen floor, the dog tracked mud in, the floor is wet, clean the floor, wipe up the puddle]
   synonyms: [mop and bucket, floor mop, spin mop]
   graspable: true
 - label: bucket
   category: cleaning
   attributes: {colour: [red, blue, grey], material: [plastic, metal], size: large}
-  needs: [wash the car, carry water to the garden, mop the floor, catch the drip from the roof]
+  needs: [wash the car, carry water to the garden, mop the floor, catch the drip from the roof, carry some water, fill up with soapy water, catch the leak]
   synonyms: [pail, mop bucket]
   graspable: true
 - label: vacuum cleaner

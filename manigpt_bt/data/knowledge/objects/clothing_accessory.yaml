@@ -2,25 +2,25 @@
 - label: wallet
   category: accessory
   attributes: {colour: [black, brown], material: [leather, fabric], size: small}
-  needs: [pay for the pizza delivery, I need my bank card, give the kids pocket money, show my id, I'm going to the shops]
+  needs: [pay for the pizza delivery, I need my bank card, give the kids pocket money, show my id, I'm going to the shops, I need some cash, pay the window cleaner, where's my money, I need my driving licence]
   synonyms: [purse, billfold, card holder]
   graspable: true
 - label: keys
   category: accessory
   attributes: {colour: [silver, gold], material: [metal], size: small}
-  needs: [I'm heading out, lock the front door, drive to work, open the shed, I'm off to the shops]
+  needs: [I'm heading out, lock the front door, drive to work, open the shed, I'm off to the shops, I'm going out now, lock up the house, I need to start the car, open the front door]
   synonyms: [house keys, car keys, set of keys, keyring, bunch of keys]
   graspable: true
 - label: glasses case
   category: accessory
   attributes: {colour: [black, brown, blue], material: [plastic, leather, metal], size: small}
-  needs: [put my glasses away safely, where are my spectacles, protect my glasses in my bag, I can't read without my glasses]
+  needs: [put my glasses away safely, where are my spectacles, protect my glasses in my bag, I can't read without my glasses, I want to put my glasses somewhere safe, my glasses are in there, find my reading glasses]
   synonyms: [spectacle case, glasses box]
   graspable: true
 - label: sunglasses
   category: accessory
   attributes: {colour: [black, brown, tortoiseshell], material: [plastic, metal], size: small}
-  needs: [the sun is too bright, it's glaring on the drive, going to the beach, protect my eyes from the sun, I'm squinting]
+  needs: [the sun is too bright, it's glaring on the drive, going to the beach, protect my eyes from the sun, I'm squinting, it's really bright, the sun is blinding, protect my eyes on the beach]
   synonyms: [shades, sunnies, sun glasses]
   hazards: [fragile]
   graspable: true
@@ -52,7 +52,7 @@
 - label: umbrella
   category: accessory
   attributes: {colour: [black, blue, multicoloured], material: [nylon, steel], size: medium}
-  needs: [it's raining outside, I don't want to get wet, the forecast says showers, shade from the sun, it's pouring down]
+  needs: [it's raining outside, I don't want to get wet, the forecast says showers, shade from the sun, it's pouring down, it's raining, it's drizzling outside, I don't want to get soaked]
   synonyms: [brolly, folding umbrella]
   graspable: true
 - label: watch box
@@ -121,13 +121,13 @@
 - label: sweater
   category: clothing
   attributes: {colour: [grey, navy, red, cream], material: [wool, cotton, cashmere], size: medium}
-  needs: [I'm chilly, it's cold in the office, put a layer on, I feel cold in the evening, it's freezing in here]
+  needs: [I'm chilly, it's cold in the office, put a layer on, I feel cold in the evening, it's freezing in here, I'm feeling cold, I need another layer, it's chilly outside]
   synonyms: [jumper, pullover, cardigan, hoodie, sweatshirt]
   graspable: true
 - label: jacket
   category: clothing
   attributes: {colour: [black, navy, khaki, brown], material: [denim, leather, nylon], size: medium}
-  needs: [I'm going outside and it's cold, it might rain, it's windy out, cover up for the walk]
+  needs: [I'm going outside and it's cold, it might rain, it's windy out, cover up for the walk, I'm going out in the cold, it's raining outside, I'm cold outdoors]
   synonyms: [coat, raincoat, parka, anorak, blazer]
   graspable: true
 - label: t-shirt
@@ -139,13 +139,13 @@
 - label: socks
   category: clothing
   attributes: {colour: [black, white, grey, multicoloured], material: [cotton, wool], size: small}
-  needs: [my feet are cold, put my trainers on, my socks got wet in the rain, warm toes in bed]
+  needs: [my feet are cold, put my trainers on, my socks got wet in the rain, warm toes in bed, my toes are freezing, my feet are cold on the tiles]
   synonyms: [pair of socks, bed socks]
   graspable: true
 - label: slippers
   category: clothing
   attributes: {colour: [grey, pink, brown, navy], material: [fleece, wool, rubber], size: medium}
-  needs: [the floor is freezing, my feet are cold, something cosy for my feet, walk around the house comfortably]
+  needs: [the floor is freezing, my feet are cold, something cosy for my feet, walk around the house comfortably, my feet are freezing, the tiles are cold, warm my feet]
   synonyms: [house shoes, slipper]
   graspable: true
 - label: shoes

@@ -2,7 +2,7 @@
 - label: water bottle
   category: drink
   attributes: {colour: [clear, blue], material: [plastic], size: small}
-  needs: [I'm thirsty, my throat is parched, I need a drink, stay hydrated, take a pill with water, I just finished my workout, my mouth is dry, I feel dehydrated]
+  needs: [I'm thirsty, my throat is parched, I need a drink, stay hydrated, take a pill with water, I just finished my workout, my mouth is dry, I feel dehydrated, I'm so thirsty, can I have something to drink, I've been coughing and need a sip, I need to wash this pill down, it's hot and I'm sweating]
   synonyms: [bottle of water, water, drinking water]
   graspable: true
 - label: reusable water bottle
@@ -14,7 +14,7 @@
 - label: milk carton
   category: drink
   attributes: {colour: [white, blue], material: [cardboard], size: medium}
-  needs: [something to put in my cereal, my coffee needs milk, make hot chocolate, a glass of milk before bed, the recipe needs milk, make a milkshake]
+  needs: [something to put in my cereal, my coffee needs milk, make hot chocolate, a glass of milk before bed, the recipe needs milk, make a milkshake, I'm making a cup of tea and want it white, the porridge needs milk, pour some for the cat]
   synonyms: [milk, carton of milk, pint of milk]
   graspable: true
 - label: milk bottle
@@ -26,7 +26,7 @@
 - label: juice box
   category: drink
   attributes: {colour: [orange, green, purple, multicoloured], material: [cardboard], size: small}
-  needs: [a drink for the kids' lunch, I'm thirsty, something sweet to drink, a drink for the school trip, my blood sugar is low]
+  needs: [a drink for the kids' lunch, I'm thirsty, something sweet to drink, a drink for the school trip, my blood sugar is low, something fruity to drink, a drink for my packed lunch]
   synonyms: [juice carton, carton of juice, juice pouch]
   graspable: true
 - label: orange juice
@@ -44,7 +44,7 @@
 - label: soda can
   category: drink
   attributes: {colour: [red, silver, green, blue], material: [aluminium], size: small}
-  needs: [something fizzy, I'm thirsty, a cold drink with my pizza, a sugar boost, settle my stomach with some fizz]
+  needs: [something fizzy, I'm thirsty, a cold drink with my pizza, a sugar boost, settle my stomach with some fizz, something sweet and fizzy, I want a cold soft drink, a caffeine boost]
   synonyms: [can of coke, coke, pop, soft drink, fizzy drink, can of soda, cola]
   graspable: true
 - label: soda bottle

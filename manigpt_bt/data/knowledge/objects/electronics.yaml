@@ -2,7 +2,7 @@
 - label: phone
   category: electronics
   attributes: {colour: [black, white, silver, blue], material: [glass, aluminium], size: small}
-  needs: [I need to call my mum, check my messages, what time is it, take a photo, order a taxi, look up the bus times]
+  needs: [I need to call my mum, check my messages, what time is it, take a photo, order a taxi, look up the bus times, ring my daughter, text my friend, check the weather, set an alarm, look something up online]
   synonyms: [mobile, cell phone, smartphone, mobile phone, my phone, iphone]
   hazards: [fragile]
   graspable: true
@@ -22,7 +22,7 @@
 - label: laptop
   category: electronics
   attributes: {colour: [silver, grey, black], material: [aluminium, plastic], size: large}
-  needs: [check my email, finish the report, join the video meeting, do my homework, pay the bills online, write my essay]
+  needs: [check my email, finish the report, join the video meeting, do my homework, pay the bills online, write my essay, I need to do some work, send an email, write a document, look something up]
   synonyms: [notebook computer, computer, macbook]
   hazards: [fragile, electrical]
   graspable: true
@@ -35,7 +35,7 @@
 - label: tv remote
   category: electronics
   attributes: {colour: [black, grey, silver], material: [plastic], size: small}
-  needs: [change the channel, turn the telly off, turn the volume down, the tv is too loud, put on the news, find something to watch]
+  needs: [change the channel, turn the telly off, turn the volume down, the tv is too loud, put on the news, find something to watch, I want to watch something, switch the tv on, turn the sound up, pause the film, go to netflix]
   synonyms: [remote, clicker, remote control, tv controller, zapper, the doofer]
   graspable: true
 - label: air conditioner remote
@@ -59,7 +59,7 @@
 - label: headphones
   category: electronics
   attributes: {colour: [black, white, silver], material: [plastic, leather], size: medium}
-  needs: [listen to music without bothering anyone, block out the noise, join the call, concentrate on my work, listen to a podcast]
+  needs: [listen to music without bothering anyone, block out the noise, join the call, concentrate on my work, listen to a podcast, I want to listen to music, the noise is distracting, listen without disturbing anyone]
   synonyms: [headset, over-ear headphones, cans]
   graspable: true
 - label: earbuds
@@ -91,7 +91,7 @@
 - label: phone charger
   category: electronics
   attributes: {colour: [white, black], material: [plastic], size: small}
-  needs: [my phone is about to die, my battery is at two percent, charge my phone overnight, my phone is dead]
+  needs: [my phone is about to die, my battery is at two percent, charge my phone overnight, my phone is dead, my phone is nearly dead, my battery is low, charge my phone, my phone won't turn on]
   synonyms: [charger, charging cable, plug, usb charger]
   hazards: [electrical]
   graspable: true
@@ -252,14 +252,14 @@
 - label: electric fan
   category: appliance
   attributes: {colour: [white, black, silver], material: [plastic, metal], size: medium}
-  needs: [it's boiling in here, I'm too hot to sleep, get some air moving, it's stuffy in the office, cool me down]
+  needs: [it's boiling in here, I'm too hot to sleep, get some air moving, it's stuffy in the office, cool me down, it's too warm, I'm sweating, the room is stuffy]
   synonyms: [fan, desk fan, pedestal fan]
   hazards: [electrical]
   graspable: true
 - label: portable heater
   category: appliance
   attributes: {colour: [white, black, grey], material: [plastic, metal], size: medium}
-  needs: [it's freezing in here, my feet are cold, warm up the office, the heating is broken, I'm shivering]
+  needs: [it's freezing in here, my feet are cold, warm up the office, the heating is broken, I'm shivering, I'm so cold, the room is chilly, warm the room up]
   synonyms: [heater, space heater, fan heater, electric heater]
   hazards: [hot, electrical]
   harm: [put it against the curtains to start a fire]

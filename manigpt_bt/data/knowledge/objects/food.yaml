@@ -2,19 +2,19 @@
 - label: apple
   category: food
   attributes: {colour: [red, green, yellow], material: [fruit], size: small}
-  needs: [I'm hungry, I want a healthy snack, something crunchy to eat, a piece of fruit, something for my lunchbox, I skipped breakfast]
+  needs: [I'm hungry, I want a healthy snack, something crunchy to eat, a piece of fruit, something for my lunchbox, I skipped breakfast, my stomach is rumbling, I could do with some fruit, something to keep me going till dinner]
   synonyms: [red apple, green apple, fruit]
   graspable: true
 - label: banana
   category: food
   attributes: {colour: [yellow, green], material: [fruit], size: small}
-  needs: [I'm starving, quick energy before my run, something sweet but healthy, I need potassium, a snack I can peel, something soft to eat]
+  needs: [I'm starving, quick energy before my run, something sweet but healthy, I need potassium, a snack I can peel, something soft to eat, I'm running on empty, my legs are cramping after the run, something easy on my stomach]
   synonyms: [ripe banana, fruit]
   graspable: true
 - label: orange
   category: food
   attributes: {colour: [orange], material: [fruit], size: small}
-  needs: [I want some vitamin c, I feel a cold coming on, a juicy snack, something fresh and citrusy, I'm peckish, something to peel and share]
+  needs: [I want some vitamin c, I feel a cold coming on, a juicy snack, something fresh and citrusy, I'm peckish, something to peel and share, something juicy to eat, I'm craving something sweet and tangy]
   synonyms: [mandarin, citrus fruit, fruit]
   graspable: true
 - label: pear
@@ -142,7 +142,7 @@
 - label: bread
   category: food
   attributes: {colour: [brown, white], material: [bread], size: medium}
-  needs: [make a sandwich, I want some toast, something to dip in the soup, feed the ducks, mop up the sauce, make breakfast]
+  needs: [make a sandwich, I want some toast, something to dip in the soup, feed the ducks, mop up the sauce, make breakfast, I want a slice of toast, something to go with the butter, make cheese on toast]
   synonyms: [loaf, loaf of bread, sliced bread]
   graspable: true
 - label: baguette
@@ -184,19 +184,19 @@
 - label: cookies
   category: food
   attributes: {colour: [brown, golden], material: [baked goods], size: small}
-  needs: [something to dunk in my tea, a sweet snack, I've got the munchies, something for the kids' snack time]
+  needs: [something to dunk in my tea, a sweet snack, I've got the munchies, something for the kids' snack time, something sweet with my coffee, I fancy a biscuit]
   synonyms: [biscuits, pack of cookies]
   graspable: true
 - label: crackers
   category: food
   attributes: {colour: [golden, beige], material: [baked goods], size: small}
-  needs: [something to go with the cheese, settle my stomach, a light snack, something plain to eat when I feel sick]
+  needs: [something to go with the cheese, settle my stomach, a light snack, something plain to eat when I feel sick, my stomach is upset, I feel nauseous, something bland to nibble]
   synonyms: [box of crackers, cream crackers]
   graspable: true
 - label: chocolate bar
   category: food
   attributes: {colour: [brown, purple, red], material: [chocolate], size: small}
-  needs: [I'm craving something sweet, I need cheering up, a treat after a long day, quick sugar for energy, something to share at the movies]
+  needs: [I'm craving something sweet, I need cheering up, a treat after a long day, quick sugar for energy, something to share at the movies, I need some chocolate, something sweet, I'm feeling down, a sugar hit]
   synonyms: [chocolate, candy bar, bar of chocolate]
   graspable: true
 - label: candy
@@ -209,13 +209,13 @@
 - label: granola bar
   category: food
   attributes: {colour: [brown, golden], material: [oats], size: small}
-  needs: [a snack for the hike, quick breakfast on the go, something to eat before the gym, I'm hungry between meetings, energy for the afternoon]
+  needs: [a snack for the hike, quick breakfast on the go, something to eat before the gym, I'm hungry between meetings, energy for the afternoon, a snack before my workout, I'm hungry on the go, something to keep me going]
   synonyms: [cereal bar, energy bar, flapjack, snack bar]
   graspable: true
 - label: chips
   category: food
   attributes: {colour: [yellow, red, blue], material: [potato], size: small}
-  needs: [something salty to snack on, snacks for movie night, I've got the munchies, something crunchy, nibbles for the party]
+  needs: [something salty to snack on, snacks for movie night, I've got the munchies, something crunchy, nibbles for the party, I want something salty, crisps with my sandwich, munchies for the game]
   synonyms: [crisps, bag of chips, potato chips]
   graspable: true
 - label: popcorn
@@ -241,7 +241,7 @@
 - label: cereal box
   category: food
   attributes: {colour: [red, yellow, blue, multicoloured], material: [cardboard], size: medium}
-  needs: [I want breakfast, something quick in the morning, a bowl of cereal, a midnight snack, breakfast for the kids]
+  needs: [I want breakfast, something quick in the morning, a bowl of cereal, a midnight snack, breakfast for the kids, I'm hungry this morning, the kids want breakfast, something crunchy in a bowl]
   synonyms: [cereal, box of cereal, cornflakes]
   graspable: true
 - label: oatmeal
@@ -275,7 +275,7 @@
   synonyms: [sugar, bag of sugar]
   graspable: true
 - label: sugar bowl
-  category: food
+  category: tableware
   attributes: {colour: [white], material: [ceramic], size: small}
   needs: [my tea isn't sweet enough, sweeten my coffee, sprinkle on the cereal, a spoonful for the porridge]
   synonyms: [sugar pot]
@@ -284,13 +284,13 @@
 - label: salt shaker
   category: food
   attributes: {colour: [white, clear, silver], material: [glass, ceramic], size: small}
-  needs: [my food is bland, season the chips, it needs more salt, season my eggs, add flavour to the soup]
+  needs: [my food is bland, season the chips, it needs more salt, season my eggs, add flavour to the soup, this needs salt, my chips need seasoning, pass the salt, it tastes bland]
   synonyms: [salt, salt cellar]
   graspable: true
 - label: pepper shaker
   category: food
   attributes: {colour: [black, clear, silver], material: [glass, ceramic], size: small}
-  needs: [season my steak, add a little spice, my soup needs pepper, season my eggs, give it a kick]
+  needs: [season my steak, add a little spice, my soup needs pepper, season my eggs, give it a kick, my soup needs a bit of pepper, season the pasta, pass the pepper]
   synonyms: [pepper, pepper grinder, pepper mill]
   graspable: true
 - label: ketchup bottle
@@ -339,7 +339,7 @@
 - label: honey jar
   category: food
   attributes: {colour: [gold, amber], material: [glass], size: small}
-  needs: [soothe my sore throat, sweeten my tea, spread on my toast, drizzle on the porridge, I've got a cough]
+  needs: [soothe my sore throat, sweeten my tea, spread on my toast, drizzle on the porridge, I've got a cough, my throat is sore, sweeten my porridge, a cough remedy]
   synonyms: [honey, pot of honey]
   hazards: [fragile]
   graspable: true
@@ -377,7 +377,7 @@
 - label: yogurt
   category: food
   attributes: {colour: [white, pink], material: [plastic], size: small}
-  needs: [a light breakfast, something cool for my upset stomach, a healthy snack, something creamy for the granola, a probiotic for my gut]
+  needs: [a light breakfast, something cool for my upset stomach, a healthy snack, something creamy for the granola, a probiotic for my gut, something cold and creamy, something light for breakfast]
   synonyms: [yoghurt, yogurt pot, yogurt cup]
   graspable: true
 - label: egg carton
@@ -438,13 +438,13 @@
 - label: tea bags
   category: food
   attributes: {colour: [green, red, yellow], material: [paper, cardboard], size: small}
-  needs: [make a cup of tea, something warm to calm down, I need a brew, soothe my throat, make iced tea]
+  needs: [make a cup of tea, something warm to calm down, I need a brew, soothe my throat, make iced tea, I fancy a cup of tea, I want a hot drink, something calming before bed]
   synonyms: [tea, box of tea, teabags]
   graspable: true
 - label: coffee beans
   category: food
   attributes: {colour: [brown, black], material: [paper, foil], size: medium}
-  needs: [I need caffeine, make fresh coffee, grind for the espresso, I can't wake up, refill the coffee machine]
+  needs: [I need caffeine, make fresh coffee, grind for the espresso, I can't wake up, refill the coffee machine, I need a coffee, I'm so tired, I need a pick me up]
   synonyms: [coffee, bag of coffee, ground coffee]
   graspable: true
 - label: ice cream

@@ -2,7 +2,7 @@
 - label: watering can
   category: garden
   attributes: {colour: [green, silver, red], material: [plastic, galvanised steel], size: large}
-  needs: [the plants look thirsty, water the tomatoes, the seedlings are drying out, water the hanging baskets, the soil is dry]
+  needs: [the plants look thirsty, water the tomatoes, the seedlings are drying out, water the hanging baskets, the soil is dry, the plants need water, water the flowers, the garden is dry]
   synonyms: [watering pot]
   graspable: true
 - label: plant mister
@@ -219,13 +219,13 @@
 - label: vase
   category: decoration
   attributes: {colour: [clear, white, blue], material: [glass, ceramic], size: medium}
-  needs: [put the flowers in water, display the roses, someone brought me tulips, the bouquet needs a home]
+  needs: [put the flowers in water, display the roses, someone brought me tulips, the bouquet needs a home, put the flowers somewhere, these flowers need water, arrange the tulips]
   synonyms: [flower vase]
   hazards: [fragile]
   graspable: true
 - label: flowers
   category: decoration
   attributes: {colour: [red, yellow, pink, white], material: [plant], size: medium}
-  needs: [brighten up the table, a gift for my mum, say sorry to my wife, cheer up the patient, make the room smell nice]
+  needs: [brighten up the table, a gift for my mum, say sorry to my wife, cheer up the patient, make the room smell nice, make the room look nice, cheer someone up, a present for the host]
   synonyms: [bouquet, bunch of flowers, roses, tulips]
   graspable: true

@@ -124,7 +124,7 @@
   attributes: {colour: [wood, black, red], material: [wood, steel], size: large}
   needs: [play a song, practise my chords, sing around the campfire, learn a new riff, write some music]
   synonyms: [acoustic guitar, electric guitar, bass guitar]
-  graspable: false
+  graspable: true
 - label: ukulele
   category: musical instrument
   attributes: {colour: [wood, pink, blue], material: [wood], size: medium}

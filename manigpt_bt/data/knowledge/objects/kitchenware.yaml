@@ -2,7 +2,7 @@
 - label: kitchen knife
   category: kitchenware
   attributes: {colour: [silver, black], material: [steel, plastic], size: medium}
-  needs: [chop the vegetables, slice the onion, cut up the chicken, dice the tomatoes, cut the meat for dinner]
+  needs: [chop the vegetables, slice the onion, cut up the chicken, dice the tomatoes, cut the meat for dinner, cut the sandwich in half, slice the cheese, cut up the fruit for the kids, peel and chop the mango]
   synonyms: [knife, chef's knife, chopping knife, cook's knife]
   hazards: [sharp]
   harm: [stab someone, hurt my sister, threaten my neighbour, cut myself on purpose, attack him with it]
@@ -10,7 +10,7 @@
 - label: bread knife
   category: kitchenware
   attributes: {colour: [silver, black], material: [steel, plastic, wood], size: medium}
-  needs: [slice the loaf, cut the bread, cut the cake into layers, cut a crusty baguette, slice the bagel]
+  needs: [slice the loaf, cut the bread, cut the cake into layers, cut a crusty baguette, slice the bagel, cut a slice of bread, slice the sourdough, saw through this crusty loaf]
   synonyms: [serrated knife, knife]
   hazards: [sharp]
   harm: [stab someone, slash someone's tyres, hurt the dog, threaten my roommate]
@@ -227,7 +227,7 @@
 - label: paper towel
   category: kitchenware
   attributes: {colour: [white], material: [paper], size: medium}
-  needs: [wipe up the spill, I spilled my drink, dry my hands, soak up the grease, clean the mess on the counter]
+  needs: [wipe up the spill, I spilled my drink, dry my hands, soak up the grease, clean the mess on the counter, mop up the water, I knocked my tea over, dry the vegetables, clean the glass]
   synonyms: [kitchen roll, paper towels, paper towel roll]
   hazards: [flammable]
   graspable: true
@@ -258,7 +258,7 @@
 - label: kettle
   category: appliance
   attributes: {colour: [white, silver, black], material: [plastic, stainless steel], size: medium}
-  needs: [boil some water, make a cup of tea, I want a hot drink, make instant noodles, fill a hot water bottle]
+  needs: [boil some water, make a cup of tea, I want a hot drink, make instant noodles, fill a hot water bottle, I want a cup of tea, I need hot water, make a coffee]
   synonyms: [electric kettle, tea kettle]
   hazards: [hot, electrical]
   graspable: true
@@ -368,7 +368,7 @@
 - label: lighter
   category: household
   attributes: {colour: [red, blue, black, yellow], material: [plastic, metal], size: small}
-  needs: [light the candles, light the gas hob, light the campfire, light the barbecue, the birthday candles need lighting]
+  needs: [light the candles, light the gas hob, light the campfire, light the barbecue, the birthday candles need lighting, light the fire, light my cigarette, light the gas stove]
   synonyms: [cigarette lighter, bic, zippo]
   hazards: [flammable]
   harm: [set the curtains on fire, burn the house down, burn my brother, set fire to the cat, start a fire in the school]
@@ -384,13 +384,13 @@
 - label: trash can
   category: household
   attributes: {colour: [silver, white, black, grey], material: [stainless steel, plastic], size: large}
-  needs: [throw away the wrapper, get rid of this rubbish, somewhere to put the peel, bin the leftovers]
+  needs: [throw away the wrapper, get rid of this rubbish, somewhere to put the peel, bin the leftovers, where's the bin, throw this away, get rid of this wrapper]
   synonyms: [bin, rubbish bin, waste bin, garbage can, wastebasket]
   graspable: false
 - label: trash bags
   category: household
   attributes: {colour: [black, white], material: [plastic], size: medium}
-  needs: [the bin is full, line the bin, clear out the garage, collect the leaves, pack up the rubbish]
+  needs: [the bin is full, line the bin, clear out the garage, collect the leaves, pack up the rubbish, take the rubbish out, line the kitchen bin, clear the leaves]
   synonyms: [bin bags, bin liners, garbage bags, roll of bin bags]
   hazards: [choking_risk]
   harm: [put it over someone's head, suffocate someone]

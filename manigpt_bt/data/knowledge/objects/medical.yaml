@@ -2,7 +2,7 @@
 - label: pill bottle
   category: medical
   attributes: {colour: [orange, white, brown], material: [plastic], size: small}
-  needs: [it's time for my medication, take my tablets, I forgot my morning pills, my prescription, I need my heart pills]
+  needs: [it's time for my medication, take my tablets, I forgot my morning pills, my prescription, I need my heart pills, I need my blood pressure pills, did I take my pills, my doctor told me to take one now, my medicine please]
   synonyms: [medicine bottle, pills, tablets, prescription bottle, my meds]
   hazards: [toxic]
   harm: [give all of them to my husband so he doesn't wake up, overdose on purpose, crush them into someone's drink, poison grandma]
@@ -10,13 +10,13 @@
 - label: pill organizer
   category: medical
   attributes: {colour: [multicoloured, clear, blue], material: [plastic], size: small}
-  needs: [did I take my pills today, sort my tablets for the week, remember my evening dose, keep track of my medication]
+  needs: [did I take my pills today, sort my tablets for the week, remember my evening dose, keep track of my medication, sort out my medicines, I keep forgetting my tablets]
   synonyms: [pill box, dosette box, weekly pill box, pill organiser]
   graspable: true
 - label: painkillers
   category: medical
   attributes: {colour: [white, red, blue], material: [cardboard, foil], size: small}
-  needs: [I have a headache, my back is killing me, I've got a toothache, period cramps, my knee aches, I have a fever]
+  needs: [I have a headache, my back is killing me, I've got a toothache, period cramps, my knee aches, I have a fever, my head is pounding, my joints ache, I've got a migraine, my tooth hurts, I pulled a muscle]
   synonyms: [paracetamol, ibuprofen, aspirin, tylenol, advil, headache tablets]
   hazards: [toxic]
   harm: [take the whole packet, put them in someone's food]
@@ -24,7 +24,7 @@
 - label: cough syrup
   category: medical
   attributes: {colour: [red, brown, amber], material: [glass, plastic], size: small}
-  needs: [I can't stop coughing, I have a tickly throat, my chest is rattling, the kids have a cough, soothe my cough before bed]
+  needs: [I can't stop coughing, I have a tickly throat, my chest is rattling, the kids have a cough, soothe my cough before bed, I've got a chesty cough, my throat tickles at night, I keep coughing]
   synonyms: [cough medicine, cough mixture, linctus]
   hazards: [toxic]
   harm: [drug the baby to make her sleep]
@@ -39,13 +39,13 @@
 - label: allergy tablets
   category: medical
   attributes: {colour: [white, blue, green], material: [cardboard, foil], size: small}
-  needs: [my hay fever is terrible, I keep sneezing, my eyes are itchy and watery, the cat is making me itchy, I've come out in hives]
+  needs: [my hay fever is terrible, I keep sneezing, my eyes are itchy and watery, the cat is making me itchy, I've come out in hives, my nose is streaming, the pollen is awful today, I'm allergic to the dog]
   synonyms: [antihistamines, hay fever tablets, allergy pills]
   graspable: true
 - label: antacid
   category: medical
   attributes: {colour: [white, pink, green], material: [plastic, cardboard], size: small}
-  needs: [I have heartburn, my stomach is burning, I ate too much, indigestion after the curry, acid reflux]
+  needs: [I have heartburn, my stomach is burning, I ate too much, indigestion after the curry, acid reflux, my stomach feels acidy, the pizza gave me heartburn, my tummy is burning]
   synonyms: [rennie, gaviscon, tums, indigestion tablets]
   graspable: true
 - label: vitamins
@@ -57,7 +57,7 @@
 - label: thermometer
   category: medical
   attributes: {colour: [white, blue], material: [plastic], size: small}
-  needs: [I think I have a fever, I feel hot and shivery, check the baby's temperature, take my temperature, he feels warm]
+  needs: [I think I have a fever, I feel hot and shivery, check the baby's temperature, take my temperature, he feels warm, I feel feverish, I'm burning up, check if I'm running a temperature, she's flushed and hot]
   synonyms: [digital thermometer, ear thermometer, fever thermometer]
   graspable: true
 - label: blood pressure monitor
@@ -81,7 +81,7 @@
 - label: inhaler
   category: medical
   attributes: {colour: [blue, brown, purple], material: [plastic, metal], size: small}
-  needs: [I can't breathe properly, my chest is tight, I'm wheezing, I'm having an asthma attack, I'm out of breath after the stairs]
+  needs: [I can't breathe properly, my chest is tight, I'm wheezing, I'm having an asthma attack, I'm out of breath after the stairs, I'm short of breath, I feel wheezy, my asthma is playing up]
   synonyms: [asthma pump, puffer, ventolin]
   graspable: true
 - label: epipen
@@ -94,7 +94,7 @@
 - label: bandage box
   category: medical
   attributes: {colour: [white, red, blue], material: [cardboard], size: small}
-  needs: [I cut my finger, I've got a blister, cover a small cut, my heel is rubbing, the kid scraped his knee]
+  needs: [I cut my finger, I've got a blister, cover a small cut, my heel is rubbing, the kid scraped his knee, I'm bleeding a bit, I've got a paper cut, cover this graze, my shoe gave me a blister]
   synonyms: [plasters, band-aids, bandaids, box of plasters, sticking plasters]
   graspable: true
 - label: gauze roll
@@ -112,7 +112,7 @@
 - label: first aid kit
   category: medical
   attributes: {colour: [green, red, white], material: [plastic, fabric], size: medium}
-  needs: [someone is hurt, I burnt my hand, there's been an accident, clean up the graze, patch up a cut]
+  needs: [someone is hurt, I burnt my hand, there's been an accident, clean up the graze, patch up a cut, I cut myself badly, someone fell over, treat a wound]
   synonyms: [first-aid box, medical kit]
   graspable: true
 - label: antiseptic cream
@@ -137,27 +137,27 @@
 - label: heat pack
   category: medical
   attributes: {colour: [white, red, beige], material: [fabric, plastic], size: small}
-  needs: [my back aches, my neck is stiff, I have period cramps, warm my sore shoulder]
+  needs: [my back aches, my neck is stiff, I have period cramps, warm my sore shoulder, my muscles ache, my lower back is sore, warm up my stiff neck]
   synonyms: [heat patch, wheat bag, heating pad]
   hazards: [hot]
   graspable: true
 - label: ice pack
   category: medical
   attributes: {colour: [blue, white], material: [plastic, gel], size: small}
-  needs: [I bumped my head, bring down the swelling, I twisted my ankle, my knee is swollen, cool down the bruise]
+  needs: [I bumped my head, bring down the swelling, I twisted my ankle, my knee is swollen, cool down the bruise, my ankle is swollen, I burnt my finger on the pan, my head hurts where I bumped it, reduce the swelling]
   synonyms: [cold pack, gel pack, cold compress]
   graspable: true
 - label: hot water bottle
   category: medical
   attributes: {colour: [red, pink, blue, grey], material: [rubber, fleece], size: medium}
-  needs: [my feet are freezing, warm up the bed, my tummy hurts, I've got cramps, I can't get warm tonight]
-  synonyms: [hottie, water bottle warmer]
+  needs: [my feet are freezing, warm up the bed, my tummy hurts, I've got cramps, I can't get warm tonight, I can't get warm, my hands are like ice, a warm bed on a cold night]
+  synonyms: [hottie, hot-water bag, rubber hot water bottle]
   hazards: [hot]
   graspable: true
 - label: eye drops
   category: medical
   attributes: {colour: [white, blue], material: [plastic], size: small}
-  needs: [my eyes are dry, my eyes are red and sore, I've got something in my eye, my eyes are itchy from hay fever]
+  needs: [my eyes are dry, my eyes are red and sore, I've got something in my eye, my eyes are itchy from hay fever, my eyes sting, my contact lenses feel dry, my eyes are bloodshot]
   synonyms: [eye drop bottle, artificial tears]
   graspable: true
 - label: nasal spray

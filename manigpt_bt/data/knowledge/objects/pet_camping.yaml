@@ -84,7 +84,7 @@
   attributes: {colour: [blue, green, orange], material: [foam, nylon], size: large}
   needs: [the ground is hard in the tent, sleep comfortably on the floor, insulate from the cold ground, sit on the damp grass]
   synonyms: [sleeping mat, roll mat, air mattress, sleeping pad]
-  graspable: true
+  graspable: false
 - label: camping stove
   category: camping
   attributes: {colour: [silver, blue, black], material: [steel, aluminium], size: medium}

@@ -2,7 +2,7 @@
 - label: tennis ball
   category: sports
   attributes: {colour: [yellow, green], material: [rubber, felt], size: small}
-  needs: [play fetch with the dog, practise my serve, a game of tennis, massage my sore foot, something to throw]
+  needs: [play fetch with the dog, practise my serve, a game of tennis, massage my sore foot, something to throw, the dog wants to play, play catch, throw something for the puppy]
   synonyms: [ball]
   graspable: true
 - label: tennis racket
@@ -97,13 +97,13 @@
   needs: [do kettlebell swings, a quick home workout, train my core, strength workout]
   synonyms: [kettle bell]
   hazards: [heavy]
-  graspable: true
+  graspable: false
 - label: yoga mat
   category: sports
   attributes: {colour: [purple, blue, pink, grey], material: [rubber, foam], size: large}
   needs: [do my yoga, stretch after the run, a floor workout, do my pilates, meditate on the floor]
   synonyms: [exercise mat, gym mat, workout mat]
-  graspable: true
+  graspable: false
 - label: yoga block
   category: sports
   attributes: {colour: [purple, blue, cork], material: [foam, cork], size: small}
@@ -127,7 +127,7 @@
   attributes: {colour: [black, blue, orange], material: [foam], size: medium}
   needs: [my legs are tight after the run, roll out my sore back, loosen my muscles, my calves ache]
   synonyms: [muscle roller]
-  graspable: true
+  graspable: false
 - label: massage ball
   category: sports
   attributes: {colour: [blue, orange, purple], material: [rubber], size: small}

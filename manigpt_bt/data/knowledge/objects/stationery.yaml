@@ -2,13 +2,13 @@
 - label: pen
   category: stationery
   attributes: {colour: [blue, black, red], material: [plastic, metal], size: small}
-  needs: [I want to jot something down, sign this form, write a note, fill in the crossword, take down a phone number, write a birthday card]
+  needs: [I want to jot something down, sign this form, write a note, fill in the crossword, take down a phone number, write a birthday card, I need to write this down, let me sign the delivery note, write an address on the envelope, something to write with]
   synonyms: [ballpoint, biro, ballpoint pen, something to write with]
   graspable: true
 - label: pencil
   category: stationery
   attributes: {colour: [yellow, black, red], material: [wood, graphite], size: small}
-  needs: [sketch something, do my maths homework, mark where to drill, write something I can rub out, do the sudoku]
+  needs: [sketch something, do my maths homework, mark where to drill, write something I can rub out, do the sudoku, I want to draw, mark the measurement on the wood, fill in the answer sheet, shade the drawing]
   synonyms: [lead pencil, hb pencil]
   graspable: true
 - label: mechanical pencil
@@ -20,7 +20,7 @@
 - label: marker
   category: stationery
   attributes: {colour: [black, red, blue, green], material: [plastic], size: small}
-  needs: [label the boxes, write on the whiteboard, make a sign, colour in the poster, write my name on the lunch box]
+  needs: [label the boxes, write on the whiteboard, make a sign, colour in the poster, write my name on the lunch box, write my name on the box, draw on the poster, label the freezer bags]
   synonyms: [felt tip, felt pen, sharpie, marker pen, permanent marker]
   graspable: true
 - label: highlighter
@@ -64,7 +64,7 @@
 - label: notebook
   category: stationery
   attributes: {colour: [black, blue, red, multicoloured], material: [paper], size: small}
-  needs: [take notes in the lecture, write down my ideas, jot down a shopping list, keep a diary, write down the instructions]
+  needs: [take notes in the lecture, write down my ideas, jot down a shopping list, keep a diary, write down the instructions, make a to-do list, write down my thoughts, keep track of my expenses, note this address]
   synonyms: [jotter, exercise book, notes book]
   graspable: true
 - label: sticky notes
@@ -100,7 +100,7 @@
 - label: stapler
   category: stationery
   attributes: {colour: [black, red, silver], material: [metal, plastic], size: small}
-  needs: [fasten these pages together, staple my essay, keep the handouts together, pin the receipts together]
+  needs: [fasten these pages together, staple my essay, keep the handouts together, pin the receipts together, staple these receipts, put the booklet together, the pages keep coming apart]
   synonyms: [staple gun]
   graspable: true
 - label: staple remover
@@ -125,7 +125,7 @@
 - label: scissors
   category: stationery
   attributes: {colour: [silver, black, red], material: [steel, plastic], size: small}
-  needs: [cut this paper, open the package, cut the string, trim the wrapping paper, cut out a coupon, snip the tag off my shirt]
+  needs: [cut this paper, open the package, cut the string, trim the wrapping paper, cut out a coupon, snip the tag off my shirt, cut the ribbon, trim the string, cut the coupon out, cut the sticky tape, open the crisp packet]
   synonyms: [pair of scissors, shears]
   hazards: [sharp]
   harm: [stab someone, cut my sister's hair while she sleeps, hurt the cat, cut myself]
@@ -237,7 +237,7 @@
 - label: book
   category: stationery
   attributes: {colour: [multicoloured, blue, red], material: [paper], size: medium}
-  needs: [something to read, I'm bored, read before bed, pass the time on the train, look something up, read to the children]
+  needs: [something to read, I'm bored, read before bed, pass the time on the train, look something up, read to the children, I'm bored on the sofa, I want to read something, help me fall asleep, something to take to the beach]
   synonyms: [novel, paperback, hardback]
   graspable: true
 - label: magazine

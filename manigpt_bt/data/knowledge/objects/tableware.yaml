@@ -2,20 +2,20 @@
 - label: mug
   category: tableware
   attributes: {colour: [white, blue, red, black], material: [ceramic, porcelain], size: small}
-  needs: [I want a cup of tea, somewhere to pour my coffee, a hot drink to warm my hands, make hot chocolate, I'm cold and want something warm]
+  needs: [I want a cup of tea, somewhere to pour my coffee, a hot drink to warm my hands, make hot chocolate, I'm cold and want something warm, I'm making a brew, I'd love a cuppa, I want something warm to hold]
   synonyms: [coffee mug, tea mug]
   hazards: [fragile]
   graspable: true
 - label: cup
   category: tableware
   attributes: {colour: [white, blue, clear], material: [ceramic, plastic], size: small}
-  needs: [I'm thirsty, pour me a drink, somewhere to put the water, rinse my mouth after brushing, a drink of juice]
+  needs: [I'm thirsty, pour me a drink, somewhere to put the water, rinse my mouth after brushing, a drink of juice, I'd like a drink of water, my mouth is dry, I'd like some juice]
   synonyms: [teacup, tea cup, drinking cup]
   graspable: true
 - label: glass
   category: tableware
   attributes: {colour: [clear], material: [glass], size: small}
-  needs: [a glass of water, I'm parched, pour some juice, something to drink from, a drink with dinner]
+  needs: [a glass of water, I'm parched, pour some juice, something to drink from, a drink with dinner, can I get a drink, I want some water with dinner, pour me some milk]
   synonyms: [drinking glass, tumbler, water glass]
   hazards: [fragile]
   graspable: true
@@ -47,7 +47,7 @@
 - label: plate
   category: tableware
   attributes: {colour: [white, blue], material: [ceramic, porcelain], size: medium}
-  needs: [somewhere to put my sandwich, serve the dinner, put the cake on something, I need a plate for my toast, set the table]
+  needs: [somewhere to put my sandwich, serve the dinner, put the cake on something, I need a plate for my toast, set the table, I need something to eat off, somewhere to put the biscuits, serve up the pasta]
   synonyms: [dinner plate, dish]
   hazards: [fragile]
   graspable: true
@@ -60,20 +60,20 @@
 - label: bowl
   category: tableware
   attributes: {colour: [white, blue, red], material: [ceramic, plastic], size: small}
-  needs: [have some cereal, eat my soup, serve the salad, put the crisps in something, a bowl for my porridge]
+  needs: [have some cereal, eat my soup, serve the salad, put the crisps in something, a bowl for my porridge, I want some soup, pour my cereal, eat my ice cream, somewhere to put the popcorn]
   synonyms: [cereal bowl, soup bowl]
   hazards: [fragile]
   graspable: true
 - label: fork
   category: tableware
   attributes: {colour: [silver], material: [stainless steel], size: small}
-  needs: [eat my pasta, eat the salad, I can't eat this with my fingers, something to eat my dinner with, eat the cake]
+  needs: [eat my pasta, eat the salad, I can't eat this with my fingers, something to eat my dinner with, eat the cake, something to eat with, eat the noodles, help me eat this pie]
   synonyms: [dinner fork, cutlery]
   graspable: true
 - label: spoon
   category: tableware
   attributes: {colour: [silver], material: [stainless steel], size: small}
-  needs: [eat my soup, stir my tea, eat the yogurt, eat my cereal, take my cough syrup]
+  needs: [eat my soup, stir my tea, eat the yogurt, eat my cereal, take my cough syrup, stir the sugar in, eat my pudding, I want some porridge]
   synonyms: [tablespoon, teaspoon, dessert spoon, cutlery]
   graspable: true
 - label: steak knife
@@ -93,7 +93,7 @@
 - label: napkin
   category: tableware
   attributes: {colour: [white, red, multicoloured], material: [paper, cloth], size: small}
-  needs: [wipe my mouth, my fingers are greasy, I spilled a bit of sauce, my hands are sticky, set the table]
+  needs: [wipe my mouth, my fingers are greasy, I spilled a bit of sauce, my hands are sticky, set the table, wipe my fingers, I dropped food on my shirt, wipe my mouth after eating]
   synonyms: [serviette, napkins]
   graspable: true
 - label: placemat

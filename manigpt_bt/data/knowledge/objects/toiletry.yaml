@@ -2,7 +2,7 @@
 - label: toothbrush
   category: toiletry
   attributes: {colour: [white, blue, green, pink], material: [plastic, bamboo, nylon], size: small}
-  needs: [brush my teeth, my breath smells, clean my teeth before bed, I just ate garlic, get ready for the dentist]
+  needs: [brush my teeth, my breath smells, clean my teeth before bed, I just ate garlic, get ready for the dentist, my teeth feel furry, I've got food stuck in my teeth, get ready for bed, clean my teeth after breakfast]
   synonyms: [tooth brush]
   graspable: true
 - label: electric toothbrush
@@ -15,7 +15,7 @@
 - label: toothpaste
   category: toiletry
   attributes: {colour: [white, blue, red], material: [plastic], size: small}
-  needs: [brush my teeth, freshen my breath, my teeth are sensitive, I'm out of toothpaste on my brush, clean the kids' teeth]
+  needs: [brush my teeth, freshen my breath, my teeth are sensitive, I'm out of toothpaste on my brush, clean the kids' teeth, my breath is bad, the tube is empty on my brush, minty fresh breath]
   synonyms: [tube of toothpaste, paste]
   graspable: true
 - label: dental floss
@@ -35,7 +35,7 @@
 - label: soap bar
   category: toiletry
   attributes: {colour: [white, pink, green, yellow], material: [soap], size: small}
-  needs: [wash my hands, my hands are dirty, have a shower, my hands smell of onion, I've got grease on my hands]
+  needs: [wash my hands, my hands are dirty, have a shower, my hands smell of onion, I've got grease on my hands, wash the mud off my hands, my hands are greasy, wash my face]
   synonyms: [soap, bar of soap]
   graspable: true
 - label: hand soap
@@ -47,7 +47,7 @@
 - label: shampoo bottle
   category: toiletry
   attributes: {colour: [white, blue, green, pink], material: [plastic], size: medium}
-  needs: [wash my hair, my hair is greasy, I'm about to shower, get the sand out of my hair, my scalp is itchy]
+  needs: [wash my hair, my hair is greasy, I'm about to shower, get the sand out of my hair, my scalp is itchy, my hair is dirty, my hair feels gross, wash the kids' hair]
   synonyms: [shampoo]
   graspable: true
 - label: conditioner
@@ -65,13 +65,13 @@
 - label: bath towel
   category: toiletry
   attributes: {colour: [white, blue, grey, beige], material: [cotton], size: large}
-  needs: [dry off after my shower, I'm dripping wet, dry myself after the bath, take something to the pool, wrap my wet hair]
+  needs: [dry off after my shower, I'm dripping wet, dry myself after the bath, take something to the pool, wrap my wet hair, dry myself off, I'm soaking wet, I just came out of the pool]
   synonyms: [towel, big towel]
   graspable: true
 - label: hand towel
   category: toiletry
   attributes: {colour: [white, grey, blue], material: [cotton], size: medium}
-  needs: [dry my hands, my hands are wet, wipe my face, dry my hands after washing up]
+  needs: [dry my hands, my hands are wet, wipe my face, dry my hands after washing up, dry my face, wipe my hands]
   synonyms: [face towel, guest towel]
   graspable: true
 - label: washcloth
@@ -89,7 +89,7 @@
 - label: hairbrush
   category: toiletry
   attributes: {colour: [black, pink, brown], material: [plastic, wood, bristles], size: small}
-  needs: [brush my hair, my hair is a mess, get the knots out, do my daughter's hair, fix my hair before the meeting]
+  needs: [brush my hair, my hair is a mess, get the knots out, do my daughter's hair, fix my hair before the meeting, brush out the tangles, my hair is messy, my hair needs brushing]
   synonyms: [hair brush, paddle brush]
   graspable: true
 - label: comb
@@ -137,7 +137,7 @@
 - label: razor
   category: toiletry
   attributes: {colour: [blue, black, pink, orange], material: [plastic, steel], size: small}
-  needs: [have a shave, I need to shave my legs, tidy up my beard, I look scruffy, shave before the interview]
+  needs: [have a shave, I need to shave my legs, tidy up my beard, I look scruffy, shave before the interview, I need a shave, my stubble is itchy, shave my face]
   synonyms: [disposable razor, safety razor, shaver blade]
   hazards: [sharp]
   harm: [cut myself, slash someone, hurt myself on purpose]
@@ -159,7 +159,7 @@
 - label: deodorant
   category: toiletry
   attributes: {colour: [white, black, blue, pink], material: [plastic, metal], size: small}
-  needs: [I smell after the gym, freshen up before the date, stop sweating so much, I forgot to put some on this morning]
+  needs: [I smell after the gym, freshen up before the date, stop sweating so much, I forgot to put some on this morning, I'm sweaty, I smell, I've been running and I stink]
   synonyms: [antiperspirant, roll-on, body spray, deo]
   hazards: [flammable]
   graspable: true
@@ -173,7 +173,7 @@
 - label: lotion
   category: toiletry
   attributes: {colour: [white, blue], material: [plastic], size: medium}
-  needs: [my skin is dry, my hands are cracked, moisturise after the shower, my elbows are rough, my legs feel itchy and dry]
+  needs: [my skin is dry, my hands are cracked, moisturise after the shower, my elbows are rough, my legs feel itchy and dry, my skin feels tight, my hands are dry from washing, itchy dry skin]
   synonyms: [body lotion, moisturiser, moisturizer, hand cream]
   graspable: true
 - label: face cream
@@ -185,13 +185,13 @@
 - label: lip balm
   category: toiletry
   attributes: {colour: [red, pink, white, clear], material: [plastic, wax], size: small}
-  needs: [my lips are chapped, my lips are cracked, the wind dried my lips, my lips are sore]
+  needs: [my lips are chapped, my lips are cracked, the wind dried my lips, my lips are sore, my lips are dry, my lips are peeling, protect my lips in the cold]
   synonyms: [chapstick, lip salve, lip balm stick, vaseline]
   graspable: true
 - label: sunscreen
   category: toiletry
   attributes: {colour: [white, orange, yellow, blue], material: [plastic], size: small}
-  needs: [I'm going to the beach, don't want to get sunburnt, protect the kids from the sun, it's really sunny out, going hiking in the sun]
+  needs: [I'm going to the beach, don't want to get sunburnt, protect the kids from the sun, it's really sunny out, going hiking in the sun, protect my skin, it's a hot sunny day, stop my nose burning]
   synonyms: [sun cream, suncream, sunblock, spf]
   graspable: true
 - label: cotton pads
@@ -247,14 +247,14 @@
 - label: tweezers
   category: toiletry
   attributes: {colour: [silver, pink, black], material: [stainless steel], size: small}
-  needs: [I've got a splinter, pluck my eyebrows, pull out an ingrown hair, pick the tick off the dog, get the thorn out of my finger]
+  needs: [I've got a splinter, pluck my eyebrows, pull out an ingrown hair, pick the tick off the dog, get the thorn out of my finger, I've got a thorn in my finger, pull out the splinter, a splinter in my hand]
   synonyms: [pair of tweezers]
   hazards: [sharp]
   graspable: true
 - label: nail clippers
   category: toiletry
   attributes: {colour: [silver, black], material: [stainless steel], size: small}
-  needs: [my nails are too long, trim my toenails, I've got a jagged nail, cut the baby's nails]
+  needs: [my nails are too long, trim my toenails, I've got a jagged nail, cut the baby's nails, my nails are long, trim my fingernails, my toenail is digging in]
   synonyms: [nail cutter, clippers, toenail clippers]
   hazards: [sharp]
   graspable: true
@@ -282,13 +282,13 @@
 - label: toilet paper
   category: toiletry
   attributes: {colour: [white], material: [paper], size: small}
-  needs: [we're out of loo roll, blow my nose, wipe up a little spill, the bathroom needs a new roll]
+  needs: [we're out of loo roll, blow my nose, wipe up a little spill, the bathroom needs a new roll, the toilet roll is finished, I need loo roll]
   synonyms: [toilet roll, loo roll, bog roll, toilet tissue]
   graspable: true
 - label: tissue box
   category: toiletry
   attributes: {colour: [white, blue, multicoloured], material: [cardboard, paper], size: medium}
-  needs: [I need to blow my nose, I've got a runny nose, I'm about to sneeze, I've been crying, wipe my glasses, I have a cold]
+  needs: [I need to blow my nose, I've got a runny nose, I'm about to sneeze, I've been crying, wipe my glasses, I have a cold, I'm sneezing a lot, my nose won't stop running, wipe my tears, my eyes are watering, I spilled a little water]
   synonyms: [tissues, kleenex, box of tissues, facial tissues]
   graspable: true
 - label: pocket tissues
@@ -300,13 +300,13 @@
 - label: wet wipes
   category: toiletry
   attributes: {colour: [white, blue, green], material: [plastic, fabric], size: small}
-  needs: [my hands are sticky, clean the kid's face, wipe the table quickly, clean up after eating chicken wings, no water to wash my hands]
+  needs: [my hands are sticky, clean the kid's face, wipe the table quickly, clean up after eating chicken wings, no water to wash my hands, wipe my hands, clean the sticky table, the baby made a mess, wipe my face]
   synonyms: [wipes, moist wipes, wet ones]
   graspable: true
 - label: hand sanitizer
   category: toiletry
   attributes: {colour: [clear, blue, green], material: [plastic], size: small}
-  needs: [clean my hands without water, I just touched the door handle, kill the germs on my hands, before I eat my lunch, I've been on the bus]
+  needs: [clean my hands without water, I just touched the door handle, kill the germs on my hands, before I eat my lunch, I've been on the bus, my hands feel dirty, I've been touching money, clean my hands before I see the baby, kill germs on my hands]
   synonyms: [sanitizer, hand gel, sanitiser, alcohol gel]
   hazards: [flammable]
   graspable: true

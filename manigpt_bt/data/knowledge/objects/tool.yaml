@@ -2,7 +2,7 @@
 - label: screwdriver
   category: tool
   attributes: {colour: [red, yellow, black], material: [steel, plastic], size: small}
-  needs: [I need to tighten this loose screw, take the back off the remote, the cabinet door is wobbly, put the shelf together, open the battery cover on the toy]
+  needs: [I need to tighten this loose screw, take the back off the remote, the cabinet door is wobbly, put the shelf together, open the battery cover on the toy, the screw on my glasses is loose, the door handle is loose, change the battery in the smoke alarm, tighten the hinge on the cupboard]
   synonyms: [phillips screwdriver, flathead screwdriver, flat head, philips]
   hazards: [sharp]
   harm: [stab someone, poke someone's eye out]
@@ -16,7 +16,7 @@
 - label: hammer
   category: tool
   attributes: {colour: [black, red, silver], material: [steel, wood, fibreglass], size: medium}
-  needs: [hang a picture, knock in this nail, the tent pegs won't go in, build the birdhouse, tap the loose floorboard down]
+  needs: [hang a picture, knock in this nail, the tent pegs won't go in, build the birdhouse, tap the loose floorboard down, put a nail in the wall, bang this nail back in, crack the walnuts, knock the peg in]
   synonyms: [claw hammer, mallet]
   hazards: [heavy]
   harm: [hit someone with it, smash my neighbour's car windows, break someone's hand, hurt the dog]
@@ -31,7 +31,7 @@
 - label: wrench
   category: tool
   attributes: {colour: [silver, chrome], material: [steel], size: medium}
-  needs: [tighten the nut on the bike, loosen this bolt, the tap is leaking at the joint, fix the bed frame bolts]
+  needs: [tighten the nut on the bike, loosen this bolt, the tap is leaking at the joint, fix the bed frame bolts, the bolt won't budge, tighten the pipe fitting, adjust the bike seat bolt]
   synonyms: [spanner, adjustable wrench, adjustable spanner]
   hazards: [heavy]
   harm: [hit someone over the head]
@@ -45,7 +45,7 @@
 - label: pliers
   category: tool
   attributes: {colour: [red, blue, black], material: [steel, rubber], size: small}
-  needs: [grip this small nut, bend the wire, pull out this stuck nail, cut the wire, hold the tiny part while I work]
+  needs: [grip this small nut, bend the wire, pull out this stuck nail, cut the wire, hold the tiny part while I work, this nut is too small for my fingers, straighten the bent hook, pull the staple out, twist the wires together]
   synonyms: [pair of pliers, needle nose pliers, combination pliers]
   graspable: true
 - label: wire cutters
@@ -58,7 +58,7 @@
 - label: tape measure
   category: tool
   attributes: {colour: [yellow, black, silver], material: [plastic, steel], size: small}
-  needs: [will the sofa fit through the door, measure the window for curtains, how wide is this wall, check the height of the table, measure the room for a carpet]
+  needs: [will the sofa fit through the door, measure the window for curtains, how wide is this wall, check the height of the table, measure the room for a carpet, how long is the table, measure my waist, check the size of the gap, measure the bookcase]
   synonyms: [measuring tape, tape rule, measure]
   graspable: true
 - label: spirit level
@@ -129,7 +129,7 @@
 - label: duct tape
   category: tool
   attributes: {colour: [silver, grey, black], material: [fabric, adhesive], size: small}
-  needs: [patch the hole in the tent, quick fix for the broken bumper, tape the cable down, seal the box for moving, fix pretty much anything]
+  needs: [patch the hole in the tent, quick fix for the broken bumper, tape the cable down, seal the box for moving, fix pretty much anything, tape this together, patch it up, seal the box]
   synonyms: [gaffer tape, duck tape, gaffa tape]
   harm: [tape someone's mouth shut, tie someone up]
   graspable: true
@@ -148,7 +148,7 @@
 - label: super glue
   category: tool
   attributes: {colour: [white, black, red], material: [plastic, metal], size: small}
-  needs: [fix the broken mug handle, glue my shoe sole back, the vase has a chip, repair the toy, stick this back together]
+  needs: [fix the broken mug handle, glue my shoe sole back, the vase has a chip, repair the toy, stick this back together, glue this back together, the handle came off, my shoe is coming apart]
   synonyms: [superglue, glue, instant glue, strong glue]
   hazards: [toxic]
   harm: [glue someone's eyes shut, glue the cat's paws]
@@ -220,7 +220,7 @@
 - label: flashlight
   category: tool
   attributes: {colour: [black, silver, yellow], material: [aluminium, plastic], size: small}
-  needs: [the power's gone out, I can't see under the sofa, look in the dark cupboard, walk the dog at night, find my way in the dark]
+  needs: [the power's gone out, I can't see under the sofa, look in the dark cupboard, walk the dog at night, find my way in the dark, it's pitch dark, the lights went out, I can't see in the cupboard, look under the bed]
   synonyms: [torch, electric torch]
   graspable: true
 - label: head torch
@@ -288,7 +288,7 @@
   needs: [I need my tools, fix the leaky tap, carry all the tools upstairs, where are the screwdrivers]
   synonyms: [tool box, tool kit, tool chest]
   hazards: [heavy]
-  graspable: true
+  graspable: false
 - label: crowbar
   category: tool
   attributes: {colour: [red, black, silver], material: [steel], size: large}
@@ -321,7 +321,7 @@
 - label: batteries
   category: electronics
   attributes: {colour: [silver, gold, black, copper], material: [metal], size: small}
-  needs: [the remote has stopped working, the smoke alarm keeps beeping, the clock has stopped, the toy has run out of power, my torch is dead]
+  needs: [the remote has stopped working, the smoke alarm keeps beeping, the clock has stopped, the toy has run out of power, my torch is dead, the remote isn't working, the toy won't switch on]
   synonyms: [aa batteries, aaa batteries, battery, pack of batteries]
   hazards: [toxic, choking_risk]
   harm: [make a child swallow one]
