@@ -146,12 +146,15 @@ class Application:
         self._emit_status("reloaded")
 
     def close(self) -> None:
-        """Cancel work in flight and shut the tree's behaviours down (services stay open)."""
+        """Cancel work in flight and shut the tree's behaviours down (services stay open).
+
+        ``history`` and ``snapshot`` still answer afterwards; ticking again is not supported.
+        """
         with self._lock:
             self.tree.root.stop(Status.INVALID)
             self.tree.shutdown()
             _unregister(self.tree.root)
-        self._bb.unregister(clear=False)
+        # The application's own client stays: history and snapshot still answer after close.
 
     # -- looking -----------------------------------------------------------------------------
     def snapshot(self) -> dict:

@@ -150,3 +150,11 @@ def test_close_stops_the_tree(tmp_path):
 def test_build_services_rejects_an_unknown_backend():
     with pytest.raises(UsageError, match="unknown backend 'mujoco'; available: sim"):
         build_services(backend="mujoco")
+
+
+def test_history_is_still_readable_after_close(tmp_path):
+    app, _, _, _ = make_app(tmp_path)
+    app.restore_history([Turn("hi", "respond()", "Hello!")])
+    app.close()
+    assert [t.human for t in app.history] == ["hi"]
+    assert app.snapshot()["turns"] == 1

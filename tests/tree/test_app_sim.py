@@ -75,3 +75,27 @@ def test_a_respond_turn_on_the_simulator(sim, tmp_path):
     seen = set(policy.decide_calls[0].objects)
     assert seen and seen <= set(backend.scene_labels())
     assert policy.decide_calls[0].scene == backend.scene_description
+
+
+def test_confirm_then_yes_grasps_and_hands_over_on_the_simulator(sim):
+    registry = default_registry()
+    if not (all(i in registry for i in GRASP_IDS) and (REPO / "trees" / "grasp.yaml").is_file()):
+        pytest.skip("the motion helper's grasp skills are not present")
+    robot, backend = sim
+    policy = ScriptedPolicyDouble("confirm(apple)", "grasp(apple)")
+    services = sim_services(robot, backend, policy)
+    events = []
+    services.outbox.subscribe(events.append)
+    app = Application(services, REPO / "trees" / "manigpt.yaml", registry=registry)
+    try:
+        services.inbox.put("I am a bit hungry", turn_id=1)
+        offer = run_until_reply(app, events)
+        assert (offer["action"], offer["objects"]) == ("confirm", ["apple"])
+        events.clear()
+        services.inbox.put("yes, please", turn_id=2)
+        reply = run_until_reply(app, events, timeout_s=90.0)
+    finally:
+        app.close()
+    assert (reply["turn_id"], reply["action"], reply["outcome"]) == (2, "grasp", "done")
+    assert [t.action for t in app.history] == ["confirm(apple)", "grasp(apple)"]
+    assert [t.action for t in policy.decide_calls[1].history] == ["confirm(apple)"]
