@@ -115,6 +115,9 @@ class ApiHandler(BaseHTTPRequestHandler):
     """One connection; HTTP/1.1 keep-alive so clients can reuse it."""
 
     protocol_version = "HTTP/1.1"
+    # Headers and body go out in separate writes: with Nagle on, the client's delayed ACK would
+    # hold every small answer back by about 40 ms.
+    disable_nagle_algorithm = True
     server_version = "manigpt-bt"
     sys_version = ""
     server: ApiServer

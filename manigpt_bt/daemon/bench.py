@@ -56,34 +56,37 @@ def _timed(fn, n: int) -> list[float]:
     return samples
 
 
-def _turn_running(client: ApiClient, turn_id: int) -> bool:
-    return client.turn(turn_id)["status"] == "pending"
+def _turn_in_flight(client: ApiClient) -> bool:
+    """True when the tree has taken a turn it has not answered yet (pending beyond what waits)."""
+    figures = client.status()["daemon"]
+    return figures["pending_turns"] > figures["inbox"]
 
 
 def measure(client: ApiClient, requests: int = 200, settle_timeout_s: float = 60.0) -> dict:
-    """Start a turn, then time status reads and utterance posts while it runs."""
-    status = client.status()
-    objects = [o.get("label", o) if isinstance(o, dict) else o for o in status.get("objects") or []]
-    ask = f"could you hand me the {objects[0]}?" if objects else "could you hand me something to drink?"
-    busy_turn = client.say(ask)
-    # Wait until the tree has taken the utterance: from then on a turn is in flight.
-    deadline = time.monotonic() + settle_timeout_s
-    while client.status()["daemon"]["inbox"] > 0:
-        if time.monotonic() > deadline:
-            raise DaemonError(f"the tree did not take the first utterance within {settle_timeout_s} s")
-        time.sleep(0.01)
-    if not _turn_running(client, busy_turn):
-        raise DaemonError("the first turn ended before the measurement began; nothing to measure against")
+    """Start a turn (unless one runs already), then time status reads and utterance posts while it runs."""
+    ask = None
+    if not _turn_in_flight(client):
+        status = client.status()
+        objects = [o.get("label", o) if isinstance(o, dict) else o for o in status.get("objects") or []]
+        ask = f"could you hand me the {objects[0]}?" if objects else "could you hand me something to drink?"
+        client.say(ask)
+        # From the moment the tree takes the utterance a turn is in flight.
+        deadline = time.monotonic() + settle_timeout_s
+        while not _turn_in_flight(client):
+            if time.monotonic() > deadline:
+                raise DaemonError(f"no turn was in flight within {settle_timeout_s} s of asking {ask!r}")
+            time.sleep(0.01)
     for _ in range(10):  # warm the connection and the server's code paths
         client.status()
     status_samples = _timed(client.status, requests)
     counter = iter(range(requests))
     post_samples = _timed(lambda: client.say(f"and what is the weather like, question {next(counter)}?"), requests)
-    still_running = _turn_running(client, busy_turn)
+    # The posted utterances queue behind the busy turn; it must still be the one in flight.
+    figures = client.status()["daemon"]
     return {
         "status": asdict(LatencyFigures.of(status_samples)),
         "utterance": asdict(LatencyFigures.of(post_samples)),
-        "turn_running_throughout": still_running,
+        "turn_running_throughout": figures["pending_turns"] > figures["inbox"],
         "busy_turn_utterance": ask,
         "floor_p95_ms": P95_FLOOR_MS,
     }

@@ -126,8 +126,8 @@ class Conversation:
                 raise NotAccepting("the daemon is stopping and takes no new utterances")
             if self._pending >= self.max_pending:
                 raise QueueFull(f"{self._pending} utterances are already waiting; try again later")
-            record = self.store.add_turn(text, client=client)
-            self._queue(record)
+            record = self.store.add_turn(text, client=client, queued=True)
+            self.inbox.put(record.text, record.id)
             self._pending += 1
         self.hub.publish("turn", {"turn_id": record.id, "status": record.status})
         log_event(log, logging.INFO, "turn_accepted", "utterance accepted", turn_id=record.id,

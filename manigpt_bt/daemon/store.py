@@ -139,14 +139,19 @@ class TurnStore:
             raise DaemonError(f"cannot create the state directory {self.path.parent}: {exc}") from None
 
     # -- writes ---------------------------------------------------------------------------
-    def add_turn(self, text: str, client: str = "", received_at: float | None = None) -> TurnRecord:
-        """Store a new pending turn durably and return it (with its id)."""
+    def add_turn(self, text: str, client: str = "", received_at: float | None = None,
+                 queued: bool = False) -> TurnRecord:
+        """Store a new pending turn durably (one commit, one fsync) and return it with its id.
+
+        ``queued`` counts the hand-over to the tree in the same write.
+        """
         now = time.time() if received_at is None else received_at
         with self._lock:
             cur = self._db.execute(
-                "INSERT INTO turns (text, client, status, received_at) VALUES (?, ?, ?, ?)",
-                (text, client, PENDING, now))
-            return TurnRecord(id=cur.lastrowid, text=text, status=PENDING, received_at=now, client=client)
+                "INSERT INTO turns (text, client, status, received_at, queued) VALUES (?, ?, ?, ?, ?)",
+                (text, client, PENDING, now, int(queued)))
+            return TurnRecord(id=cur.lastrowid, text=text, status=PENDING, received_at=now, client=client,
+                              queued=int(queued))
 
     def mark_queued(self, turn_id: int) -> None:
         """Count one more hand-over of the turn to the tree."""

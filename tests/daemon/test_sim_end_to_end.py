@@ -1,0 +1,75 @@
+"""``manigpt-bt daemon --backend sim`` as a process, with the shipped model, the pybullet arm and
+the project's trees: an utterance becomes a grasp (the arm moves) and a reply; SIGTERM during
+the motion exits 0 within 2 s. Skipped until the model and the grasp subtree are in the tree."""
+
+from __future__ import annotations
+
+import json
+import os
+import signal
+import subprocess
+import sys
+import time
+
+import pytest
+
+from manigpt_bt import PROJECT_ROOT
+from manigpt_bt.daemon.client import ApiClient
+
+MODEL = PROJECT_ROOT / "models" / "manigpt-embedded" / "config.json"
+GRASP_TREE = PROJECT_ROOT / "trees" / "grasp.yaml"
+
+pytestmark = [
+    pytest.mark.skipif(not MODEL.is_file(), reason=f"the shipped model is not there yet ({MODEL})"),
+    pytest.mark.skipif(not GRASP_TREE.is_file(), reason=f"the grasp subtree is not there yet ({GRASP_TREE})"),
+]
+
+
+def wait_until(predicate, timeout_s: float, poll_s: float = 0.05):
+    deadline = time.monotonic() + timeout_s
+    while time.monotonic() < deadline:
+        value = predicate()
+        if value:
+            return value
+        time.sleep(poll_s)
+    raise AssertionError(f"not true within {timeout_s} s")
+
+
+@pytest.fixture
+def sim_daemon(tmp_path):
+    state = tmp_path / "state"
+    log = open(tmp_path / "daemon.log", "wb")  # noqa: SIM115 - closed below
+    proc = subprocess.Popen([sys.executable, "-m", "manigpt_bt.cli", "daemon", "--backend", "sim", "--scene",
+                             "kitchen", "--listen", "127.0.0.1:0", "--state-dir", str(state)],
+                            stdout=log, stderr=subprocess.STDOUT, env=dict(os.environ, PYTHONUNBUFFERED="1"))
+    try:
+        info = state / "daemon.json"
+        wait_until(lambda: info.exists() or proc.poll() is not None, 45)
+        assert proc.poll() is None, (tmp_path / "daemon.log").read_text()[-3000:]
+        yield proc, ApiClient(json.loads(info.read_text())["url"], timeout_s=10), tmp_path / "daemon.log"
+    finally:
+        if proc.poll() is None:
+            proc.kill()
+            proc.wait(5)
+        log.close()
+
+
+def moving(client: ApiClient) -> bool:
+    _, health = client.health()
+    return bool((health.get("backend") or {}).get("details", {}).get("moving"))
+
+
+def test_utterance_to_grasp_and_reply_then_sigterm_during_a_motion(sim_daemon):
+    proc, client, log_path = sim_daemon
+    first = client.wait_for_turn(client.say("hello, what can you see on the table?"), timeout_s=30)
+    assert first["status"] == "done" and first["response"]
+    labels = [o["label"] for o in client.status()["objects"]]
+    assert labels, "perceive found nothing on the table"
+    turn_id = client.say(f"could you please hand me the {labels[0]}?")
+    wait_until(lambda: moving(client), 30)  # the arm moves for the grasp
+    assert client.status()["action"] == f"grasp({labels[0]})"
+    sent = time.monotonic()
+    proc.send_signal(signal.SIGTERM)
+    rc = proc.wait(5)
+    assert rc == 0 and time.monotonic() - sent < 2.0, log_path.read_text()[-3000:]
+    assert turn_id > first["turn_id"]
