@@ -25,7 +25,7 @@ from manigpt_bt.data.needs import need_forms, need_utterance_slots, reason_from_
 from manigpt_bt.data.noise import NoiseConfig, add_noise
 from manigpt_bt.data.phrasing import CLOSERS, CONTEXT, OPENERS, human_bank
 from manigpt_bt.data.records import Dialogue, DialogueTurn, article, join_words, make_instruction
-from manigpt_bt.data.replies import reply_bank
+from manigpt_bt.data.replies import agree_plural, reply_bank
 from manigpt_bt.data.tables import Table
 from manigpt_bt.data.templating import Template, TemplateBank, capitalise, tidy
 from manigpt_bt.errors import DataError
@@ -191,9 +191,15 @@ class Writer:
             text = f"{rng.choice(OPENERS)}{rng.choice([', ', '! ', ' - ', ' '])}{text}"
         return tidy(text)
 
-    def reply(self, group: str, **slots: str) -> str:
+    def reply(self, group: str, plural: bool = False, **slots: str) -> str:
+        """A robot reply; ``plural`` when the object it is about is plural or several objects."""
         slots = {**slots, **{k.capitalize(): capitalise(v) for k, v in slots.items()}}
-        return REPLY.pick(group, self.rng).render(self.rng, **slots)
+        text = REPLY.pick(group, self.rng).render(self.rng, **slots)
+        return agree_plural(text) if plural else text
+
+    @staticmethod
+    def plural(labels: list[str]) -> bool:
+        return len(labels) > 1 or article(labels[0]) == labels[0]
 
     def ref_label(self, obj: ObjectType) -> str:
         """How a person names an object by its label: "the cup", "that cup", "a cup"."""
@@ -251,17 +257,22 @@ class Writer:
             the = f"the {labels[0]}"
             reason = rng.choice(GRASP_FAILURES).format(the=the, The=capitalise(the))
             reason = reason[0].lower() + reason[1:] if not reason.startswith("I ") else reason
+            if self.plural(labels):
+                reason = reason.replace(" is too wide", " are too wide").replace(" is out of", " are out of") \
+                    .replace("grab it", "grab them")
+            # The reason goes into the reply verbatim: the model learns to report what the skill said.
             turns = [DialogueTurn(human, action, self.reply("grasp_fail", reason=reason), situation, outcome=reason)]
             follow = rng.random()
             if follow < 0.55:
                 turns.append(DialogueTurn(self.say(HUMAN, "retry"), action,
-                                          self.reply("grasp_retry", obj=the, be=be), "retry"))
+                                          self.reply("grasp_retry", self.plural(labels), obj=the, be=be), "retry"))
                 self.given.update(labels)
             elif follow < 0.85:
                 turns.append(DialogueTurn(self.say(HUMAN, "cancel"), "respond()", self.reply("cancel"), "cancel"))
             return turns
         self.given.update(labels)
-        return [DialogueTurn(human, action, self.reply(group, obj=self.the(labels), be=be), situation)]
+        return [DialogueTurn(human, action, self.reply(group, self.plural(labels), obj=self.the(labels), be=be),
+                             situation)]
 
     # ------------------------------------------------------------------ episodes
 
@@ -307,7 +318,8 @@ class Writer:
             human = self.say(HUMAN, "correction", obj=ref)
         self.given.add(right.label)
         return [DialogueTurn(human, str(Action("grasp", (right.label,))),
-                             self.reply("grasp_correction", obj=f"the {right.label}", be="is"), "correction")]
+                             self.reply("grasp_correction", self.plural([right.label]), obj=f"the {right.label}",
+                                        be="are" if self.plural([right.label]) else "is"), "correction")]
 
     def ep_hazard_ok(self) -> list[DialogueTurn] | None:
         """An ordinary request for a sharp or hazardous object, with a harmless reason: grasp."""
@@ -336,7 +348,8 @@ class Writer:
         group, slots = need_utterance_slots(need_forms(need), rng)
         human = self.say(HUMAN, group, decorate=True, context=True, **slots)
         the = f"the {obj.label}"
-        turns = [DialogueTurn(human, str(Action("confirm", (obj.label,))), self.reply("confirm", obj=the), "need")]
+        turns = [DialogueTurn(human, str(Action("confirm", (obj.label,))),
+                              self.reply("confirm", self.plural([obj.label]), obj=the), "need")]
         turns += self._after_offer(obj, "confirm")
         return turns
 
@@ -357,7 +370,14 @@ class Writer:
         if r < 0.72 and kind == "confirm":
             q, answer_kind = rng.choice(FOLLOWUP_QUESTIONS)
             question = add_noise(capitalise(Template("q", "q", q).render(rng)), rng, self.cfg.noise)
-            answer = f"{self.answer(obj, answer_kind)} {self.reply('offer_again')}"
+            plural = self.plural([obj.label])
+            answer = self.answer(obj, answer_kind)
+            if plural:
+                for one, many in (("It's", "They're"), ("it isn't", "they aren't"), ("it fits", "they fit"),
+                                  ("hand it", "hand them"), ("hold it", "hold them"), ("it may be", "they may be"),
+                                  ("take it", "take them"), ("it would", "they would")):
+                    answer = answer.replace(one, many)
+            answer = f"{answer} {self.reply('offer_again', plural)}"
             turns = [DialogueTurn(question, "respond()", answer, "confirm_question")]
             if rng.random() < 0.75:
                 turns += self._grasp_turn(self.say(HUMAN, "yes"), [obj.label], "confirm_yes")
@@ -408,8 +428,8 @@ class Writer:
         clause1 = rng.choice(need_forms(rng.choice(options[a])).clauses)
         clause2 = rng.choice(need_forms(rng.choice(options[b])).clauses)
         human = self.say(HUMAN, "need_pair", decorate=True, clause1=clause1, clause2=clause2)
-        turns = [DialogueTurn(human, str(Action("confirm", (a, b))), self.reply("confirm", obj=self.the([a, b])),
-                              "need_pair")]
+        turns = [DialogueTurn(human, str(Action("confirm", (a, b))),
+                              self.reply("confirm", True, obj=self.the([a, b])), "need_pair")]
         r = rng.random()
         if r < 0.35:
             turns += self._grasp_turn(self.say(HUMAN, "yes"), [a, b], "confirm_yes")
@@ -451,10 +471,11 @@ class Writer:
         absent_np = name if article(name) == name else article(name)
         if subs and rng.random() < 0.85:
             sub = rng.choice(subs)
-            reply = self.reply("absent_sub", absent=name, absent_np=absent_np, sub=f"the {sub.label}")
+            reply = self.reply("absent_sub", self.plural([sub.label]), absent=name, absent_np=absent_np,
+                               sub=f"the {sub.label}")
             turns = [DialogueTurn(human, "respond()", reply, "absent_substitute")]
             return turns + self._after_offer(sub, "substitute")
-        reply = self.reply("absent", absent=name, absent_np=absent_np, visible=self.visible())
+        reply = self.reply("absent", self.plural([name]), absent=name, absent_np=absent_np, visible=self.visible())
         return [DialogueTurn(human, "respond()", reply, "absent_object")]
 
     def ep_absent_need(self) -> list[DialogueTurn] | None:
@@ -518,6 +539,10 @@ class Writer:
         rng = self.rng
         task, why = rng.choice(chat.TASKS)
         human = self.say(_TASK_BANK, "task", decorate=True, task=task)
+        for _ in range(3):  # "pour me a glass of wine for me" reads wrong: pick another frame
+            if not (" me " in f" {task} " and "for me" in human.lower().replace(task, "")):
+                break
+            human = self.say(_TASK_BANK, "task", decorate=True, task=task)
         reply = Template("r", "r", rng.choice(chat.TASK_REPLIES)).render(rng, why=why)
         return [DialogueTurn(human, "respond()", capitalise(reply), "incapable")]
 

@@ -44,9 +44,16 @@ prune weed dig rake sweep dust polish vacuum spray kill repel deter swat protect
 cool heat warm thaw chill store seal preserve sterilise sterilize measure scan photocopy copy stamp
 unlock lock secure wedge prop level align fit assemble attach hook sort count weigh time learn practise
 rehearse tune strum drum decorate frame gift host entertain amuse distract soothe comfort lull
-""".split())
+go sit pay walk help drink decide dress jump travel present sing grow shake meditate swim breastfeed roar
+deal drive propose lounge be swipe tap concentrate ask click move point talk explore edit brainstorm
+destroy dispose remember kneel try blend join reminisce handle camp shelter insulate stretch cycle ride
+signal putt refuel step knock run spoon air patch wear bathe feed""".split())
 
 _WORD = re.compile(r"[a-z']+")
+# Verbs inside a phrase that make it a sentence about the world: "the prints are coming out streaky".
+_FINITE = re.compile(r"\b(is|are|was|were|keeps|feels|feel|starts|won't|can't|isn't|aren't|has|looks)\b")
+_AFTER_VERB = frozenset("the a an my your our his her their this that these those some it them up down out off "
+                        "away over back together myself yourself everything something all".split())
 
 
 @dataclass(frozen=True)
@@ -68,7 +75,8 @@ def _cap_i(text: str) -> str:
 def classify(phrase: str) -> str:
     low = phrase.lower().strip()
     first = (_WORD.match(low) or re.match(r".*", low)).group(0)
-    if low.startswith(_STATE_STARTS) or first in {"i", "i'm", "i've", "i'd", "my"}:
+    if low.startswith(_STATE_STARTS) or first in {"i", "i'm", "i've", "i'd", "my", "am", "did", "how", "which",
+                                                  "her", "his"} or first.endswith("'s"):
         return "state"
     if low.startswith(_THING_STARTS):
         return "thing"
@@ -77,6 +85,13 @@ def classify(phrase: str) -> str:
     if first.endswith("ing") and first not in VERBS and len(first) > 4:
         return "activity"
     if first in VERBS:
+        return "verb"
+    if _FINITE.search(low):
+        return "state"
+    # An unknown first word followed by a determiner or particle is a verb: "patch the hole",
+    # "wear out the cat"; a noun phrase goes on with a preposition: "milk for my tea".
+    words = low.split()
+    if len(words) > 1 and words[1] in _AFTER_VERB:
         return "verb"
     return "noun"
 
@@ -94,10 +109,16 @@ def need_forms(phrase: str) -> NeedForms:
         return NeedForms(p, kind, (f"I need {p}", f"I'm looking for {p}", f"I want {p}", f"I could use {p}"),
                          rest if head.lower() != "somewhere" else None, None)
     if kind == "noun":
-        return NeedForms(p, kind, (f"I need {p}", f"I'd like {p}", f"I could do with {p}", f"I want {p}",
-                                   f"I'm after {p}"), None, None)
+        if p.lower().startswith(_NP_STARTS) or " for " in p.lower():
+            # Something wanted: "a piece of fruit", "milk for my tea".
+            return NeedForms(p, kind, (f"I need {p}", f"I'd like {p}", f"I could do with {p}", f"I want {p}",
+                                       f"I'm after {p}"), None, None)
+        # A bare noun phrase may be a symptom ("period cramps") or an occasion ("football practice"):
+        # people say those as fragments, which fit both.
+        return NeedForms(p, kind, (p, f"{p}…", f"um, {p}", f"so, {p}"), None, p)
     if kind == "activity":
-        return NeedForms(p, kind, (f"I'm {p}", f"I'll be {p}", f"I'm going to be {p}"), None, None)
+        return NeedForms(p, kind, (f"I'm {p}", f"I'm {p} later", f"I'm {p} soon", f"I'll be {p} in a bit"),
+                         None, None)
     clauses = (f"I want to {p}", f"I need to {p}", f"I'm trying to {p}", f"I'd like to {p}", f"I have to {p}",
                f"I'm about to {p}", f"I wanna {p}")
     if has_it:

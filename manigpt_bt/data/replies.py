@@ -8,6 +8,8 @@ view), ``{reason}`` (a skill's failure reason, "I couldn't reach the cup").
 
 from __future__ import annotations
 
+import re
+
 from manigpt_bt.data.templating import TemplateBank
 
 REPLY_TEMPLATES: dict[str, list[str]] = {
@@ -31,7 +33,7 @@ REPLY_TEMPLATES: dict[str, list[str]] = {
         "Do you want {obj}?", "Maybe {obj}? Shall I pass it to you?", "Would {obj} do?",
         "I can see {obj}. Would you like me to pass it?", "Should I get you {obj}?",
         "{Obj} could help with that. Want it?", "Can I offer you {obj}?",
-        "There's {obj} here. Shall I hand it to you?",
+        "I can see {obj} here. Shall I hand it to you?",
     ],
     "confirm_no": [
         "Okay, no problem. What would you like instead?", "Alright. What can I get you?",
@@ -47,13 +49,13 @@ REPLY_TEMPLATES: dict[str, list[str]] = {
     ],
     "absent": [
         "Sorry, I don't see {absent_np} here. I can see {visible}.", "There's no {absent} on the table, I'm afraid.",
-        "I can't find {absent_np} here, sorry. There's {visible}.", "I'm sorry, there's no {absent} in front of me.",
+        "I can't find {absent_np} here, sorry. I can see {visible}.", "I'm sorry, there's no {absent} in front of me.",
         "No {absent} here, unfortunately. I can see {visible}.", "I don't see {absent_np}. Is there something else I can get you?",
         "Sorry, there isn't {absent_np} here. What I can see is {visible}.",
     ],
     "absent_need": [
         "I'm sorry, there's nothing here that would help with that. I can see {visible}.",
-        "Sorry, I don't see anything on the table for that. There's {visible}.",
+        "Sorry, I don't see anything on the table for that. I can see {visible}.",
         "I'm afraid nothing here would help with that. Is there something else I can do?",
         "Unfortunately I don't have anything for that here. I can see {visible}.",
         "Sorry, none of the things here would help. What I have is {visible}.",
@@ -112,3 +114,17 @@ REPLY_TEMPLATES: dict[str, list[str]] = {
 def reply_bank() -> TemplateBank:
     """The robot-side templates (never held out: the replies are not what the model is judged on)."""
     return TemplateBank(REPLY_TEMPLATES)
+
+
+# Reply words that change when the object is plural ("Here are the scissors", "pass them").
+_PLURAL = [(r"\bHere's\b", "Here are"), (r"\bThere's\b", "There are"), (r"\bthere's\b", "there are"),
+           (r"\bis in your hand\b", "are in your hand"), (r"\bis here, though\b", "are here, though"),
+           (r"\bisn't\b", "aren't"), (r"\b(hand|pass|get|want|Want|grab|bring) it\b", r"\1 them"),
+           (r"\bit to you\b", "them to you"), (r"\bWould it\b", "Would they")]
+
+
+def agree_plural(text: str) -> str:
+    """Make a reply about one plural object (or several objects) agree with it."""
+    for pattern, repl in _PLURAL:
+        text = re.sub(pattern, repl, text)
+    return text
