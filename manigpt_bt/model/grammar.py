@@ -146,6 +146,53 @@ class ActionChoice:
         return pairs[:k] if k is not None else pairs
 
 
+@dataclass
+class Grammar:
+    """The candidates of one set of labels, tokenised, with the trie and the masks of every step.
+
+    For N candidates of at most L tokens and at most K choices per step: ``allowed`` (N, L, K)
+    holds the token ids the trie allows at each step (``valid`` marks the real ones), ``chosen``
+    (N, L) the index of the candidate's own token among them, ``steps`` (N, L) its real steps.
+    """
+
+    candidates: list[Action]
+    token_ids: list[list[int]]
+    trie: TokenTrie
+    allowed: torch.Tensor
+    valid: torch.Tensor
+    chosen: torch.Tensor
+    steps: torch.Tensor
+
+    @classmethod
+    def build(cls, candidates: list[Action], token_ids: list[list[int]]) -> Grammar:
+        trie = TokenTrie(token_ids)
+        per_step = []  # per candidate: (options, index of its token) at each step
+        for seq in token_ids:
+            node, steps = trie.root, []
+            for tok in seq:
+                options = list(node.children)
+                steps.append((options, options.index(tok)))
+                node = node.children[tok]
+            per_step.append(steps)
+        n, width = len(token_ids), max(len(s) for s in token_ids)
+        k = max(len(options) for steps in per_step for options, _ in steps)
+        allowed = torch.zeros((n, width, k), dtype=torch.long)
+        valid = torch.zeros((n, width, k), dtype=torch.bool)
+        chosen = torch.zeros((n, width), dtype=torch.long)
+        steps_mask = torch.zeros((n, width), dtype=torch.bool)
+        for i, steps in enumerate(per_step):
+            for j, (options, index) in enumerate(steps):
+                allowed[i, j, :len(options)] = torch.tensor(options)
+                valid[i, j, :len(options)] = True
+                chosen[i, j] = index
+                steps_mask[i, j] = True
+        return cls(candidates, token_ids, trie, allowed, valid, chosen, steps_mask)
+
+    @property
+    def longest(self) -> int:
+        return self.allowed.shape[1]
+
+
 class ConstrainedActionDecoder:
     """Decodes the action of a prompt with any Hugging Face causal LM under the action grammar.
 
@@ -158,17 +205,21 @@ class ConstrainedActionDecoder:
             raise ModelError(f"unknown decoding mode {mode!r}; expected one of {', '.join(DECODING_MODES)}")
         self.model, self.tokenizer = model, tokenizer
         self.mode, self.max_objects, self.score_batch = mode, max_objects, max(1, score_batch)
+        self._grammars: dict[tuple[str, ...], Grammar] = {}  # the scene rarely changes between turns
 
     def encode(self, text: str) -> list[int]:
         return list(self.tokenizer(text, add_special_tokens=False, verbose=False)["input_ids"])
 
-    def grammar(self, objects: Sequence[str]) -> tuple[list[Action], list[list[int]], TokenTrie]:
-        """Candidates, their token ids and their trie for the labels in view.
+    def grammar(self, objects: Sequence[str]) -> Grammar:
+        """The grammar of the labels in view (cached for the last few label sets).
 
         Candidates that read the same (a label ``"a, b"`` beside labels ``a`` and ``b``) keep the
         first. A tokenizer that drops the newline (WordPiece) can make one candidate a prefix of
         another; then every candidate ends with the end-of-text token instead.
         """
+        key = tuple(objects)
+        if key in self._grammars:
+            return self._grammars[key]
         candidates, token_ids, seen = [], [], set()
         for action in candidate_actions(objects, self.max_objects):
             text = action_text(action)
@@ -177,66 +228,72 @@ class ConstrainedActionDecoder:
                 candidates.append(action)
                 token_ids.append(self.encode(text))
         try:
-            return candidates, token_ids, TokenTrie(token_ids)
+            grammar = Grammar.build(candidates, token_ids)
         except ModelError:
             eos = getattr(self.tokenizer, "eos_token_id", None)
             if eos is None:
                 raise
-            token_ids = [ids + [eos] for ids in token_ids]
-            return candidates, token_ids, TokenTrie(token_ids)
+            grammar = Grammar.build(candidates, [ids + [eos] for ids in token_ids])
+        if len(self._grammars) >= 32:
+            self._grammars.pop(next(iter(self._grammars)))
+        self._grammars[key] = grammar
+        return grammar
 
     def longest_candidate(self, objects: Sequence[str]) -> int:
         """Tokens of the longest action string (the room the prompt must leave)."""
-        return max(len(ids) for ids in self.grammar(objects)[1])
+        return self.grammar(objects).longest
 
     @torch.inference_mode()
     def decode(self, prompt_ids: Sequence[int], objects: Sequence[str]) -> ActionChoice:
         """The action after ``prompt_ids`` (which end with ``Action:``)."""
         if not prompt_ids:
             raise ModelError("constrained decoding needs a non-empty prompt")
-        candidates, token_ids, trie = self.grammar(objects)
+        grammar = self.grammar(objects)
         device = next(self.model.parameters()).device
         prompt = torch.tensor([list(prompt_ids)], device=device)  # (1, T)
         logits, cache = forward_step(self.model, prompt)
         last = logits[0, -1]  # (V,) distribution of the first action token
         if self.mode == "greedy":
-            return self._greedy(trie, candidates, cache, last, device)
-        logps = self._exact(trie, token_ids, cache, last, prompt, device)
-        probs = [math.exp(lp) for lp in logps]
-        best = max(range(len(candidates)), key=lambda i: logps[i])
-        return ActionChoice(candidates[best], probs[best], candidates, probs)
-
-    def _exact(self, trie, token_ids, cache, last, prompt, device) -> list[float]:
+            return self._greedy(grammar, cache, last, device)
         logps: list[float] = []
-        for start in range(0, len(token_ids), self.score_batch):
-            chunk = token_ids[start:start + self.score_batch]
-            logits = self._suffix_logits(chunk, cache, prompt, device)  # (b, L, V)
-            for row, seq in enumerate(chunk):
-                total, node = 0.0, trie.root
-                for j, tok in enumerate(seq):
-                    # Logits for token j come from the prompt's last position (j = 0) or suffix position j-1.
-                    z = last if j == 0 else logits[row, j - 1]
-                    total += masked_logprob(z, list(node.children), tok)
-                    node = node.children[tok]
-                logps.append(total)
-        return logps
+        for start in range(0, len(grammar.token_ids), self.score_batch):
+            rows = range(start, min(start + self.score_batch, len(grammar.token_ids)))
+            logps.extend(self._score_chunk(grammar, rows, cache, last, prompt))
+        probs = [math.exp(lp) for lp in logps]
+        best = max(range(len(probs)), key=lambda i: logps[i])
+        return ActionChoice(grammar.candidates[best], probs[best], grammar.candidates, probs)
 
-    def _suffix_logits(self, chunk, cache, prompt, device) -> torch.Tensor:
-        """Logits at every position of each candidate in ``chunk`` after the prompt: (b, L, V)."""
-        width = max(len(s) for s in chunk)
-        pad = chunk[0][0]  # right padding: padded positions come after the real ones and are never read
-        suffix = torch.tensor([s + [pad] * (width - len(s)) for s in chunk], device=device)  # (b, L)
-        b = len(chunk)
+    def _score_chunk(self, grammar: Grammar, rows: range, cache, last, prompt) -> list[float]:
+        """Summed masked log-probs of the candidates ``rows``, all steps at once."""
+        seqs = [grammar.token_ids[i] for i in rows]
+        b, width = len(seqs), max(len(s) for s in seqs)
+        # Step j of a candidate reads the prompt's last logits (j = 0) or those after its token j-1.
+        z = last.expand(b, 1, -1)  # (b, 1, V)
+        if width > 1:
+            z = torch.cat([z, self._suffix_logits([s[:-1] for s in seqs], width - 1, cache, prompt)], dim=1)
+        device, sel = z.device, slice(rows.start, rows.stop)
+        allowed = grammar.allowed[sel, :width].to(device)  # (b, L, K)
+        valid = grammar.valid[sel, :width].to(device)  # (b, L, K)
+        sub = z.float().gather(2, allowed).masked_fill(~valid, float("-inf"))  # (b, L, K)
+        chosen = grammar.chosen[sel, :width].to(device)[..., None]  # (b, L, 1)
+        logp = sub.gather(2, chosen)[..., 0] - torch.logsumexp(sub, dim=2)  # (b, L)
+        return logp.masked_fill(~grammar.steps[sel, :width].to(device), 0.0).sum(dim=1).tolist()
+
+    def _suffix_logits(self, inputs: list[list[int]], width: int, cache, prompt) -> torch.Tensor:
+        """Logits after each token of each candidate prefix, continuing the prompt: (b, width, V)."""
+        pad = prompt[0, -1].item()  # right padding: padded positions come after the real ones, never read
+        suffix = torch.tensor([s + [pad] * (width - len(s)) for s in inputs], device=prompt.device)  # (b, L-1)
+        b = len(inputs)
         if cache is not None and hasattr(cache, "batch_repeat_interleave"):
             past = copy.deepcopy(cache)
             past.batch_repeat_interleave(b)
             return forward_step(self.model, suffix, past)[0]
         # A model without a repeatable cache: run prompt and suffix together.
-        full = torch.cat([prompt.expand(b, -1), suffix], dim=1)  # (b, T + L)
+        full = torch.cat([prompt.expand(b, -1), suffix], dim=1)  # (b, T + L-1)
         return forward_step(self.model, full)[0][:, prompt.shape[1]:]
 
-    def _greedy(self, trie, candidates, cache, last, device) -> ActionChoice:
-        node, logp, z = trie.root, 0.0, last
+    def _greedy(self, grammar: Grammar, cache, last, device) -> ActionChoice:
+        node, logp, z = grammar.trie.root, 0.0, last
         while node.leaf is None:
             allowed = list(node.children)
             tok = max(allowed, key=lambda t: float(z[t]))
@@ -245,6 +302,6 @@ class ConstrainedActionDecoder:
             if node.leaf is None:
                 logits, cache = forward_step(self.model, torch.tensor([[tok]], device=device), cache)
                 z = logits[0, -1]
-        probs = [0.0] * len(candidates)
+        probs = [0.0] * len(grammar.candidates)
         probs[node.leaf] = math.exp(logp)
-        return ActionChoice(candidates[node.leaf], probs[node.leaf], candidates, probs)
+        return ActionChoice(grammar.candidates[node.leaf], probs[node.leaf], grammar.candidates, probs)

@@ -111,8 +111,9 @@ def test_exact_scores_match_scoring_each_candidate_without_a_cache(lm):
     decoder = ConstrainedActionDecoder(model, tokenizer, score_batch=4)
     prompt = ids(tokenizer, PROMPT)
     choice = decoder.decode(prompt, labels)
-    cands, token_ids, trie = decoder.grammar(labels)
-    assert cands == choice.candidates
+    grammar = decoder.grammar(labels)
+    token_ids, trie = grammar.token_ids, grammar.trie
+    assert grammar.candidates == choice.candidates
     with torch.no_grad():
         for seq, p in zip(token_ids, choice.probabilities, strict=True):
             logits = model(input_ids=torch.tensor([prompt + seq])).logits[0]  # (T + L, V)
@@ -133,7 +134,7 @@ def test_a_model_that_prefers_invalid_tokens_still_yields_a_valid_action(lm):
     model, tokenizer = lm
     labels = ["apple", "cup"]
     decoder = ConstrainedActionDecoder(model, tokenizer)
-    valid = {t for seq in decoder.grammar(labels)[1] for t in seq}
+    valid = {t for seq in decoder.grammar(labels).token_ids for t in seq}
     knife = ids(tokenizer, " grasp(bread knife)\n")
     bad = [t for t in range(len(tokenizer)) if t not in valid] + [t for t in knife if t not in valid]
     biased_model = biased(copy.deepcopy(model), bad, 40.0)
