@@ -99,3 +99,24 @@ def test_confirm_then_yes_grasps_and_hands_over_on_the_simulator(sim):
     assert (reply["turn_id"], reply["action"], reply["outcome"]) == (2, "grasp", "done")
     assert [t.action for t in app.history] == ["confirm(apple)", "grasp(apple)"]
     assert [t.action for t in policy.decide_calls[1].history] == ["confirm(apple)"]
+
+
+def test_build_services_runs_a_turn_with_the_shipped_model():
+    from manigpt_bt.model import DEFAULT_MODEL_DIR
+    from manigpt_bt.runtime.app import build_services, close_services
+
+    if not (DEFAULT_MODEL_DIR / "config.json").is_file():
+        pytest.skip(f"no shipped model at {DEFAULT_MODEL_DIR} yet")
+    services = build_services(backend="sim", scene="kitchen", seed=0)
+    events = []
+    services.outbox.subscribe(events.append)
+    app = Application(services)
+    try:
+        services.inbox.put("what is on the table?", turn_id=1)
+        reply = run_until_reply(app, events, timeout_s=90.0)
+    finally:
+        app.close()
+        close_services(services)
+    assert reply["action"] in ("grasp", "confirm", "respond", "refuse")
+    assert reply["response"].strip()
+    assert len(app.history) == 1
