@@ -34,6 +34,7 @@ class Obstacle:
     kind: str
     base_T_obstacle: Pose
     size_m: tuple[float, float, float]
+    padding_m: float | None = None  # None: the world's obstacle_padding_m
 
 
 @dataclass(frozen=True)
@@ -85,6 +86,20 @@ class CollisionWorld:
     def attach(self, name: str, tool_T_object: Pose, size_m: tuple[float, float, float]) -> None:
         """Carry a box of ``size_m`` with the tool (a held object); it is checked against the obstacles."""
         self._attached[name] = (tool_T_object, tuple(float(s) for s in size_m))
+        self._rebuild()
+
+    def set_finger_opening(self, width_m: float) -> None:
+        """Put the finger shapes at opening ``width_m`` (m; each finger at half of it), as the gripper is commanded.
+
+        The arm model locks the fingers fully open; a gripper pre-shaped narrower fits between
+        neighbouring objects, and the world should know it.
+        """
+        self._robot_geoms = [g.copy() for g in self.arm.collision_model.geometryObjects]
+        for geom in self._robot_geoms:
+            if geom.name in self.arm.finger_axes:
+                axis, locked = self.arm.finger_axes[geom.name]
+                shift = pin.SE3(np.eye(3), axis * (width_m / 2.0 - locked))
+                geom.placement = shift * geom.placement
         self._rebuild()
 
     def detach_all(self) -> None:
@@ -180,7 +195,7 @@ class CollisionWorld:
         for ob in self._obstacles.values():
             if ob.name in self._allowed:
                 continue
-            obstacle_ids.append(gm.addGeometryObject(_obstacle_geometry(ob, pad)))
+            obstacle_ids.append(gm.addGeometryObject(_obstacle_geometry(ob, pad if ob.padding_m is None else ob.padding_m)))
         attached_ids = []
         for name, (tool_T_object, size) in self._attached.items():
             geom = pin.GeometryObject(f"attached:{name}", self.arm.tool_joint_id,

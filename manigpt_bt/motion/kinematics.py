@@ -51,8 +51,33 @@ class ArmModel:
                               f"{did_you_mean(missing[0], known)}")
         arm_ids = {full.getJointId(n) for n in joint_names}
         locked = [j for j in range(1, full.njoints) if j not in arm_ids]
+        self.finger_axes: dict[str, tuple[np.ndarray, float]] = {}
+        q_ref = pin.neutral(full)
+        for name, value in (locked_joint_values or {}).items():
+            if full.existJointName(name):
+                q_ref[full.joints[full.getJointId(name)].idx_q] = value
+        # Each locked prismatic (finger) joint: its geometry names, and the direction (in its parent
+        # arm joint's frame) its shapes move per metre of joint travel, found by a finite difference.
+        # The collision world slides them to the commanded opening without rebuilding the model.
+        full_data = full.createData()
+        for j in locked:
+            joint = full.joints[j]
+            if joint.nq != 1 or not full.existJointName(full.names[j]):
+                continue
+            q0 = q_ref.copy()
+            q1 = q_ref.copy()
+            q1[joint.idx_q] += 1e-3
+            pin.forwardKinematics(full, full_data, q0)
+            at0 = full_data.oMi[full.parents[j]].actInv(full_data.oMi[j]).translation.copy()
+            pin.forwardKinematics(full, full_data, q1)
+            at1 = full_data.oMi[full.parents[j]].actInv(full_data.oMi[j]).translation.copy()
+            axis = (at1 - at0) / 1e-3
+            if np.linalg.norm(axis) < 0.5:
+                continue  # a revolute joint: nothing slides
+            for geom in collision.geometryObjects:
+                if geom.parentJoint == j:
+                    self.finger_axes[geom.name] = (axis, float(q_ref[joint.idx_q]))
         if locked:
-            q_ref = pin.neutral(full)
             for name, value in (locked_joint_values or {}).items():
                 if full.existJointName(name):
                     q_ref[full.joints[full.getJointId(name)].idx_q] = value

@@ -25,6 +25,9 @@ class PlannerOptions:
     attempts: int = 3  # fresh RRTConnect runs, each with time_limit_s / attempts, before giving up
 
 
+_OMPL_SEEDED = False
+
+
 def plan_joint_path(start: np.ndarray, goal: np.ndarray, is_valid: Callable[[np.ndarray], bool],
                     lower_rad: np.ndarray, upper_rad: np.ndarray, options: PlannerOptions | None = None,
                     seed: int | None = None) -> list[np.ndarray]:
@@ -41,9 +44,13 @@ def plan_joint_path(start: np.ndarray, goal: np.ndarray, is_valid: Callable[[np.
     start = np.asarray(start, dtype=float)
     goal = np.asarray(goal, dtype=float)
     dof = len(start)
-    if seed is not None:
-        ou.RNG.setSeed(int(seed) + 1)  # OMPL rejects seed 0
+    global _OMPL_SEEDED
     ou.setLogLevel(ou.LOG_ERROR)
+    if seed is not None and not _OMPL_SEEDED:
+        # OMPL takes one seed per process, before its first sample; later seeds are ignored (and
+        # warned about), so a process's runs are reproducible from the first seed given.
+        ou.RNG.setSeed(int(seed) + 1)  # OMPL rejects seed 0
+        _OMPL_SEEDED = True
     if _segment_valid(start, goal, is_valid, opts.validity_resolution_rad):
         return [start.copy(), goal.copy()]  # the straight line is free: no search needed
 

@@ -19,16 +19,16 @@ def pose_from_xyz_rpy(xyz_m, rpy_rad=(0.0, 0.0, 0.0)) -> Pose:
     return Pose(pin.rpy.rpyToMatrix(*map(float, rpy_rad)), np.asarray(xyz_m, dtype=float))
 
 
-def top_down_pose(xyz_m, yaw_rad: float) -> Pose:
-    """A tool pose pointing straight down (tool z = -base z), with its closing axis at ``yaw_rad``.
+def top_down_pose(xyz_m, closing_yaw_rad: float) -> Pose:
+    """A tool pose pointing straight down (tool z = -base z), fingers closing along ``closing_yaw_rad``.
 
-    The gripper's fingers close along the tool y axis; ``yaw_rad`` is the angle of that axis
+    The 2F-85's fingers close along the tool x axis; ``closing_yaw_rad`` is that axis's angle
     about base z.
     """
-    c, s = math.cos(yaw_rad), math.sin(yaw_rad)
-    y_axis = np.array([c, s, 0.0])
+    c, s = math.cos(closing_yaw_rad), math.sin(closing_yaw_rad)
+    x_axis = np.array([c, s, 0.0])
     z_axis = np.array([0.0, 0.0, -1.0])
-    x_axis = np.cross(y_axis, z_axis)
+    y_axis = np.cross(z_axis, x_axis)
     return Pose(np.column_stack([x_axis, y_axis, z_axis]), np.asarray(xyz_m, dtype=float))
 
 
@@ -36,8 +36,8 @@ def side_pose(xyz_m, approach_yaw_rad: float) -> Pose:
     """A tool pose pointing horizontally along ``approach_yaw_rad`` (about base z), fingers closing horizontally."""
     c, s = math.cos(approach_yaw_rad), math.sin(approach_yaw_rad)
     z_axis = np.array([c, s, 0.0])
-    y_axis = np.array([-s, c, 0.0])
-    x_axis = np.cross(y_axis, z_axis)
+    x_axis = np.array([-s, c, 0.0])
+    y_axis = np.cross(z_axis, x_axis)
     return Pose(np.column_stack([x_axis, y_axis, z_axis]), np.asarray(xyz_m, dtype=float))
 
 

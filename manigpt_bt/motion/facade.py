@@ -1,0 +1,230 @@
+"""What the grasp skills use: IK, planning and timing on one collision world, behind one lock.
+
+:class:`Motion` owns the arm model, the collision world (the table, the objects on it, a held
+object) and the solvers. Every public method takes the lock, so skills running in worker
+threads use it one at a time; the Pinocchio data inside is not shared with anyone else.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import threading
+from collections.abc import Iterable, Iterator
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+import pinocchio as pin
+
+from manigpt_bt.errors import IKError, MotionError, PlanningError
+from manigpt_bt.motion.collision import CollisionOptions, CollisionWorld, Obstacle
+from manigpt_bt.motion.ik import IKOptions, IKResult, IKSolver
+from manigpt_bt.motion.kinematics import ArmModel
+from manigpt_bt.motion.planning import JointPlanner, PlannerOptions
+from manigpt_bt.motion.pose import Pose
+from manigpt_bt.motion.timing import time_parameterize, time_parameterize_curve
+from manigpt_bt.motion.trajectory import JointTrajectory
+
+TABLE = "table"
+
+
+@dataclass(frozen=True)
+class CartesianOptions:
+    """Straight tool-frame lines (approach, lift): step length m, joint jump rad, speed fraction of the limits."""
+
+    step_m: float = 0.01
+    max_joint_step_rad: float = 0.25  # a bigger jump between neighbouring IK solutions means a flip, not a line
+    velocity_scale: float = 0.3  # approach and lift gently: the hand is next to the object
+    max_speed_m_s: float = 0.1  # tool speed along the line
+
+
+@dataclass(frozen=True)
+class MotionOptions:
+    """The options of every solver the facade builds, and the speed of free-space motions (fraction of the limits)."""
+
+    ik: IKOptions = field(default_factory=IKOptions)
+    planner: PlannerOptions = field(default_factory=PlannerOptions)
+    collision: CollisionOptions = field(default_factory=CollisionOptions)
+    cartesian: CartesianOptions = field(default_factory=CartesianOptions)
+    velocity_scale: float = 1.0
+    table_padding_m: float = 0.003  # the hand works close to the table top; objects get the larger default
+
+
+class Motion:
+    """IK, planning and time parameterisation for the arm of ``robot``, around what ``backend`` has on its table.
+
+    ``backend`` may be None (planning only); with one, :meth:`sync_world` reads its scene
+    objects (a simulator) and the current joint positions come from it.
+    """
+
+    def __init__(self, robot: Any, backend: Any = None, options: MotionOptions | None = None, seed: int = 0):
+        self.robot = robot
+        self.backend = backend
+        self.options = options or MotionOptions()
+        self.arm = ArmModel.from_robot_config(robot)
+        self.world = CollisionWorld(self.arm, self.options.collision, seed=seed)
+        self.ik = IKSolver(self.arm, self.options.ik, is_collision_free=self.world.is_valid,
+                           describe_collision=self.world.describe)
+        self.planner = JointPlanner(self.world, self.options.planner)
+        self._rng = np.random.default_rng(seed)
+        self._seed = seed
+        self._lock = threading.RLock()
+        self.world.set_obstacles([self._table_obstacle()])
+        if backend is not None and hasattr(backend, "scene_objects"):
+            self.sync_world()
+
+    # -- the world -------------------------------------------------------------------------
+    def _table_obstacle(self) -> Obstacle:
+        t = self.robot.table
+        center = np.array([t.center_xy_m[0], t.center_xy_m[1], -t.thickness_m / 2.0])
+        return Obstacle(TABLE, "box", pin.SE3(np.eye(3), center), (t.size_xy_m[0], t.size_xy_m[1], t.thickness_m),
+                        padding_m=self.options.table_padding_m)
+
+    def sync_world(self, objects: Iterable[Any] | None = None) -> None:
+        """Rebuild the obstacles: the table plus ``objects`` (SceneObjects or Detections; default: the backend's)."""
+        with self._lock:
+            if objects is None:
+                objects = self.backend.scene_objects() if self.backend is not None else []
+            obstacles = [self._table_obstacle()]
+            for obj in objects:
+                obstacles.append(obstacle_from(obj))
+            self.world.set_obstacles(obstacles)
+
+    def attach(self, label: str, base_T_object: Pose, size_m: tuple[float, float, float],
+               q: np.ndarray | None = None) -> None:
+        """The hand now holds ``label``: it moves with the tool and leaves the obstacles."""
+        with self._lock:
+            q = self.current_q() if q is None else q
+            tool_T_object = self.arm.forward_kinematics(q).actInv(base_T_object)
+            self.world.remove_obstacle(label)
+            self.world.attach(label, tool_T_object, size_m)
+
+    def detach_all(self) -> None:
+        with self._lock:
+            self.world.detach_all()
+
+    def set_finger_opening(self, width_m: float) -> None:
+        """Tell the collision world how far the gripper is open (m)."""
+        with self._lock:
+            self.world.set_finger_opening(width_m)
+
+    @contextlib.contextmanager
+    def allowing(self, labels: Iterable[str]) -> Iterator[None]:
+        """Contacts with ``labels`` are allowed inside the block (the hand closing around the target)."""
+        with self._lock, self.world.allowing(labels):
+            yield
+
+    # -- queries ---------------------------------------------------------------------------
+    def current_q(self) -> np.ndarray:
+        if self.backend is None:
+            raise MotionError("no backend: pass the start configuration explicitly")
+        return np.asarray(self.backend.joint_positions(), dtype=float)
+
+    def forward_kinematics(self, q: np.ndarray) -> Pose:
+        with self._lock:
+            return self.arm.forward_kinematics(q)
+
+    def solve_ik(self, base_T_tool: Pose, q_seed: np.ndarray | None = None) -> IKResult:
+        """A collision-free configuration for ``base_T_tool``, nearest ``q_seed`` (default: the arm now)."""
+        with self._lock:
+            q_seed = self.current_q() if q_seed is None else np.asarray(q_seed, dtype=float)
+            return self.ik.solve(base_T_tool, q_seed, self._rng)
+
+    def plan_path(self, q_goal: np.ndarray, q_start: np.ndarray | None = None) -> list[np.ndarray]:
+        with self._lock:
+            q_start = self.current_q() if q_start is None else np.asarray(q_start, dtype=float)
+            self._seed += 1
+            return self.planner.plan(q_start, np.asarray(q_goal, dtype=float), seed=self._seed)
+
+    def plan_to(self, q_goal: np.ndarray, q_start: np.ndarray | None = None) -> JointTrajectory:
+        """A timed collision-free trajectory to joint configuration ``q_goal`` (rad)."""
+        path = self.plan_path(q_goal, q_start)
+        return time_parameterize(path, self.robot.max_velocity_rad_s, self.robot.max_acceleration_rad_s2,
+                                 velocity_scale=self.options.velocity_scale)
+
+    def plan_to_joints(self, q_start: np.ndarray, q_goal: np.ndarray) -> JointTrajectory:
+        """:meth:`plan_to` with the start first (the signature ``perceive`` calls)."""
+        return self.plan_to(q_goal, q_start)
+
+    def fingertip_depth_m(self) -> float:
+        """How far (m) the finger pads reach past the tool frame along its z axis, from the collision shapes."""
+        depth = 0.0
+        for geom in self.arm.collision_model.geometryObjects:
+            if "finger" not in geom.name or geom.parentJoint != self.arm.tool_joint_id:
+                continue
+            half = getattr(geom.geometry, "halfSide", None)
+            if half is None:
+                continue
+            tool_T_geom = self.arm.joint_T_tool.actInv(geom.placement)
+            corners = np.array([[sx, sy, sz] for sx in (-1, 1) for sy in (-1, 1) for sz in (-1, 1)]) * half
+            depth = max(depth, float(np.max((tool_T_geom.rotation @ corners.T).T[:, 2] + tool_T_geom.translation[2])))
+        return depth
+
+    def plan_to_pose(self, base_T_tool: Pose, q_start: np.ndarray | None = None) -> JointTrajectory:
+        """IK then :meth:`plan_to`; raises IKError or PlanningError with the reason."""
+        with self._lock:
+            q_start = self.current_q() if q_start is None else np.asarray(q_start, dtype=float)
+            goal = self.solve_ik(base_T_tool, q_start).q
+            return self.plan_to(goal, q_start)
+
+    def plan_line(self, base_T_goal: Pose, q_start: np.ndarray | None = None) -> JointTrajectory:
+        """A straight tool-frame line from the tool's pose at ``q_start`` to ``base_T_goal``, checked for collisions."""
+        opts = self.options.cartesian
+        with self._lock:
+            q = self.current_q() if q_start is None else np.asarray(q_start, dtype=float)
+            base_T_start = self.arm.forward_kinematics(q)
+            distance = float(np.linalg.norm(base_T_goal.translation - base_T_start.translation))
+            n = max(1, int(np.ceil(distance / opts.step_m)))
+            delta = pin.log6(base_T_start.actInv(base_T_goal))
+            path = [q.copy()]
+            for k in range(1, n + 1):
+                base_T_k = base_T_start * pin.exp6(delta * (k / n))
+                try:
+                    q_next = self._track(base_T_k, q)
+                except IKError as exc:
+                    raise IKError(f"the straight line to the target leaves the arm's workspace at step {k}/{n}: {exc}",
+                                  reason="I cannot move my hand straight to it") from None
+                if np.max(np.abs(q_next - q)) > opts.max_joint_step_rad:
+                    raise PlanningError(f"the straight line needs a joint jump of {np.max(np.abs(q_next - q)):.2f} rad "
+                                        f"at step {k}/{n} (a wrist flip)", reason="I cannot move my hand straight to it")
+                if not self.world.is_valid(q_next):
+                    hit = self.world.describe(q_next)
+                    raise PlanningError(f"the straight line hits {hit} at step {k}/{n}",
+                                        reason=f"my hand would hit {hit}")
+                path.append(q_next)
+                q = q_next
+            scale = min(opts.velocity_scale, 1.0)
+            trajectory = time_parameterize_curve(path, self.robot.max_velocity_rad_s,
+                                                 self.robot.max_acceleration_rad_s2, velocity_scale=scale)
+            # Keep the tool below its speed limit along the line (the joint limits alone allow more).
+            min_duration = distance / opts.max_speed_m_s
+            if trajectory.duration_s < min_duration:
+                trajectory = time_parameterize_curve(path, self.robot.max_velocity_rad_s,
+                                                     self.robot.max_acceleration_rad_s2,
+                                                     velocity_scale=scale * trajectory.duration_s / min_duration)
+            return trajectory
+
+    def _track(self, base_T_tool: Pose, q_near: np.ndarray) -> np.ndarray:
+        # One descent from the previous point only: a restart could jump to another IK branch.
+        q, pos_err, rot_err, _ = self.ik._descend(base_T_tool, q_near)
+        opts = self.ik.options
+        if pos_err > opts.position_tolerance_m or rot_err > opts.orientation_tolerance_rad:
+            raise IKError(f"no solution near the previous point (residual {pos_err * 1e3:.1f} mm, "
+                          f"{np.degrees(rot_err):.1f} deg)")
+        return q
+
+
+def obstacle_from(obj: Any) -> Obstacle:
+    """An obstacle box from a SceneObject (pose + extent) or a Detection (position, yaw, oriented extent)."""
+    if hasattr(obj, "base_T_object"):
+        T = np.asarray(obj.base_T_object, dtype=float)
+        kind = "cylinder" if getattr(obj, "shape", "box") == "cylinder" else "box"
+        ext = tuple(float(v) for v in obj.extent_m)
+        size = (ext[0] / 2.0, 0.0, ext[2]) if kind == "cylinder" else ext
+        return Obstacle(obj.label, kind, pin.SE3(T[:3, :3], T[:3, 3]), size)
+    oriented = np.asarray(getattr(obj, "oriented_extent", np.zeros(3)), dtype=float)
+    extent = oriented if np.all(oriented > 0) else np.asarray(obj.extent, dtype=float)
+    yaw = float(getattr(obj, "yaw_rad", 0.0)) if np.all(oriented > 0) else 0.0
+    c, s = np.cos(yaw), np.sin(yaw)
+    R = np.array([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]])
+    return Obstacle(obj.label, "box", pin.SE3(R, np.asarray(obj.position, dtype=float)), tuple(float(v) for v in extent))

@@ -1,0 +1,94 @@
+"""Run the real grasp subtree once, in simulation: look, fetch one object, hand it over.
+
+Used by ``manigpt-bt bench grasp`` and the end-to-end tests. The tree is ``perceive`` followed
+by ``trees/grasp.yaml`` exactly as the main tree includes it; the decision is replaced by
+writing ``/decision/target``, which is what ``decide`` would write for ``grasp(x)``.
+"""
+
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import py_trees
+from py_trees.common import Access, Status
+
+from manigpt_bt import PROJECT_ROOT
+from manigpt_bt.tree.skill import REASON_KEY
+
+GRASP_TREE = PROJECT_ROOT / "trees" / "grasp.yaml"
+
+_FETCH_TREE = """
+blackboard:
+  provided: [/decision/target]
+root:
+  name: Fetch
+  memory: true
+  sequence:
+    - behaviour: perceive
+    - include: {include}
+"""
+
+
+@dataclass(frozen=True)
+class FetchOutcome:
+    """How one fetch went: ``ok``, the reason on failure, wall-clock and simulated seconds, ticks."""
+
+    label: str
+    ok: bool
+    reason: str
+    wall_s: float
+    sim_s: float
+    ticks: int
+    failed_node: str = ""
+
+
+def build_fetch_tree(services: Any, grasp_tree: Path = GRASP_TREE) -> py_trees.behaviour.Behaviour:
+    """``perceive`` then the grasp subtree, built with ``services``."""
+    from manigpt_bt.tree.loader import build_tree, parse_tree_text
+    from manigpt_bt.tree.registry import default_registry
+
+    text = _FETCH_TREE.format(include=grasp_tree.name)
+    spec = parse_tree_text(text, default_registry(), file="fetch.yaml", base=grasp_tree.parent)
+    return build_tree(spec, services)
+
+
+def fetch(services: Any, label: str, *, timeout_s: float = 300.0, tick_period_s: float = 0.005,
+          grasp_tree: Path = GRASP_TREE, on_tick: Any = None) -> FetchOutcome:
+    """Fetch ``label`` with the real skills on ``services.backend``; never raises for a failed grasp."""
+    root = build_fetch_tree(services, grasp_tree)
+    tree = py_trees.trees.BehaviourTree(root)
+    tree.setup(timeout=15.0)
+    client = py_trees.blackboard.Client(name="fetch-driver")
+    for key in ("/decision/target", REASON_KEY):
+        client.register_key(key=key, access=Access.WRITE)
+    client.set("/decision/target", label, overwrite=True)
+    client.set(REASON_KEY, "", overwrite=True)
+    backend = services.backend
+    sim0 = float(getattr(backend, "sim_time_s", 0.0))
+    start = time.perf_counter()
+    ticks = 0
+    try:
+        while True:
+            tree.tick()
+            ticks += 1
+            if on_tick is not None:
+                on_tick(tree, ticks)
+            if root.status != Status.RUNNING:
+                break
+            if time.perf_counter() - start > timeout_s:
+                root.stop(Status.INVALID)
+                return FetchOutcome(label, False, f"timed out after {timeout_s:.0f} s", time.perf_counter() - start,
+                                    float(getattr(backend, "sim_time_s", 0.0)) - sim0, ticks)
+            time.sleep(tick_period_s)
+    finally:
+        tree.shutdown()
+    failed = ""
+    reason = ""
+    if root.status != Status.SUCCESS:
+        reason = client.get(REASON_KEY) or "the grasp failed"
+        failed = next((n.name for n in root.iterate() if n.status == Status.FAILURE and not n.children), "")
+    return FetchOutcome(label, root.status == Status.SUCCESS, reason, time.perf_counter() - start,
+                        float(getattr(backend, "sim_time_s", 0.0)) - sim0, ticks, failed)
