@@ -12,6 +12,7 @@ from __future__ import annotations
 import difflib
 import re
 from dataclasses import dataclass
+from pathlib import Path
 
 import numpy as np
 import torch
@@ -173,6 +174,24 @@ class Embedder:
             # Inference-time bound: drop the oldest entries (dicts keep insertion order).
             for key in list(self.cache)[: len(self.cache) - self.cache_size]:
                 del self.cache[key]
+
+    def save(self, path: str | Path) -> None:
+        """Write the cache as a few flat tensors (fast to load; keyed by text)."""
+        texts = list(self.cache)
+        sent = torch.stack([self.cache[t][0] for t in texts]) if texts else torch.zeros(0, 384, dtype=torch.float16)
+        lengths = torch.tensor([len(self.cache[t][1]) for t in texts], dtype=torch.long)
+        tokens = torch.cat([self.cache[t][1] for t in texts]) if texts else torch.zeros(0, 384, dtype=torch.float16)
+        ids = torch.cat([self.cache[t][2] for t in texts]) if texts else torch.zeros(0, dtype=torch.int32)
+        torch.save({"texts": texts, "sentence": sent, "lengths": lengths, "tokens": tokens, "ids": ids}, path)
+
+    def load(self, path: str | Path) -> int:
+        """Add a saved cache; returns the number of texts read."""
+        data = torch.load(path, weights_only=False)
+        offsets = torch.cat([torch.zeros(1, dtype=torch.long), data["lengths"].cumsum(0)])
+        for i, text in enumerate(data["texts"]):
+            a, b = int(offsets[i]), int(offsets[i + 1])
+            self.cache[text] = (data["sentence"][i], data["tokens"][a:b], data["ids"][a:b])
+        return len(data["texts"])
 
     def sentence(self, text: str) -> torch.Tensor:
         return self.cache[text][0].float()

@@ -64,6 +64,7 @@ class EmbeddedTrainConfig:
     use_similarity: bool = True  # ablation: frozen-encoder cosine of query and label
     fallback_threshold: float = 0.0  # default confirm-fallback threshold stored with the model
     log_every: int = 50  # steps between loss logs
+    encoding_cache: str = ""  # file of cached frozen-encoder outputs ("" = <data>/encodings.pt); reused across runs
 
 
 def _targets_of(ex: Example) -> tuple[int, list[bool]]:
@@ -76,6 +77,22 @@ def _strict_correct(pred_name: str, pred_objs: tuple[str, ...], ex: Example) -> 
     if pred_name != ex.action.name:
         return False
     return pred_name not in ("grasp", "confirm") or {o.lower() for o in pred_objs} == ex.action.object_set()
+
+
+def expected_calibration_error(confidences: list[float], correct: list[bool], bins: int = 10) -> float:
+    """ECE: the gap between confidence and accuracy, averaged over equal-width confidence bins."""
+    n = len(confidences)
+    if n == 0:
+        return float("nan")
+    total = 0.0
+    for k in range(bins):
+        lo, hi = k / bins, (k + 1) / bins
+        idx = [i for i, c in enumerate(confidences) if (lo < c <= hi) or (k == 0 and c == 0.0)]
+        if idx:
+            acc = sum(correct[i] for i in idx) / len(idx)
+            conf = sum(confidences[i] for i in idx) / len(idx)
+            total += len(idx) / n * abs(acc - conf)
+    return total
 
 
 class Trainer:
@@ -115,8 +132,14 @@ class Trainer:
         texts.add(DONE)
         log.info("featurised in %.0f s; %d distinct texts to encode", time.time() - t0, len(texts))
         t0 = time.time()
-        self.embedder.add(sorted(texts), progress=True)
-        log.info("encoded in %.0f s", time.time() - t0)
+        cache = Path(cfg.encoding_cache or data / "encodings.pt")
+        if cache.is_file():
+            log.info("read %d cached encodings from %s", self.embedder.load(cache), cache)
+        missing = [t for t in texts if t not in self.embedder.cache]
+        if missing:
+            self.embedder.add(sorted(missing), progress=True)
+            self.embedder.save(cache)
+        log.info("encoded %d new texts in %.0f s", len(missing), time.time() - t0)
         self.train_steps = [reply_steps(ex.reply, list(ex.ctx.objects), self.tok) for ex in self.train]
 
         if resume and (self.out / "checkpoint" / "config.json").is_file():
@@ -156,20 +179,24 @@ class Trainer:
         self.model.eval()
         correct = 0
         by_action: dict[str, list[int]] = {}
+        confidences: list[float] = []
+        hits: list[bool] = []
         for start in range(0, len(self.val), 256):
             feats = self.val_feats[start:start + 256]
             b = self.embedder.collate(feats)
             act, obj, _, _ = self.model.decide_logits(b)
             for r, f in enumerate(feats):
                 ex = self.val[start + r]
-                action, _, _ = decode_action(act[r], obj[r], f.labels)
+                action, conf, _ = decode_action(act[r], obj[r], f.labels)
                 ok = _strict_correct(action.name, action.objects, ex)
+                confidences.append(conf)
+                hits.append(ok)
                 correct += ok
                 by_action.setdefault(ex.action.name, [0, 0])
                 by_action[ex.action.name][0] += ok
                 by_action[ex.action.name][1] += 1
         self.model.train()
-        return {"strict": correct / max(len(self.val), 1),
+        return {"strict": correct / max(len(self.val), 1), "ece": expected_calibration_error(confidences, hits),
                 "by_action": {k: v[0] / v[1] for k, v in sorted(by_action.items())}}
 
     def run(self) -> Path:
@@ -215,7 +242,8 @@ class Trainer:
             metrics = self.validate()
             metrics.update(epoch=epoch + 1, step=step, minutes=(time.time() - t_start) / 60)
             history.append(metrics)
-            log.info("epoch %d: validation strict %.4f %s", epoch + 1, metrics["strict"], metrics["by_action"])
+            log.info("epoch %d: validation strict %.4f, ECE %.4f %s", epoch + 1, metrics["strict"], metrics["ece"],
+                     metrics["by_action"])
             self._checkpoint(opt, sched, step, epoch + 1)
             if stopped_early:
                 log.info("time budget of %.0f min reached", cfg.time_budget_min)
