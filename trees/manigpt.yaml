@@ -12,6 +12,19 @@ root:
   name: Turn
   memory: true
   sequence:
+    # Look once at start, so the arm is at the observation pose and the scene is known before
+    # anyone speaks. A failed first look is not fatal (/scene/objects stays unset, which the
+    # condition accepts): the look before each decision tries again.
+    - name: First look
+      policy: on_completion
+      one_shot:
+        name: Look at start
+        memory: true
+        selector:
+          - behaviour: perceive
+            name: Look at the table at start
+          - condition: {key: /scene/objects, is_set: false}
+            name: nothing seen yet
     - behaviour: wait_for_utterance
       name: Wait for the person
     - name: Act or explain

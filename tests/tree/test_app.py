@@ -62,7 +62,7 @@ def test_snapshot_shows_every_node_the_action_and_the_objects(tmp_path):
     assert snap["scene"] == "a workshop" and snap["ticks"] == 2 and snap["turns"] == 0
     root = snap["tree"]
     assert (root["name"], root["type"], root["status"]) == ("Turn", "Sequence", "RUNNING")
-    wait = root["children"][0]
+    wait = root["children"][1]
     assert (wait["name"], wait["type"], wait["status"], wait["children"]) == (
         "Wait for the person", "wait_for_utterance", "SUCCESS", [])
     assert wait["feedback"] == "heard: 'the cup please'"
@@ -71,7 +71,7 @@ def test_snapshot_shows_every_node_the_action_and_the_objects(tmp_path):
     def count(node):
         return 1 + sum(count(c) for c in node["children"])
 
-    assert count(root) == 43
+    assert count(root) == 47
 
 
 def test_history_restore_reaches_the_next_decision(tmp_path):

@@ -20,6 +20,7 @@ LETTER = {py_trees.common.Status.SUCCESS: "S", py_trees.common.Status.FAILURE: "
           py_trees.common.Status.RUNNING: "R", py_trees.common.Status.INVALID: "-"}
 #: The nodes a trace shows, by path from the root (names repeat inside subtrees).
 COLUMNS = {
+    "first": "First look",
     "wait": "Wait for the person",
     "look": "Act or explain/Look, decide and act/Look at the table",
     "decide": "Act or explain/Look, decide and act/decide",
@@ -81,15 +82,15 @@ def test_grasp_trace(tmp_path):
     rig = Rig(tmp_path, "grasp(apple)")
     rig.services.inbox.put("give me the apple", turn_id=1)
     # tick 1: heard, looked, the decision goes to a worker: decide RUNNING
-    assert rig.tick() == "wait:S look:S decide:R grasp:- confirm:- respond:- refuse:- failed:- reply:- record:- turn:R"
+    assert rig.tick() == "first:S wait:S look:S decide:R grasp:- confirm:- respond:- refuse:- failed:- reply:- record:- turn:R"
     rig.run_work()
     # tick 2: grasp(apple) → the grasp branch runs; close_gripper takes two ticks
-    assert rig.tick() == "wait:S look:S decide:S grasp:R confirm:- respond:- refuse:- failed:- reply:- record:- turn:R"
+    assert rig.tick() == "first:S wait:S look:S decide:S grasp:R confirm:- respond:- refuse:- failed:- reply:- record:- turn:R"
     # tick 3: the grasp is done → outcome done → the reply goes to a worker
-    assert rig.tick() == "wait:S look:S decide:S grasp:S confirm:- respond:- refuse:- failed:- reply:R record:- turn:R"
+    assert rig.tick() == "first:S wait:S look:S decide:S grasp:S confirm:- respond:- refuse:- failed:- reply:R record:- turn:R"
     rig.run_work()
     # tick 4: reply said and recorded → the turn succeeds
-    assert rig.tick() == "wait:S look:S decide:S grasp:S confirm:- respond:- refuse:- failed:- reply:S record:S turn:S"
+    assert rig.tick() == "first:S wait:S look:S decide:S grasp:S confirm:- respond:- refuse:- failed:- reply:S record:S turn:S"
     assert rig.policy.reply_calls[-1][1:] == (rig.policy.reply_calls[-1][1], "done")
     assert str(rig.policy.reply_calls[-1][1]) == "grasp(apple)"
     assert [(t.human, t.action, t.outcome) for t in rig.history()] == [("give me the apple", "grasp(apple)", "done")]
@@ -102,17 +103,17 @@ def test_respond_and_refuse_traces(tmp_path, action, column):
     rig = Rig(tmp_path, action)
     rig.services.inbox.put("hello", turn_id=7)
     # tick 1: decide RUNNING
-    assert rig.tick() == "wait:S look:S decide:R grasp:- confirm:- respond:- refuse:- failed:- reply:- record:- turn:R"
+    assert rig.tick() == "first:S wait:S look:S decide:R grasp:- confirm:- respond:- refuse:- failed:- reply:- record:- turn:R"
     rig.run_work()
     # tick 2: the guards above fail in order, the matching branch succeeds at once, reply RUNNING
     expected = {"grasp": "F", "confirm": "F", "respond": "F" if column == "refuse" else "S", "refuse": "-"}
     if column == "refuse":
         expected["refuse"] = "S"
     branches = " ".join(f"{k}:{v}" for k, v in expected.items())
-    assert rig.tick() == f"wait:S look:S decide:S {branches} failed:- reply:R record:- turn:R"
+    assert rig.tick() == f"first:S wait:S look:S decide:S {branches} failed:- reply:R record:- turn:R"
     rig.run_work()
     # tick 3: reply said and recorded
-    assert rig.tick() == f"wait:S look:S decide:S {branches} failed:- reply:S record:S turn:S"
+    assert rig.tick() == f"first:S wait:S look:S decide:S {branches} failed:- reply:S record:S turn:S"
     assert rig.history()[-1].action == action
     refusals = [e for e in rig.events if e.get("event") == "refusal"]
     assert len(refusals) == (1 if column == "refuse" else 0)
@@ -122,30 +123,30 @@ def test_confirm_trace_holds_state_and_decides_again(tmp_path):
     rig = Rig(tmp_path, "confirm(cup)", "grasp(cup)")
     rig.services.inbox.put("I am thirsty", turn_id=1)
     # tick 1: decide RUNNING
-    assert rig.tick() == "wait:S look:S decide:R grasp:- confirm:- respond:- refuse:- failed:- reply:- record:- turn:R"
+    assert rig.tick() == "first:S wait:S look:S decide:R grasp:- confirm:- respond:- refuse:- failed:- reply:- record:- turn:R"
     rig.run_work()
     # tick 2: confirm(cup) → grasp guard fails, confirm branch starts wording the offer (worker)
-    assert rig.tick() == "wait:S look:S decide:S grasp:F confirm:R respond:- refuse:- failed:- reply:- record:- turn:R"
+    assert rig.tick() == "first:S wait:S look:S decide:S grasp:F confirm:R respond:- refuse:- failed:- reply:- record:- turn:R"
     rig.run_work()
     # ticks 3-5: offer said and recorded; the branch waits for the answer, holding its place
     # (a memory selector resumes its running child and resets the guards it passed: grasp -)
     for _ in range(3):
-        assert rig.tick() == "wait:S look:S decide:S grasp:- confirm:R respond:- refuse:- failed:- reply:- record:- turn:R"
+        assert rig.tick() == "first:S wait:S look:S decide:S grasp:- confirm:R respond:- refuse:- failed:- reply:- record:- turn:R"
     assert len(rig.policy.reply_calls) == 1  # the offer was worded once, not on every tick
     assert [(t.human, t.action) for t in rig.history()] == [("I am thirsty", "confirm(cup)")]
     assert rig.replies()[0]["action"] == "confirm"
     rig.services.inbox.put("yes please", turn_id=2)
     # tick 6: the answer arrives; the second decision goes to a worker
-    assert rig.tick() == "wait:S look:S decide:S grasp:- confirm:R respond:- refuse:- failed:- reply:- record:- turn:R"
+    assert rig.tick() == "first:S wait:S look:S decide:S grasp:- confirm:R respond:- refuse:- failed:- reply:- record:- turn:R"
     rig.run_work()
     second = rig.policy.decide_calls[1]
     assert second.query == "yes please" and [t.action for t in second.history] == ["confirm(cup)"]
     # ticks 7-8: grasp(cup) inside the confirm branch (close_gripper takes two ticks), then the reply
-    assert rig.tick() == "wait:S look:S decide:S grasp:- confirm:R respond:- refuse:- failed:- reply:- record:- turn:R"
-    assert rig.tick() == "wait:S look:S decide:S grasp:- confirm:S respond:- refuse:- failed:- reply:R record:- turn:R"
+    assert rig.tick() == "first:S wait:S look:S decide:S grasp:- confirm:R respond:- refuse:- failed:- reply:- record:- turn:R"
+    assert rig.tick() == "first:S wait:S look:S decide:S grasp:- confirm:S respond:- refuse:- failed:- reply:R record:- turn:R"
     rig.run_work()
     # tick 9: reply recorded as the answer's turn
-    assert rig.tick() == "wait:S look:S decide:S grasp:- confirm:S respond:- refuse:- failed:- reply:S record:S turn:S"
+    assert rig.tick() == "first:S wait:S look:S decide:S grasp:- confirm:S respond:- refuse:- failed:- reply:S record:S turn:S"
     assert [(t.human, t.action, t.outcome) for t in rig.history()] == [
         ("I am thirsty", "confirm(cup)", "done"), ("yes please", "grasp(cup)", "done")]
     assert [e["turn_id"] for e in rig.replies()] == [1, 2]
@@ -159,11 +160,11 @@ def test_confirm_gives_up_politely_when_nobody_answers(tmp_path):
     rig.tick()
     rig.run_work()
     # tick 3: offer made; waiting for the answer
-    assert rig.tick() == "wait:S look:S decide:S grasp:- confirm:R respond:- refuse:- failed:- reply:- record:- turn:R"
+    assert rig.tick() == "first:S wait:S look:S decide:S grasp:- confirm:R respond:- refuse:- failed:- reply:- record:- turn:R"
     time.sleep(0.1)
     # tick 4: the wait times out → the confirm branch and the dispatch fail, the failure is
     # noted, the reply goes to a worker
-    assert rig.tick() == "wait:S look:S decide:S grasp:- confirm:F respond:F refuse:F failed:S reply:R record:- turn:R"
+    assert rig.tick() == "first:S wait:S look:S decide:S grasp:- confirm:F respond:F refuse:F failed:S reply:R record:- turn:R"
     rig.run_work()
     rig.tick()
     assert rig.tree.root.status == py_trees.common.Status.SUCCESS
@@ -178,9 +179,9 @@ def test_failed_grasp_still_gets_a_reply_and_a_turn(tmp_path):
     rig.tick()
     rig.run_work()
     # tick 2: grasp branch running (close_gripper takes two ticks)
-    assert rig.tick() == "wait:S look:S decide:S grasp:R confirm:- respond:- refuse:- failed:- reply:- record:- turn:R"
+    assert rig.tick() == "first:S wait:S look:S decide:S grasp:R confirm:- respond:- refuse:- failed:- reply:- record:- turn:R"
     # tick 3: close_gripper fails → the dispatch fails → the failure is noted → reply RUNNING
-    assert rig.tick() == "wait:S look:S decide:S grasp:F confirm:F respond:F refuse:F failed:S reply:R record:- turn:R"
+    assert rig.tick() == "first:S wait:S look:S decide:S grasp:F confirm:F respond:F refuse:F failed:S reply:R record:- turn:R"
     rig.run_work()
     assert rig.tick().endswith("reply:S record:S turn:S")
     assert rig.policy.reply_calls[-1][2] == "close_gripper failed on apple"
@@ -199,7 +200,7 @@ def test_failed_decision_still_gets_a_reply(tmp_path):
     rig.tick()
     rig.run_work()
     # tick 2: decide fails → the failure is noted; the dispatch never starts
-    assert rig.tick() == "wait:S look:S decide:F grasp:- confirm:- respond:- refuse:- failed:S reply:R record:- turn:R"
+    assert rig.tick() == "first:S wait:S look:S decide:F grasp:- confirm:- respond:- refuse:- failed:S reply:R record:- turn:R"
     rig.run_work()
     assert rig.tick().endswith("turn:S")
     ctx, action, outcome = rig.policy.reply_calls[-1]
@@ -211,7 +212,7 @@ def test_camera_failure_still_gets_a_reply(tmp_path):
     rig = Rig(tmp_path, camera_broken=True)
     rig.services.inbox.put("what do you see?", turn_id=5)
     # tick 1: looking fails → the failure is noted, decide never runs, reply RUNNING
-    assert rig.tick() == "wait:S look:F decide:- grasp:- confirm:- respond:- refuse:- failed:S reply:R record:- turn:R"
+    assert rig.tick() == "first:S wait:S look:F decide:- grasp:- confirm:- respond:- refuse:- failed:S reply:R record:- turn:R"
     rig.run_work()
     assert rig.tick().endswith("turn:S")
     assert rig.policy.reply_calls[-1][2] == "the camera gave no image"
@@ -221,10 +222,14 @@ def test_camera_failure_still_gets_a_reply(tmp_path):
 def test_tree_waits_while_nobody_speaks_and_runs_turn_after_turn(tmp_path):
     rig = Rig(tmp_path, "respond()", "respond()")
     # no utterance: only the wait runs
-    assert rig.tick() == "wait:R look:- decide:- grasp:- confirm:- respond:- refuse:- failed:- reply:- record:- turn:R"
+    assert rig.tick() == "first:S wait:R look:- decide:- grasp:- confirm:- respond:- refuse:- failed:- reply:- record:- turn:R"
+    first_look = find(rig.tree.root, "First look/Look at start/Look at the table at start")
+    assert first_look.status == py_trees.common.Status.SUCCESS  # looked before anyone spoke
     for turn_id, text in ((1, "hello"), (2, "how are you")):
         rig.services.inbox.put(text, turn_id=turn_id)
         rig.tick()
+        if turn_id == 2:
+            assert first_look.status == py_trees.common.Status.INVALID  # the first look is not repeated
         rig.run_work()
         rig.tick()
         rig.run_work()
