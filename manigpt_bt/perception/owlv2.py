@@ -24,8 +24,8 @@ from manigpt_bt.robot.backend import CameraFrame
 HOW_TO_GET_WEIGHTS = (
     "on a machine with internet, save an OWLv2 checkpoint such as google/owlv2-base-patch16-ensemble "
     "(Owlv2Processor.from_pretrained(name).save_pretrained(DIR) and Owlv2ForObjectDetection likewise, "
-    "or `hf download google/owlv2-base-patch16-ensemble --local-dir DIR`), copy DIR to the robot and set "
-    "owlv2.model_path to it; nothing is downloaded at run time"
+    "or `hf download google/owlv2-base-patch16-ensemble --local-dir DIR`), copy DIR to the robot and pass it "
+    "as the model path (manigpt-bt perceive --detector owlv2 --model-path DIR); nothing is downloaded at run time"
 )
 
 

@@ -30,6 +30,7 @@ from manigpt_bt.motion.trajectory import JointTrajectory
 from manigpt_bt.robot.backend import BackendHealth, CameraFrame, GripperState, MotionHandle, check_trajectory
 from manigpt_bt.robot.config import RobotConfig
 from manigpt_bt.robot.scenes import (
+    DEFAULT_SCENES,
     Catalogue,
     PlacedObject,
     SceneObject,
@@ -95,7 +96,7 @@ class PyBulletBackend:
         scenes = load_scenes(scenes_file, self.catalogue)
         if scene not in scenes:
             raise ConfigError(f"unknown scene {scene!r}{did_you_mean(scene, scenes)}; scenes: {', '.join(scenes)}",
-                              where=next(iter(scenes.values())).where if scenes else None)
+                              where=str(scenes_file or DEFAULT_SCENES))
         self.scene: SceneSpec = scenes[scene]
         self.placements: list[PlacedObject] = place_scene(self.scene, self.catalogue, robot, seed)
         start_q = robot.pose(start_pose)
