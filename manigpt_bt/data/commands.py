@@ -92,9 +92,10 @@ def run_generate(args: argparse.Namespace) -> int:
     if args.self_instruct is not None:
         from manigpt_bt.data.selfinstruct import SelfInstructConfig, run_self_instruct
 
-        report = run_self_instruct(args.self_instruct, kb, args.out, SelfInstructConfig(attempts=args.self_instruct_n,
-                                                                                        seed=args.seed),
-                                   seed_file=seed_file)
+        report = run_self_instruct(args.self_instruct, kb, args.out,
+                                   SelfInstructConfig(attempts=args.self_instruct_n, seed=args.seed),
+                                   seed_file=seed_file or DEFAULT_SEED_FILE, gen_cfg=cfg)
+        manifest["counts"]["train"] += report["accepted"]
         manifest["self_instruct"] = report
         (args.out / "manifest.json").write_text(json.dumps(manifest, indent=2) + "\n", encoding="utf-8")
     counts = ", ".join(f"{k} {v}" for k, v in manifest["counts"].items())
