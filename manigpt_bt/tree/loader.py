@@ -161,9 +161,10 @@ class _Parser:
                 hint = f"; a leaf is written 'behaviour: {others[0]}'"
             elif others:
                 hint = did_you_mean(others[0], NODE_KINDS)
-            raise TreeError(f"node has no kind{hint}; expected one of {', '.join(NODE_KINDS)}"
-                            + (f", got key {others[0]!r}" if others else ""),
-                            where=data.where(others[0]) if others else data.where())
+            if others:
+                raise TreeError(f"key {others[0]!r} is not a node kind{hint}; expected one of {', '.join(NODE_KINDS)}",
+                                where=data.where(others[0]))
+            raise TreeError(f"node has no kind; expected one of {', '.join(NODE_KINDS)}", where=data.where())
         if len(kinds) > 1:
             raise TreeError(f"node has more than one kind ({', '.join(map(repr, kinds))}); "
                             "put each in its own node", where=data.where(kinds[1]))
@@ -193,7 +194,7 @@ class _Parser:
     @staticmethod
     def _explain(kind: str, key: str) -> str:
         return {
-            "memory": "true: resume the running child on the next tick; false: start again from the first child",
+            "memory": "true: resume the running child on the next tick, false: start again from the first child",
             "policy": ("success_on_all or success_on_one" if kind == "parallel"
                        else "on_completion or on_successful_completion"),
             "seconds": "a number of seconds > 0",
@@ -376,9 +377,35 @@ def _check_blackboard(root: NodeSpec, provided: frozenset[str]) -> None:
                                 "'blackboard: {provided: [...]}' in the root file", where=node.where)
 
 
+def _located(exc: TreeError) -> TreeError:
+    """The same error with its place right after what is wrong, before the advice.
+
+    ``unknown behaviour 'grap' at trees/grasp.yaml:12:7; did you mean 'grasp'?`` reads better
+    than the position tacked on after the suggestion.
+    """
+    message, where = str(exc), exc.where
+    if not where or not message.endswith(f" at {where}"):
+        return exc
+    head, sep, advice = message[: -len(f" at {where}")].partition("; ")
+    if not sep:
+        return exc
+    out = TreeError(f"{head} at {where}; {advice}", reason=exc.reason)
+    out.where = where
+    return out
+
+
 def parse_tree(path: str | Path, registry: Registry | None = None) -> TreeSpec:
-    """Parse and check a tree file and its includes; constructs nothing and needs no services."""
-    path = Path(path)
+    """Parse and check a tree file and its includes; constructs nothing and needs no services.
+
+    Every problem is a :class:`TreeError` whose ``where`` is ``file:line:col``.
+    """
+    try:
+        return _parse_tree(Path(path), registry)
+    except TreeError as exc:
+        raise _located(exc) from None
+
+
+def _parse_tree(path: Path, registry: Registry | None) -> TreeSpec:
     registry = registry if registry is not None else default_registry()
     if not path.is_file():
         raise TreeError(f"tree file not found: {path}")
@@ -393,6 +420,13 @@ def parse_tree(path: str | Path, registry: Registry | None = None) -> TreeSpec:
 
 def parse_tree_text(text: str, registry: Registry, file: str = "<string>", base: str | Path = ".") -> TreeSpec:
     """Parse a tree from YAML text (tests, the daemon's upload); includes resolve against ``base``."""
+    try:
+        return _parse_tree_text(text, registry, file, base)
+    except TreeError as exc:
+        raise _located(exc) from None
+
+
+def _parse_tree_text(text: str, registry: Registry, file: str, base: str | Path) -> TreeSpec:
     data = _read_yaml(file, text)
     parser = _Parser(registry)
     root, provided = parser.parse_document_body(data, file, Path(base) / file)

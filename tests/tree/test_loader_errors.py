@@ -39,10 +39,10 @@ def test_the_good_tree_is_good():
     # 1. YAML syntax: an unclosed flow mapping
     (GOOD.replace('{prefix: "Robot: "}', '{prefix: "Robot: "'), "YAML syntax error", "broken.yaml:9:1"),
     # 2. unknown behaviour id, with a suggestion
-    (GOOD.replace("behaviour: say", "behaviour: sya"), "unknown behaviour 'sya'; did you mean 'say'?",
+    (GOOD.replace("behaviour: say", "behaviour: sya"), "unknown behaviour 'sya' at broken.yaml:7:7; did you mean 'say'?",
      "broken.yaml:7:7"),
     # 3. unknown parameter, with a suggestion and the valid ones
-    (GOOD.replace("prefix:", "prefx:"), "unknown parameter 'prefx' of behaviour 'say'; did you mean 'prefix'?",
+    (GOOD.replace("prefix:", "prefx:"), "unknown parameter 'prefx' of behaviour 'say' at broken.yaml:8:16; did you mean 'prefix'?; valid parameters: prefix",
      "broken.yaml:8:16"),
     # 4. mistyped parameter
     (GOOD.replace('"Robot: "', "3"), "parameter 'prefix' of behaviour 'say': expected str, got int 3",
@@ -50,10 +50,10 @@ def test_the_good_tree_is_good():
     # 5. missing memory on a sequence
     (GOOD.replace("  memory: true\n", ""), "sequence node needs 'memory'", "broken.yaml:5:3"),
     # 6. a typo in a node key
-    (GOOD.replace("memory: true", "memroy: true"), "unknown key 'memroy' in a sequence node; did you mean 'memory'?",
+    (GOOD.replace("memory: true", "memroy: true"), "unknown key 'memroy' in a sequence node at broken.yaml:5:3; did you mean 'memory'?",
      "broken.yaml:5:3"),
     # 7. a leaf written the BehaviorTree.CPP way
-    (GOOD.replace("- behaviour: say", "- say:"), "a leaf is written 'behaviour: say'", "broken.yaml:7:7"),
+    (GOOD.replace("- behaviour: say", "- say:"), "key 'say' is not a node kind at broken.yaml:7:7; a leaf is written 'behaviour: say'", "broken.yaml:7:7"),
     # 8. a key read but never written
     (GOOD.replace("/reply/text, ", ""), "blackboard key '/reply/text' is read by 'say' but nothing in the tree writes it",
      "broken.yaml:7:7"),
@@ -61,7 +61,7 @@ def test_the_good_tree_is_good():
     (GOOD.replace("memory: true", "memory: yes please"), "memory: expected true or false, got 'yes please'",
      "broken.yaml:5:3"),
     # 10. a top-level typo
-    (GOOD.replace("root:", "roots:"), "unknown top-level key 'roots'; did you mean 'root'?", "broken.yaml:3:1"),
+    (GOOD.replace("root:", "roots:"), "unknown top-level key 'roots' at broken.yaml:3:1; did you mean 'root'?", "broken.yaml:3:1"),
     # 11. a malformed blackboard key
     (GOOD.replace("/reply/text,", "reply text,"), "blackboard.provided: expected a blackboard key", "broken.yaml:2:14"),
 ])
@@ -69,7 +69,7 @@ def test_broken_tree(text, message, where):
     err = error_of(text)
     assert message in str(err)
     assert err.where == where
-    assert str(err).endswith(f" at {where}")
+    assert f" at {where}" in str(err)  # the place comes right after what is wrong, before any advice
 
 
 @pytest.mark.parametrize("node,message,line_col", [
@@ -84,7 +84,7 @@ def test_broken_tree(text, message, where):
     ("parallel: [{behaviour: say}]\npolicy: success_on_all",
      "parallel with success_on_all needs 'synchronise'", "3:3"),
     ("parallel: [{behaviour: say}]\npolicy: succes_on_one",
-     "policy: expected one of success_on_all, success_on_one, got 'succes_on_one'; did you mean 'success_on_one'?", "4:3"),
+     "policy: expected one of success_on_all, success_on_one, got 'succes_on_one' at broken.yaml:4:3; did you mean 'success_on_one'?", "4:3"),
     # decorators
     ("timeout: {behaviour: say}\nseconds: -1", "seconds: expected a number of seconds > 0, got -1", "4:3"),
     ("retry: {behaviour: say}", "retry node needs 'attempts'", "3:3"),
@@ -99,7 +99,7 @@ def test_broken_tree(text, message, where):
     # params that are not a mapping
     ("behaviour: say\nparams: [prefix]", "params of 'say': expected a mapping", "4:3"),
     # a port the behaviour does not have
-    ("behaviour: say\nports: {txt: /reply/offer}", "behaviour 'say' has no port 'txt'; did you mean 'text'?", "4:11"),
+    ("behaviour: say\nports: {txt: /reply/offer}", "behaviour 'say' has no port 'txt' at broken.yaml:4:11; did you mean 'text'?", "4:11"),
     # an empty composite
     ("memory: true\nselector: []", "selector: expected a non-empty list of child nodes", "4:3"),
 ])
@@ -143,7 +143,7 @@ def test_remap_of_an_unused_key(tmp_path):
     (tmp_path / "sub.yaml").write_text("root:\n  behaviour: say\n")
     err = error_of("blackboard: {provided: [/reply/offer, /dialogue/turn_id]}\nroot:\n"
                    "  include: sub.yaml\n  remap: {/reply/txt: /reply/offer}\n", tmp_path)
-    assert "remap of /reply/txt: no behaviour in sub.yaml uses this key; did you mean '/reply/text'?" in str(err)
+    assert "remap of /reply/txt: no behaviour in sub.yaml uses this key at broken.yaml:4:11; did you mean '/reply/text'?" in str(err)
     assert err.where == "broken.yaml:4:11"
 
 
@@ -159,5 +159,5 @@ def test_cli_validate_reports_errors_without_traceback(tmp_path, capsys):
     bad.write_text(GOOD.replace("behaviour: say", "behaviour: sya"))
     assert main(["tree", "validate", str(bad)]) == 2
     err = capsys.readouterr().err
-    assert f"unknown behaviour 'sya'; did you mean 'say'? at {bad}:7:7" in err
+    assert f"unknown behaviour 'sya' at {bad}:7:7; did you mean 'say'?" in err
     assert "Traceback" not in err
