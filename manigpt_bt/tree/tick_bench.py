@@ -24,7 +24,7 @@ from manigpt_bt.actions import Action
 from manigpt_bt.errors import UsageError
 from manigpt_bt.runtime.services import Services
 from manigpt_bt.tree.loader import build_tree, parse_tree
-from manigpt_bt.tree.registry import BehaviourSpec, Registry, default_registry
+from manigpt_bt.tree.registry import Registry, default_registry
 from manigpt_bt.tree.skill import Skill
 
 #: Dialogue skills run for real in the benchmark; every other id in the tree gets a stand-in.
@@ -78,17 +78,6 @@ class RobotStandIn(Skill):
         return Status.SUCCESS
 
 
-def bench_registry(base: Registry | None = None) -> Registry:
-    """A copy of ``base`` (default: every skill), with an interface for ``perceive`` if it has none."""
-    registry = (base if base is not None else default_registry()).copy()
-    # The robot helper's perceive may not be installed (a checkout without the robot extras):
-    # the benchmark only needs its interface, which the contracts fix.
-    if "perceive" not in registry:
-        registry.add(BehaviourSpec("perceive", RobotStandIn, "benchmark stand-in",
-                                   writes={"objects": "/scene/objects"}))
-    return registry
-
-
 def bench_tick(tree_path: str | Path, ticks: int = 2000, warmup: int = 50, registry: Registry | None = None) -> dict:
     """Tick the tree ``ticks`` times with a decision in flight; ticks per second and latency.
 
@@ -99,7 +88,7 @@ def bench_tick(tree_path: str | Path, ticks: int = 2000, warmup: int = 50, regis
     tree_path = Path(tree_path)
     policy = HeldDecisionPolicy()
     services = Services(policy=policy, scene="a kitchen")
-    registry = bench_registry(registry)
+    registry = (registry if registry is not None else default_registry()).copy()
     robot_ids = sorted({leaf.behaviour.id for leaf in parse_tree(tree_path, registry).leaves()} - REAL_IDS)
     with contextlib.ExitStack() as substitutions:
         for bid in robot_ids:
