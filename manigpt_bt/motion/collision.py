@@ -123,6 +123,10 @@ class CollisionWorld:
         """True when ``q`` (rad) is within the joint limits and collides with nothing."""
         if not self.arm.within_limits(q):
             return False
+        return self.is_collision_free(q)
+
+    def is_collision_free(self, q: np.ndarray) -> bool:
+        """:meth:`is_valid` without the limit check, for callers that keep ``q`` in bounds (the planner)."""
         self.arm.to_pinocchio(q, out=self._q_pin)
         return not pin.computeCollisions(self.arm.model, self.arm.data, self._broadphase, self._q_pin, True)
 

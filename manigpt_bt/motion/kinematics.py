@@ -102,7 +102,7 @@ class ArmModel:
         self.dof = model.nv
         # Index arrays that map the 7 angles onto Pinocchio's configuration vector (why: see module doc).
         rev_q, rev_a, cos_q, sin_q, cont_a = [], [], [], [], []
-        for k, name in enumerate(joint_names):
+        for name in joint_names:
             joint = model.joints[model.getJointId(name)]
             if joint.nq == 2:
                 cos_q.append(joint.idx_q)

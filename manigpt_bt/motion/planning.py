@@ -20,7 +20,7 @@ class PlannerOptions:
 
     time_limit_s: float = 1.0
     range_rad: float = 1.5  # RRTConnect's longest tree edge (joint-space L2 norm)
-    validity_resolution_rad: float = 0.03  # edge checks every this much joint motion (L2); obstacles are padded to match
+    validity_resolution_rad: float = 0.04  # edge checks every this much joint motion (L2); obstacles are padded to match
     simplify_time_s: float = 0.02  # budget of OMPL's shortcutting after a solution is found
     attempts: int = 3  # fresh RRTConnect runs, each with time_limit_s / attempts, before giving up
 
@@ -146,5 +146,7 @@ class JointPlanner:
                 raise PlanningError(f"the {what} configuration collides with {hit}",
                                     reason=f"the arm would hit {hit}")
         lo, hi = arm.limits.lower_rad, arm.limits.upper_rad
-        return plan_joint_path(np.clip(q_start, lo, hi), np.clip(q_goal, lo, hi), self.world.is_valid,
+        # OMPL samples inside the bounds and the straight-line check interpolates between points
+        # inside them, so the planner skips the limit check.
+        return plan_joint_path(np.clip(q_start, lo, hi), np.clip(q_goal, lo, hi), self.world.is_collision_free,
                                lo, hi, self.options, seed=seed)
