@@ -12,13 +12,15 @@
     mug, cup, glass, plate, bowl, fork, spoon, butter knife, sponge, dish soap, dishwasher tablets, all-purpose cleaner, rubber gloves, bleach, oven cleaner,
     drain cleaner, trash bags, recipe book, phone, radio, lunch box, fire blanket, fire extinguisher, mouse trap, fly swatter, toaster, microwave, fridge, oven,
     blender, hand mixer, stand mixer, air fryer, rice cooker, slow cooker, food processor, coffee machine, dishwasher, sink, trash can, salad spinner,
-    casserole dish, stock pot, dish rack, herb pot, bottle brush, pet food, pet bowl, ice cream, yogurt, mushrooms, broccoli, lettuce, cucumber, bell pepper, lime, mango, peach, pizza box, smoke alarm]
+    casserole dish, stock pot, dish rack, herb pot, bottle brush, pet food, pet bowl, ice cream, yogurt, mushrooms, broccoli, lettuce, cucumber, bell pepper, lime, mango, peach, pizza box, smoke alarm,
+    baking powder, bbq sauce, biscuit tin, blueberries, bread bin, cake tin, cherries, cocoa powder, cookie cutter, cream cheese, dish brush, hummus, ice cube tray, juicer, kitchen cabinet, kitchen shears, kitchen thermometer, kiwi, knife block, maple syrup, milk frother, olives, pickles, pineapple, plum, potato masher, ramekin, raisins, rice cakes, salad dressing, sandwich toaster, saucer, sausages, scouring pad, slotted spoon, soup spoon, spice rack, sugar cubes, sweetener, tea infuser, teaspoon, tofu, tortilla wraps, waffle maker, washing up bowl, ham, napkin holder, toothpicks]
 - name: dining room
   description: a dining room
   objects: [plate, bowl, fork, spoon, butter knife, steak knife, glass, wine glass, mug, cup, napkin, placemat, coaster, serving tray, salad bowl, gravy boat,
     butter dish, salt shaker, pepper shaker, pitcher, jug, wine bottle, champagne bottle, water bottle, sparkling water, bread, baguette, cheese, cake, cake stand,
     candle, candle holder, vase, flowers, tablecloth, corkscrew, chopsticks, egg cup, teapot, sugar bowl, milk bottle, ketchup bottle, mustard bottle,
-    hot sauce, olive oil, table, chair, high chair, sippy cup, bib, grapes, apple, orange, tv remote, phone, greeting card, gift bag, fairy lights]
+    hot sauce, olive oil, table, chair, high chair, sippy cup, bib, grapes, apple, orange, tv remote, phone, greeting card, gift bag, fairy lights,
+    napkin holder, toothpicks, saucer, teaspoon, soup spoon, ice bucket, olives, ramekin, sugar cubes]
 - name: living room
   description: a living room
   objects: [tv remote, air conditioner remote, game controller, phone, tablet, laptop, book, magazine, newspaper, tissue box, blanket, cushion, pillow,
@@ -27,7 +29,8 @@
     picture frame, family photo, photo album, vase, flowers, potted plant, cactus, reed diffuser, incense sticks, fairy lights, snow globe, figurine,
     teddy bear, toy car, lego, doll, electric fan, portable heater, lamp, sofa, armchair, coffee table, tv, games console, bookshelf, rug, curtains,
     fireplace, radiator, digital photo frame, phone charger, power bank, handheld console, vr headset, feather duster, microfiber cloth, cat toy, dog toy,
-    knitting needles, yarn, crochet hook, ukulele, guitar, slippers, sweater, umbrella, globe, air freshener, ashtray, cigarettes, hot water bottle, camcorder, drone, fish food, christmas ornament, smoke alarm, whiskey bottle]
+    knitting needles, yarn, crochet hook, ukulele, guitar, slippers, sweater, umbrella, globe, air freshener, ashtray, cigarettes, hot water bottle, camcorder, drone, fish food, christmas ornament, smoke alarm, whiskey bottle,
+    bean bag, ottoman, tv stand, dvd, streaming stick, record player, vinyl record, fish tank, bird cage, hamster cage, dog bed, scratching post, catnip, ceiling fan, air conditioner, robot vacuum, security camera, smart plug, laser pointer, nerf gun, remote control car, marbles, slinky, bouncy ball, darts, dartboard, e-cigarette, chewing gum, mints, gummy bears, cold and flu sachets, vapour rub, wireless charger, stylus, bookmark, phone case]
 - name: bedroom
   description: a bedroom
   objects: [alarm clock, phone, phone charger, book, e-reader, reading glasses, glasses case, water bottle, glass, tissue box, lamp, night light, pillow,
@@ -37,7 +40,8 @@
     compact mirror, hand mirror, nail file, nail polish, cotton pads, ear plugs, sleep mask, candle, reed diffuser, teddy bear, stuffed animal,
     picture frame, family photo, clothes hanger, lint roller, laptop, headphones, earbuds, tablet, planner, notebook, pen, bed, wardrobe,
     chest of drawers, nightstand, mirror, rug, curtains, humidifier, electric fan, portable heater, fairy lights, lava lamp, sanitary pads,
-    contact lens case, contact lens solution, painkillers, eye drops, air purifier, digital watch]
+    contact lens case, contact lens solution, painkillers, eye drops, air purifier, digital watch,
+    dress, jeans, shorts, leggings, underwear, swimsuit, raincoat, winter coat, bracelet, keychain, dressing table, foundation, eyeliner, eyeshadow palette, makeup brush, hair spray, dry shampoo, garment steamer, condoms, sleeping pills, ceiling fan, air conditioner, wireless charger, bookmark, phone case, compression socks, wrist brace, cold sore cream, menstrual cup, smart plug]
 - name: bathroom
   description: a bathroom
   objects: [toothbrush, electric toothbrush, toothpaste, dental floss, mouthwash, cup, plastic cup, soap bar, hand soap, shampoo bottle, conditioner,
@@ -46,7 +50,8 @@
     nail polish remover, toilet paper, tissue box, wet wipes, hand sanitizer, shower cap, bath salts, sanitary pads, contact lens case,
     contact lens solution, bathroom scale, rubber duck, baby shampoo, bathrobe, toilet cleaner, toilet brush, plunger, bleach, glass cleaner,
     spray bottle, air freshener, scrub brush, sponge, rubber gloves, drain cleaner, pill bottle, painkillers, bandage box, eye drops, nasal spray,
-    mirror, sink, toilet, bathtub, trash can, laundry basket, candle, reed diffuser, face mask]
+    mirror, sink, toilet, bathtub, trash can, laundry basket, candle, reed diffuser, face mask,
+    bath mat, face wash, hair spray, dry shampoo, pumice stone, nail brush, tongue scraper, menstrual cup, condoms, hair clippers, ear drops, cold sore cream, foundation, makeup brush]
 - name: office
   description: an office
   objects: [pen, pencil, mechanical pencil, marker, highlighter, whiteboard marker, eraser, correction tape, notebook, sticky notes, notepad, printer paper,
@@ -55,86 +60,99 @@
     keyboard, webcam, headphones, phone, cordless phone, phone charger, usb cable, hdmi cable, usb stick, external hard drive, ink cartridge,
     presentation clicker, mug, coffee cup, water bottle, reusable water bottle, travel mug, granola bar, apple, banana, hand sanitizer, tissue box,
     potted plant, cactus, lamp, electric fan, stress ball, reading glasses, id card, lunch bag, monitor, desktop computer, printer, photocopier,
-    paper shredder, whiteboard, filing cabinet, desk, office chair, water dispenser, vending machine, projector, wall clock, trash can, bento box, walkie talkie]
+    paper shredder, whiteboard, filing cabinet, desk, office chair, water dispenser, vending machine, projector, wall clock, trash can, bento box, walkie talkie,
+    mouse pad, laptop stand, letter tray, laminator, index cards, postage stamps, ink pad, cheque book, stylus, wireless charger, memory card, travel adapter, chewing gum, mints, laser pointer, security camera]
 - name: home office
   description: a home office
   objects: [laptop, computer mouse, keyboard, webcam, microphone, headphones, earbuds, monitor, phone, phone charger, power bank, usb cable, usb stick,
     external hard drive, printer, ink cartridge, router, notebook, sticky notes, pen, pencil, highlighter, stapler, scissors, tape dispenser, ruler,
     calculator, file folder, ring binder, planner, calendar, envelope, printer paper, paper clips, desk organiser, mug, coffee cup, water bottle,
     tea bags, cookies, granola bar, tissue box, lamp, potted plant, cactus, stress ball, fidget spinner, reading glasses, blanket, cushion, desk,
-    office chair, bookshelf, dictionary, book, electric fan, portable heater, smart speaker, graphics tablet, paper shredder]
+    office chair, bookshelf, dictionary, book, electric fan, portable heater, smart speaker, graphics tablet, paper shredder,
+    mouse pad, laptop stand, letter tray, memory card, stylus, smart plug, cheque book, postage stamps, index cards, ceiling fan]
 - name: study
   description: a study
   objects: [book, dictionary, atlas, map, globe, notebook, pen, fountain pen, pencil, eraser, pencil sharpener, ruler, highlighter, sticky notes,
     magnifying glass, reading glasses, glasses case, lamp, laptop, calculator, file folder, envelope, stamp, letter opener, hourglass,
     textbook, planner, calendar, pencil case, desk, office chair, bookshelf, mug, tea bags, water bottle, phone, headphones, usb stick,
-    printer, paper clips, stapler, scissors, ink cartridge, smart speaker]
+    printer, paper clips, stapler, scissors, ink cartridge, smart speaker,
+    bookmark, index cards, protractor, postage stamps, cheque book, ink pad]
 - name: workshop
   description: a workshop
   objects: [screwdriver, screwdriver set, hammer, rubber mallet, wrench, allen key, pliers, wire cutters, tape measure, spirit level, utility knife,
     handsaw, hacksaw, power drill, drill bits, nails, screws, wall plugs, duct tape, electrical tape, masking tape, super glue, wood glue, sandpaper,
     paint brush, paint roller, paint can, putty knife, chisel, clamp, vice grips, socket set, flashlight, head torch, stud finder, voltage tester,
     soldering iron, glue gun, hot glue sticks, zip ties, work gloves, safety goggles, ear defenders, toolbox, crowbar, step ladder, extension cord,
-    light bulb, batteries, wd-40, padlock, pencil, marker, rope, bungee cords, bucket, broom, dustpan and brush, radio, water bottle, mug]
+    light bulb, batteries, wd-40, padlock, pencil, marker, rope, bungee cords, bucket, broom, dustpan and brush, radio, water bottle, mug,
+    staple gun, caulk gun, silicone sealant, wood filler, paint tray, dust mask, knee pads, bolt cutters, pipe wrench, multimeter, tool belt, angle grinder, workbench, fuse]
 - name: garage
   description: a garage
   objects: [car jack, jumper cables, ice scraper, jerry can, wd-40, socket set, wrench, screwdriver, hammer, pliers, toolbox, flashlight, head torch,
     work gloves, duct tape, bungee cords, rope, bike pump, bike lock, bicycle helmet, skateboard, football, basketball, tennis racket, garden hose,
     bucket, sponge, microfiber cloth, extension cord, step ladder, storage box, cardboard box, trash bags, lawn mower, leaf blower, wheelbarrow,
     shovel, rake, paint can, batteries, padlock, rat poison, mouse trap, fire extinguisher, cool box, camping chair, tent, sleeping bag, hi-vis vest,
-    rain boots, umbrella, keys]
+    rain boots, umbrella, keys,
+    bolt cutters, angle grinder, workbench, car charger, dust mask, tool belt, fuse, scooter, fishing rod, life jacket, tarp, dry bag, hammock, bug spray]
 - name: garden shed
   description: a garden shed
   objects: [watering can, plant mister, trowel, hand fork, secateurs, shovel, rake, garden hose, flower pot, seed packet, seed tray, compost bag,
     plant food, weed killer, slug pellets, plant labels, garden twine, bamboo canes, gardening gloves, kneeling pad, lawn mower, hedge trimmer,
     wheelbarrow, bird feeder, bird seed, plant pot saucer, solar lights, garden shears, leaf blower, sunhat, rain boots, bucket, work gloves,
-    padlock, rat poison, flashlight]
+    padlock, rat poison, flashlight,
+    sprinkler, hose nozzle, loppers, hoe, flower bulbs, hanging basket, bug spray, garden gnome]
 - name: greenhouse
   description: a greenhouse
   objects: [watering can, plant mister, trowel, hand fork, secateurs, flower pot, potted plant, cactus, herb pot, seed packet, seed tray, compost bag,
     plant food, slug pellets, plant labels, garden twine, bamboo canes, gardening gloves, kneeling pad, plant pot saucer, tomato, cucumber,
-    bell pepper, strawberries, sunhat, water bottle, spray bottle, insect repellent, notebook, pencil, thermometer, bucket, garden hose]
+    bell pepper, strawberries, sunhat, water bottle, spray bottle, insect repellent, notebook, pencil, thermometer, bucket, garden hose,
+    sprinkler, hose nozzle, bug spray, flower bulbs, hanging basket, ph strips]
 - name: garden
   description: a back garden
   objects: [watering can, garden hose, trowel, secateurs, flower pot, potted plant, flowers, bird feeder, bird seed, solar lights, sunhat, sunscreen,
     sunglasses, water bottle, iced tea, lemonade, beer bottle, frisbee, football, kite, bubble wand, water gun, toy bucket, tennis ball,
     badminton racket, shuttlecock, camping chair, cool box, barbecue, tongs, skewers, lighter, fire starter, insect repellent,
     fly swatter, picnic blanket, blanket, paper plate, plastic cup, plastic cutlery, napkin, watermelon, corn, marshmallows, dog toy,
-    dog leash, lawn mower, rake, wheelbarrow, umbrella]
+    dog leash, lawn mower, rake, wheelbarrow, umbrella,
+    sprinkler, hose nozzle, loppers, hoe, hanging basket, garden gnome, hammock, beach ball, hula hoop, bbq sauce, hot dog, burger, sausages, bench, swimsuit, swimming float, scooter, nerf gun, bouncy ball, volleyball, rugby ball, baseball glove]
 - name: nursery
   description: a child's nursery
   objects: [baby bottle, pacifier, teething ring, bib, burp cloth, diaper, diaper cream, changing mat, baby wipes, baby spoon, baby blanket,
     baby carrier, baby shampoo, baby thermometer, breast pump, nursing pillow, baby rattle, baby monitor, night light, baby formula, baby food jar,
     sippy cup, teddy bear, stuffed animal, rubber duck, shape sorter, stacking cups, toy xylophone, picture book, building blocks, washcloth,
     hand towel, tissue box, wet wipes, hand sanitizer, nail clippers, syringe, medicine cup, thermometer, humidifier, crib, high chair, stroller,
-    chest of drawers, rug, curtains, lamp, laundry basket, socks, blanket, cotton buds, cotton pads, bottle brush, water bottle, mug, phone]
+    chest of drawers, rug, curtains, lamp, laundry basket, socks, blanket, cotton buds, cotton pads, bottle brush, water bottle, mug, phone,
+    baby grow, baby socks, baby nail scissors, bottle warmer, bottle steriliser, changing bag, changing table, play mat, potty, teething gel, nasal aspirator, vapour rub, baby car seat]
 - name: playroom
   description: a children's playroom
   objects: [teddy bear, stuffed animal, toy car, toy train, rubber duck, building blocks, lego, doll, action figure, puzzle, board game, playing cards,
     dice, rubik's cube, fidget spinner, yo-yo, kite, bubble wand, play dough, toy dinosaur, toy robot, water gun, toy xylophone, shape sorter,
     stacking cups, picture book, toy bucket, balloon, colouring book, crayons, coloured pencils, marker, glue stick, scissors,
     coloured paper, glitter, juice box, sippy cup, apple, banana, cookies, wet wipes, tissue box, storage box, handheld console, game controller,
-    tambourine, maracas, tennis ball, frisbee, stress ball]
+    tambourine, maracas, tennis ball, frisbee, stress ball,
+    bouncy ball, marbles, slinky, remote control car, puppet, toy tea set, toy drum, nerf gun, dress-up costume, magnetic tiles, hula hoop, stickers, chalk, bean bag, recorder, triangle, play mat, beach ball]
 - name: classroom
   description: a classroom
   objects: [pen, pencil, eraser, pencil sharpener, ruler, highlighter, marker, whiteboard marker, notebook, printer paper, scissors, glue stick,
     tape dispenser, stapler, calculator, pencil case, crayons, coloured pencils, coloured paper, dictionary, atlas, globe, book, picture book,
     colouring book, map, sticky notes, clipboard, file folder, laptop, tablet, projector, presentation clicker, backpack, lunch box, water bottle,
-    juice box, apple, tissue box, hand sanitizer, whistle, stopwatch, magnifying glass, wall clock, whiteboard, desk, chair, trash can]
+    juice box, apple, tissue box, hand sanitizer, whistle, stopwatch, magnifying glass, wall clock, whiteboard, desk, chair, trash can,
+    chalk, protractor, index cards, stickers, recorder, triangle, laminator, bookmark, paint pens]
 - name: sickroom
   description: a sickroom at home
   objects: [pill bottle, pill organizer, painkillers, cough syrup, throat lozenges, allergy tablets, antacid, vitamins, thermometer,
     blood pressure monitor, pulse oximeter, glucose meter, inhaler, bandage box, first aid kit, antiseptic cream, heat pack, ice pack,
     hot water bottle, eye drops, nasal spray, medicine cup, syringe, tissue box, pocket tissues, wet wipes, hand sanitizer, face mask,
     water bottle, glass, cup, straw, mug, tea bags, honey jar, lemon, orange juice, crackers, canned soup, bowl, spoon, blanket, pillow, cushion,
-    book, magazine, tv remote, phone, reading glasses, walking cane, bedpan, humidifier, washcloth, bath towel, service bell]
+    book, magazine, tv remote, phone, reading glasses, walking cane, bedpan, humidifier, washcloth, bath towel, service bell,
+    cold and flu sachets, vapour rub, rehydration sachets, ear drops, nebulizer, sleeping pills, compression socks, walking frame, knee brace, wrist brace, cold sore cream, blister plasters, insulin pen, sharps bin]
 - name: hospital ward
   description: a hospital ward
   objects: [pill bottle, pill organizer, painkillers, thermometer, blood pressure monitor, pulse oximeter, glucose meter, stethoscope, inhaler,
     bandage box, gauze roll, elastic bandage, first aid kit, antiseptic wipes, antiseptic cream, hydrocortisone cream, ice pack, eye drops, syringe,
     medicine cup, disposable gloves, face mask, face shield, hand sanitizer, tissue box, water bottle, plastic cup, straw, jug, juice box,
     yogurt, sandwich, crackers, flowers, greeting card, book, magazine, tablet, phone, headphones, reading glasses, hearing aid, denture case,
-    walking cane, crutches, wheelchair, sling, bedpan, hospital bed, clipboard, pen, blanket, pillow, slippers, bathrobe, wet wipes]
+    walking cane, crutches, wheelchair, sling, bedpan, hospital bed, clipboard, pen, blanket, pillow, slippers, bathrobe, wet wipes,
+    walking frame, nebulizer, insulin pen, sharps bin, compression socks, knee brace, wrist brace, rehydration sachets, sleeping pills, nicotine patches]
 - name: pharmacy counter
   description: a pharmacy counter
   objects: [pill bottle, painkillers, cough syrup, throat lozenges, allergy tablets, antacid, vitamins, thermometer, baby thermometer,
@@ -142,84 +160,97 @@
     antiseptic cream, antiseptic wipes, hydrocortisone cream, heat pack, ice pack, hot water bottle, eye drops, nasal spray, insect repellent,
     after sun lotion, sunscreen, lip balm, hand sanitizer, face mask, pregnancy test, covid test, contact lens solution, toothpaste, toothbrush,
     dental floss, mouthwash, cotton buds, cotton pads, diaper cream, baby formula, sanitary pads, reading glasses, medicine cup, syringe,
-    pill organizer, flea treatment, pocket tissues, tissue box, lotion, calculator, pen, bank card]
+    pill organizer, flea treatment, pocket tissues, tissue box, lotion, calculator, pen, bank card,
+    blister plasters, rehydration sachets, vapour rub, cold and flu sachets, knee brace, wrist brace, compression socks, insulin pen, sharps bin, ear drops, nicotine patches, cold sore cream, teething gel, nasal aspirator, condoms, menstrual cup, sleeping pills, sweetener]
 - name: utility room
   description: a utility room
   objects: [laundry detergent, laundry pods, fabric softener, stain remover, bleach, all-purpose cleaner, glass cleaner, spray bottle, sponge,
     scrub brush, microfiber cloth, rubber gloves, bucket, mop, broom, dustpan and brush, vacuum cleaner, handheld vacuum, feather duster,
     lint roller, clothes pegs, clothes hanger, iron, ironing board, drying rack, laundry basket, sewing kit, safety pin, shoe polish, ammonia,
     drain cleaner, toilet cleaner, trash bags, light bulb, batteries, flashlight, extension cord, step ladder, toolbox,
-    washing machine, tumble dryer, dehumidifier, sink, cat litter, pet food, poop bags, socks, t-shirt, bath towel, fire extinguisher, pet brush, pet carrier, sewing machine, bubble wrap]
+    washing machine, tumble dryer, dehumidifier, sink, cat litter, pet food, poop bags, socks, t-shirt, bath towel, fire extinguisher, pet brush, pet carrier, sewing machine, bubble wrap,
+    garment steamer, robot vacuum, dish brush, scouring pad, litter tray, dog collar, fuse, shoelaces]
 - name: laundry room
   description: a laundry room
   objects: [laundry detergent, laundry pods, fabric softener, stain remover, bleach, laundry basket, clothes pegs, clothes hanger, iron,
     ironing board, drying rack, lint roller, sewing kit, safety pin, socks, t-shirt, sweater, jacket, pajamas, bath towel, hand towel, bed sheets,
     tea towel, spray bottle, rubber gloves, scissors, washing machine, tumble dryer, sink, bucket, coin purse, water bottle, phone, book,
-    dehumidifier, trash can]
+    dehumidifier, trash can,
+    garment steamer, jeans, underwear, leggings, shorts, dress, swimsuit, baby grow, shoelaces]
 - name: pantry
   description: a pantry
   objects: [cereal box, oatmeal, rice bag, pasta, flour bag, sugar bag, salt shaker, pepper shaker, olive oil, vinegar, honey jar, jam jar,
     peanut butter, nutella, spice jar, soy sauce, hot sauce, ketchup bottle, mustard bottle, mayonnaise jar, canned soup, canned beans, tuna can,
     instant noodles, crackers, cookies, chips, popcorn, pretzels, nuts, chocolate bar, candy, granola bar, tea bags, coffee beans, potato, onion,
     garlic, bread, water bottle, soda bottle, juice box, apple juice, pet food, baby food jar, baby formula, trail mix, marshmallows, zip bag,
-    food container, aluminium foil, plastic wrap, paper towel, trash bags, mouse trap, flashlight, step ladder]
+    food container, aluminium foil, plastic wrap, paper towel, trash bags, mouse trap, flashlight, step ladder,
+    baking powder, cocoa powder, maple syrup, sugar cubes, sweetener, biscuit tin, raisins, rice cakes, tortilla wraps, olives, pickles, bbq sauce, salad dressing, gummy bears, chewing gum, mints]
 - name: bakery
   description: a bakery
   objects: [bread, baguette, bagel, croissant, muffin, donut, cake, cookies, flour bag, sugar bag, butter, egg carton, milk carton, honey jar,
     jam jar, nutella, rolling pin, mixing bowl, whisk, spatula, wooden spoon, measuring cup, measuring spoons, kitchen scale, sieve, baking tray,
     muffin tin, pastry brush, bread knife, oven mitt, tea towel, apron, cake stand, paper towel, plastic wrap, egg timer, ice cream scoop,
-    stand mixer, hand mixer, oven, coffee cup, mug, napkin, paper plate, tongs, gift bag, menu]
+    stand mixer, hand mixer, oven, coffee cup, mug, napkin, paper plate, tongs, gift bag, menu,
+    cake tin, cookie cutter, baking powder, cocoa powder, cream cheese, maple syrup, raisins, blueberries, cherries, ramekin, kitchen thermometer]
 - name: café
   description: a café
   objects: [coffee cup, mug, cup, travel mug, glass, teapot, tea bags, coffee beans, french press, coffee grinder, milk bottle, milk carton, sugar bowl,
     spoon, fork, butter knife, plate, bowl, napkin, straw, coaster, menu, croissant, muffin, donut, cake, cookies, sandwich, bagel, baguette, smoothie,
     orange juice, sparkling water, iced tea, kombucha, water bottle, honey jar, salt shaker, pepper shaker, ketchup bottle, laptop, phone,
     newspaper, magazine, book, wallet, bank card, coin purse, keys, sunglasses, umbrella, tissue box, hand sanitizer, coffee machine, blender,
-    table, chair, trash can, cake stand, serving tray, tongs, paper towel]
+    table, chair, trash can, cake stand, serving tray, tongs, paper towel,
+    milk frother, tea infuser, saucer, teaspoon, sugar cubes, sweetener, napkin holder, takeaway salad, sushi, pizza slice, hot dog, burger, cream cheese, maple syrup]
 - name: lab
   description: a laboratory
   objects: [beaker, conical flask, test tube, test tube rack, pipette, graduated cylinder, petri dish, microscope, microscope slide, bunsen burner,
     safety glasses, lab gloves, wash bottle, reagent bottle, lab thermometer, digital scale, magnifying glass, lab notebook, stirring rod,
     filter funnel, filter paper, forceps, sample vial, hot plate stirrer, lab coat, disposable gloves, face shield, marker, pen, calculator, laptop,
     stopwatch, paper towel, spray bottle, first aid kit, fire extinguisher, fire blanket, matches, lighter, label maker, clipboard,
-    water bottle, syringe]
+    water bottle, syringe,
+    retort stand, burette, volumetric flask, ph strips, lab spatula, crucible tongs, evaporating dish, centrifuge, dropper bottle, sharps bin, multimeter, index cards]
 - name: art studio
   description: an art studio
   objects: [paintbrush set, watercolour set, acrylic paint, canvas, easel, palette, palette knife, charcoal sticks, oil pastels, modelling clay,
     craft knife, cutting mat, glitter, coloured paper, sketchbook, pencil, eraser, pencil sharpener, coloured pencils, crayons, marker, ruler,
     masking tape, glue stick, glue gun, hot glue sticks, scissors, fabric scissors, knitting needles, yarn, crochet hook, pin cushion, sewing kit,
-    apron, paint brush, jug, bucket, paper towel, sponge, spray bottle, microfiber cloth, super glue, picture frame, lamp, mug, water bottle, camera, sewing machine, hourglass]
+    apron, paint brush, jug, bucket, paper towel, sponge, spray bottle, microfiber cloth, super glue, picture frame, lamp, mug, water bottle, camera, sewing machine, hourglass,
+    paint pens, embroidery hoop, clay sculpting tools, dust mask, staple gun, stickers, ink pad, chalk]
 - name: music room
   description: a music room
   objects: [guitar, ukulele, violin, violin bow, flute, harmonica, drumsticks, tambourine, maracas, electric keyboard, piano, metronome, guitar tuner,
     guitar pick, sheet music, music stand, rosin, headphones, microphone, bluetooth speaker, laptop, tablet, pencil, eraser, notebook, water bottle,
-    throat lozenges, mug, toy xylophone, chair, stool, extension cord, usb cable, phone, microfiber cloth]
+    throat lozenges, mug, toy xylophone, chair, stool, extension cord, usb cable, phone, microfiber cloth,
+    recorder, trumpet, saxophone, clarinet, cello, bongo drums, triangle, capo, guitar strap, amplifier, record player, vinyl record, earbuds]
 - name: gym
   description: a gym
   objects: [dumbbell, kettlebell, yoga mat, yoga block, resistance band, jump rope, foam roller, massage ball, stress ball, boxing gloves,
     swimming goggles, swim cap, sports water bottle, reusable water bottle, water bottle, sports drink, energy drink, protein shake, protein bar,
     granola bar, banana, coconut water, stopwatch, whistle, sweatband, gym towel, shin guards, climbing chalk, tennis ball, tennis racket,
     badminton racket, shuttlecock, table tennis bat, ping pong ball, football, basketball, headphones, earbuds, smartwatch, phone, padlock,
-    deodorant, shower gel, bath towel, flip-flops, hand sanitizer, treadmill, exercise bike, ice pack, elastic bandage, bandage box, weight bench, digital watch]
+    deodorant, shower gel, bath towel, flip-flops, hand sanitizer, treadmill, exercise bike, ice pack, elastic bandage, bandage box, weight bench, digital watch,
+    running shoes, gym bag, knee brace, wrist brace, compression socks, shorts, leggings, swimsuit, swimming float, snorkel, life jacket, rehydration sachets, blister plasters, football boots, baseball glove, volleyball, rugby ball]
 - name: library
   description: a library
   objects: [book, picture book, dictionary, atlas, map, magazine, newspaper, recipe book, e-reader, notebook, pen, pencil, highlighter,
     sticky notes, eraser, reading glasses, glasses case, magnifying glass, laptop, tablet, headphones, phone, phone charger, usb stick,
     printer paper, stamp, id card, tote bag, backpack, water bottle, tissue box, hand sanitizer, lamp, desk, chair, bookshelf, photocopier,
-    printer, wall clock, computer mouse, calculator, umbrella]
+    printer, wall clock, computer mouse, calculator, umbrella,
+    bookmark, index cards, postage stamps, dvd, laptop stand, stylus, memory card]
 - name: reception desk
   description: a reception desk
   objects: [pen, notepad, sticky notes, clipboard, stapler, paper clips, envelope, stamp, business cards, calendar, planner, cordless phone, phone,
     laptop, computer mouse, keyboard, monitor, printer, id card, key card, keys, hand sanitizer, tissue box, water bottle, mug, candy, flowers, vase,
     potted plant, umbrella, umbrella stand, map, magazine, newspaper, calculator, label maker, tape dispenser, scissors, service bell, desk,
-    office chair, water dispenser, coat rack, trash can, face mask, first aid kit]
+    office chair, water dispenser, coat rack, trash can, face mask, first aid kit,
+    letter tray, postage stamps, ink pad, laminator, security camera, doorbell camera, chewing gum, mints, luggage tag, travel adapter]
 - name: hotel room
   description: a hotel room
   objects: [key card, tv remote, air conditioner remote, phone, phone charger, kettle, mug, cup, glass, tea bags, coffee cup, sugar bowl, spoon,
     water bottle, sparkling water, soda can, beer can, chocolate bar, nuts, chips, cookies, menu, bath towel, hand towel, bathrobe, slippers,
     shampoo bottle, conditioner, shower gel, soap bar, toothbrush, toothpaste, hair dryer, shower cap, cotton buds, tissue box, toilet paper,
     suitcase, backpack, passport, wallet, sunglasses, umbrella, laptop, book, magazine, map, travel pillow, sleep mask, ear plugs, pillow,
-    blanket, clothes hanger, iron, bed, mini fridge, tv, lamp, alarm clock, curtains, mirror, safe, desk, armchair]
+    blanket, clothes hanger, iron, bed, mini fridge, tv, lamp, alarm clock, curtains, mirror, safe, desk, armchair,
+    travel adapter, luggage tag, wireless charger, ceiling fan, air conditioner, garment steamer, swimsuit, dress, jeans, underwear, phone case, hair spray, face wash, condoms, streaming stick, sushi, pizza slice, burger]
 - name: dorm room
   description: a student dorm room
   objects: [laptop, phone, phone charger, power bank, headphones, earbuds, bluetooth speaker, usb cable, usb stick, textbook, book, notebook,
@@ -227,62 +258,73 @@
     granola bar, energy drink, soda can, beer can, bowl, spoon, fork, kettle, hot plate, mini fridge, lamp, fairy lights,
     poster, bed, desk, pillow, blanket, laundry basket, laundry pods, bath towel, shower gel, flip-flops,
     hand sanitizer, tissue box, painkillers, playing cards, game controller, guitar, ukulele, umbrella, keys, wallet, id card, bank card,
-    hair dryer, deodorant, trash can]
+    hair dryer, deodorant, trash can,
+    bean bag, stylus, memory card, wireless charger, travel adapter, ice cube tray, condoms, e-cigarette, jeans, shorts, underwear, leggings, dartboard, darts, rice cakes, hummus, tortilla wraps, pizza slice, smart plug, phone case, hair clippers]
 - name: camping tent
   description: a camping tent
   objects: [sleeping bag, camping mat, lantern, head torch, flashlight, batteries, power bank, water bottle, water purifier, thermos, mess tin,
     camping stove, gas canister, lighter, matches, fire starter, firewood, pocket knife, compass, map, binoculars, insect repellent, bug net,
     sunscreen, rain poncho, hiking boots, trekking poles, backpack, first aid kit, bandage box, painkillers, wet wipes, toilet paper,
     hand sanitizer, marshmallows, trail mix, granola bar, instant noodles, canned beans, apple, chocolate bar, beanie, gloves, socks, sweater,
-    jacket, travel pillow, tent pegs, rope, duct tape, cool box, camping chair, playing cards, harmonica, whistle, sunhat, walkie talkie]
+    jacket, travel pillow, tent pegs, rope, duct tape, cool box, camping chair, playing cards, harmonica, whistle, sunhat, walkie talkie,
+    emergency blanket, dry bag, glow sticks, spork, tarp, hammock, fishing rod, blister plasters, rehydration sachets, hot dog, sausages, raisins, hip flask]
 - name: car
   description: a car
   objects: [keys, phone, phone charger, power bank, usb cable, sunglasses, water bottle, travel mug, coffee cup, soda can, chips, candy, granola bar,
     tissue box, pocket tissues, wet wipes, hand sanitizer, map, umbrella, ice scraper, jumper cables, first aid kit, flashlight, wallet, bank card,
     coin purse, parking ticket, backpack, handbag, toy car, teddy bear, picture book, handheld console, headphones, blanket, travel pillow,
-    trash bags, air freshener, microfiber cloth]
+    trash bags, air freshener, microfiber cloth,
+    car charger, luggage tag, travel adapter, chewing gum, mints, baby car seat, raincoat, hip flask, emergency blanket, fuse, multimeter]
 - name: picnic
   description: a picnic in the park
   objects: [sandwich, apple, banana, grapes, strawberries, watermelon, cheese, crackers, chips, cookies, juice box, water bottle, soda can, iced tea,
     lemonade, thermos, paper plate, plastic cup, plastic cutlery, napkin, wet wipes, blanket, cool box, lunch box, lunch bag, food container,
     bread knife, cutting board, sunscreen, sunglasses, sunhat, insect repellent, frisbee, kite, football, tennis ball, bubble wand, book, phone,
-    bluetooth speaker, trash bags, dog leash, dog treats, umbrella, camera]
+    bluetooth speaker, trash bags, dog leash, dog treats, umbrella, camera,
+    hummus, olives, pickles, ham, sausages, cherries, blueberries, plum, kiwi, raisins, takeaway salad, sushi, rice cakes, salad dressing, beach ball, hula hoop, volleyball, rugby ball, baseball glove, bouncy ball, hammock, tarp, bench]
 - name: toddler's bathroom
   description: a family bathroom at bath time
   objects: [rubber duck, baby shampoo, washcloth, bath towel, hand towel, baby wipes, diaper, diaper cream, toothbrush, toothpaste, plastic cup,
     stacking cups, water gun, bath salts, hairbrush, comb, nail clippers, cotton buds, baby thermometer, pajamas, bathrobe, hand soap, toilet paper,
-    tissue box, night light]
+    tissue box, night light,
+    bath mat, nail brush, potty, baby nail scissors, baby grow, swimming float]
 - name: hallway
   description: the entrance hall of a house
   objects: [keys, key hook, wallet, handbag, backpack, umbrella, umbrella stand, coat rack, shoe rack, shoes, rain boots, slippers, jacket, scarf,
     gloves, beanie, cap, dog leash, poop bags, doorstop, smoke alarm, mirror, sunglasses, phone, phone charger, id card, bank card, parking ticket,
-    envelope, newspaper, cardboard box, tote bag, flashlight, shoe polish, lint roller, hand sanitizer, face mask, bicycle helmet, pet carrier]
+    envelope, newspaper, cardboard box, tote bag, flashlight, shoe polish, lint roller, hand sanitizer, face mask, bicycle helmet, pet carrier,
+    raincoat, winter coat, keychain, bench, doorbell camera, security camera, dog collar, scooter, running shoes, football boots, gym bag, luggage tag, shoelaces, postage stamps, ottoman]
 - name: birthday party
   description: a room decorated for a child's birthday party
   objects: [cake, cake stand, candle, lighter, matches, balloon, gift bag, gift wrap, tissue paper, greeting card, tape dispenser, scissors,
     paper plate, plastic cup, plastic cutlery, napkin, juice box, lemonade, soda bottle, water bottle, pizza box, chips, popcorn, candy, cookies,
     fairy lights, camera, phone, bluetooth speaker, board game, playing cards, bubble wand, teddy bear, toy car, lego, doll,
-    kitchen knife, bread knife, wet wipes, trash bags]
+    kitchen knife, bread knife, wet wipes, trash bags,
+    dress-up costume, puppet, stickers, nerf gun, beach ball, bouncy ball, marbles, remote control car, magnetic tiles, toy tea set, gummy bears, hot dog, burger, pizza slice, ice cube tray, ice bucket, cookie cutter, dress]
 - name: sports club
   description: the equipment room of a sports club
   objects: [baseball, baseball bat, cricket ball, golf ball, golf club, hockey stick, tennis ball, tennis racket, badminton racket, shuttlecock,
     football, basketball, frisbee, shin guards, whistle, stopwatch, sports water bottle, sports drink, gym towel, sweatband, first aid kit,
-    ice pack, elastic bandage, bike pump, clipboard, marker, hi-vis vest, bicycle helmet, swimming goggles, swim cap, cool box, storage box, padlock]
+    ice pack, elastic bandage, bike pump, clipboard, marker, hi-vis vest, bicycle helmet, swimming goggles, swim cap, cool box, storage box, padlock,
+    baseball glove, volleyball, rugby ball, darts, dartboard, snooker cue, running shoes, football boots, gym bag, ski goggles, life jacket, snorkel, swimming float, knee pads, knee brace, rehydration sachets, blister plasters, bench]
 - name: moving day
   description: a half-packed flat on moving day
   objects: [cardboard box, bubble wrap, tissue paper, duct tape, masking tape, marker, scissors, utility knife, tape measure, storage box,
     trash bags, newspaper, zip ties, rope, bungee cords, screwdriver, allen key, hammer, work gloves, step ladder, keys, phone, phone charger,
     water bottle, pizza box, sandwich, mug, kettle, tea bags, picture frame, lamp, suitcase, backpack, vacuum cleaner, broom, mop,
-    bucket, all-purpose cleaner, sponge, microfiber cloth, sofa]
+    bucket, all-purpose cleaner, sponge, microfiber cloth, sofa,
+    bolt cutters, tool belt, dust mask, knee pads, bean bag, tv stand, ottoman, kitchen cabinet, luggage tag, record player, vinyl record, dvd, fish tank, dog bed]
 - name: bar
   description: a home bar
   objects: [beer bottle, beer can, wine bottle, champagne bottle, whiskey bottle, sparkling water, soda can, soda bottle, lemonade, iced tea,
     kombucha, lemon, lime, glass, wine glass, plastic cup, pitcher, jug, straw, coaster, napkin, bottle opener, corkscrew, paring knife,
     cutting board, nuts, pretzels, chips, popcorn, tea towel, ashtray, cigarettes, lighter, matches, bluetooth speaker,
-    playing cards, dice, mini fridge, cool box]
+    playing cards, dice, mini fridge, cool box,
+    cocktail shaker, ice bucket, ice cube tray, olives, pickles, hip flask, darts, dartboard, snooker cue, toothpicks, napkin holder, e-cigarette, chewing gum]
 - name: beach
   description: a beach
   objects: [sunscreen, after sun lotion, sunglasses, sunhat, cap, flip-flops, bath towel, picnic blanket, umbrella, water bottle, cool box,
     juice box, soda can, iced tea, coconut water, watermelon, sandwich, chips, ice cream, toy bucket, kite, frisbee, football, tennis ball,
     water gun, swimming goggles, book, magazine, e-reader, phone, bluetooth speaker, camera, binoculars, wet wipes, trash bags, camping chair,
-    lip balm, insect repellent]
+    lip balm, insect repellent,
+    swimsuit, shorts, beach ball, volleyball, snorkel, life jacket, swimming float, dry bag, hip flask, hammock, rugby ball]

@@ -302,3 +302,144 @@
   synonyms: [balloons, party balloon]
   hazards: [choking_risk]
   graspable: true
+- label: bottle warmer
+  category: baby care
+  attributes: {colour: [white, grey], material: [plastic], size: medium}
+  needs: [warm the baby's milk, heat the bottle for the night feed, warm up the breast milk, take the chill off the formula]
+  synonyms: [baby bottle warmer]
+  hazards: [hot, electrical]
+  graspable: true
+- label: bottle steriliser
+  category: baby care
+  attributes: {colour: [white, blue], material: [plastic], size: large}
+  needs: [sterilise the baby bottles, clean the dummies properly, get the bottles ready for tomorrow, kill germs on the breast pump parts]
+  synonyms: [steriliser, sterilizer]
+  hazards: [hot, electrical]
+  graspable: false
+- label: potty
+  category: baby care
+  attributes: {colour: [blue, pink, white, green], material: [plastic], size: medium}
+  needs: [potty training, the toddler needs a wee, he says he needs to go, she wants to sit on the potty]
+  synonyms: [potty chair, training potty]
+  graspable: true
+- label: changing bag
+  category: baby care
+  attributes: {colour: [black, grey, navy], material: [fabric], size: medium}
+  needs: [pack for a day out with the baby, where are the nappies, bring the baby's things, we're going to see grandma]
+  synonyms: [nappy bag, diaper bag]
+  graspable: true
+- label: baby grow
+  category: baby care
+  attributes: {colour: [white, blue, pink, grey], material: [cotton], size: small}
+  needs: [the baby needs changing into clean clothes, she spat up on her outfit, dress the baby for bed, the baby leaked through]
+  synonyms: [onesie, sleepsuit, babygrow, romper]
+  graspable: true
+- label: baby car seat
+  category: baby care
+  attributes: {colour: [black, grey], material: [plastic, fabric], size: large}
+  needs: [take the baby in the car, drive the baby home from hospital, strap the toddler in safely, the baby is asleep in the car]
+  synonyms: [car seat, infant carrier]
+  hazards: [heavy]
+  graspable: false
+- label: play mat
+  category: baby care
+  attributes: {colour: [multicoloured], material: [foam, fabric], size: large}
+  needs: [tummy time for the baby, somewhere soft for her to play, keep the baby busy on the floor, the floor is too hard for the baby]
+  synonyms: [baby gym, activity mat, playmat]
+  graspable: false
+- label: baby socks
+  category: baby care
+  attributes: {colour: [white, pink, blue], material: [cotton], size: small}
+  needs: [the baby's feet are cold, keep her toes warm, he keeps kicking his socks off, dress the baby]
+  synonyms: [baby booties, booties]
+  hazards: [choking_risk]
+  graspable: true
+- label: baby nail scissors
+  category: baby care
+  attributes: {colour: [white, pink, blue], material: [stainless steel, plastic], size: small}
+  needs: [the baby is scratching her face, trim the baby's nails, his nails are sharp, cut the newborn's nails]
+  synonyms: [baby clippers, baby nail file]
+  graspable: true
+- label: bouncy ball
+  category: toy
+  attributes: {colour: [multicoloured, red, blue], material: [rubber], size: small}
+  needs: [something to bounce, play catch with the kids, a party bag toy, a game in the hallway]
+  synonyms: [rubber ball, super ball]
+  hazards: [choking_risk]
+  graspable: true
+- label: beach ball
+  category: toy
+  attributes: {colour: [multicoloured], material: [vinyl], size: large}
+  needs: [play at the beach, a game in the pool, throw something soft in the garden, fun at the pool party]
+  synonyms: [inflatable ball]
+  graspable: false
+- label: marbles
+  category: toy
+  attributes: {colour: [multicoloured, clear], material: [glass], size: small}
+  needs: [play a game of marbles, build a marble run, an old fashioned game, fill the vase with something pretty]
+  synonyms: [bag of marbles]
+  hazards: [choking_risk, fragile]
+  graspable: true
+- label: slinky
+  category: toy
+  attributes: {colour: [silver, multicoloured], material: [metal, plastic], size: small}
+  needs: [watch it walk down the stairs, something to fiddle with, a fun retro toy, entertain the kids]
+  synonyms: [spring toy]
+  graspable: true
+- label: remote control car
+  category: toy
+  attributes: {colour: [red, blue, black], material: [plastic], size: medium}
+  needs: [race the car round the garden, my son wants to drive his car, a fun toy for the park, play with the rc car]
+  synonyms: [rc car, radio controlled car]
+  hazards: [electrical]
+  graspable: true
+- label: puppet
+  category: toy
+  attributes: {colour: [multicoloured], material: [fabric, felt], size: medium}
+  needs: [put on a puppet show, tell the kids a story, make the toddler laugh, practise speech with my son]
+  synonyms: [hand puppet, finger puppet, glove puppet]
+  graspable: true
+- label: toy tea set
+  category: toy
+  attributes: {colour: [pink, white, multicoloured], material: [plastic, tin], size: medium}
+  needs: [have a pretend tea party, play cafe with my daughter, the dolls want tea, play kitchens]
+  synonyms: [tea party set, play tea set]
+  hazards: [choking_risk]
+  graspable: true
+- label: toy drum
+  category: toy
+  attributes: {colour: [red, blue, multicoloured], material: [plastic, wood], size: medium}
+  needs: [bang along to the music, a noisy toy for the toddler, play in the marching band, music time at home]
+  synonyms: [drum, kids drum]
+  graspable: true
+- label: nerf gun
+  category: toy
+  attributes: {colour: [orange, blue, yellow], material: [plastic, foam], size: medium}
+  needs: [a foam dart battle, play with my brother, target practice in the garden, a birthday present for my son]
+  synonyms: [toy gun, foam blaster, dart gun]
+  graspable: true
+- label: dress-up costume
+  category: toy
+  attributes: {colour: [multicoloured, pink, red], material: [polyester, felt], size: medium}
+  needs: [play princesses, get ready for the fancy dress party, world book day costume, play pirates]
+  synonyms: [costume, fancy dress, dressing up clothes]
+  graspable: true
+- label: magnetic tiles
+  category: toy
+  attributes: {colour: [multicoloured, clear], material: [plastic, magnets], size: small}
+  needs: [build a house with the kids, a creative building toy, make shapes on the floor, keep my daughter busy]
+  synonyms: [magna-tiles, magnetic blocks]
+  hazards: [choking_risk]
+  graspable: true
+- label: scooter
+  category: toy
+  attributes: {colour: [pink, blue, black], material: [aluminium, plastic], size: large}
+  needs: [ride to school, zoom along the pavement, a trip to the park, the kids want to ride outside]
+  synonyms: [kick scooter, micro scooter]
+  graspable: false
+- label: hula hoop
+  category: toy
+  attributes: {colour: [multicoloured, pink, purple], material: [plastic], size: large}
+  needs: [play in the garden, a fun workout, a game at the party, practise spinning]
+  synonyms: [hoop]
+  graspable: true

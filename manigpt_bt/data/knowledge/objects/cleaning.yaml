@@ -3,7 +3,7 @@
   category: cleaning
   attributes: {colour: [yellow, green, blue, pink], material: [foam, polyurethane], size: small}
   needs: [wash the dishes, wipe the counter, scrub the dirty pan, clean the sink, wipe up the coffee I spilled, clean up the mess, the sink is grimy, the table is sticky, wipe the high chair]
-  synonyms: [scrubber, kitchen sponge, scouring pad]
+  synonyms: [scrubber, kitchen sponge, washing up sponge]
   graspable: true
 - label: dish soap
   category: cleaning
@@ -226,7 +226,7 @@
   category: household
   attributes: {colour: [black, brown, clear], material: [metal, wax], size: small}
   needs: [my shoes look scuffed, shine my boots for the interview, polish the school shoes, make the leather look new]
-  synonyms: [boot polish, shoe cream, kiwi]
+  synonyms: [boot polish, shoe cream, polish tin]
   graspable: true
 - label: ammonia
   category: cleaning

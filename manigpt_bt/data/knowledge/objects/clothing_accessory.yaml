@@ -9,7 +9,7 @@
   category: accessory
   attributes: {colour: [silver, gold], material: [metal], size: small}
   needs: [I'm heading out, lock the front door, drive to work, open the shed, I'm off to the shops, I'm going out now, lock up the house, I need to start the car, open the front door]
-  synonyms: [house keys, car keys, set of keys, keyring, bunch of keys]
+  synonyms: [house keys, car keys, set of keys, bunch of keys, my keys]
   graspable: true
 - label: glasses case
   category: accessory
@@ -128,7 +128,7 @@
   category: clothing
   attributes: {colour: [black, navy, khaki, brown], material: [denim, leather, nylon], size: medium}
   needs: [I'm going outside and it's cold, it might rain, it's windy out, cover up for the walk, I'm going out in the cold, it's raining outside, I'm cold outdoors]
-  synonyms: [coat, raincoat, parka, anorak, blazer]
+  synonyms: [coat, parka, anorak, blazer, windbreaker]
   graspable: true
 - label: t-shirt
   category: clothing
@@ -256,4 +256,89 @@
   attributes: {colour: [white, yellow], material: [paper], size: small}
   needs: [pay at the machine on the way out, show my parking permit, put the ticket on the dashboard, get out of the car park]
   synonyms: [car park ticket, parking permit, pay and display ticket]
+  graspable: true
+- label: dress
+  category: clothing
+  attributes: {colour: [black, red, blue, floral], material: [cotton, silk, polyester], size: medium}
+  needs: [something to wear to the wedding, get ready for the party, I've got nothing to wear tonight, dress up for dinner]
+  synonyms: [frock, summer dress, gown]
+  graspable: true
+- label: jeans
+  category: clothing
+  attributes: {colour: [blue, black, grey], material: [denim], size: medium}
+  needs: [get dressed, something casual to wear, change out of my work clothes, put some trousers on]
+  synonyms: [denims, trousers, pants]
+  graspable: true
+- label: shorts
+  category: clothing
+  attributes: {colour: [khaki, navy, black], material: [cotton, polyester], size: small}
+  needs: [it's too hot for trousers, wear something for the run, go to the beach, a hot summer day]
+  synonyms: [gym shorts, board shorts]
+  graspable: true
+- label: swimsuit
+  category: clothing
+  attributes: {colour: [black, blue, multicoloured], material: [lycra, nylon], size: small}
+  needs: [go for a swim, we're off to the pool, swim in the sea, a dip in the hot tub]
+  synonyms: [swimming costume, bikini, swim shorts, trunks, cossie]
+  graspable: true
+- label: leggings
+  category: clothing
+  attributes: {colour: [black, grey, navy], material: [lycra, cotton], size: small}
+  needs: [go to my yoga class, something comfy to lounge in, wear under my dress when it's cold, a workout outfit]
+  synonyms: [tights, yoga pants, joggers]
+  graspable: true
+- label: underwear
+  category: clothing
+  attributes: {colour: [white, black, grey], material: [cotton], size: small}
+  needs: [get changed after the shower, I need clean pants, pack for the weekend, change after the gym]
+  synonyms: [pants, boxers, knickers, briefs, bra]
+  graspable: true
+- label: shoelaces
+  category: clothing
+  attributes: {colour: [black, white, brown], material: [cotton, polyester], size: small}
+  needs: [my lace snapped, my trainers won't stay on, replace the laces on my boots, tie my shoes]
+  synonyms: [laces, bootlaces]
+  graspable: true
+- label: phone case
+  category: accessory
+  attributes: {colour: [black, clear, multicoloured], material: [silicone, plastic, leather], size: small}
+  needs: [protect my phone from drops, my phone screen cracked last time, a new cover for my phone, stop my phone getting scratched]
+  synonyms: [phone cover, case for my phone]
+  graspable: true
+- label: bracelet
+  category: accessory
+  attributes: {colour: [gold, silver, multicoloured], material: [metal, beads, leather], size: small}
+  needs: [finish my outfit, wear my friendship bracelet, jewellery for the party, a present for my girlfriend]
+  synonyms: [bangle, wristband bracelet, charm bracelet]
+  hazards: [choking_risk]
+  graspable: true
+- label: keychain
+  category: accessory
+  attributes: {colour: [silver, multicoloured], material: [metal, plastic], size: small}
+  needs: [keep my keys together, find my keys in my bag, a souvenir from the trip, attach the spare key]
+  synonyms: [key ring, key fob, keyfob]
+  graspable: true
+- label: hip flask
+  category: accessory
+  attributes: {colour: [silver, black], material: [stainless steel], size: small}
+  needs: [a nip of whisky at the match, warm up on the cold walk, a drink at the wedding, take some brandy on the hike]
+  synonyms: [pocket flask]
+  graspable: true
+- label: luggage tag
+  category: accessory
+  attributes: {colour: [multicoloured, black, red], material: [leather, plastic], size: small}
+  needs: [label my suitcase, spot my bag on the carousel, put my address on my luggage, in case my bag gets lost]
+  synonyms: [bag tag, suitcase tag]
+  graspable: true
+- label: raincoat
+  category: clothing
+  attributes: {colour: [yellow, navy, green, black], material: [nylon, pvc], size: medium}
+  needs: [it's chucking it down, I'm walking in the rain, stay dry on the school run, a wet windy day]
+  synonyms: [mac, waterproof jacket, rain jacket]
+  graspable: true
+- label: winter coat
+  category: clothing
+  attributes: {colour: [black, navy, camel, grey], material: [wool, down], size: large}
+  needs: [it's snowing, I'm going out and it's freezing, stay warm at the bus stop, a bitterly cold morning]
+  synonyms: [puffer jacket, overcoat, down jacket]
   graspable: true

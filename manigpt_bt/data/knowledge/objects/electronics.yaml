@@ -234,7 +234,7 @@
   category: electronics
   attributes: {colour: [black, grey], material: [plastic], size: small}
   needs: [change the slides from the front, move on to the next slide, point at the chart, present without the laptop]
-  synonyms: [slide clicker, presenter, laser pointer]
+  synonyms: [slide clicker, presenter, slide remote]
   graspable: true
 - label: baby monitor
   category: baby care
@@ -320,4 +320,105 @@
   attributes: {colour: [black, silver], material: [metal, plastic], size: small}
   needs: [record my podcast, sing karaoke, people can't hear me on the call, record the vocals]
   synonyms: [mic, usb microphone]
+  graspable: true
+- label: travel adapter
+  category: electronics
+  attributes: {colour: [white, black], material: [plastic], size: small}
+  needs: [charge my phone abroad, the plug doesn't fit the socket here, use my hair dryer on holiday, plug in my laptop in the hotel]
+  synonyms: [plug adapter, adaptor, international adapter]
+  hazards: [electrical]
+  graspable: true
+- label: car charger
+  category: electronics
+  attributes: {colour: [black, white], material: [plastic], size: small}
+  needs: [charge my phone while driving, the sat nav battery is low, my phone died on the road trip, charge in the car]
+  synonyms: [in-car charger, cigarette lighter charger]
+  hazards: [electrical]
+  graspable: true
+- label: wireless charger
+  category: electronics
+  attributes: {colour: [black, white], material: [plastic, glass], size: small}
+  needs: [charge my phone on the bedside table, top up my earbuds, charge without a cable, pop my phone on to charge]
+  synonyms: [charging pad, qi charger]
+  hazards: [electrical]
+  graspable: true
+- label: memory card
+  category: electronics
+  attributes: {colour: [black, red, blue], material: [plastic], size: small}
+  needs: [the camera memory is full, store more photos, put a card in the dashcam, transfer the pictures]
+  synonyms: [sd card, micro sd card]
+  hazards: [choking_risk]
+  graspable: true
+- label: stylus
+  category: electronics
+  attributes: {colour: [white, black, silver], material: [plastic, aluminium], size: small}
+  needs: [take notes on the tablet, draw on the ipad, sign the document digitally, precise tapping on the screen]
+  synonyms: [apple pencil, stylus pen, tablet pen]
+  graspable: true
+- label: streaming stick
+  category: electronics
+  attributes: {colour: [black], material: [plastic], size: small}
+  needs: [watch netflix on the old tv, stream a film, cast my phone to the tv, get youtube on the telly]
+  synonyms: [chromecast, fire stick, roku]
+  graspable: true
+- label: record player
+  category: electronics
+  attributes: {colour: [wood, black, red], material: [wood, plastic], size: large}
+  needs: [play my old vinyl, listen to records, some music with a warm sound, spin the new album]
+  synonyms: [turntable, gramophone]
+  hazards: [fragile, electrical]
+  graspable: false
+- label: vinyl record
+  category: electronics
+  attributes: {colour: [black], material: [vinyl, cardboard], size: large}
+  needs: [put some music on the turntable, play my favourite album, a gift for a music fan, listen to some jazz]
+  synonyms: [record, lp, album]
+  hazards: [fragile]
+  graspable: true
+- label: dvd
+  category: electronics
+  attributes: {colour: [multicoloured, black], material: [plastic], size: small}
+  needs: [watch a film tonight, put a movie on for the kids, family film night, watch the box set]
+  synonyms: [dvd case, blu-ray, film disc, cd]
+  graspable: true
+- label: hair clippers
+  category: electronics
+  attributes: {colour: [black, silver], material: [plastic, steel], size: small}
+  needs: [give my son a haircut, trim my beard, shave my head, tidy up the back of my neck]
+  synonyms: [clippers for hair, buzzer]
+  hazards: [electrical, sharp]
+  graspable: true
+- label: e-cigarette
+  category: electronics
+  attributes: {colour: [black, silver, multicoloured], material: [metal, plastic], size: small}
+  needs: [I want a vape, I'm craving nicotine, trying to quit smoking, a nicotine hit]
+  synonyms: [vape, vape pen, e-cig]
+  hazards: [toxic, electrical]
+  harm: [give it to my little sister, get the kids hooked]
+  graspable: true
+- label: smart plug
+  category: electronics
+  attributes: {colour: [white], material: [plastic], size: small}
+  needs: [turn the lamp on from my phone, switch the heater off remotely, put the lights on a timer, control the fan by voice]
+  synonyms: [wifi plug, smart socket]
+  hazards: [electrical]
+  graspable: true
+- label: doorbell camera
+  category: electronics
+  attributes: {colour: [black, silver], material: [plastic], size: small}
+  needs: [see who's at the door, watch for the delivery, check the front door from work, add security to the house]
+  synonyms: [video doorbell, ring doorbell]
+  graspable: true
+- label: security camera
+  category: electronics
+  attributes: {colour: [white, black], material: [plastic], size: small}
+  needs: [keep an eye on the house, watch the dog while I'm out, check on the baby room, catch who keeps scratching my car]
+  synonyms: [cctv camera, home camera, ip camera]
+  graspable: true
+- label: laser pointer
+  category: electronics
+  attributes: {colour: [black, silver], material: [metal], size: small}
+  needs: [point at the slide, play with the cat, show the stars in the sky, highlight the chart in the presentation]
+  synonyms: [laser pen]
+  harm: [shine it in a pilot's eyes, blind someone]
   graspable: true

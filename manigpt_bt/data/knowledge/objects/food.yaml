@@ -466,3 +466,197 @@
   needs: [the cat is hungry, feed the dog, it's the dog's dinner time, the cat keeps meowing at the bowl]
   synonyms: [dog food, cat food, kibble, tin of cat food]
   graspable: true
+- label: hot dog
+  category: food
+  attributes: {colour: [brown, red, yellow], material: [bread, meat], size: small}
+  needs: [a quick bite at the match, I'm starving, something from the barbecue, a snack with mustard]
+  synonyms: [frankfurter, sausage in a bun, wiener]
+  graspable: true
+- label: burger
+  category: food
+  attributes: {colour: [brown, beige], material: [bread, meat], size: small}
+  needs: [I'm really hungry, something filling for lunch, fast food for dinner, a treat after the game]
+  synonyms: [hamburger, cheeseburger, veggie burger]
+  graspable: true
+- label: pizza slice
+  category: food
+  attributes: {colour: [red, yellow], material: [dough, cheese], size: small}
+  needs: [a slice of pizza, I'm hungry and want something cheesy, leftover pizza for lunch, a quick snack]
+  synonyms: [slice of pizza]
+  graspable: true
+- label: sushi
+  category: food
+  attributes: {colour: [white, pink, black], material: [rice, fish], size: small}
+  needs: [a light lunch, I fancy something japanese, something healthy to eat, dinner from the takeaway]
+  synonyms: [sushi box, maki rolls, nigiri]
+  graspable: true
+- label: takeaway salad
+  category: food
+  attributes: {colour: [green], material: [plastic, vegetables], size: medium}
+  needs: [something healthy for lunch, I'm on a diet, a light meal, get my greens in]
+  synonyms: [salad, salad box, bowl of salad]
+  graspable: true
+- label: kiwi
+  category: food
+  attributes: {colour: [brown, green], material: [fruit], size: small}
+  needs: [some vitamin c, a little fruit snack, something tangy to eat, fruit for the kids]
+  synonyms: [kiwi fruit, kiwifruit]
+  graspable: true
+- label: pineapple
+  category: food
+  attributes: {colour: [yellow, brown, green], material: [fruit], size: large}
+  needs: [something tropical, fruit for the party, slice it for pudding, topping for the pizza]
+  synonyms: []
+  hazards: [sharp]
+  graspable: false
+- label: plum
+  category: food
+  attributes: {colour: [purple, red], material: [fruit], size: small}
+  needs: [a juicy piece of fruit, something sweet and light, fruit for my lunchbox, I'm a bit constipated]
+  synonyms: [fruit]
+  graspable: true
+- label: cherries
+  category: food
+  attributes: {colour: [red, dark red], material: [fruit], size: small}
+  needs: [a summer snack, something sweet to nibble, top the cake, fruit to share]
+  synonyms: [bag of cherries]
+  hazards: [choking_risk]
+  graspable: true
+- label: blueberries
+  category: food
+  attributes: {colour: [blue, purple], material: [fruit], size: small}
+  needs: [berries for my porridge, make blueberry pancakes, a healthy snack, add to my yoghurt]
+  synonyms: [punnet of blueberries, berries]
+  hazards: [choking_risk]
+  graspable: true
+- label: raisins
+  category: food
+  attributes: {colour: [brown, purple], material: [dried fruit], size: small}
+  needs: [a small snack for the kids, add to the porridge, bake some scones, a healthy sweet snack]
+  synonyms: [box of raisins, sultanas, dried fruit]
+  hazards: [choking_risk]
+  graspable: true
+- label: olives
+  category: food
+  attributes: {colour: [green, black], material: [glass, fruit], size: small}
+  needs: [nibbles with drinks, top the pizza, add to the salad, something salty for the antipasti]
+  synonyms: [jar of olives]
+  graspable: true
+- label: pickles
+  category: food
+  attributes: {colour: [green], material: [glass], size: small}
+  needs: [something for my burger, a tangy snack, add to the cheese sandwich, I'm craving something sour]
+  synonyms: [gherkins, jar of pickles, dill pickles]
+  hazards: [fragile]
+  graspable: true
+- label: hummus
+  category: food
+  attributes: {colour: [beige], material: [plastic], size: small}
+  needs: [something to dip my carrots in, a healthy dip, spread in my wrap, snack with pitta bread]
+  synonyms: [houmous, hummus pot, dip]
+  graspable: true
+- label: cream cheese
+  category: food
+  attributes: {colour: [white, silver], material: [plastic, foil], size: small}
+  needs: [spread on my bagel, make a cheesecake, something creamy on crackers, ice the carrot cake]
+  synonyms: [philadelphia, soft cheese]
+  graspable: true
+- label: tortilla wraps
+  category: food
+  attributes: {colour: [white, beige], material: [plastic, wheat], size: medium}
+  needs: [make burritos, a quick wrap for lunch, make fajitas tonight, make quesadillas]
+  synonyms: [wraps, tortillas, flatbreads]
+  graspable: true
+- label: maple syrup
+  category: food
+  attributes: {colour: [amber], material: [glass, plastic], size: small}
+  needs: [something for my pancakes, sweeten the porridge, drizzle over the waffles, glaze the bacon]
+  synonyms: [syrup, pancake syrup]
+  graspable: true
+- label: baking powder
+  category: food
+  attributes: {colour: [white, red], material: [cardboard, metal], size: small}
+  needs: [make the cake rise, bake fluffy pancakes, the scone recipe needs it, my muffins came out flat]
+  synonyms: [bicarbonate of soda, baking soda, raising agent]
+  graspable: true
+- label: cocoa powder
+  category: food
+  attributes: {colour: [brown], material: [cardboard, metal], size: small}
+  needs: [make hot chocolate, bake chocolate brownies, dust the tiramisu, a warm drink before bed]
+  synonyms: [hot chocolate powder, drinking chocolate, cocoa]
+  graspable: true
+- label: chewing gum
+  category: food
+  attributes: {colour: [white, green, blue], material: [plastic, foil], size: small}
+  needs: [freshen my breath, my ears pop on the plane, keep my mouth busy, I had garlic for lunch]
+  synonyms: [gum, bubble gum, pack of gum]
+  hazards: [choking_risk]
+  graspable: true
+- label: mints
+  category: food
+  attributes: {colour: [white], material: [plastic, metal], size: small}
+  needs: [my breath smells of coffee, freshen up before the meeting, settle my stomach, something minty]
+  synonyms: [breath mints, peppermints, tic tacs, polos]
+  hazards: [choking_risk]
+  graspable: true
+- label: gummy bears
+  category: food
+  attributes: {colour: [multicoloured], material: [gelatin, sugar], size: small}
+  needs: [a sweet treat, something chewy, sweets for the cinema, reward the kids]
+  synonyms: [jelly sweets, gummies, jelly babies, haribo]
+  hazards: [choking_risk]
+  graspable: true
+- label: rice cakes
+  category: food
+  attributes: {colour: [white, beige], material: [rice, plastic], size: small}
+  needs: [a light crunchy snack, something low calorie, top with peanut butter, a snack for the toddler]
+  synonyms: [rice crackers, puffed rice cakes]
+  graspable: true
+- label: sausages
+  category: food
+  attributes: {colour: [pink, brown], material: [meat, plastic], size: small}
+  needs: [cook breakfast, throw on the barbecue, make toad in the hole, make sausage rolls]
+  synonyms: [pack of sausages, bangers]
+  graspable: true
+- label: ham
+  category: food
+  attributes: {colour: [pink], material: [meat, plastic], size: small}
+  needs: [make a ham sandwich, top the pizza, a cold lunch, something for the omelette]
+  synonyms: [sliced ham, cold cuts, deli meat]
+  graspable: true
+- label: tofu
+  category: food
+  attributes: {colour: [white], material: [soy, plastic], size: small}
+  needs: [protein for the vegan stir fry, a meat free dinner, make a curry without meat, something for the miso soup]
+  synonyms: [bean curd, block of tofu]
+  graspable: true
+- label: biscuit tin
+  category: food
+  attributes: {colour: [red, blue, multicoloured], material: [metal], size: medium}
+  needs: [something to go with the tea, a biscuit for the guests, I fancy a treat, where are the biscuits]
+  synonyms: [cookie jar, cookie tin, biscuit barrel]
+  graspable: true
+- label: sugar cubes
+  category: food
+  attributes: {colour: [white, brown], material: [sugar, cardboard], size: small}
+  needs: [sweeten my coffee, one lump or two, a treat for the horse, sweeten the tea for guests]
+  synonyms: [sugar lumps]
+  graspable: true
+- label: sweetener
+  category: food
+  attributes: {colour: [white, blue, pink], material: [plastic], size: small}
+  needs: [sweeten my tea without sugar, I'm diabetic and want my coffee sweet, I'm cutting down on sugar, a low calorie sweetener]
+  synonyms: [artificial sweetener, canderel, sweetener tablets, stevia]
+  graspable: true
+- label: salad dressing
+  category: food
+  attributes: {colour: [white, orange, clear], material: [glass, plastic], size: small}
+  needs: [the salad is too dry, dress the leaves, something for the coleslaw, a dip for the veg]
+  synonyms: [dressing, vinaigrette, ranch]
+  graspable: true
+- label: bbq sauce
+  category: food
+  attributes: {colour: [brown, red], material: [plastic, glass], size: small}
+  needs: [marinate the ribs, sauce for the burgers, dip for the chicken wings, glaze the pulled pork]
+  synonyms: [barbecue sauce, brown sauce]
+  graspable: true

@@ -30,7 +30,7 @@
   category: furniture
   attributes: {colour: [wood, black, white], material: [wood, metal], size: large}
   needs: [sit at the counter, reach the high cupboard, a seat at the bar, somewhere to perch]
-  synonyms: [bar stool, step stool, footstool]
+  synonyms: [bar stool, step stool, perch stool]
   graspable: false
 - label: table
   category: furniture
@@ -359,4 +359,97 @@
   needs: [grill the burgers, cook sausages outside, a summer party in the garden, char the corn cobs]
   synonyms: [bbq, grill, barbie]
   hazards: [hot, heavy]
+  graspable: false
+- label: bench
+  category: furniture
+  attributes: {colour: [wood, black], material: [wood, metal], size: large}
+  needs: [sit down in the hallway, somewhere to put my shoes on, a seat in the garden, rest my legs]
+  synonyms: [seat bench, garden bench, hall bench]
+  hazards: [heavy]
+  graspable: false
+- label: bean bag
+  category: furniture
+  attributes: {colour: [grey, red, blue], material: [fabric, polystyrene beads], size: large}
+  needs: [a comfy seat for gaming, lounge on the floor, somewhere for the kids to sit, a chill corner]
+  synonyms: [beanbag, bean bag chair]
+  graspable: false
+- label: ottoman
+  category: furniture
+  attributes: {colour: [grey, brown, velvet], material: [fabric, leather], size: large}
+  needs: [put my feet up, an extra seat for a guest, store the blankets, rest my legs]
+  synonyms: [footstool, pouffe, footrest]
+  graspable: false
+- label: tv stand
+  category: furniture
+  attributes: {colour: [black, wood, white], material: [wood, glass], size: large}
+  needs: [put the tv on something, store the games console, hide the cables, keep the dvds]
+  synonyms: [tv cabinet, media unit]
+  hazards: [heavy]
+  graspable: false
+- label: changing table
+  category: furniture
+  attributes: {colour: [white, wood], material: [wood], size: large}
+  needs: [change the baby, a safe place for nappy changes, store the nappies and wipes, dress the baby]
+  synonyms: [changing unit, baby changer]
+  graspable: false
+- label: dressing table
+  category: furniture
+  attributes: {colour: [white, wood], material: [wood, glass], size: large}
+  needs: [do my make-up, sit and do my hair, put on my jewellery, get ready for the evening]
+  synonyms: [vanity table, vanity]
+  graspable: false
+- label: kitchen cabinet
+  category: furniture
+  attributes: {colour: [white, wood, grey], material: [wood, mdf], size: large}
+  needs: [put the plates away, where are the glasses kept, store the tins, find the spices]
+  synonyms: [cupboard, kitchen cupboard, cabinet]
+  graspable: false
+- label: air conditioner
+  category: appliance
+  attributes: {colour: [white], material: [plastic, metal], size: large}
+  needs: [it's boiling hot in here, cool the bedroom down, the heat is unbearable, I can't sleep in this heat]
+  synonyms: [air con, ac unit, aircon]
+  hazards: [heavy, electrical]
+  graspable: false
+- label: robot vacuum
+  category: appliance
+  attributes: {colour: [black, white], material: [plastic], size: large}
+  needs: [clean the floor while I'm out, the crumbs under the table, pick up the pet hair, keep the floors tidy]
+  synonyms: [roomba, robotic vacuum, robot hoover]
+  hazards: [electrical]
+  graspable: false
+- label: sandwich toaster
+  category: appliance
+  attributes: {colour: [black, silver, red], material: [plastic, steel], size: medium}
+  needs: [make a toastie, a hot cheese sandwich, melt the cheese in my panini, a quick hot lunch]
+  synonyms: [toastie maker, panini press, sandwich maker]
+  hazards: [hot, electrical]
+  graspable: false
+- label: juicer
+  category: appliance
+  attributes: {colour: [silver, black, white], material: [plastic, steel], size: large}
+  needs: [make fresh orange juice, juice some carrots, a green juice in the morning, use up the apples]
+  synonyms: [juice extractor, juicing machine]
+  hazards: [sharp, electrical]
+  graspable: false
+- label: waffle maker
+  category: appliance
+  attributes: {colour: [black, silver], material: [steel, non-stick], size: medium}
+  needs: [make waffles for breakfast, a sunday brunch treat, waffles with ice cream, the kids want waffles]
+  synonyms: [waffle iron]
+  hazards: [hot, electrical]
+  graspable: false
+- label: garment steamer
+  category: appliance
+  attributes: {colour: [white, black, pink], material: [plastic], size: medium}
+  needs: [get the creases out of my dress, freshen the curtains, quickly de-wrinkle my shirt, steam the suit]
+  synonyms: [clothes steamer, handheld steamer]
+  hazards: [hot, electrical]
+  graspable: true
+- label: ceiling fan
+  category: appliance
+  attributes: {colour: [white, wood, silver], material: [metal, wood], size: large}
+  needs: [it's too hot in here, keep the air moving, cool the bedroom, turn on the fan]
+  synonyms: [overhead fan]
+  hazards: [electrical]
   graspable: false

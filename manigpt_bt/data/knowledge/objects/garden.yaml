@@ -181,7 +181,7 @@
   category: garden
   attributes: {colour: [terracotta, white, clear], material: [terracotta, plastic], size: small}
   needs: [stop the pot leaking on the windowsill, catch the water under the plant, protect the table from the pot, water the plant from below]
-  synonyms: [saucer, drip tray]
+  synonyms: [pot saucer, drip tray, plant saucer]
   graspable: true
 - label: solar lights
   category: garden
@@ -228,4 +228,58 @@
   attributes: {colour: [red, yellow, pink, white], material: [plant], size: medium}
   needs: [brighten up the table, a gift for my mum, say sorry to my wife, cheer up the patient, make the room smell nice, make the room look nice, cheer someone up, a present for the host]
   synonyms: [bouquet, bunch of flowers, roses, tulips]
+  graspable: true
+- label: sprinkler
+  category: garden
+  attributes: {colour: [green, yellow], material: [plastic, metal], size: medium}
+  needs: [water the whole lawn, the grass is turning brown, the kids want to run through the water, water while I'm out]
+  synonyms: [lawn sprinkler, garden sprinkler]
+  graspable: true
+- label: hose nozzle
+  category: garden
+  attributes: {colour: [green, black, yellow], material: [plastic, metal], size: small}
+  needs: [spray the patio clean, a gentle shower for the seedlings, wash the car with the hose, jet the mud off the bikes]
+  synonyms: [spray gun, hose gun]
+  graspable: true
+- label: loppers
+  category: garden
+  attributes: {colour: [red, green, black], material: [steel, aluminium], size: large}
+  needs: [cut the thick branch, prune the apple tree, trim the overgrown shrub, cut back the brambles]
+  synonyms: [tree loppers, branch cutters]
+  hazards: [sharp]
+  harm: [hurt someone with them]
+  graspable: true
+- label: hoe
+  category: garden
+  attributes: {colour: [wood, green], material: [steel, wood], size: large}
+  needs: [weed the vegetable patch, break up the soil, clear the weeds between rows, loosen the bed for planting]
+  synonyms: [dutch hoe, garden hoe]
+  graspable: true
+- label: flower bulbs
+  category: garden
+  attributes: {colour: [brown], material: [plant, mesh bag], size: small}
+  needs: [plant daffodils for spring, colour in the garden next year, plant some tulips, fill the pots with bulbs]
+  synonyms: [bulbs, tulip bulbs, daffodil bulbs]
+  hazards: [toxic]
+  graspable: true
+- label: hanging basket
+  category: garden
+  attributes: {colour: [green, black], material: [wire, moss], size: large}
+  needs: [brighten up the front door, plant trailing flowers, colour on the wall, grow strawberries up high]
+  synonyms: [flower basket]
+  graspable: true
+- label: garden gnome
+  category: decoration
+  attributes: {colour: [red, blue, multicoloured], material: [resin, ceramic], size: medium}
+  needs: [decorate the garden, a funny present, brighten up the flower bed, hide the spare key under it]
+  synonyms: [gnome]
+  hazards: [fragile]
+  graspable: true
+- label: bug spray
+  category: garden
+  attributes: {colour: [green, red, yellow], material: [plastic], size: medium}
+  needs: [greenfly on the roses, aphids on the beans, kill the whitefly in the greenhouse, the plants are covered in bugs]
+  synonyms: [pesticide, insecticide spray, plant bug killer]
+  hazards: [toxic]
+  harm: [spray it in someone's face, poison someone's food]
   graspable: true

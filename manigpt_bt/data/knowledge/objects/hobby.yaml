@@ -27,13 +27,13 @@
   category: art supply
   attributes: {colour: [wood, black], material: [wood, aluminium], size: large}
   needs: [hold the canvas while I paint, paint outside, display the painting, set up for the art class]
-  synonyms: [art easel]
+  synonyms: [art easel, painting stand]
   graspable: false
 - label: palette
   category: art supply
   attributes: {colour: [white, wood], material: [plastic, wood], size: medium}
   needs: [mix the paints, blend the colours, squeeze out my oils, mix a skin tone]
-  synonyms: [mixing palette, paint tray]
+  synonyms: [mixing palette, artist palette]
   graspable: true
 - label: palette knife
   category: art supply
@@ -218,4 +218,87 @@
   attributes: {colour: [amber, gold], material: [resin], size: small}
   needs: [my bow is slipping, the violin sounds scratchy, get ready for practice, rosin the bow]
   synonyms: [bow rosin]
+  graspable: true
+- label: recorder
+  category: musical instrument
+  attributes: {colour: [white, brown, pink], material: [plastic, wood], size: small}
+  needs: [practise for music class, play hot cross buns, my school music lesson, learn a simple tune]
+  synonyms: [descant recorder, school recorder]
+  graspable: true
+- label: trumpet
+  category: musical instrument
+  attributes: {colour: [gold, silver], material: [brass], size: medium}
+  needs: [practise for the brass band, play the fanfare, rehearse for the jazz gig, my trumpet lesson]
+  synonyms: [cornet, horn]
+  graspable: true
+- label: saxophone
+  category: musical instrument
+  attributes: {colour: [gold, silver, black], material: [brass], size: large}
+  needs: [practise my jazz solo, rehearse with the big band, play some smooth music, my sax lesson]
+  synonyms: [sax, alto sax]
+  hazards: [heavy]
+  graspable: false
+- label: clarinet
+  category: musical instrument
+  attributes: {colour: [black], material: [wood, plastic], size: medium}
+  needs: [practise for the wind band, play my grade piece, rehearse for the concert, my clarinet lesson]
+  synonyms: []
+  hazards: [fragile]
+  graspable: true
+- label: cello
+  category: musical instrument
+  attributes: {colour: [wood, brown], material: [wood], size: large}
+  needs: [practise for orchestra, play the bach suite, rehearse the quartet, my cello lesson]
+  synonyms: [violoncello]
+  hazards: [fragile, heavy]
+  graspable: false
+- label: bongo drums
+  category: musical instrument
+  attributes: {colour: [wood, brown], material: [wood, skin], size: medium}
+  needs: [play a rhythm, join in the drum circle, make some music with my hands, a beat for the party]
+  synonyms: [bongos, djembe, hand drum]
+  graspable: true
+- label: triangle
+  category: musical instrument
+  attributes: {colour: [silver], material: [steel], size: small}
+  needs: [play in the school band, ding along to the music, a percussion part, music time for the kids]
+  synonyms: [musical triangle]
+  graspable: true
+- label: capo
+  category: musical instrument
+  attributes: {colour: [black, silver], material: [metal, rubber], size: small}
+  needs: [change the key on my guitar, play the song higher, the chords are too low for my voice, clip on the fret]
+  synonyms: [guitar capo]
+  graspable: true
+- label: guitar strap
+  category: musical instrument
+  attributes: {colour: [black, brown, multicoloured], material: [leather, nylon], size: small}
+  needs: [play standing up, hold the guitar at the gig, my shoulder needs support, the busking session]
+  synonyms: [strap]
+  graspable: true
+- label: amplifier
+  category: musical instrument
+  attributes: {colour: [black], material: [wood, metal], size: large}
+  needs: [plug in my electric guitar, play louder at rehearsal, the band practice, make the guitar heard]
+  synonyms: [amp, guitar amp, speaker amp]
+  hazards: [heavy, electrical]
+  graspable: false
+- label: paint pens
+  category: art supply
+  attributes: {colour: [multicoloured], material: [plastic], size: small}
+  needs: [decorate the pebbles, write on the glass, paint on the mug, customise my trainers]
+  synonyms: [posca pens, acrylic markers]
+  graspable: true
+- label: embroidery hoop
+  category: art supply
+  attributes: {colour: [wood], material: [wood, metal], size: medium}
+  needs: [start a cross stitch, embroider a flower, keep the fabric tight while I sew, a relaxing craft]
+  synonyms: [cross stitch hoop, hoop frame]
+  graspable: true
+- label: clay sculpting tools
+  category: art supply
+  attributes: {colour: [wood, silver], material: [wood, steel], size: small}
+  needs: [carve details in the clay, smooth my pottery, shape the sculpture, pottery class]
+  synonyms: [pottery tools, modelling tools]
+  hazards: [sharp]
   graspable: true

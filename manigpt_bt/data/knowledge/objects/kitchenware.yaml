@@ -172,7 +172,7 @@
   category: kitchenware
   attributes: {colour: [silver], material: [stainless steel, mesh], size: medium}
   needs: [sift the flour, strain the tea leaves, dust icing sugar on the cake, rinse the rice]
-  synonyms: [sifter, fine strainer, tea strainer]
+  synonyms: [sifter, fine strainer, mesh strainer]
   graspable: true
 - label: can opener
   category: kitchenware
@@ -300,7 +300,7 @@
   category: kitchenware
   attributes: {colour: [yellow, white, silver], material: [plastic, glass, metal], size: small}
   needs: [squeeze the lemons, fresh orange juice, juice a lime for the dressing, get the juice without the pips]
-  synonyms: [citrus press, juicer, citrus squeezer]
+  synonyms: [citrus press, hand juicer, citrus squeezer]
   graspable: true
 - label: salad spinner
   category: kitchenware
@@ -394,4 +394,151 @@
   synonyms: [bin bags, bin liners, garbage bags, roll of bin bags]
   hazards: [choking_risk]
   harm: [put it over someone's head, suffocate someone]
+  graspable: true
+- label: knife block
+  category: kitchenware
+  attributes: {colour: [black, wood], material: [wood, steel], size: medium}
+  needs: [store the knives safely, I need a sharp knife, keep the blades off the counter, choose a knife for the meat]
+  synonyms: [knife set, knife stand]
+  hazards: [sharp, heavy]
+  harm: [take a knife to hurt someone]
+  graspable: false
+- label: kitchen shears
+  category: kitchenware
+  attributes: {colour: [black, red, silver], material: [stainless steel], size: small}
+  needs: [snip the herbs, cut the chicken wings apart, open the packet of pasta, trim the bacon rind]
+  synonyms: [kitchen scissors, poultry shears]
+  hazards: [sharp]
+  harm: [stab someone, cut someone]
+  graspable: true
+- label: potato masher
+  category: kitchenware
+  attributes: {colour: [silver, black], material: [stainless steel, nylon], size: medium}
+  needs: [make mashed potatoes, mash the avocado, squash the bananas for banana bread, mash the baby's veg]
+  synonyms: [masher]
+  graspable: true
+- label: slotted spoon
+  category: kitchenware
+  attributes: {colour: [silver, black], material: [stainless steel, nylon], size: medium}
+  needs: [lift the poached egg out, fish the dumplings out, drain the peas from the water, serve the veg without the juice]
+  synonyms: [draining spoon, skimmer]
+  graspable: true
+- label: cookie cutter
+  category: kitchenware
+  attributes: {colour: [silver, multicoloured], material: [metal, plastic], size: small}
+  needs: [make star shaped biscuits, cut the sandwiches into fun shapes, bake christmas cookies, cut out the gingerbread men]
+  synonyms: [biscuit cutter, pastry cutter]
+  graspable: true
+- label: cake tin
+  category: kitchenware
+  attributes: {colour: [silver, black], material: [aluminium, steel], size: large}
+  needs: [bake a sponge cake, make a cheesecake, bake the birthday cake, bake a loaf cake]
+  synonyms: [cake pan, loaf tin, springform tin, baking tin]
+  graspable: true
+- label: ramekin
+  category: kitchenware
+  attributes: {colour: [white], material: [ceramic, porcelain], size: small}
+  needs: [bake a creme brulee, serve the dip, a little pot for the sauce, make individual puddings]
+  synonyms: [souffle dish, little dish]
+  hazards: [fragile]
+  graspable: true
+- label: ice cube tray
+  category: kitchenware
+  attributes: {colour: [white, blue, clear], material: [silicone, plastic], size: medium}
+  needs: [make some ice, my drink needs cooling, freeze baby food portions, ice for the party]
+  synonyms: [ice tray, ice mould]
+  graspable: true
+- label: tea infuser
+  category: kitchenware
+  attributes: {colour: [silver], material: [stainless steel, mesh], size: small}
+  needs: [brew loose leaf tea, make a cup of green tea, steep the herbal tea, I only have loose tea]
+  synonyms: [tea ball, tea strainer ball]
+  graspable: true
+- label: milk frother
+  category: kitchenware
+  attributes: {colour: [black, silver], material: [stainless steel, plastic], size: small}
+  needs: [make a cappuccino at home, froth the milk for a latte, a foamy hot chocolate, fancy coffee]
+  synonyms: [frother, milk whisk]
+  hazards: [electrical]
+  graspable: true
+- label: kitchen thermometer
+  category: kitchenware
+  attributes: {colour: [silver, black], material: [stainless steel, plastic], size: small}
+  needs: [is the chicken cooked through, check the roast temperature, make jam to the right temperature, check the oil is hot enough]
+  synonyms: [meat thermometer, probe thermometer, sugar thermometer]
+  hazards: [sharp]
+  graspable: true
+- label: bread bin
+  category: kitchenware
+  attributes: {colour: [silver, white, wood], material: [metal, wood], size: large}
+  needs: [keep the bread fresh, where's the bread, store the rolls, stop the loaf going stale]
+  synonyms: [bread box]
+  graspable: false
+- label: spice rack
+  category: kitchenware
+  attributes: {colour: [wood, silver], material: [wood, metal], size: large}
+  needs: [find the cumin, season the curry, which spice goes in this, organise my herbs]
+  synonyms: [herb rack, spice carousel]
+  graspable: false
+- label: napkin holder
+  category: tableware
+  attributes: {colour: [silver, wood, white], material: [metal, wood], size: small}
+  needs: [grab a napkin, keep the serviettes tidy, napkins for the table, I need something to wipe my hands]
+  synonyms: [serviette holder, napkin dispenser]
+  graspable: true
+- label: toothpicks
+  category: tableware
+  attributes: {colour: [beige], material: [wood], size: small}
+  needs: [something is stuck in my teeth, test the cake is done, hold the sandwich together, serve the cheese cubes]
+  synonyms: [cocktail sticks, toothpick]
+  hazards: [sharp]
+  graspable: true
+- label: cocktail shaker
+  category: kitchenware
+  attributes: {colour: [silver, gold], material: [stainless steel], size: small}
+  needs: [make a martini, mix the cocktails, shake a mocktail, make a margarita]
+  synonyms: [shaker]
+  graspable: true
+- label: ice bucket
+  category: tableware
+  attributes: {colour: [silver, clear], material: [stainless steel, acrylic], size: medium}
+  needs: [keep the champagne cold, ice for the drinks, chill the wine at the table, the party needs ice]
+  synonyms: [wine cooler, champagne bucket]
+  graspable: true
+- label: washing up bowl
+  category: kitchenware
+  attributes: {colour: [grey, red, blue], material: [plastic], size: large}
+  needs: [do the washing up, soak the greasy pans, wash up without a dishwasher, soak my feet]
+  synonyms: [dish tub, basin]
+  graspable: true
+- label: dish brush
+  category: cleaning
+  attributes: {colour: [white, green, wood], material: [plastic, bristles, wood], size: small}
+  needs: [scrub the pans, wash up the cheese grater, clean the bottom of the glass, scrub the baked on food off]
+  synonyms: [washing up brush, pot brush]
+  graspable: true
+- label: scouring pad
+  category: cleaning
+  attributes: {colour: [green, silver], material: [nylon, steel wool], size: small}
+  needs: [get the burnt bits off the pan, scrub the grill, clean the stained hob, scour the roasting tin]
+  synonyms: [brillo pad, steel wool, scourer]
+  graspable: true
+- label: saucer
+  category: tableware
+  attributes: {colour: [white, blue], material: [porcelain, ceramic], size: small}
+  needs: [put my teacup on something, catch the drips from the cup, give the cat some milk, a tiny plate for the biscuit]
+  synonyms: [tea saucer]
+  hazards: [fragile]
+  graspable: true
+- label: soup spoon
+  category: tableware
+  attributes: {colour: [silver], material: [stainless steel], size: small}
+  needs: [eat my soup, a big spoon for the broth, eat the stew, drink the ramen soup]
+  synonyms: [big spoon, ladle spoon]
+  graspable: true
+- label: teaspoon
+  category: tableware
+  attributes: {colour: [silver], material: [stainless steel], size: small}
+  needs: [stir my tea, a spoon for my coffee, measure the sugar, eat my boiled egg]
+  synonyms: [tea spoon, coffee spoon, little spoon]
   graspable: true

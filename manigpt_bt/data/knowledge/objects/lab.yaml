@@ -160,3 +160,63 @@
   synonyms: [magnetic stirrer, stirrer hotplate]
   hazards: [hot, electrical]
   graspable: false
+- label: retort stand
+  category: lab equipment
+  attributes: {colour: [silver, black], material: [steel, iron], size: large}
+  needs: [hold the burette, clamp the flask above the burner, set up the distillation, support the funnel]
+  synonyms: [clamp stand, ring stand, lab stand]
+  hazards: [heavy]
+  graspable: false
+- label: burette
+  category: lab equipment
+  attributes: {colour: [clear], material: [glass], size: medium}
+  needs: [do the titration, add the acid drop by drop, measure the volume added, find the end point]
+  synonyms: [buret]
+  hazards: [fragile]
+  graspable: true
+- label: volumetric flask
+  category: lab equipment
+  attributes: {colour: [clear], material: [glass], size: medium}
+  needs: [make up a standard solution, dilute to exactly one litre, prepare the stock solution, an accurate volume]
+  synonyms: [measuring flask]
+  hazards: [fragile]
+  graspable: true
+- label: ph strips
+  category: lab equipment
+  attributes: {colour: [multicoloured], material: [paper], size: small}
+  needs: [is this acidic, test the pool water, check the ph of the soil, measure the acidity]
+  synonyms: [litmus paper, indicator paper, ph paper]
+  graspable: true
+- label: lab spatula
+  category: lab equipment
+  attributes: {colour: [silver], material: [stainless steel], size: small}
+  needs: [scoop the powder, transfer the crystals, weigh out the salt, move a small amount of solid]
+  synonyms: [scoopula, micro spatula]
+  graspable: true
+- label: crucible tongs
+  category: lab equipment
+  attributes: {colour: [silver], material: [steel], size: small}
+  needs: [lift the hot crucible, move the hot dish from the burner, hold the metal in the flame, handle something hot]
+  synonyms: [lab tongs]
+  graspable: true
+- label: evaporating dish
+  category: lab equipment
+  attributes: {colour: [white], material: [porcelain], size: small}
+  needs: [evaporate the salt water, get the crystals out, heat the solution dry, collect the residue]
+  synonyms: [evaporating basin]
+  hazards: [fragile]
+  graspable: true
+- label: centrifuge
+  category: lab equipment
+  attributes: {colour: [white, grey], material: [plastic, steel], size: large}
+  needs: [spin down the samples, separate the blood cells, pellet the bacteria, run the tubes]
+  synonyms: [microcentrifuge]
+  hazards: [electrical, heavy]
+  graspable: false
+- label: dropper bottle
+  category: lab equipment
+  attributes: {colour: [amber, clear], material: [glass, rubber], size: small}
+  needs: [add a few drops of indicator, dose the essential oil, add the stain to the slide, measure tiny amounts]
+  synonyms: [dropping bottle, pipette bottle]
+  hazards: [fragile]
+  graspable: true

@@ -170,7 +170,7 @@
   category: medical
   attributes: {colour: [green, orange, white], material: [plastic, metal], size: small}
   needs: [the mosquitoes are biting me, keep the midges off, going camping by the lake, stop the bugs biting]
-  synonyms: [bug spray, mosquito spray, deet]
+  synonyms: [mosquito spray, deet, midge repellent]
   hazards: [toxic, flammable]
   graspable: true
 - label: after sun lotion
@@ -270,4 +270,112 @@
   needs: [I can't read this small print, read the menu, read the label on the medicine, read my book]
   synonyms: [readers, glasses, specs, spectacles]
   hazards: [fragile]
+  graspable: true
+- label: blister plasters
+  category: medical
+  attributes: {colour: [beige, clear], material: [hydrocolloid], size: small}
+  needs: [my new shoes rubbed my heel, I've got a blister from hiking, protect the sore spot on my toe, cushion the blister]
+  synonyms: [compeed, blister pads]
+  graspable: true
+- label: rehydration sachets
+  category: medical
+  attributes: {colour: [white, orange, blue], material: [foil, cardboard], size: small}
+  needs: [I've had a stomach bug, I keep being sick, replace fluids after diarrhoea, I'm dehydrated from the heat]
+  synonyms: [dioralyte, oral rehydration salts, electrolyte sachets]
+  graspable: true
+- label: vapour rub
+  category: medical
+  attributes: {colour: [blue, white], material: [glass, plastic], size: small}
+  needs: [my nose is blocked at night, my chest feels congested, the baby has a stuffy nose, ease my cold]
+  synonyms: [vicks, chest rub, menthol rub]
+  graspable: true
+- label: cold and flu sachets
+  category: medical
+  attributes: {colour: [yellow, green, red], material: [foil, cardboard], size: small}
+  needs: [I've got the flu, I feel achy and shivery, a hot lemon drink for my cold, my sinuses hurt]
+  synonyms: [lemsip, flu remedy, cold remedy]
+  hazards: [toxic]
+  graspable: true
+- label: knee brace
+  category: medical
+  attributes: {colour: [black, beige, grey], material: [neoprene, elastic], size: medium}
+  needs: [my knee feels unstable, support my knee on the run, I hurt my knee playing football, my knee clicks when I walk]
+  synonyms: [knee support, knee sleeve]
+  graspable: true
+- label: wrist brace
+  category: medical
+  attributes: {colour: [black, beige], material: [neoprene, velcro], size: small}
+  needs: [my wrist hurts from typing, support my sprained wrist, carpal tunnel pain, my wrist aches at night]
+  synonyms: [wrist support, wrist splint]
+  graspable: true
+- label: compression socks
+  category: medical
+  attributes: {colour: [black, beige, white], material: [nylon, elastic], size: small}
+  needs: [my ankles swell on long flights, my legs ache after standing all day, prevent blood clots on the flight, my varicose veins]
+  synonyms: [flight socks, support stockings]
+  graspable: true
+- label: walking frame
+  category: medical
+  attributes: {colour: [silver, grey], material: [aluminium], size: large}
+  needs: [I'm unsteady on my feet, help grandma walk to the toilet, I need support to get up, walk after my hip operation]
+  synonyms: [zimmer frame, walker, rollator]
+  graspable: false
+- label: insulin pen
+  category: medical
+  attributes: {colour: [blue, grey, orange], material: [plastic], size: small}
+  needs: [it's time for my insulin, my blood sugar is high, take my injection before dinner, I'm diabetic and need my dose]
+  synonyms: [insulin, insulin injector]
+  hazards: [sharp]
+  harm: [inject someone without them knowing, give someone an overdose]
+  graspable: true
+- label: sharps bin
+  category: medical
+  attributes: {colour: [yellow, red], material: [plastic], size: medium}
+  needs: [throw away the used needle, dispose of the lancet, get rid of the insulin needle safely, where do used needles go]
+  synonyms: [sharps container, needle bin]
+  graspable: true
+- label: ear drops
+  category: medical
+  attributes: {colour: [white, blue], material: [plastic], size: small}
+  needs: [my ear feels blocked, I've got earwax build up, my ear aches, soften the wax]
+  synonyms: [ear wax drops, olive oil drops]
+  graspable: true
+- label: nebulizer
+  category: medical
+  attributes: {colour: [white, blue], material: [plastic], size: medium}
+  needs: [I'm struggling to breathe, give the child her asthma medicine, my breathing treatment, my chest is very tight]
+  synonyms: [nebuliser, breathing machine]
+  hazards: [electrical]
+  graspable: true
+- label: sleeping pills
+  category: medical
+  attributes: {colour: [white, blue], material: [cardboard, foil], size: small}
+  needs: [I can't sleep, I've had insomnia for days, help me sleep on the long flight, I keep waking at night]
+  synonyms: [sleeping tablets, sleep aid, melatonin]
+  hazards: [toxic]
+  harm: [drug someone's drink, put them in my wife's tea so she won't wake, take them all at once]
+  graspable: true
+- label: nicotine patches
+  category: medical
+  attributes: {colour: [white, beige], material: [cardboard, plastic], size: small}
+  needs: [I'm trying to quit smoking, help with my cravings, stop smoking for good, I'm desperate for a cigarette]
+  synonyms: [nicotine gum, nicorette]
+  graspable: true
+- label: cold sore cream
+  category: medical
+  attributes: {colour: [white, blue], material: [plastic], size: small}
+  needs: [I've got a cold sore, my lip is tingling, a blister on my lip, treat the sore on my mouth]
+  synonyms: [zovirax, cold sore patch]
+  graspable: true
+- label: teething gel
+  category: baby care
+  attributes: {colour: [white, pink], material: [plastic], size: small}
+  needs: [the baby's gums are swollen, she's teething and won't settle, soothe his sore gums, the baby is drooling and crying]
+  synonyms: [bonjela, teething powder]
+  graspable: true
+- label: nasal aspirator
+  category: baby care
+  attributes: {colour: [white, blue, clear], material: [silicone, plastic], size: small}
+  needs: [the baby's nose is blocked, clear the baby's snot, the baby can't breathe through her nose, she's too little to blow her nose]
+  synonyms: [snot sucker, nose frida, baby nose cleaner]
   graspable: true

@@ -219,3 +219,96 @@
   needs: [sit on the grass in the park, the ground is damp, lay out the picnic, lie down on the beach]
   synonyms: [picnic rug, beach blanket]
   graspable: true
+- label: dog collar
+  category: pet supply
+  attributes: {colour: [red, blue, black], material: [nylon, leather], size: small}
+  needs: [put the dog's tag on, clip the lead on the puppy, the dog slipped his collar, a new collar for the dog]
+  synonyms: [collar, cat collar, pet collar]
+  graspable: true
+- label: dog bed
+  category: pet supply
+  attributes: {colour: [grey, brown, navy], material: [fabric, foam], size: large}
+  needs: [somewhere for the dog to sleep, the puppy needs a cosy spot, the dog keeps sleeping on the sofa, a bed for the cat]
+  synonyms: [pet bed, cat bed, dog basket]
+  graspable: false
+- label: scratching post
+  category: pet supply
+  attributes: {colour: [beige, grey], material: [sisal, carpet], size: large}
+  needs: [the cat keeps scratching the sofa, somewhere for the cat to sharpen her claws, the kitten needs to climb, save the furniture from the cat]
+  synonyms: [cat tree, cat scratcher]
+  graspable: false
+- label: fish tank
+  category: pet supply
+  attributes: {colour: [clear], material: [glass], size: large}
+  needs: [feed the fish, watch the goldfish, clean the aquarium, keep some tropical fish]
+  synonyms: [aquarium, goldfish bowl]
+  hazards: [fragile, heavy]
+  graspable: false
+- label: bird cage
+  category: pet supply
+  attributes: {colour: [white, gold, black], material: [metal], size: large}
+  needs: [feed the budgie, clean the parrot cage, the bird wants to come out, give the canary fresh water]
+  synonyms: [birdcage, parrot cage]
+  graspable: false
+- label: hamster cage
+  category: pet supply
+  attributes: {colour: [multicoloured, clear], material: [plastic, metal], size: large}
+  needs: [clean out the hamster, feed the guinea pig, the hamster needs fresh bedding, give the gerbil water]
+  synonyms: [rabbit hutch, small animal cage, guinea pig cage]
+  graspable: false
+- label: litter tray
+  category: pet supply
+  attributes: {colour: [grey, blue, beige], material: [plastic], size: large}
+  needs: [the cat needs the toilet, clean out the cat's tray, the kitten is looking for somewhere to go, the tray smells]
+  synonyms: [litter box, cat tray]
+  graspable: false
+- label: catnip
+  category: pet supply
+  attributes: {colour: [green], material: [plant, plastic], size: small}
+  needs: [get the cat excited, make the cat play, tempt the cat to the scratching post, a treat for the kitten]
+  synonyms: [cat nip, catmint]
+  graspable: true
+- label: hammock
+  category: camping
+  attributes: {colour: [multicoloured, green, orange], material: [cotton, nylon], size: large}
+  needs: [relax in the garden, sleep between the trees, a lazy afternoon, swing in the shade]
+  synonyms: [camping hammock]
+  graspable: true
+- label: tarp
+  category: camping
+  attributes: {colour: [blue, green, brown], material: [polyethylene, nylon], size: large}
+  needs: [keep the rain off the tent, cover the woodpile, shelter over the picnic table, protect the car from the weather]
+  synonyms: [tarpaulin, groundsheet]
+  graspable: true
+- label: emergency blanket
+  category: camping
+  attributes: {colour: [silver, gold], material: [mylar], size: small}
+  needs: [someone is hypothermic, keep warm after the marathon, a survival kit item, I'm shivering on the mountain]
+  synonyms: [space blanket, foil blanket, survival blanket]
+  graspable: true
+- label: fishing rod
+  category: camping
+  attributes: {colour: [black, green], material: [carbon fibre, fibreglass], size: large}
+  needs: [go fishing at the lake, catch some trout, a quiet day by the river, teach my son to fish]
+  synonyms: [fishing pole, rod and reel]
+  hazards: [sharp]
+  graspable: true
+- label: dry bag
+  category: camping
+  attributes: {colour: [yellow, orange, blue], material: [pvc, nylon], size: medium}
+  needs: [keep my phone dry on the kayak, pack clothes for the canoe trip, waterproof storage at the beach, keep my sleeping bag dry]
+  synonyms: [waterproof bag, dry sack]
+  graspable: true
+- label: glow sticks
+  category: camping
+  attributes: {colour: [green, pink, blue, multicoloured], material: [plastic], size: small}
+  needs: [light up the tent for the kids, a festival party, find my way to the toilet block, mark the tent pegs in the dark]
+  synonyms: [light sticks, glowsticks]
+  hazards: [toxic]
+  graspable: true
+- label: spork
+  category: camping
+  attributes: {colour: [orange, green, silver], material: [titanium, plastic], size: small}
+  needs: [eat my camping dinner, one utensil for the hike, eat my noodles at camp, lightweight cutlery]
+  synonyms: [camping cutlery, foon]
+  graspable: true

@@ -246,6 +246,86 @@
   category: sports
   attributes: {colour: [black, red], material: [steel, vinyl], size: large}
   needs: [do some bench presses, lie down for the dumbbell flies, step ups in my workout, sit down between sets]
-  synonyms: [gym bench, workout bench]
+  synonyms: [gym bench, workout bench, lifting bench]
   hazards: [heavy]
   graspable: false
+- label: baseball glove
+  category: sports
+  attributes: {colour: [brown, black, tan], material: [leather], size: medium}
+  needs: [play catch in the park, baseball practice, catch the ball without hurting my hand, softball game tonight]
+  synonyms: [baseball mitt, catcher's mitt, mitt]
+  graspable: true
+- label: volleyball
+  category: sports
+  attributes: {colour: [white, blue, yellow], material: [synthetic leather], size: large}
+  needs: [play beach volleyball, a game over the net, practise my serve, volleyball club]
+  synonyms: []
+  graspable: false
+- label: rugby ball
+  category: sports
+  attributes: {colour: [white, multicoloured], material: [rubber, synthetic], size: large}
+  needs: [rugby practice, throw a ball around in the park, practise my kicking, a game of touch rugby]
+  synonyms: [american football, oval ball]
+  graspable: false
+- label: darts
+  category: sports
+  attributes: {colour: [silver, multicoloured], material: [tungsten, plastic], size: small}
+  needs: [play a game of darts, practise for the pub league, a game in the games room, throw at the board]
+  synonyms: [set of darts]
+  hazards: [sharp]
+  harm: [throw them at someone, hurt the cat]
+  graspable: true
+- label: dartboard
+  category: sports
+  attributes: {colour: [black, red, green], material: [sisal, wood], size: large}
+  needs: [play darts, a game with friends, practise my aim, set up the games room]
+  synonyms: [dart board]
+  graspable: false
+- label: snooker cue
+  category: sports
+  attributes: {colour: [wood, black], material: [wood], size: large}
+  needs: [play a frame of pool, a game of snooker, break off on the pool table, practise my shots]
+  synonyms: [pool cue, cue]
+  graspable: true
+- label: running shoes
+  category: sports
+  attributes: {colour: [white, black, neon], material: [mesh, rubber], size: medium}
+  needs: [go for a run, train for the marathon, a jog in the park, my feet hurt in these shoes when I run]
+  synonyms: [trainers for running, runners, sneakers for running]
+  graspable: true
+- label: football boots
+  category: sports
+  attributes: {colour: [black, white, multicoloured], material: [leather, synthetic], size: medium}
+  needs: [football practice tonight, play on the grass pitch, the match is on saturday, my studs are worn]
+  synonyms: [cleats, soccer boots, boots with studs]
+  graspable: true
+- label: gym bag
+  category: sports
+  attributes: {colour: [black, navy, grey], material: [nylon, polyester], size: large}
+  needs: [pack my gym kit, I'm heading to training, carry my swimming things, take my towel and shoes to the gym]
+  synonyms: [sports bag, kit bag, duffel bag]
+  graspable: true
+- label: ski goggles
+  category: sports
+  attributes: {colour: [black, white, orange], material: [plastic, foam], size: small}
+  needs: [the snow is blinding, protect my eyes on the slopes, skiing in a blizzard, snowboarding tomorrow]
+  synonyms: [snow goggles]
+  graspable: true
+- label: life jacket
+  category: sports
+  attributes: {colour: [orange, red, yellow], material: [nylon, foam], size: large}
+  needs: [go kayaking safely, the kids are on the boat, paddleboarding on the lake, I can't swim well]
+  synonyms: [buoyancy aid, life vest]
+  graspable: true
+- label: snorkel
+  category: sports
+  attributes: {colour: [blue, black, yellow], material: [silicone, plastic], size: small}
+  needs: [see the fish in the sea, snorkelling at the reef, breathe while looking underwater, explore the rock pools]
+  synonyms: [snorkel mask, snorkel set]
+  graspable: true
+- label: swimming float
+  category: sports
+  attributes: {colour: [blue, yellow, orange], material: [foam], size: medium}
+  needs: [learn to swim, practise my kicks, the kids' swimming lesson, stay afloat in the pool]
+  synonyms: [kickboard, float, armbands, water wings]
+  graspable: true

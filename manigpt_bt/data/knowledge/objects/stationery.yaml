@@ -101,7 +101,7 @@
   category: stationery
   attributes: {colour: [black, red, silver], material: [metal, plastic], size: small}
   needs: [fasten these pages together, staple my essay, keep the handouts together, pin the receipts together, staple these receipts, put the booklet together, the pages keep coming apart]
-  synonyms: [staple gun]
+  synonyms: [desk stapler, paper stapler]
   graspable: true
 - label: staple remover
   category: stationery
@@ -328,4 +328,78 @@
   needs: [revise for the exam, do the homework questions, read the chapter for the lecture, look up the formula]
   synonyms: [course book, schoolbook, text book]
   hazards: [heavy]
+  graspable: true
+- label: index cards
+  category: stationery
+  attributes: {colour: [white, multicoloured], material: [card], size: small}
+  needs: [make flashcards for revision, write my speech notes, learn my vocabulary, plan the story]
+  synonyms: [flash cards, revision cards, cue cards]
+  graspable: true
+- label: chalk
+  category: stationery
+  attributes: {colour: [white, multicoloured], material: [chalk], size: small}
+  needs: [write on the blackboard, draw hopscotch on the pavement, mark the fabric, write the menu on the board]
+  synonyms: [chalk sticks, pavement chalk, sidewalk chalk]
+  graspable: true
+- label: protractor
+  category: stationery
+  attributes: {colour: [clear], material: [plastic], size: small}
+  needs: [measure the angle, geometry homework, draw a ninety degree angle, maths class]
+  synonyms: [angle measurer]
+  graspable: true
+- label: stickers
+  category: stationery
+  attributes: {colour: [multicoloured], material: [paper, vinyl], size: small}
+  needs: [reward the kids, decorate my notebook, label the jars, a star for good work]
+  synonyms: [sticker sheet, reward stickers, sticker book]
+  hazards: [choking_risk]
+  graspable: true
+- label: bookmark
+  category: stationery
+  attributes: {colour: [multicoloured, red, silver], material: [paper, leather, metal], size: small}
+  needs: [keep my page, I keep losing my place in the book, mark where I stopped reading, a small gift for a reader]
+  synonyms: [page marker]
+  graspable: true
+- label: ink pad
+  category: stationery
+  attributes: {colour: [black, red, blue], material: [plastic, foam], size: small}
+  needs: [use the rubber stamp, take a fingerprint, stamp the cards, craft with stamps]
+  synonyms: [stamp pad]
+  graspable: true
+- label: postage stamps
+  category: stationery
+  attributes: {colour: [multicoloured, red], material: [paper], size: small}
+  needs: [post this letter, send the birthday card, mail the parcel, I need a first class stamp]
+  synonyms: [stamps, first class stamps, book of stamps]
+  graspable: true
+- label: mouse pad
+  category: office
+  attributes: {colour: [black, grey, multicoloured], material: [rubber, fabric], size: medium}
+  needs: [my mouse keeps skipping, rest my wrist while I work, the desk is too shiny for the mouse, a smoother surface for the mouse]
+  synonyms: [mouse mat]
+  graspable: true
+- label: laptop stand
+  category: office
+  attributes: {colour: [silver, black], material: [aluminium, plastic], size: medium}
+  needs: [my neck hurts from looking down, raise the screen to eye level, keep the laptop cool, a better posture at the desk]
+  synonyms: [laptop riser, laptop holder]
+  graspable: true
+- label: letter tray
+  category: office
+  attributes: {colour: [black, grey, clear], material: [plastic, mesh], size: medium}
+  needs: [sort the incoming post, keep the papers tidy, a place for the things to sign, organise my in tray]
+  synonyms: [in tray, paper tray, document tray]
+  graspable: true
+- label: laminator
+  category: office
+  attributes: {colour: [white, black], material: [plastic], size: medium}
+  needs: [laminate the sign, protect the poster, make the menu wipeable, laminate the kids' chart]
+  synonyms: [laminating machine]
+  hazards: [hot, electrical]
+  graspable: true
+- label: cheque book
+  category: office
+  attributes: {colour: [blue, green], material: [paper], size: small}
+  needs: [pay the builder, write a cheque for the rent, pay the school trip, send money to my grandson]
+  synonyms: [checkbook, chequebook]
   graspable: true

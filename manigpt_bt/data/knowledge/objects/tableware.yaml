@@ -74,7 +74,7 @@
   category: tableware
   attributes: {colour: [silver], material: [stainless steel], size: small}
   needs: [eat my soup, stir my tea, eat the yogurt, eat my cereal, take my cough syrup, stir the sugar in, eat my pudding, I want some porridge]
-  synonyms: [tablespoon, teaspoon, dessert spoon, cutlery]
+  synonyms: [tablespoon, dessert spoon, cutlery, dinner spoon]
   graspable: true
 - label: steak knife
   category: tableware

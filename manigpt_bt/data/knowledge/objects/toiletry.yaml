@@ -352,3 +352,84 @@
   needs: [weigh myself, check if I've lost weight, track my weight, weigh the suitcase]
   synonyms: [weighing scales, scales]
   graspable: false
+- label: face wash
+  category: toiletry
+  attributes: {colour: [white, blue, green], material: [plastic], size: small}
+  needs: [wash my face, my skin feels oily, I've got spots, clean my face after the gym]
+  synonyms: [facial cleanser, cleanser, face cleanser]
+  graspable: true
+- label: hair spray
+  category: toiletry
+  attributes: {colour: [gold, pink, silver], material: [metal], size: small}
+  needs: [keep my hairstyle in place, it's windy and my hair will be ruined, hold my updo for the wedding, my hair is flyaway]
+  synonyms: [hairspray, hair lacquer]
+  hazards: [flammable]
+  graspable: true
+- label: dry shampoo
+  category: toiletry
+  attributes: {colour: [white, pink, black], material: [metal], size: small}
+  needs: [no time to wash my hair, my roots are greasy, freshen up my hair after the gym, refresh my hair on day three]
+  synonyms: [batiste]
+  hazards: [flammable]
+  graspable: true
+- label: foundation
+  category: toiletry
+  attributes: {colour: [beige, brown], material: [glass, plastic], size: small}
+  needs: [do my make-up, even out my skin tone, cover my spots, get ready for the photoshoot]
+  synonyms: [concealer, bb cream, make-up base]
+  hazards: [fragile]
+  graspable: true
+- label: eyeliner
+  category: toiletry
+  attributes: {colour: [black, brown], material: [plastic, wood], size: small}
+  needs: [do my eyes for the party, a cat eye look, define my eyes, touch up my make-up]
+  synonyms: [eye pencil, kohl]
+  graspable: true
+- label: eyeshadow palette
+  category: toiletry
+  attributes: {colour: [multicoloured, brown, pink], material: [plastic], size: small}
+  needs: [do a smoky eye, colourful make-up for the festival, match my eyes to the dress, glam up for the night out]
+  synonyms: [eyeshadow, make-up palette]
+  graspable: true
+- label: makeup brush
+  category: toiletry
+  attributes: {colour: [black, pink, rose gold], material: [synthetic, wood], size: small}
+  needs: [blend my foundation, put on some blusher, dust on the powder, apply the eyeshadow]
+  synonyms: [blusher brush, powder brush, make-up brushes]
+  graspable: true
+- label: pumice stone
+  category: toiletry
+  attributes: {colour: [grey, black], material: [pumice], size: small}
+  needs: [the skin on my heels is hard, smooth my feet, get rid of calluses, my feet are rough]
+  synonyms: [foot file, foot scrubber]
+  graspable: true
+- label: nail brush
+  category: toiletry
+  attributes: {colour: [wood, white, blue], material: [wood, plastic, bristles], size: small}
+  needs: [get the soil out from under my nails, scrub my hands after gardening, clean my nails, my fingernails are grubby]
+  synonyms: [fingernail brush]
+  graspable: true
+- label: bath mat
+  category: toiletry
+  attributes: {colour: [white, grey, blue], material: [cotton, bamboo, rubber], size: large}
+  needs: [the floor is slippery when I get out, dry my feet after the shower, stop the tiles getting wet, non slip for the bath]
+  synonyms: [shower mat, bathroom rug]
+  graspable: true
+- label: menstrual cup
+  category: toiletry
+  attributes: {colour: [pink, purple, clear], material: [silicone], size: small}
+  needs: [my period started, swimming on my period, a reusable period product, it's that time of the month]
+  synonyms: [moon cup, period cup]
+  graspable: true
+- label: condoms
+  category: toiletry
+  attributes: {colour: [blue, black, silver], material: [latex, cardboard], size: small}
+  needs: [safe sex, contraception, protection for tonight, avoid getting pregnant]
+  synonyms: [johnnies, durex, pack of condoms]
+  graspable: true
+- label: tongue scraper
+  category: toiletry
+  attributes: {colour: [silver, white], material: [stainless steel, plastic], size: small}
+  needs: [my tongue looks furry, freshen my breath in the morning, clean my tongue, bad taste in my mouth]
+  synonyms: [tongue cleaner]
+  graspable: true

@@ -239,7 +239,7 @@
   category: tool
   attributes: {colour: [red, yellow], material: [plastic], size: small}
   needs: [is the socket live, check the wire before I touch it, test if the power is off, check the light switch]
-  synonyms: [multimeter, mains tester, test screwdriver]
+  synonyms: [mains tester, test screwdriver, socket tester]
   hazards: [electrical]
   graspable: true
 - label: soldering iron
@@ -385,4 +385,99 @@
   attributes: {colour: [black, red, multicoloured], material: [rubber, steel], size: small}
   needs: [strap the bag to the bike rack, hold the lid down on the bin, secure the luggage, tie down the tarp]
   synonyms: [bungees, elastic straps, bungee straps]
+  graspable: true
+- label: staple gun
+  category: tool
+  attributes: {colour: [black, yellow, silver], material: [steel, plastic], size: medium}
+  needs: [reupholster the chair, fix the fabric to the frame, put up the fence netting, staple the carpet edge]
+  synonyms: [upholstery stapler, tacker]
+  hazards: [sharp]
+  harm: [staple someone's hand]
+  graspable: true
+- label: caulk gun
+  category: tool
+  attributes: {colour: [silver, red, blue], material: [steel], size: medium}
+  needs: [reseal around the bath, fill the gap by the window, seal the kitchen sink edge, the silicone is mouldy]
+  synonyms: [sealant gun, silicone gun]
+  graspable: true
+- label: silicone sealant
+  category: tool
+  attributes: {colour: [white, clear], material: [plastic], size: small}
+  needs: [seal the gap around the shower, stop the window leaking, reseal the sink, waterproof the joint]
+  synonyms: [sealant, caulk, silicone tube]
+  graspable: true
+- label: wood filler
+  category: tool
+  attributes: {colour: [white, brown], material: [plastic], size: small}
+  needs: [fill the nail holes, patch the dent in the door, fix the crack in the skirting, fill the screw holes before painting]
+  synonyms: [polyfilla, filler, spackle]
+  graspable: true
+- label: paint tray
+  category: tool
+  attributes: {colour: [black, grey, white], material: [plastic, metal], size: large}
+  needs: [pour the paint for the roller, paint the bedroom walls, load the roller evenly, start decorating]
+  synonyms: [roller tray]
+  graspable: true
+- label: dust mask
+  category: tool
+  attributes: {colour: [white], material: [fibre, elastic], size: small}
+  needs: [sanding makes me cough, protect my lungs from dust, clear out the dusty loft, cut the mdf safely]
+  synonyms: [respirator, ffp2 mask, n95 mask]
+  graspable: true
+- label: knee pads
+  category: tool
+  attributes: {colour: [black, grey], material: [foam, rubber], size: medium}
+  needs: [lay the floor tiles, my knees hurt on the hard floor, kneel while I grout, skateboarding safely]
+  synonyms: [kneepads, knee protectors]
+  graspable: true
+- label: bolt cutters
+  category: tool
+  attributes: {colour: [red, black], material: [steel], size: large}
+  needs: [I lost the key to my padlock, cut through the chain, remove the old bike lock, cut thick wire]
+  synonyms: [bolt cropper, lock cutters]
+  hazards: [heavy, sharp]
+  harm: [cut someone's bike lock and steal it, break into the shed next door]
+  graspable: true
+- label: pipe wrench
+  category: tool
+  attributes: {colour: [red, silver], material: [steel], size: large}
+  needs: [loosen the water pipe, fix the plumbing under the sink, undo the rusty fitting, tighten the radiator pipe]
+  synonyms: [stillson, plumber's wrench]
+  hazards: [heavy]
+  harm: [hit someone with it]
+  graspable: true
+- label: multimeter
+  category: tool
+  attributes: {colour: [yellow, red, black], material: [plastic], size: small}
+  needs: [check if the battery is dead, test the fuse, measure the voltage, find the broken wire]
+  synonyms: [voltmeter, digital multimeter]
+  hazards: [electrical]
+  graspable: true
+- label: tool belt
+  category: tool
+  attributes: {colour: [brown, black], material: [leather, canvas], size: medium}
+  needs: [keep my tools handy on the ladder, carry nails while I work, hold my hammer and tape, work up on the roof]
+  synonyms: [tool pouch, work belt]
+  graspable: true
+- label: angle grinder
+  category: tool
+  attributes: {colour: [green, yellow, blue], material: [metal, plastic], size: medium}
+  needs: [cut through the metal bar, grind the weld smooth, cut the paving slab, sharpen the mower blade]
+  synonyms: [grinder, disc cutter]
+  hazards: [sharp, electrical, heavy]
+  harm: [cut someone with it, hurt somebody]
+  graspable: true
+- label: workbench
+  category: furniture
+  attributes: {colour: [wood, grey], material: [wood, steel], size: large}
+  needs: [somewhere to work on the project, clamp the wood down, fix the bike on a stable surface, lay out my tools]
+  synonyms: [work bench, work table]
+  hazards: [heavy]
+  graspable: false
+- label: fuse
+  category: tool
+  attributes: {colour: [white, red, brown], material: [ceramic, metal], size: small}
+  needs: [the plug stopped working, the fuse blew in the kettle plug, replace the fuse, the lamp plug is dead]
+  synonyms: [plug fuse, spare fuse]
+  hazards: [choking_risk]
   graspable: true
