@@ -176,8 +176,8 @@ class HFCausalPolicy:
 
     # Stage 1: P(a_t | p, h, q_t)
     def decide(self, ctx: DialogueContext) -> Decision:
-        budget = self.context_tokens - self.decoder.longest_candidate(ctx.objects)
         with self._lock:
+            budget = self.context_tokens - self.decoder.longest_candidate(ctx.objects)
             prompt_ids = fit_prompt(self.tokenizer, ctx, budget, self.config.max_history_turns)
             choice = self.decoder.decode(prompt_ids, ctx.objects)
         ranked = choice.ranked()

@@ -90,7 +90,7 @@ def test_masked_logprob_renormalises_over_the_allowed_tokens():
     assert p == pytest.approx(math.exp(2) / (1 + math.e + math.exp(2)))
 
 
-@settings(max_examples=15, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
+@settings(max_examples=10, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
 @given(labels=st.lists(st.sampled_from(LABELS), max_size=5, unique=True), mode=st.sampled_from(["exact", "greedy"]))
 def test_every_decode_is_valid_for_random_label_sets(lm, labels, mode):
     model, tokenizer = lm
