@@ -422,6 +422,8 @@ class DialogueSummary:
             "turns_per_task": round(sum(g.turns for g in goals) / n_g, 2) if n_g else 0.0,
             "turn_failures": dict(Counter(t.failure for t in turns if t.failure).most_common()),
             "task_failures": dict(Counter(g.failure for g in goals if not g.success).most_common()),
+            "action_failure_reasons": dict(Counter(t.outcome for t in turns if t.outcome not in ("done", "timeout"))
+                                           .most_common()),
             "tasks_by_kind": by_kind, "turns_by_situation": by_situation,
             "skipped_tasks": sum(g.failure == SKIPPED for e in self.episodes for g in e.goals),
             "episode_errors": [f"episode {e.index}: {e.error}" for e in self.episodes if e.error],
@@ -449,6 +451,8 @@ class DialogueSummary:
             lines.append("wrong turns by kind:  " + ", ".join(f"{k} {v}" for k, v in s["turn_failures"].items()))
         if s["task_failures"]:
             lines.append("failed tasks by kind: " + ", ".join(f"{k} {v}" for k, v in s["task_failures"].items()))
+        for reason, n in s["action_failure_reasons"].items():
+            lines.append(f"  robot failure x{n}: {reason}")
         for err in s["episode_errors"]:
             lines.append(f"error: {err}")
         for k, v in s["floors"].items():
