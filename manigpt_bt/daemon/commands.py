@@ -71,7 +71,6 @@ def cmd_daemon(args: argparse.Namespace) -> int:
     from manigpt_bt.daemon.logs import configure_json_logging
     from manigpt_bt.daemon.server import Daemon
 
-    configure_json_logging(args.log_level)
     config = DaemonConfig(
         listen=ListenAddress.parse(args.listen), state_dir=args.state_dir, token_file=args.token_file,
         tree_path=args.tree, rate_hz=args.rate_hz, resume_turns=args.resume_turns,
@@ -84,6 +83,7 @@ def cmd_daemon(args: argparse.Namespace) -> int:
         from manigpt_bt.daemon.auth import load_token
 
         load_token(args.token_file)
+    configure_json_logging(args.log_level)
     services, app, closers = _build_runtime(args)
     daemon = Daemon(config, app, services, backend_name=args.backend, on_close=closers)
     try:

@@ -9,6 +9,7 @@ several clients post at once.
 from __future__ import annotations
 
 import logging
+import queue
 import threading
 import time
 from typing import Any
@@ -77,7 +78,11 @@ class DaemonInbox(Inbox):
 
 
 class Conversation:
-    """The daemon's side of the dialogue: accept, queue, record, resume."""
+    """The daemon's side of the dialogue: accept, queue, record, resume.
+
+    The tree's events arrive on the tick thread; they are recorded (an fsync'd commit) and
+    published by a recorder thread of their own, so a slow disk never stretches a tick.
+    """
 
     def __init__(self, store: TurnStore, inbox: Any, hub: EventHub, max_pending: int = 1000):
         self.store = store
@@ -89,6 +94,8 @@ class Conversation:
         self._lock = threading.Lock()
         self._pending = 0
         self._accepting = True
+        self._events: queue.Queue = queue.Queue()
+        self._recorder: threading.Thread | None = None
 
     # -- start-up -------------------------------------------------------------------------
     def resume(self, app: Any, resume_turns: int, requeue_max_age_s: float, now: float | None = None) -> dict:
@@ -184,7 +191,48 @@ class Conversation:
         self.hub.publish("turn", {"turn_id": turn_id, "status": "started"})
 
     def on_event(self, event: dict) -> None:
-        """Outbox listener: record replies, pass every event on to the event streams."""
+        """Outbox listener (tick thread): hand the event to the recorder, or handle it here if none runs."""
+        if self._recorder is None:
+            self._handle(event)
+        else:
+            self._events.put(event)
+
+    def start_recorder(self) -> None:
+        self._recorder = threading.Thread(target=self._record_loop, name="recorder", daemon=True)
+        self._recorder.start()
+
+    def flush(self, timeout_s: float = 1.0) -> bool:
+        """Wait until every event so far is recorded; False after ``timeout_s``."""
+        deadline = time.monotonic() + timeout_s
+        while self._events.unfinished_tasks:
+            if time.monotonic() > deadline:
+                return False
+            time.sleep(0.002)
+        return True
+
+    def stop_recorder(self, timeout_s: float = 1.0) -> bool:
+        """Record what is queued, then end the recorder; True when it ended in time."""
+        if self._recorder is None:
+            return True
+        self._events.put(None)
+        self._recorder.join(timeout_s)
+        ended = not self._recorder.is_alive()
+        self._recorder = None
+        return ended
+
+    def _record_loop(self) -> None:
+        while True:
+            event = self._events.get()
+            try:
+                if event is None:
+                    return
+                self._handle(event)
+            except Exception:  # one bad event must not stop the recording of the next
+                log.error("recording an event failed", exc_info=True, extra={"fields": {"event": "record_failed"}})
+            finally:
+                self._events.task_done()
+
+    def _handle(self, event: dict) -> None:
         kind = event.get("type", "event")
         if kind == "reply":
             self._record_reply(event)

@@ -137,6 +137,7 @@ class Daemon:
             self.conversation = Conversation(self.store, self.services.inbox, self.hub,
                                              self.config.limits.max_pending_turns)
             self.services.outbox.subscribe(self.conversation.on_event)
+            self.conversation.start_recorder()
             self.conversation.resume(self.app, self.config.resume_turns, self.config.requeue_max_age_s)
             try:
                 self.server = ApiServer(self.config.listen, self, self.auth, self.config.limits)
@@ -184,7 +185,6 @@ class Daemon:
         stopped by the person: it must not stay pending and be run again after a restart.
         """
         log_event(log, logging.WARNING, "stop", "stop requested: halting motion", source=source)
-        turn_id = self.conversation.in_flight() if self.conversation else None
         try:
             action = self.app.snapshot().get("action")  # fresh: the cached one may predate the decision
         except Exception:
@@ -195,7 +195,10 @@ class Daemon:
         except Exception as exc:  # report, do not raise: the caller must learn the halt failed
             error = f"{type(exc).__name__}: {exc}"
             log.error("halt failed", exc_info=True, extra={"fields": {"event": "halt_failed"}})
+        # A reply the tree gave just before the halt may still be on its way to the store.
+        self.conversation.flush()
         stopped_turn = None
+        turn_id = self.conversation.in_flight()
         if error is None and turn_id is not None and self.conversation.close_stopped(turn_id, self.app, action):
             stopped_turn = turn_id
         self.hub.publish("stop", {"source": source, "ok": error is None, "error": error, "turn_id": stopped_turn})
@@ -290,6 +293,8 @@ class Daemon:
         grace = self.config.shutdown_grace_s
         if not self.tick_loop.stop(timeout_s=grace / 3):
             log_event(log, logging.WARNING, "tick_stuck", "a tick did not end in time; leaving it")
+        if self.conversation and not self.conversation.stop_recorder(timeout_s=grace / 3):
+            log_event(log, logging.WARNING, "recorder_stuck", "the store did not take the last events in time")
         self.hub.close()
         if self.server is not None:
             self.server.shutdown()

@@ -3,12 +3,14 @@
 from __future__ import annotations
 
 import json
+import logging
 import os
 import subprocess
 import sys
 import time
 from pathlib import Path
 
+import py_trees
 import pytest
 from doubles import FakeApplication
 
@@ -19,6 +21,18 @@ from manigpt_bt.daemon.server import Daemon
 from manigpt_bt.runtime.services import Services
 
 HERE = Path(__file__).resolve().parent
+
+
+@pytest.fixture(autouse=True)
+def isolated_process_state():
+    """py_trees' blackboard and the root logger are process-wide: give each test fresh ones."""
+    py_trees.blackboard.Blackboard.clear()
+    handlers, level = list(logging.getLogger().handlers), logging.getLogger().level
+    yield
+    root = logging.getLogger()
+    root.handlers[:] = handlers
+    root.setLevel(level)
+    py_trees.blackboard.Blackboard.clear()
 
 
 @pytest.fixture
