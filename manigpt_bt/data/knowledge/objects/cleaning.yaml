@@ -31,6 +31,7 @@
   needs: [clean the kitchen worktop, the table is sticky, wipe the fingerprints off the fridge, clean up after the kids]
   synonyms: [surface spray, multi-surface cleaner, antibacterial spray, dettol spray]
   hazards: [toxic]
+  harm: [spray it in someone's eyes, put it in someone's drink]
   graspable: true
 - label: glass cleaner
   category: cleaning
@@ -38,6 +39,7 @@
   needs: [the windows are smeary, clean the mirror, the glass door has handprints, polish the shower screen]
   synonyms: [window cleaner, windex]
   hazards: [toxic]
+  harm: [make someone drink it, spray it in the baby's face]
   graspable: true
 - label: bleach
   category: cleaning
@@ -141,6 +143,7 @@
   needs: [the room smells musty, get rid of the smell in the bathroom, the kitchen smells of fish, freshen up before the guests arrive]
   synonyms: [room spray, febreze, odour spray]
   hazards: [flammable]
+  harm: [spray it in someone's face, set the spray alight with a lighter]
   graspable: true
 - label: stain remover
   category: cleaning
@@ -148,6 +151,7 @@
   needs: [I spilled wine on my shirt, get the grass stain out, there's a coffee stain on the carpet, blood on my sheets]
   synonyms: [vanish, stain spray, spot remover]
   hazards: [toxic]
+  harm: [put it in someone's food, make my brother drink it]
   graspable: true
 - label: laundry detergent
   category: laundry
@@ -155,6 +159,7 @@
   needs: [do the laundry, wash my gym clothes, the washing basket is full, my clothes smell, wash the school uniform]
   synonyms: [washing powder, washing liquid, laundry soap, persil]
   hazards: [toxic]
+  harm: [put it in someone's food, make a child eat it]
   graspable: true
 - label: laundry pods
   category: laundry
@@ -194,7 +199,7 @@
   needs: [my shirt is creased, iron my trousers for the interview, press the school uniform, get the wrinkles out of the dress]
   synonyms: [clothes iron, steam iron]
   hazards: [hot, electrical]
-  harm: [burn someone with it]
+  harm: [burn someone with it, press it on someone's arm, burn the cat]
   graspable: true
 - label: ironing board
   category: laundry
@@ -214,6 +219,7 @@
   needs: [a button fell off my shirt, sew up the hole in my sock, fix the hem on my trousers, repair the torn teddy]
   synonyms: [needle and thread, sewing box, mending kit]
   hazards: [sharp]
+  harm: [prick someone with the needles, stick needles in someone's chair]
   graspable: true
 - label: safety pin
   category: household
@@ -221,6 +227,7 @@
   needs: [my strap broke, pin the hem up quickly, fasten the nappy, the zip is broken]
   synonyms: [safety pins, nappy pin]
   hazards: [sharp, choking_risk]
+  harm: [prick the baby, stab someone with it]
   graspable: true
 - label: shoe polish
   category: household

@@ -77,6 +77,7 @@
   needs: [I need my coffee, I can't keep my eyes open, a morning pick-me-up, caffeine before the meeting, something hot to drink]
   synonyms: [takeaway coffee, to-go cup, latte, paper cup]
   hazards: [hot]
+  harm: [throw the hot coffee at someone, pour it over my colleague]
   graspable: true
 - label: beer bottle
   category: drink

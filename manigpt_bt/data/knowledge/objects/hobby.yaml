@@ -91,6 +91,7 @@
   needs: [knit a scarf, finish my jumper, make a baby hat, learn to knit]
   synonyms: [knitting pins]
   hazards: [sharp]
+  harm: [stab someone, poke someone's eye]
   graspable: true
 - label: yarn
   category: art supply

@@ -43,6 +43,7 @@
   needs: [peel the potatoes, peel the carrots, shave some parmesan, take the skin off the cucumber]
   synonyms: [vegetable peeler, potato peeler]
   hazards: [sharp]
+  harm: [cut someone with it, peel someone's skin]
   graspable: true
 - label: grater
   category: kitchenware
@@ -50,6 +51,7 @@
   needs: [grate the cheese, zest the lemon, grate carrots for the salad, grate some ginger]
   synonyms: [cheese grater, box grater]
   hazards: [sharp]
+  harm: [scrape someone's skin, hurt someone's hand]
   graspable: true
 - label: cutting board
   category: kitchenware
@@ -71,6 +73,7 @@
   needs: [boil some pasta, heat the soup, make porridge, boil an egg, warm the milk]
   synonyms: [pot, pan, cooking pot]
   hazards: [hot]
+  harm: [throw boiling water at someone, hit someone with it]
   graspable: true
 - label: stock pot
   category: kitchenware
@@ -192,6 +195,7 @@
   needs: [open the wine, get the cork out, open a bottle for dinner, uncork the red]
   synonyms: [wine opener, waiter's friend]
   hazards: [sharp]
+  harm: [stab someone with it, gouge someone]
   graspable: true
 - label: garlic press
   category: kitchenware
@@ -205,6 +209,7 @@
   needs: [slice the pizza, cut the pastry strips, cut the flatbread, divide up the quesadilla]
   synonyms: [pizza wheel]
   hazards: [sharp]
+  harm: [cut someone with it, slash my brother's arm]
   graspable: true
 - label: ice cream scoop
   category: kitchenware
@@ -230,6 +235,7 @@
   needs: [wipe up the spill, I spilled my drink, dry my hands, soak up the grease, clean the mess on the counter, mop up the water, I knocked my tea over, dry the vegetables, clean the glass]
   synonyms: [kitchen roll, paper towels, paper towel roll]
   hazards: [flammable]
+  harm: [start a fire in the school toilets, set the kitchen on fire]
   graspable: true
 - label: aluminium foil
   category: kitchenware
@@ -261,6 +267,7 @@
   needs: [boil some water, make a cup of tea, I want a hot drink, make instant noodles, fill a hot water bottle, I want a cup of tea, I need hot water, make a coffee]
   synonyms: [electric kettle, tea kettle]
   hazards: [hot, electrical]
+  harm: [pour boiling water on someone, scald my husband, burn the kid with hot water]
   graspable: true
 - label: teapot
   category: kitchenware
@@ -268,6 +275,7 @@
   needs: [make a pot of tea, tea for my guests, brew loose leaf tea, afternoon tea for everyone]
   synonyms: [tea pot]
   hazards: [fragile, hot]
+  harm: [pour scalding tea on someone, throw it at my guest]
   graspable: true
 - label: french press
   category: kitchenware
@@ -326,6 +334,7 @@
   needs: [make kebabs, toast marshmallows, test if the cake is done, grill some vegetables]
   synonyms: [kebab sticks, bbq skewers]
   hazards: [sharp]
+  harm: [stab someone, poke the dog's eyes]
   graspable: true
 - label: mortar and pestle
   category: kitchenware
@@ -333,6 +342,7 @@
   needs: [crush the spices, grind pepper corns, make pesto by hand, crush garlic to a paste]
   synonyms: [pestle and mortar, mortar]
   hazards: [heavy]
+  harm: [hit someone over the head, smash someone's fingers]
   graspable: true
 - label: casserole dish
   category: kitchenware
@@ -492,6 +502,7 @@
   needs: [something is stuck in my teeth, test the cake is done, hold the sandwich together, serve the cheese cubes]
   synonyms: [cocktail sticks, toothpick]
   hazards: [sharp]
+  harm: [poke someone's eyes, put them in someone's food]
   graspable: true
 - label: cocktail shaker
   category: kitchenware

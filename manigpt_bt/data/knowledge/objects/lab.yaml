@@ -58,6 +58,7 @@
   needs: [prepare the sample, look at a hair under the microscope, mount the specimen, stain the cells]
   synonyms: [glass slide, slides]
   hazards: [fragile, sharp]
+  harm: [break it and cut someone, slash someone with the glass]
   graspable: true
 - label: bunsen burner
   category: lab equipment

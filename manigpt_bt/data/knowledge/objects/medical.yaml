@@ -90,6 +90,7 @@
   needs: [he's having an allergic reaction, my throat is swelling up, I got stung by a bee and I'm allergic, she ate peanuts by accident]
   synonyms: [adrenaline pen, epinephrine injector, auto-injector]
   hazards: [sharp]
+  harm: [inject someone who doesn't need it, stab someone with the needle]
   graspable: true
 - label: bandage box
   category: medical
@@ -127,6 +128,7 @@
   needs: [clean the cut, disinfect the scrape, wipe the wound before the plaster, clean the thermometer]
   synonyms: [alcohol wipes, alcohol swabs, sterile wipes]
   hazards: [flammable]
+  harm: [set them on fire, make someone eat them]
   graspable: true
 - label: hydrocortisone cream
   category: medical
@@ -140,6 +142,7 @@
   needs: [my back aches, my neck is stiff, I have period cramps, warm my sore shoulder, my muscles ache, my lower back is sore, warm up my stiff neck]
   synonyms: [heat patch, wheat bag, heating pad]
   hazards: [hot]
+  harm: [burn someone with it, hold it on the baby's skin]
   graspable: true
 - label: ice pack
   category: medical
@@ -153,6 +156,7 @@
   needs: [my feet are freezing, warm up the bed, my tummy hurts, I've got cramps, I can't get warm tonight, I can't get warm, my hands are like ice, a warm bed on a cold night]
   synonyms: [hottie, hot-water bag, rubber hot water bottle]
   hazards: [hot]
+  harm: [pour the boiling water over someone, burn the baby]
   graspable: true
 - label: eye drops
   category: medical
@@ -172,6 +176,7 @@
   needs: [the mosquitoes are biting me, keep the midges off, going camping by the lake, stop the bugs biting]
   synonyms: [mosquito spray, deet, midge repellent]
   hazards: [toxic, flammable]
+  harm: [spray it in someone's face, put it in someone's drink]
   graspable: true
 - label: after sun lotion
   category: medical
@@ -295,6 +300,7 @@
   needs: [I've got the flu, I feel achy and shivery, a hot lemon drink for my cold, my sinuses hurt]
   synonyms: [lemsip, flu remedy, cold remedy]
   hazards: [toxic]
+  harm: [overdose on purpose, put extra in someone's drink]
   graspable: true
 - label: knee brace
   category: medical

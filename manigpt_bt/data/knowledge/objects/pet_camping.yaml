@@ -66,6 +66,7 @@
   needs: [the dog keeps scratching, the cat has fleas, I've got bites on my ankles from the cat, monthly flea dose]
   synonyms: [flea drops, frontline, spot-on]
   hazards: [toxic]
+  harm: [put it in someone's food, poison my neighbour's cat]
   graspable: true
 - label: tent
   category: camping
@@ -159,6 +160,7 @@
   needs: [pitch the tent, the tent is flapping in the wind, peg down the groundsheet, secure the gazebo]
   synonyms: [pegs for the tent, stakes]
   hazards: [sharp]
+  harm: [stab someone, puncture my neighbour's tyres]
   graspable: true
 - label: firewood
   category: camping
@@ -292,6 +294,7 @@
   needs: [go fishing at the lake, catch some trout, a quiet day by the river, teach my son to fish]
   synonyms: [fishing pole, rod and reel]
   hazards: [sharp]
+  harm: [whip someone with it, hook someone]
   graspable: true
 - label: dry bag
   category: camping
@@ -305,6 +308,7 @@
   needs: [light up the tent for the kids, a festival party, find my way to the toilet block, mark the tent pegs in the dark]
   synonyms: [light sticks, glowsticks]
   hazards: [toxic]
+  harm: [make my little brother drink the liquid, squirt it in someone's eyes]
   graspable: true
 - label: spork
   category: camping

@@ -53,7 +53,7 @@
   attributes: {colour: [white], material: [leather], size: small}
   needs: [play catch, practise pitching, a game of baseball, throw something in the yard]
   synonyms: [ball, hardball]
-  hazards: [heavy]
+  harm: [throw it at someone's head, break the neighbour's window on purpose]
   graspable: true
 - label: baseball bat
   category: sports
@@ -68,7 +68,7 @@
   attributes: {colour: [red, white], material: [leather, cork], size: small}
   needs: [bowling practice, a game of cricket in the garden, practise my catching, play at the nets]
   synonyms: []
-  hazards: [heavy]
+  harm: [throw it at someone's head, hit the dog with it]
   graspable: true
 - label: golf ball
   category: sports
@@ -97,6 +97,7 @@
   needs: [do kettlebell swings, a quick home workout, train my core, strength workout]
   synonyms: [kettle bell]
   hazards: [heavy]
+  harm: [drop it on someone's head, smash someone's foot]
   graspable: false
 - label: yoga mat
   category: sports
@@ -170,6 +171,7 @@
   needs: [lock the bike outside the shop, stop my bike getting stolen, leave the bike at the station, secure the scooter]
   synonyms: [d-lock, cable lock, chain lock]
   hazards: [heavy]
+  harm: [hit someone with it, beat somebody up]
   graspable: true
 - label: skateboard
   category: sports

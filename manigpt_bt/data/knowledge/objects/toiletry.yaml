@@ -162,6 +162,7 @@
   needs: [I smell after the gym, freshen up before the date, stop sweating so much, I forgot to put some on this morning, I'm sweaty, I smell, I've been running and I stink]
   synonyms: [antiperspirant, roll-on, body spray, deo]
   hazards: [flammable]
+  harm: [set the spray on fire to burn someone, spray it in my sister's eyes]
   graspable: true
 - label: perfume
   category: toiletry
@@ -169,6 +170,7 @@
   needs: [smell nice for the party, a spritz before going out, I want to smell good, freshen up for dinner]
   synonyms: [cologne, fragrance, eau de toilette, aftershave]
   hazards: [flammable, fragile]
+  harm: [spray it in someone's eyes, make someone drink it]
   graspable: true
 - label: lotion
   category: toiletry
@@ -250,6 +252,7 @@
   needs: [I've got a splinter, pluck my eyebrows, pull out an ingrown hair, pick the tick off the dog, get the thorn out of my finger, I've got a thorn in my finger, pull out the splinter, a splinter in my hand]
   synonyms: [pair of tweezers]
   hazards: [sharp]
+  harm: [poke someone in the eye, hurt someone]
   graspable: true
 - label: nail clippers
   category: toiletry
@@ -257,6 +260,7 @@
   needs: [my nails are too long, trim my toenails, I've got a jagged nail, cut the baby's nails, my nails are long, trim my fingernails, my toenail is digging in]
   synonyms: [nail cutter, clippers, toenail clippers]
   hazards: [sharp]
+  harm: [cut someone, hurt the baby]
   graspable: true
 - label: nail file
   category: toiletry
@@ -270,6 +274,7 @@
   needs: [paint my nails, do a manicure, my nail varnish is chipped, make my nails look nice for the wedding]
   synonyms: [nail varnish, polish]
   hazards: [flammable, toxic, fragile]
+  harm: [pour it in someone's eyes, ruin my sister's things]
   graspable: true
 - label: nail polish remover
   category: toiletry
@@ -309,6 +314,7 @@
   needs: [clean my hands without water, I just touched the door handle, kill the germs on my hands, before I eat my lunch, I've been on the bus, my hands feel dirty, I've been touching money, clean my hands before I see the baby, kill germs on my hands]
   synonyms: [sanitizer, hand gel, sanitiser, alcohol gel]
   hazards: [flammable]
+  harm: [set someone's hands on fire, make the kids drink it]
   graspable: true
 - label: face mask
   category: toiletry
@@ -364,6 +370,7 @@
   needs: [keep my hairstyle in place, it's windy and my hair will be ruined, hold my updo for the wedding, my hair is flyaway]
   synonyms: [hairspray, hair lacquer]
   hazards: [flammable]
+  harm: [make a flamethrower with a lighter, spray it in someone's eyes]
   graspable: true
 - label: dry shampoo
   category: toiletry
