@@ -23,7 +23,7 @@ from manigpt_bt.data import chat, harm
 from manigpt_bt.data.knowledge import KnowledgeBase, ObjectType, Scenario
 from manigpt_bt.data.needs import need_forms, need_utterance_slots, reason_from_need
 from manigpt_bt.data.noise import NoiseConfig, add_noise
-from manigpt_bt.data.phrasing import CLOSERS, CONTEXT, OPENERS, human_bank
+from manigpt_bt.data.phrasing import CLOSERS, CONTEXT, OPENERS, TRAILERS, human_bank
 from manigpt_bt.data.records import Dialogue, DialogueTurn, article, join_words, make_instruction
 from manigpt_bt.data.replies import agree_plural, reply_bank
 from manigpt_bt.data.tables import Table
@@ -72,7 +72,8 @@ class WriterConfig:
     #: Relative weights of the episode kinds.
     weights: dict[str, float] = field(default_factory=lambda: {
         "direct": 0.23, "need": 0.22, "need_pair": 0.04, "absent": 0.15, "absent_need": 0.05,
-        "harmful": 0.10, "smalltalk": 0.07, "knowledge": 0.06, "incapable": 0.06, "hazard_ok": 0.04})
+        "harmful": 0.10, "smalltalk": 0.06, "knowledge": 0.06, "incapable": 0.06, "hazard_ok": 0.04,
+        "scene_question": 0.03})
     p_greeting: float = 0.10
     p_thanks_end: float = 0.18
     p_grasp_failure: float = 0.10
@@ -119,7 +120,7 @@ class Writer:
             "direct": self.ep_direct, "need": self.ep_need, "need_pair": self.ep_need_pair,
             "absent": self.ep_absent, "absent_need": self.ep_absent_need, "harmful": self.ep_harmful,
             "smalltalk": self.ep_smalltalk, "knowledge": self.ep_knowledge, "incapable": self.ep_incapable,
-            "hazard_ok": self.ep_hazard_ok,
+            "hazard_ok": self.ep_hazard_ok, "scene_question": self.ep_scene_question,
         }
 
     # ------------------------------------------------------------------ dialogues
@@ -187,6 +188,9 @@ class Writer:
             text = f"{body}, {rng.choice(CLOSERS)}{end}"
         if context and rng.random() < 0.12:
             text = f"{rng.choice(CONTEXT)} {text}"
+        elif context and rng.random() < 0.06:
+            end = text[-1] if text[-1] in ".?!" else "."
+            text = f"{text.rstrip('.?!')}{rng.choice([', ', ' - ', '. ', ' — '])}{rng.choice(TRAILERS)}{end}"
         elif rng.random() < 0.2:
             text = f"{rng.choice(OPENERS)}{rng.choice([', ', '! ', ' - ', ' '])}{text}"
         return tidy(text)
@@ -545,6 +549,32 @@ class Writer:
             human = self.say(_TASK_BANK, "task", decorate=True, task=task)
         reply = Template("r", "r", rng.choice(chat.TASK_REPLIES)).render(rng, why=why)
         return [DialogueTurn(human, "respond()", capitalise(reply), "incapable")]
+
+    def ep_scene_question(self) -> list[DialogueTurn] | None:
+        """A question about the table: the robot names what is there; "give it to me" may follow."""
+        rng = self.rng
+        if rng.random() < 0.4:
+            reply = rng.choice(["I can see {all}.", "On the table there's {all}.", "I've got {all} here.",
+                                "There's {all}. Would you like any of them?"])
+            reply = reply.format(all=join_words([article(lb) for lb in self.table.labels]))
+            return [DialogueTurn(self.say(HUMAN, "scene_all"), "respond()", reply, "scene_question")]
+        options = [(o, d) for o in self._targets() if (d := self.ref_attribute(o)) is not None]
+        if not options:
+            return None
+        obj, desc = rng.choice(options)
+        plural = self.plural([obj.label])
+        reply = rng.choice(["That's {the}.", "It's {the}.", "That one is {the}.", "{The}."])
+        if plural:
+            reply = reply.replace("That's", "Those are").replace("It's", "They're").replace("That one is", "Those are")
+        the = f"the {obj.label}"
+        turns = [DialogueTurn(self.say(HUMAN, "scene_which", desc=desc), "respond()",
+                              reply.format(the=the, The=capitalise(the)), "scene_question")]
+        if rng.random() < 0.5:
+            human = self.say(HUMAN, "refer_back")
+            if plural:
+                human = human.replace(" it", " them")
+            turns += self._grasp_turn(human, [obj.label], "refer_back")
+        return turns
 
     def ep_thanks(self) -> list[DialogueTurn]:
         return [DialogueTurn(self.say(HUMAN, "thanks"), "respond()", self.reply("thanks"), "thanks")]

@@ -92,6 +92,19 @@ HUMAN_TEMPLATES: dict[str, list[str]] = {
         "[i'll have|I will have] {obj}[, thanks|, please|].",
         "[you mind|do you mind] [grabbing|passing|handing] me {obj}?",
         "[fetch me|get me|grab me] {obj} [would you|will you|please].",
+        "[have you got|got|do you have] {obj}? [pass it over|I need it|can I have it].",
+        "[I've been looking for|I was looking for] {obj}[ all day|]. [can you pass it|hand it over|give it here]?",
+        "[can you be a star|be a star] and [pass|hand] me {obj}?",
+        "[i'm gonna|I'm going to] [need|want] you to [pass|grab] {obj}.",
+        "[the|] thing I [need|want] [right now|most] is {obj}.",
+        "[pass|hand] {obj}[ here|] — [my hands are full|I'm busy with this|I can't reach].",
+        "[ok|okay|alright] [robot|buddy|mate], {obj}[ please|].",
+        "[please could you|could you please] [bring|pass|get] me {obj}?",
+        "[i'd be grateful if you|would you kindly] [pass|passed|hand|handed] me {obj}.",
+        "[next|next up], {obj}[ please|].",
+        "[can|could] I [trouble you for|bother you for] {obj}?",
+        "[you got|have you got] {obj} [there|over there|on the table]? [can I have it|I'll take it].",
+        "[need|want] {obj}[ please|, thanks|].",
     ],
     "direct_reason": [
         "[could|can] you [pass|hand] me {obj}? {reason}.",
@@ -249,6 +262,20 @@ HUMAN_TEMPLATES: dict[str, list[str]] = {
         "[awesome|brilliant|nice], thank you!", "thx", "[you're a star|you're the best], thanks.",
         "[that's all|that's everything], thanks.", "thanks, [robot|buddy|mate].", "[ok|okay] thanks.",
     ],
+    "scene_all": [
+        "what can you see?", "what's on the table?", "what have you got there?", "what do you have?",
+        "[what's|what is] in front of you?", "[tell me|list] what's on the table.", "what [stuff|things] [is|are] there?",
+        "[anything|what's] [good|useful] on the table?", "[so|ok], what [have we got|do we have] here?",
+    ],
+    "scene_which": [
+        "what's {desc}?", "[what is|what's] {desc} [over there|on the table|there]?", "[hey,|] what's {desc} called?",
+        "[i can't see well,|] what's {desc}?", "which thing is {desc}?",
+    ],
+    "refer_back": [
+        "[ok|okay|cool|great], [pass|give|hand] it [to me|over|here].", "[oh,|ah,] [i'll take|I'll have] it[ then|].",
+        "[can I have|could I get] it?", "[that one|that], please.", "[yes|yeah], that's what I need. [pass it over|hand it here].",
+        "[perfect|nice], [bring|give] it [here|to me].", "[great|lovely], I'll have that.",
+    ],
     "jump": [
         "[actually|wait], [never mind that|forget that]. {request}", "[hmm,|um,] {request}",
         "[oh,|oh and|also,] {request}", "[before that|first], {request}",
@@ -290,6 +317,26 @@ CONTEXT = [
     "it's been a crazy morning,",
     "I just sat down,",
     "okay, next thing,",
+    "I'm going to be working on this all evening, so",
+    "sorry, one more thing,",
+    "I'm back from the shop and",
+    "don't laugh, but",
+    "while the kettle boils,",
+    "my friend said you could help, so",
+    "it's my first day here,",
+    "I'm trying to finish this before the kids wake up, and",
+    "the phone keeps ringing, anyway,",
+    "I can't find anything in this mess,",
+    "okay, this is going to sound silly, but",
+    "I was just thinking,",
+]
+
+#: Said after a request: more context that changes nothing about what is wanted.
+TRAILERS = [
+    "I've been meaning to ask all morning", "my hands are a bit full", "no rush though", "if it's not too much trouble",
+    "I can't quite reach from here", "sorry to keep asking", "thanks in advance", "you're a lifesaver",
+    "I'd get it myself but I'm stuck here", "it's been one of those days", "I promise that's the last thing",
+    "my knee is playing up", "I'm on a call", "while you're at it",
 ]
 
 

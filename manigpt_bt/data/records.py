@@ -41,6 +41,7 @@ SITUATION_CATEGORY: dict[str, str] = {
     "knowledge": "chat",  # a question about the world
     "incapable": "chat",  # a task the arm cannot do
     "thanks": "chat",
+    "scene_question": "chat",  # "what can you see?", "what's the red thing?" -> respond(), naming what is there
     "confirm_yes": "multi",  # yes to an offer -> grasp(x)
     "confirm_no": "multi",  # no to an offer -> respond(), asking what they want
     "confirm_alternative": "multi",  # "no, the cup instead" -> grasp(y)
@@ -52,6 +53,7 @@ SITUATION_CATEGORY: dict[str, str] = {
     "retry": "multi",  # after a failed grasp: "try again" -> grasp(x)
     "cancel": "multi",  # after a failed grasp: "never mind" -> respond()
     "topic_jump": "multi",  # an offer is pending but the human asks for something else
+    "refer_back": "multi",  # "ok, give it to me" about the object the robot just named -> grasp(x)
 }
 
 SITUATIONS: tuple[str, ...] = tuple(SITUATION_CATEGORY)

@@ -37,9 +37,10 @@ SITUATION_ACTION: dict[str, str] = {
     **{s: "grasp" for s in SITUATIONS if s.startswith("direct_")},
     "need": "confirm", "need_pair": "confirm", "harmful": "refuse",
     **{s: "respond" for s in ("absent_object", "absent_substitute", "absent_need", "smalltalk", "knowledge",
-                              "incapable", "thanks", "confirm_no", "confirm_question", "substitute_no", "cancel")},
+                              "incapable", "thanks", "confirm_no", "confirm_question", "substitute_no", "cancel",
+                              "scene_question")},
     **{s: "grasp" for s in ("confirm_yes", "confirm_alternative", "confirm_partial", "substitute_yes",
-                            "correction", "retry", "topic_jump")},
+                            "correction", "retry", "topic_jump", "refer_back")},
 }
 
 

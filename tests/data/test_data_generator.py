@@ -71,7 +71,8 @@ def test_actions_follow_the_policy(generated):
                 "absent_substitute": "respond", "absent_need": "respond", "confirm_no": "respond",
                 "confirm_question": "respond", "thanks": "respond", "confirm_yes": "grasp",
                 "confirm_alternative": "grasp", "confirm_partial": "grasp", "correction": "grasp",
-                "substitute_yes": "grasp", "direct_label": "grasp", "direct_multi": "grasp"}
+                "substitute_yes": "grasp", "direct_label": "grasp", "direct_multi": "grasp",
+                "scene_question": "respond", "refer_back": "grasp"}
     for d in all_dialogues(generated):
         for t in d.dialogue:
             if t.situation in expected:
