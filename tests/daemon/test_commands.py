@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import time
+
 import pytest
 
 from manigpt_bt.cli import main
@@ -53,3 +55,49 @@ def test_bench_measures_while_a_turn_runs(make_daemon):
 def test_nearest_rank_percentiles():
     figures = LatencyFigures.of([i / 1000 for i in range(1, 101)])  # 1 .. 100 ms
     assert (figures.p50_ms, figures.p95_ms, figures.p99_ms, figures.max_ms) == (50.0, 95.0, 99.0, 100.0)
+
+
+def test_interactive_chat_shows_replies_and_runs_client_commands(make_daemon):
+    import queue
+    import subprocess
+    import sys
+    import threading
+
+    daemon, app, client = make_daemon()
+    proc = subprocess.Popen([sys.executable, "-m", "manigpt_bt.cli", "chat", "--url", daemon.url],
+                            stdin=subprocess.PIPE, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    lines: queue.Queue = queue.Queue()
+    threading.Thread(target=lambda: [lines.put(line) for line in proc.stdout], daemon=True).start()
+
+    def read_until(text: str, timeout_s: float = 15.0) -> str:
+        seen = []
+        deadline = time.monotonic() + timeout_s
+        while time.monotonic() < deadline:
+            try:
+                line = lines.get(timeout=0.1)
+            except queue.Empty:
+                continue
+            seen.append(line)
+            if text in line:
+                return line
+        raise AssertionError(f"{text!r} not in {seen}")
+
+    try:
+        read_until("connected to")
+        deadline = time.monotonic() + 5
+        while daemon.hub.subscriber_count == 0 and time.monotonic() < deadline:
+            time.sleep(0.02)
+        proc.stdin.write("the cup, please\n")
+        proc.stdin.flush()
+        assert "[grasp(cup) 0.90]" in read_until("robot> Here is the cup.")
+        proc.stdin.write("//stop is just words\n/stop\n")
+        proc.stdin.flush()
+        read_until("[stopped]")
+        proc.stdin.write("/quit\n")
+        proc.stdin.flush()
+        assert proc.wait(10) == 0
+    finally:
+        if proc.poll() is None:
+            proc.kill()
+    assert [text for _, text in app.heard] == ["the cup, please", "/stop is just words"]
+    assert app.halts == 1
