@@ -21,7 +21,7 @@
 - label: bib
   category: baby care
   attributes: {colour: [white, blue, pink, yellow], material: [cotton, silicone], size: small}
-  needs: [the baby is dribbling everywhere, keep his clothes clean at dinner, the baby spits up, feeding time is messy]
+  needs: [the baby is dribbling everywhere, keep his clothes clean at dinner, the baby spits up, feeding time is messy, the baby is making a mess, feeding time]
   synonyms: [baby bib, dribble bib]
   graspable: true
 - label: burp cloth
@@ -33,7 +33,7 @@
 - label: diaper
   category: baby care
   attributes: {colour: [white], material: [cotton, plastic], size: small}
-  needs: [the baby needs changing, something smells like a dirty nappy, she's soaked through, change him before the nap]
+  needs: [the baby needs changing, something smells like a dirty nappy, she's soaked through, change him before the nap, change the baby, the baby has a dirty nappy]
   synonyms: [nappy, nappies, diapers, pull-ups]
   graspable: true
 - label: diaper cream
@@ -51,7 +51,7 @@
 - label: baby wipes
   category: baby care
   attributes: {colour: [white, blue, green], material: [plastic, fabric], size: small}
-  needs: [clean the baby's bottom, wipe her messy face, he's covered in banana, clean up after the nappy change]
+  needs: [clean the baby's bottom, wipe her messy face, he's covered in banana, clean up after the nappy change, wipe the baby, clean the baby's hands]
   synonyms: [baby wipes pack, nappy wipes]
   graspable: true
 - label: baby spoon
@@ -63,7 +63,7 @@
 - label: baby blanket
   category: baby care
   attributes: {colour: [white, pink, blue, yellow], material: [cotton, fleece, wool], size: medium}
-  needs: [keep the baby warm in the pram, swaddle the newborn, the baby feels cold, tuck her in for a nap]
+  needs: [keep the baby warm in the pram, swaddle the newborn, the baby feels cold, tuck her in for a nap, the baby is cold, wrap the baby up]
   synonyms: [swaddle, baby shawl, cot blanket]
   graspable: true
 - label: baby carrier
@@ -124,13 +124,13 @@
 - label: teddy bear
   category: toy
   attributes: {colour: [brown, beige, white], material: [plush, fabric], size: medium}
-  needs: [she can't sleep without her bear, cheer up my little boy, something to cuddle, my daughter had a nightmare, a present for a new baby, my son is upset, comfort my daughter, she wants something to hug, the child is scared]
+  needs: [she can't sleep without her bear, cheer up my little boy, something to cuddle, my daughter had a nightmare, a present for a new baby, my son is upset, comfort my daughter, she wants something to hug, the child is scared, something soft to cuddle, my daughter is crying]
   synonyms: [teddy, stuffed bear, bear, soft toy]
   graspable: true
 - label: stuffed animal
   category: toy
   attributes: {colour: [multicoloured, pink, grey], material: [plush, fabric], size: medium}
-  needs: [something to cuddle at night, a comfort toy for the hospital visit, he wants his bunny, a soft toy for the baby]
+  needs: [something to cuddle at night, a comfort toy for the hospital visit, he wants his bunny, a soft toy for the baby, something to cuddle, my son wants his toy]
   synonyms: [plush toy, cuddly toy, plushie, stuffy]
   graspable: true
 - label: toy car
@@ -155,7 +155,7 @@
 - label: building blocks
   category: toy
   attributes: {colour: [multicoloured], material: [wood, plastic], size: small}
-  needs: [build a tower, keep the toddler busy, learn colours and shapes, play on the floor with the baby]
+  needs: [build a tower, keep the toddler busy, learn colours and shapes, play on the floor with the baby, build something, play with the toddler]
   synonyms: [blocks, wooden blocks, toy blocks, bricks]
   hazards: [choking_risk]
   graspable: true
@@ -169,7 +169,7 @@
 - label: doll
   category: toy
   attributes: {colour: [pink, multicoloured], material: [plastic, fabric], size: medium}
-  needs: [play house with my daughter, a toy for dress-up games, she wants to play mummies and babies, play tea party]
+  needs: [play house with my daughter, a toy for dress-up games, she wants to play mummies and babies, play tea party, play with my daughter, a toy for my niece]
   synonyms: [baby doll, barbie, dolly]
   graspable: true
 - label: action figure
@@ -182,20 +182,20 @@
 - label: puzzle
   category: toy
   attributes: {colour: [multicoloured], material: [cardboard, wood], size: medium}
-  needs: [something to do on a rainy afternoon, keep grandad's mind sharp, a quiet activity for the kids, I'm bored]
+  needs: [something to do on a rainy afternoon, keep grandad's mind sharp, a quiet activity for the kids, I'm bored, something to do, keep me occupied]
   synonyms: [jigsaw, jigsaw puzzle]
   hazards: [choking_risk]
   graspable: true
 - label: board game
   category: game
   attributes: {colour: [multicoloured], material: [cardboard], size: large}
-  needs: [family games night, something to play together, the kids are bored, play monopoly, a game for a rainy day]
+  needs: [family games night, something to play together, the kids are bored, play monopoly, a game for a rainy day, play a game together, entertain the guests]
   synonyms: [monopoly, scrabble, cluedo, game]
   graspable: true
 - label: playing cards
   category: game
   attributes: {colour: [red, blue, white], material: [card], size: small}
-  needs: [play a card game, a game of poker, play snap with the kids, pass the time on the train, do a magic trick]
+  needs: [play a card game, a game of poker, play snap with the kids, pass the time on the train, do a magic trick, a card game, play solitaire]
   synonyms: [deck of cards, pack of cards, cards]
   graspable: true
 - label: dice
@@ -286,7 +286,7 @@
 - label: picture book
   category: toy
   attributes: {colour: [multicoloured], material: [cardboard, paper], size: medium}
-  needs: [read a bedtime story, the toddler wants a story, calm the kids before bed, read to the baby]
+  needs: [read a bedtime story, the toddler wants a story, calm the kids before bed, read to the baby, read to my son, a story before bed]
   synonyms: [story book, children's book, board book, bedtime story]
   graspable: true
 - label: toy bucket

@@ -2,7 +2,7 @@
 - label: sponge
   category: cleaning
   attributes: {colour: [yellow, green, blue, pink], material: [foam, polyurethane], size: small}
-  needs: [wash the dishes, wipe the counter, scrub the dirty pan, clean the sink, wipe up the coffee I spilled, clean up the mess, the sink is grimy, the table is sticky, wipe the high chair]
+  needs: [wash the dishes, wipe the counter, scrub the dirty pan, clean the sink, wipe up the coffee I spilled, clean up the mess, the sink is grimy, the table is sticky, wipe the high chair, wipe the table, clean the counter]
   synonyms: [scrubber, kitchen sponge, washing up sponge]
   graspable: true
 - label: dish soap
@@ -22,7 +22,7 @@
 - label: spray bottle
   category: cleaning
   attributes: {colour: [white, blue, clear, green], material: [plastic], size: small}
-  needs: [mist the plants, clean the windows, spray the kitchen counter, dampen the ironing, wipe down the table, water the ferns, spritz my hair, clean the mirror, spray the shower screen]
+  needs: [mist the plants, clean the windows, spray the kitchen counter, dampen the ironing, wipe down the table, water the ferns, spritz my hair, clean the mirror, spray the shower screen, spray the window]
   synonyms: [spray, mister, spritzer, cleaning spray]
   graspable: true
 - label: all-purpose cleaner
@@ -44,7 +44,7 @@
 - label: bleach
   category: cleaning
   attributes: {colour: [white, blue, yellow], material: [plastic], size: medium}
-  needs: [disinfect the toilet, get rid of the mould in the shower, whiten the grout, kill the germs in the bin, disinfect the bathroom, whiten the sink, clean the mouldy grout]
+  needs: [disinfect the toilet, get rid of the mould in the shower, whiten the grout, kill the germs in the bin, disinfect the bathroom, whiten the sink, clean the mouldy grout, kill the germs, clean the toilet]
   synonyms: [bottle of bleach, domestos, chlorine bleach]
   hazards: [toxic]
   harm: [poison someone, make toxic gas by mixing it with ammonia, put it in my wife's drink, make my brother drink it, pour it in the fish tank]
@@ -90,7 +90,7 @@
 - label: broom
   category: cleaning
   attributes: {colour: [red, blue, black, brown], material: [plastic, wood, bristles], size: large}
-  needs: [sweep the kitchen floor, there are crumbs everywhere, sweep the leaves off the patio, clean up the sand, sweep the floor, the floor is dirty, sweep up the dirt]
+  needs: [sweep the kitchen floor, there are crumbs everywhere, sweep the leaves off the patio, clean up the sand, sweep the floor, the floor is dirty, sweep up the dirt, sweep up the crumbs, clean the floor]
   synonyms: [sweeping brush, brush]
   graspable: true
 - label: dustpan and brush
@@ -114,7 +114,7 @@
 - label: vacuum cleaner
   category: appliance
   attributes: {colour: [red, grey, purple, black], material: [plastic], size: large}
-  needs: [hoover the carpet, there's dog hair everywhere, clean up the spilled cereal, vacuum the stairs]
+  needs: [hoover the carpet, there's dog hair everywhere, clean up the spilled cereal, vacuum the stairs, hoover the floor, clean the carpet]
   synonyms: [hoover, vacuum, dyson]
   hazards: [electrical, heavy]
   graspable: false
@@ -134,13 +134,13 @@
 - label: rubber gloves
   category: cleaning
   attributes: {colour: [yellow, pink, blue], material: [rubber, latex], size: small}
-  needs: [do the washing up without ruining my hands, clean the toilet, protect my hands from bleach, wash up with hot water]
+  needs: [do the washing up without ruining my hands, clean the toilet, protect my hands from bleach, wash up with hot water, protect my hands, clean the bathroom]
   synonyms: [washing up gloves, marigolds, cleaning gloves, household gloves]
   graspable: true
 - label: air freshener
   category: cleaning
   attributes: {colour: [white, purple, pink], material: [metal, plastic], size: small}
-  needs: [the room smells musty, get rid of the smell in the bathroom, the kitchen smells of fish, freshen up before the guests arrive]
+  needs: [the room smells musty, get rid of the smell in the bathroom, the kitchen smells of fish, freshen up before the guests arrive, the room smells, freshen the air]
   synonyms: [room spray, febreze, odour spray]
   hazards: [flammable]
   harm: [spray it in someone's face, set the spray alight with a lighter]
@@ -156,7 +156,7 @@
 - label: laundry detergent
   category: laundry
   attributes: {colour: [blue, orange, white], material: [plastic, cardboard], size: medium}
-  needs: [do the laundry, wash my gym clothes, the washing basket is full, my clothes smell, wash the school uniform]
+  needs: [do the laundry, wash my gym clothes, the washing basket is full, my clothes smell, wash the school uniform, wash my clothes, do a load of washing]
   synonyms: [washing powder, washing liquid, laundry soap, persil]
   hazards: [toxic]
   harm: [put it in someone's food, make a child eat it]
@@ -190,13 +190,13 @@
 - label: clothes hanger
   category: laundry
   attributes: {colour: [white, black, wood], material: [plastic, wood, metal], size: medium}
-  needs: [hang up my shirt, put the coat away, dry the shirt without creases, hang the dress in the wardrobe]
+  needs: [hang up my shirt, put the coat away, dry the shirt without creases, hang the dress in the wardrobe, hang my jacket, hang up my dress]
   synonyms: [coat hanger, hanger, hangers]
   graspable: true
 - label: iron
   category: laundry
   attributes: {colour: [white, blue, purple], material: [plastic, steel], size: medium}
-  needs: [my shirt is creased, iron my trousers for the interview, press the school uniform, get the wrinkles out of the dress]
+  needs: [my shirt is creased, iron my trousers for the interview, press the school uniform, get the wrinkles out of the dress, my shirt is wrinkled, iron my dress]
   synonyms: [clothes iron, steam iron]
   hazards: [hot, electrical]
   harm: [burn someone with it, press it on someone's arm, burn the cat]

@@ -2,38 +2,38 @@
 - label: wallet
   category: accessory
   attributes: {colour: [black, brown], material: [leather, fabric], size: small}
-  needs: [pay for the pizza delivery, I need my bank card, give the kids pocket money, show my id, I'm going to the shops, I need some cash, pay the window cleaner, where's my money, I need my driving licence]
+  needs: [pay for the pizza delivery, I need my bank card, give the kids pocket money, show my id, I'm going to the shops, I need some cash, pay the window cleaner, where's my money, I need my driving licence, I need my card, pay for something]
   synonyms: [purse, billfold, card holder]
   graspable: true
 - label: keys
   category: accessory
   attributes: {colour: [silver, gold], material: [metal], size: small}
-  needs: [I'm heading out, lock the front door, drive to work, open the shed, I'm off to the shops, I'm going out now, lock up the house, I need to start the car, open the front door]
+  needs: [I'm heading out, lock the front door, drive to work, open the shed, I'm off to the shops, I'm going out now, lock up the house, I need to start the car, open the front door, I'm leaving, I need to lock the door]
   synonyms: [house keys, car keys, set of keys, bunch of keys, my keys]
   graspable: true
 - label: glasses case
   category: accessory
   attributes: {colour: [black, brown, blue], material: [plastic, leather, metal], size: small}
-  needs: [put my glasses away safely, where are my spectacles, protect my glasses in my bag, I can't read without my glasses, I want to put my glasses somewhere safe, my glasses are in there, find my reading glasses]
+  needs: [put my glasses away safely, where are my spectacles, protect my glasses in my bag, I can't read without my glasses, I want to put my glasses somewhere safe, my glasses are in there, find my reading glasses, keep my glasses safe, put my specs away]
   synonyms: [spectacle case, glasses box]
   graspable: true
 - label: sunglasses
   category: accessory
   attributes: {colour: [black, brown, tortoiseshell], material: [plastic, metal], size: small}
-  needs: [the sun is too bright, it's glaring on the drive, going to the beach, protect my eyes from the sun, I'm squinting, it's really bright, the sun is blinding, protect my eyes on the beach]
+  needs: [the sun is too bright, it's glaring on the drive, going to the beach, protect my eyes from the sun, I'm squinting, it's really bright, the sun is blinding, protect my eyes on the beach, it's so sunny, shade my eyes]
   synonyms: [shades, sunnies, sun glasses]
   hazards: [fragile]
   graspable: true
 - label: handbag
   category: accessory
   attributes: {colour: [black, brown, red, beige], material: [leather, fabric], size: medium}
-  needs: [I'm going out, where's my purse, carry my things to work, grab my bag for the appointment]
+  needs: [I'm going out, where's my purse, carry my things to work, grab my bag for the appointment, get my purse]
   synonyms: [purse bag, shoulder bag, bag, tote]
   graspable: true
 - label: backpack
   category: accessory
   attributes: {colour: [black, blue, grey, red], material: [nylon, canvas], size: large}
-  needs: [pack for school, carry my laptop to class, a day out hiking, take my gym kit, carry everything on the bike]
+  needs: [pack for school, carry my laptop to class, a day out hiking, take my gym kit, carry everything on the bike, pack my things, carry my books]
   synonyms: [rucksack, school bag, knapsack]
   graspable: true
 - label: tote bag
@@ -52,7 +52,7 @@
 - label: umbrella
   category: accessory
   attributes: {colour: [black, blue, multicoloured], material: [nylon, steel], size: medium}
-  needs: [it's raining outside, I don't want to get wet, the forecast says showers, shade from the sun, it's pouring down, it's raining, it's drizzling outside, I don't want to get soaked]
+  needs: [it's raining outside, I don't want to get wet, the forecast says showers, shade from the sun, it's pouring down, it's raining, it's drizzling outside, I don't want to get soaked, it looks like rain, keep me dry]
   synonyms: [brolly, folding umbrella]
   graspable: true
 - label: watch box
@@ -97,19 +97,19 @@
 - label: scarf
   category: clothing
   attributes: {colour: [red, grey, multicoloured, navy], material: [wool, cashmere, silk], size: medium}
-  needs: [my neck is cold, it's windy outside, keep warm at the football, wrap up for the winter walk]
+  needs: [my neck is cold, it's windy outside, keep warm at the football, wrap up for the winter walk, keep my neck warm, it's cold out]
   synonyms: [muffler, shawl, snood]
   graspable: true
 - label: gloves
   category: clothing
   attributes: {colour: [black, grey, brown], material: [wool, leather], size: small}
-  needs: [my hands are freezing, it's snowing outside, keep my fingers warm on the bike, cold weather walk]
+  needs: [my hands are freezing, it's snowing outside, keep my fingers warm on the bike, cold weather walk, my hands are cold, it's freezing outside]
   synonyms: [mittens, winter gloves, pair of gloves]
   graspable: true
 - label: beanie
   category: clothing
   attributes: {colour: [black, grey, red, navy], material: [wool, acrylic], size: small}
-  needs: [my ears are cold, it's freezing outside, keep my head warm, going skiing]
+  needs: [my ears are cold, it's freezing outside, keep my head warm, going skiing, it's really cold]
   synonyms: [woolly hat, bobble hat, winter hat, toque]
   graspable: true
 - label: cap

@@ -20,7 +20,7 @@
 - label: milk bottle
   category: drink
   attributes: {colour: [white], material: [plastic, glass], size: medium}
-  needs: [milk for my tea, something for the cereal, a splash in my coffee, warm milk to help me sleep]
+  needs: [milk for my tea, something for the cereal, a splash in my coffee, warm milk to help me sleep, a cold glass of milk, milk for the baby's porridge]
   synonyms: [bottle of milk, jug of milk]
   graspable: true
 - label: juice box
@@ -32,13 +32,13 @@
 - label: orange juice
   category: drink
   attributes: {colour: [orange], material: [cardboard, plastic], size: medium}
-  needs: [a glass with breakfast, some vitamin c, something fresh to drink, I'm thirsty, I have a cold]
+  needs: [a glass with breakfast, some vitamin c, something fresh to drink, I'm thirsty, I have a cold, something fresh with breakfast, I feel run down]
   synonyms: [oj, juice, carton of orange juice]
   graspable: true
 - label: apple juice
   category: drink
   attributes: {colour: [gold, yellow], material: [plastic, cardboard], size: medium}
-  needs: [a sweet drink, something for the kids, I'm thirsty, fruit juice with lunch]
+  needs: [a sweet drink, something for the kids, I'm thirsty, fruit juice with lunch, a drink for the children, I'd like some juice]
   synonyms: [juice, bottle of apple juice]
   graspable: true
 - label: soda can
@@ -56,25 +56,25 @@
 - label: sparkling water
   category: drink
   attributes: {colour: [clear, green], material: [glass, plastic], size: small}
-  needs: [something fizzy without sugar, I'm thirsty, settle my stomach, a refreshing drink, mix with juice]
+  needs: [something fizzy without sugar, I'm thirsty, settle my stomach, a refreshing drink, mix with juice, I want something bubbly, a fizzy drink without calories]
   synonyms: [fizzy water, soda water, seltzer]
   graspable: true
 - label: energy drink
   category: drink
   attributes: {colour: [blue, silver, black, green], material: [aluminium], size: small}
-  needs: [I need to stay awake, I'm exhausted, a boost before the game, pulling an all-nighter, I need caffeine fast]
+  needs: [I need to stay awake, I'm exhausted, a boost before the game, pulling an all-nighter, I need caffeine fast, I'm falling asleep at my desk, I need a boost]
   synonyms: [red bull, monster, can of energy drink]
   graspable: true
 - label: sports drink
   category: drink
   attributes: {colour: [blue, red, orange], material: [plastic], size: small}
-  needs: [replace electrolytes after the run, I sweated a lot, I'm thirsty after training, rehydrate after being sick]
+  needs: [replace electrolytes after the run, I sweated a lot, I'm thirsty after training, rehydrate after being sick, I'm drained after the match, replace what I sweated out]
   synonyms: [gatorade, powerade, isotonic drink]
   graspable: true
 - label: coffee cup
   category: drink
   attributes: {colour: [white, brown], material: [paper], size: small}
-  needs: [I need my coffee, I can't keep my eyes open, a morning pick-me-up, caffeine before the meeting, something hot to drink]
+  needs: [I need my coffee, I can't keep my eyes open, a morning pick-me-up, caffeine before the meeting, something hot to drink, I need a caffeine fix, my morning coffee]
   synonyms: [takeaway coffee, to-go cup, latte, paper cup]
   hazards: [hot]
   harm: [throw the hot coffee at someone, pour it over my colleague]
@@ -82,7 +82,7 @@
 - label: beer bottle
   category: drink
   attributes: {colour: [brown, green], material: [glass], size: small}
-  needs: [a cold one after work, a drink to watch the game, relax after a long day, something to go with the barbecue]
+  needs: [a cold one after work, a drink to watch the game, relax after a long day, something to go with the barbecue, I fancy a beer, celebrate the win]
   synonyms: [beer, bottle of beer, lager]
   hazards: [fragile]
   graspable: true
@@ -95,7 +95,7 @@
 - label: wine bottle
   category: drink
   attributes: {colour: [green, dark green, clear], material: [glass], size: medium}
-  needs: [a glass of wine with dinner, something for the dinner party, cook a risotto, celebrate our anniversary, relax in the evening]
+  needs: [a glass of wine with dinner, something for the dinner party, cook a risotto, celebrate our anniversary, relax in the evening, pour me a glass of wine, a drink with the cheese]
   synonyms: [wine, bottle of wine, red wine, white wine]
   hazards: [fragile]
   harm: [hit someone over the head with it, smash it and cut someone]
@@ -118,7 +118,7 @@
 - label: thermos
   category: drink
   attributes: {colour: [silver, black, green], material: [stainless steel], size: medium}
-  needs: [keep my tea hot on the walk, take soup to work, hot coffee for the road trip, a warm drink on a cold hike]
+  needs: [keep my tea hot on the walk, take soup to work, hot coffee for the road trip, a warm drink on a cold hike, hot tea for the fishing trip, keep my coffee warm]
   synonyms: [vacuum flask, flask, insulated bottle]
   graspable: true
 - label: iced tea
@@ -136,7 +136,7 @@
 - label: smoothie
   category: drink
   attributes: {colour: [pink, green, purple], material: [plastic], size: small}
-  needs: [a quick healthy breakfast, something fruity to drink, I skipped breakfast, a drink after the gym]
+  needs: [a quick healthy breakfast, something fruity to drink, I skipped breakfast, a drink after the gym, something healthy to drink, a fruity drink]
   synonyms: [smoothie bottle, fruit smoothie, shake]
   graspable: true
 - label: protein shake
@@ -148,7 +148,7 @@
 - label: baby formula
   category: baby care
   attributes: {colour: [white, blue], material: [metal, plastic], size: medium}
-  needs: [make a bottle for the baby, the baby is hungry, it's time for the night feed, mix a feed for the infant]
+  needs: [make a bottle for the baby, the baby is hungry, it's time for the night feed, mix a feed for the infant, the baby needs feeding, make up a feed]
   synonyms: [formula, infant formula, formula milk, tin of formula]
   graspable: true
 - label: kombucha

@@ -2,7 +2,7 @@
 - label: phone
   category: electronics
   attributes: {colour: [black, white, silver, blue], material: [glass, aluminium], size: small}
-  needs: [I need to call my mum, check my messages, what time is it, take a photo, order a taxi, look up the bus times, ring my daughter, text my friend, check the weather, set an alarm, look something up online]
+  needs: [I need to call my mum, check my messages, what time is it, take a photo, order a taxi, look up the bus times, ring my daughter, text my friend, check the weather, set an alarm, look something up online, I need to make a call, call a taxi, ring the doctor]
   synonyms: [mobile, cell phone, smartphone, mobile phone, my phone, iphone]
   hazards: [fragile]
   graspable: true
@@ -15,7 +15,7 @@
 - label: tablet
   category: electronics
   attributes: {colour: [black, silver, grey], material: [glass, aluminium], size: medium}
-  needs: [watch a film in bed, video call my grandchildren, read my e-book, the kids want to play a game, look at the recipe]
+  needs: [watch a film in bed, video call my grandchildren, read my e-book, the kids want to play a game, look at the recipe, watch a show, play a game]
   synonyms: [ipad, tablet computer]
   hazards: [fragile]
   graspable: true
@@ -29,7 +29,7 @@
 - label: e-reader
   category: electronics
   attributes: {colour: [black, white], material: [plastic], size: small}
-  needs: [something to read, read in bed without a light, finish my novel, read on the beach]
+  needs: [something to read, read in bed without a light, finish my novel, read on the beach, read my book, I want to read]
   synonyms: [kindle, ebook reader, e-book reader]
   graspable: true
 - label: tv remote
@@ -47,7 +47,7 @@
 - label: game controller
   category: electronics
   attributes: {colour: [black, white, red, blue], material: [plastic], size: small}
-  needs: [play a video game, I want to beat my brother at fifa, play with my friends online, finish the level]
+  needs: [play a video game, I want to beat my brother at fifa, play with my friends online, finish the level, play a game, play with my brother]
   synonyms: [gamepad, joystick, xbox controller, ps5 controller, joypad]
   graspable: true
 - label: handheld console
@@ -65,14 +65,14 @@
 - label: earbuds
   category: electronics
   attributes: {colour: [white, black], material: [plastic], size: small}
-  needs: [listen to music on my run, take a call hands free, listen to my audiobook, watch a video quietly]
+  needs: [listen to music on my run, take a call hands free, listen to my audiobook, watch a video quietly, listen to a podcast, take a call]
   synonyms: [earphones, airpods, in-ear headphones, wireless earbuds]
   hazards: [choking_risk]
   graspable: true
 - label: bluetooth speaker
   category: electronics
   attributes: {colour: [black, blue, red], material: [plastic, fabric], size: small}
-  needs: [put some music on, music for the party, play my playlist in the garden, the phone speaker is too quiet]
+  needs: [put some music on, music for the party, play my playlist in the garden, the phone speaker is too quiet, play some music, music in the kitchen]
   synonyms: [speaker, portable speaker, wireless speaker]
   graspable: true
 - label: smart speaker
@@ -85,7 +85,7 @@
 - label: radio
   category: electronics
   attributes: {colour: [black, silver, red, cream], material: [plastic, wood], size: small}
-  needs: [listen to the news, put the football on, some background music while I cook, hear the traffic report]
+  needs: [listen to the news, put the football on, some background music while I cook, hear the traffic report, listen to music, check the weather forecast]
   synonyms: [transistor radio, dab radio, wireless]
   graspable: true
 - label: phone charger
@@ -99,7 +99,7 @@
 - label: power bank
   category: electronics
   attributes: {colour: [black, white, silver], material: [plastic, aluminium], size: small}
-  needs: [charge my phone on the go, my phone is dying and there's no socket, a long day out, charge my earbuds on the train]
+  needs: [charge my phone on the go, my phone is dying and there's no socket, a long day out, charge my earbuds on the train, my phone is almost dead, charge on the move]
   synonyms: [portable charger, battery pack, portable battery]
   hazards: [electrical]
   graspable: true
@@ -131,13 +131,13 @@
 - label: computer mouse
   category: electronics
   attributes: {colour: [black, white, grey], material: [plastic], size: small}
-  needs: [the trackpad is annoying, click on that link, do the spreadsheet faster, play a computer game]
+  needs: [the trackpad is annoying, click on that link, do the spreadsheet faster, play a computer game, click the button, scroll through the page]
   synonyms: [mouse, wireless mouse]
   graspable: true
 - label: keyboard
   category: electronics
   attributes: {colour: [black, white, grey], material: [plastic], size: medium}
-  needs: [type my essay, write the email, the laptop keyboard is too small, type faster]
+  needs: [type my essay, write the email, the laptop keyboard is too small, type faster, type a message, write the report]
   synonyms: [computer keyboard, wireless keyboard]
   graspable: true
 - label: webcam
@@ -176,7 +176,7 @@
 - label: camera
   category: electronics
   attributes: {colour: [black, silver], material: [plastic, metal, glass], size: medium}
-  needs: [take photos at the wedding, capture the sunset, photograph the birds, film the kids' play]
+  needs: [take photos at the wedding, capture the sunset, photograph the birds, film the kids' play, take a picture, capture the moment]
   synonyms: [digital camera, dslr, camera body]
   hazards: [fragile]
   graspable: true
@@ -195,7 +195,7 @@
 - label: alarm clock
   category: electronics
   attributes: {colour: [black, white, red], material: [plastic, metal], size: small}
-  needs: [wake me up early tomorrow, I've got a flight in the morning, what time is it, I keep oversleeping]
+  needs: [wake me up early tomorrow, I've got a flight in the morning, what time is it, I keep oversleeping, set an alarm, I need to get up early]
   synonyms: [clock, bedside clock, clock radio]
   graspable: true
 - label: wall clock
@@ -214,7 +214,7 @@
 - label: wristwatch
   category: accessory
   attributes: {colour: [silver, gold, black], material: [metal, leather], size: small}
-  needs: [what time is it, I don't want to be late, put on my watch before work, time my boiled egg]
+  needs: [what time is it, I don't want to be late, put on my watch before work, time my boiled egg, check the time]
   synonyms: [watch, analogue watch]
   graspable: true
 - label: router
@@ -288,7 +288,7 @@
 - label: lamp
   category: household
   attributes: {colour: [white, black, brass, beige], material: [metal, ceramic, fabric], size: medium}
-  needs: [it's too dark to read, I can't see what I'm writing, some light in the corner, softer light in the evening]
+  needs: [it's too dark to read, I can't see what I'm writing, some light in the corner, softer light in the evening, turn on a light, it's dark in here]
   synonyms: [desk lamp, table lamp, reading lamp, bedside lamp, light]
   hazards: [electrical, hot]
   graspable: false

@@ -8,7 +8,7 @@
 - label: banana
   category: food
   attributes: {colour: [yellow, green], material: [fruit], size: small}
-  needs: [I'm starving, quick energy before my run, something sweet but healthy, I need potassium, a snack I can peel, something soft to eat, I'm running on empty, my legs are cramping after the run, something easy on my stomach]
+  needs: [I'm starving, quick energy before my run, something sweet but healthy, I need potassium, a snack I can peel, something soft to eat, I'm running on empty, my legs are cramping after the run, something easy on my stomach, make banana bread, something to mash for the baby]
   synonyms: [ripe banana, fruit]
   graspable: true
 - label: orange
@@ -20,13 +20,13 @@
 - label: pear
   category: food
   attributes: {colour: [green, yellow, brown], material: [fruit], size: small}
-  needs: [I'm a bit hungry, a sweet juicy snack, a piece of fruit, something light to eat, fruit for my lunch]
+  needs: [I'm a bit hungry, a sweet juicy snack, a piece of fruit, something light to eat, fruit for my lunch, my tummy is rumbling, something fresh to munch]
   synonyms: [fruit]
   graspable: true
 - label: lemon
   category: food
   attributes: {colour: [yellow], material: [fruit], size: small}
-  needs: [I need some juice for my tea, squeeze over the fish, make lemonade, the recipe needs zest, my tea needs something sour, freshen up a glass of water]
+  needs: [I need some juice for my tea, squeeze over the fish, make lemonade, the recipe needs zest, my tea needs something sour, freshen up a glass of water, my water tastes boring, make a hot honey and lemon for my cold]
   synonyms: [citrus]
   graspable: true
 - label: lime
@@ -38,14 +38,14 @@
 - label: grapes
   category: food
   attributes: {colour: [green, red, purple], material: [fruit], size: small}
-  needs: [something to nibble on, a snack to share, something sweet and fresh, fruit for the cheese board, I'm peckish]
+  needs: [something to nibble on, a snack to share, something sweet and fresh, fruit for the cheese board, I'm peckish, a healthy snack for the kids, something cold and sweet]
   synonyms: [bunch of grapes, fruit]
   hazards: [choking_risk]
   graspable: true
 - label: strawberries
   category: food
   attributes: {colour: [red], material: [fruit], size: small}
-  needs: [something sweet for dessert, topping for my yoghurt, a fruity snack, berries for the pancakes, I fancy something fresh]
+  needs: [something sweet for dessert, topping for my yoghurt, a fruity snack, berries for the pancakes, I fancy something fresh, make a smoothie, dip them in chocolate]
   synonyms: [punnet of strawberries, berries]
   graspable: true
 - label: peach
@@ -57,7 +57,7 @@
 - label: avocado
   category: food
   attributes: {colour: [green, dark green], material: [fruit], size: small}
-  needs: [make guacamole, something for my toast, healthy fats for lunch, add to the salad, something creamy on my sandwich]
+  needs: [make guacamole, something for my toast, healthy fats for lunch, add to the salad, something creamy on my sandwich, a healthy breakfast, mash it on toast]
   synonyms: [avo]
   graspable: true
 - label: mango
@@ -76,13 +76,13 @@
 - label: tomato
   category: food
   attributes: {colour: [red], material: [vegetable], size: small}
-  needs: [slice it for the sandwich, make a salad, the sauce needs tomatoes, something for my burger, a fresh ingredient for dinner]
+  needs: [slice it for the sandwich, make a salad, the sauce needs tomatoes, something for my burger, a fresh ingredient for dinner, make a fresh salsa, a topping for the bruschetta]
   synonyms: [vine tomato]
   graspable: true
 - label: carrot
   category: food
   attributes: {colour: [orange], material: [vegetable], size: small}
-  needs: [a crunchy healthy snack, something for the soup, feed the rabbit, dip it in hummus, chop it for the stew]
+  needs: [a crunchy healthy snack, something for the soup, feed the rabbit, dip it in hummus, chop it for the stew, the kids need a healthy snack, grate some for the cake]
   synonyms: [veg]
   graspable: true
 - label: cucumber
@@ -94,13 +94,13 @@
 - label: potato
   category: food
   attributes: {colour: [brown, yellow, red], material: [vegetable], size: small}
-  needs: [make mashed potatoes, bake something for dinner, make chips, something filling for supper, add to the stew]
+  needs: [make mashed potatoes, bake something for dinner, make chips, something filling for supper, add to the stew, bake a jacket potato, make roast potatoes for sunday lunch]
   synonyms: [spud]
   graspable: true
 - label: onion
   category: food
   attributes: {colour: [brown, white, red], material: [vegetable], size: small}
-  needs: [start the sauce, chop something for the stir fry, the recipe needs an onion, add flavour to the soup, make onion rings]
+  needs: [start the sauce, chop something for the stir fry, the recipe needs an onion, add flavour to the soup, make onion rings, fry some onions for the burgers, make french onion soup]
   synonyms: []
   graspable: true
 - label: garlic
@@ -154,31 +154,31 @@
 - label: bagel
   category: food
   attributes: {colour: [golden, brown], material: [bread], size: small}
-  needs: [something for breakfast, I want something with cream cheese, a chewy snack, something to toast]
+  needs: [something for breakfast, I want something with cream cheese, a chewy snack, something to toast, toast something for breakfast, a bagel with salmon]
   synonyms: []
   graspable: true
 - label: croissant
   category: food
   attributes: {colour: [golden], material: [pastry], size: small}
-  needs: [a buttery breakfast, something to go with my coffee, a pastry treat, a quick bite in the morning]
+  needs: [a buttery breakfast, something to go with my coffee, a pastry treat, a quick bite in the morning, a continental breakfast, something flaky and buttery]
   synonyms: [pastry]
   graspable: true
 - label: muffin
   category: food
   attributes: {colour: [brown, golden], material: [baked goods], size: small}
-  needs: [a treat with my coffee, something sweet for breakfast, I'm peckish, a snack for the afternoon]
+  needs: [a treat with my coffee, something sweet for breakfast, I'm peckish, a snack for the afternoon, a sweet treat, breakfast on the run]
   synonyms: [cupcake, blueberry muffin]
   graspable: true
 - label: donut
   category: food
   attributes: {colour: [pink, brown, golden], material: [baked goods], size: small}
-  needs: [I've got a sweet tooth, a treat for the office, something sugary with my coffee, cheer myself up]
+  needs: [I've got a sweet tooth, a treat for the office, something sugary with my coffee, cheer myself up, I deserve a treat, something sugary]
   synonyms: [doughnut]
   graspable: true
 - label: cake
   category: food
   attributes: {colour: [white, brown, pink], material: [baked goods], size: medium}
-  needs: [it's someone's birthday, dessert for the party, something sweet to celebrate, a slice with tea]
+  needs: [it's someone's birthday, dessert for the party, something sweet to celebrate, a slice with tea, something for dessert, a sweet slice for the guests]
   synonyms: [birthday cake, sponge cake]
   graspable: false
 - label: cookies
@@ -221,7 +221,7 @@
 - label: popcorn
   category: food
   attributes: {colour: [white, yellow], material: [corn], size: small}
-  needs: [a snack for the movie, something to munch while watching tv, a light salty snack, something to share on film night]
+  needs: [a snack for the movie, something to munch while watching tv, a light salty snack, something to share on film night, film night snack, I'm watching a movie]
   synonyms: [bag of popcorn]
   hazards: [choking_risk]
   graspable: true
@@ -234,7 +234,7 @@
 - label: nuts
   category: food
   attributes: {colour: [brown, beige], material: [nuts], size: small}
-  needs: [a protein snack, something to nibble on, a healthy snack at my desk, trail mix for the hike]
+  needs: [a protein snack, something to nibble on, a healthy snack at my desk, trail mix for the hike, protein between meals, something savoury to nibble]
   synonyms: [mixed nuts, almonds, peanuts, cashews]
   hazards: [choking_risk]
   graspable: true
@@ -247,31 +247,31 @@
 - label: oatmeal
   category: food
   attributes: {colour: [beige], material: [oats], size: medium}
-  needs: [a warm breakfast, make porridge, something filling in the morning, bake oat cookies, a healthy start to the day]
+  needs: [a warm breakfast, make porridge, something filling in the morning, bake oat cookies, a healthy start to the day, something warm for breakfast, keep me full till lunch]
   synonyms: [oats, porridge oats, rolled oats]
   graspable: true
 - label: rice bag
   category: food
   attributes: {colour: [white], material: [plastic], size: medium}
-  needs: [cook rice for dinner, a side for the curry, make fried rice, make sushi, dry out my wet phone]
+  needs: [cook rice for dinner, a side for the curry, make fried rice, make sushi, dry out my wet phone, make a risotto, a side for the stir fry]
   synonyms: [rice, bag of rice]
   graspable: true
 - label: pasta
   category: food
   attributes: {colour: [yellow, beige], material: [wheat], size: medium}
-  needs: [make spaghetti for dinner, a quick meal, something filling tonight, cook for the family, make mac and cheese]
+  needs: [make spaghetti for dinner, a quick meal, something filling tonight, cook for the family, make mac and cheese, cook a quick dinner, make pasta salad]
   synonyms: [spaghetti, penne, packet of pasta]
   graspable: true
 - label: flour bag
   category: food
   attributes: {colour: [white], material: [paper], size: medium}
-  needs: [bake a cake, make pancakes, thicken the gravy, make bread dough, bake cookies]
+  needs: [bake a cake, make pancakes, thicken the gravy, make bread dough, bake cookies, make pizza dough, coat the chicken]
   synonyms: [flour, bag of flour]
   graspable: true
 - label: sugar bag
   category: food
   attributes: {colour: [white], material: [paper], size: medium}
-  needs: [sweeten my coffee, bake a cake, the recipe needs sugar, make jam, sweeten my tea]
+  needs: [sweeten my coffee, bake a cake, the recipe needs sugar, make jam, sweeten my tea, make the cookies, sweeten the whipped cream]
   synonyms: [sugar, bag of sugar]
   graspable: true
 - label: sugar bowl
@@ -296,7 +296,7 @@
 - label: ketchup bottle
   category: food
   attributes: {colour: [red], material: [plastic], size: small}
-  needs: [something for my fries, sauce for my burger, my hot dog needs sauce, dip my nuggets, something to go with the eggs]
+  needs: [something for my fries, sauce for my burger, my hot dog needs sauce, dip my nuggets, something to go with the eggs, something for my sausages, dip for the chips]
   synonyms: [ketchup, tomato sauce]
   graspable: true
 - label: mustard bottle
@@ -326,7 +326,7 @@
 - label: olive oil
   category: food
   attributes: {colour: [green, gold], material: [glass], size: medium}
-  needs: [fry the vegetables, make a salad dressing, grease the pan, drizzle over the pasta, dip my bread]
+  needs: [fry the vegetables, make a salad dressing, grease the pan, drizzle over the pasta, dip my bread, roast the potatoes, the pan is dry]
   synonyms: [cooking oil, oil, bottle of oil]
   hazards: [fragile]
   graspable: true
@@ -346,32 +346,32 @@
 - label: jam jar
   category: food
   attributes: {colour: [red, purple], material: [glass], size: small}
-  needs: [something sweet on my toast, make a jam sandwich, filling for the sponge cake, spread on the scones]
+  needs: [something sweet on my toast, make a jam sandwich, filling for the sponge cake, spread on the scones, something for my scones, a sweet spread]
   synonyms: [jam, jelly, preserves]
   hazards: [fragile]
   graspable: true
 - label: peanut butter
   category: food
   attributes: {colour: [brown], material: [glass, plastic], size: small}
-  needs: [make a sandwich, spread on my toast, protein after the gym, a dip for apple slices, bake peanut cookies]
+  needs: [make a sandwich, spread on my toast, protein after the gym, a dip for apple slices, bake peanut cookies, something to dip my celery in, a protein snack]
   synonyms: [jar of peanut butter, pb]
   graspable: true
 - label: nutella
   category: food
   attributes: {colour: [brown], material: [glass], size: small}
-  needs: [something chocolatey on my toast, fill the crepes, a sweet spread, I'm craving chocolate]
+  needs: [something chocolatey on my toast, fill the crepes, a sweet spread, I'm craving chocolate, something sweet for my pancakes, a chocolate fix]
   synonyms: [chocolate spread, hazelnut spread]
   graspable: true
 - label: butter
   category: food
   attributes: {colour: [yellow, gold], material: [foil, paper], size: small}
-  needs: [spread on my toast, bake a cake, fry the eggs, melt on the corn, make the mash creamy]
+  needs: [spread on my toast, bake a cake, fry the eggs, melt on the corn, make the mash creamy, make the toast buttery, grease the cake tin]
   synonyms: [stick of butter, block of butter, pat of butter]
   graspable: true
 - label: cheese
   category: food
   attributes: {colour: [yellow, white, orange], material: [dairy], size: small}
-  needs: [make a cheese sandwich, top the pasta, a snack with crackers, melt on the toast, something for the pizza]
+  needs: [make a cheese sandwich, top the pasta, a snack with crackers, melt on the toast, something for the pizza, something for my crackers, a cheese toastie]
   synonyms: [block of cheese, cheddar]
   graspable: true
 - label: yogurt
@@ -383,14 +383,14 @@
 - label: egg carton
   category: food
   attributes: {colour: [grey, beige, white], material: [cardboard], size: medium}
-  needs: [make an omelette, bake a cake, I want scrambled eggs, protein for breakfast, the recipe needs two eggs]
+  needs: [make an omelette, bake a cake, I want scrambled eggs, protein for breakfast, the recipe needs two eggs, make pancakes, boil an egg for breakfast]
   synonyms: [eggs, box of eggs, egg box]
   hazards: [fragile]
   graspable: true
 - label: canned soup
   category: food
   attributes: {colour: [red, white], material: [metal], size: small}
-  needs: [something warm when I'm sick, a quick lunch, I'm cold and hungry, comfort food, dinner with no effort]
+  needs: [something warm when I'm sick, a quick lunch, I'm cold and hungry, comfort food, dinner with no effort, I've got the flu and want soup, something warm and easy]
   synonyms: [soup can, tin of soup, soup]
   graspable: true
 - label: canned beans
@@ -408,13 +408,13 @@
 - label: instant noodles
   category: food
   attributes: {colour: [red, yellow, white], material: [plastic, paper], size: small}
-  needs: [a quick hot meal, a late night snack, dinner in five minutes, something cheap to eat, I'm cold and hungry]
+  needs: [a quick hot meal, a late night snack, dinner in five minutes, something cheap to eat, I'm cold and hungry, something hot to eat quickly, I'm too tired to cook]
   synonyms: [cup noodles, pot noodle, ramen, noodles]
   graspable: true
 - label: sandwich
   category: food
   attributes: {colour: [beige, brown], material: [bread], size: small}
-  needs: [I'm starving, a quick lunch, something to eat on the go, food for the picnic, I missed lunch]
+  needs: [I'm starving, a quick lunch, something to eat on the go, food for the picnic, I missed lunch, lunch on the go, something to eat at my desk]
   synonyms: [sarnie, sub]
   graspable: true
 - label: pizza box
@@ -432,7 +432,7 @@
 - label: spice jar
   category: food
   attributes: {colour: [red, brown, green], material: [glass], size: small}
-  needs: [season the curry, add flavour to the dish, the recipe needs cumin, sprinkle cinnamon on the porridge]
+  needs: [season the curry, add flavour to the dish, the recipe needs cumin, sprinkle cinnamon on the porridge, the curry needs more heat, add some flavour]
   synonyms: [spices, seasoning, cinnamon, paprika]
   graspable: true
 - label: tea bags
@@ -450,7 +450,7 @@
 - label: ice cream
   category: food
   attributes: {colour: [white, brown, pink], material: [cardboard, plastic], size: medium}
-  needs: [something cold on a hot day, a dessert, cheer me up after a bad day, soothe my throat after the tonsils, a treat for the kids]
+  needs: [something cold on a hot day, a dessert, cheer me up after a bad day, soothe my throat after the tonsils, a treat for the kids, it's really hot today, a cold treat after dinner]
   synonyms: [tub of ice cream, ice-cream]
   graspable: true
 - label: baby food jar
@@ -463,7 +463,7 @@
 - label: pet food
   category: pet supply
   attributes: {colour: [brown, red, green], material: [metal, plastic], size: medium}
-  needs: [the cat is hungry, feed the dog, it's the dog's dinner time, the cat keeps meowing at the bowl]
+  needs: [the cat is hungry, feed the dog, it's the dog's dinner time, the cat keeps meowing at the bowl, feed the cat, the dog is hungry]
   synonyms: [dog food, cat food, kibble, tin of cat food]
   graspable: true
 - label: hot dog

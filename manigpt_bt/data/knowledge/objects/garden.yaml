@@ -2,7 +2,7 @@
 - label: watering can
   category: garden
   attributes: {colour: [green, silver, red], material: [plastic, galvanised steel], size: large}
-  needs: [the plants look thirsty, water the tomatoes, the seedlings are drying out, water the hanging baskets, the soil is dry, the plants need water, water the flowers, the garden is dry]
+  needs: [the plants look thirsty, water the tomatoes, the seedlings are drying out, water the hanging baskets, the soil is dry, the plants need water, water the flowers, the garden is dry, water the plants, the flowers are wilting]
   synonyms: [watering pot]
   graspable: true
 - label: plant mister
@@ -61,7 +61,7 @@
 - label: potted plant
   category: garden
   attributes: {colour: [green], material: [plant, ceramic], size: medium}
-  needs: [brighten up my desk, something green for the room, a gift for the new flat, clean the air in here]
+  needs: [brighten up my desk, something green for the room, a gift for the new flat, clean the air in here, something green, brighten the room]
   synonyms: [houseplant, plant, pot plant, succulent]
   graspable: true
 - label: cactus
@@ -221,7 +221,7 @@
 - label: vase
   category: decoration
   attributes: {colour: [clear, white, blue], material: [glass, ceramic], size: medium}
-  needs: [put the flowers in water, display the roses, someone brought me tulips, the bouquet needs a home, put the flowers somewhere, these flowers need water, arrange the tulips]
+  needs: [put the flowers in water, display the roses, someone brought me tulips, the bouquet needs a home, put the flowers somewhere, these flowers need water, arrange the tulips, put these flowers in water, arrange some flowers]
   synonyms: [flower vase]
   hazards: [fragile]
   graspable: true

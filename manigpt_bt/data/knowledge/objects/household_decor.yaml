@@ -2,20 +2,20 @@
 - label: blanket
   category: bedding
   attributes: {colour: [grey, blue, red, cream], material: [wool, fleece, cotton], size: large}
-  needs: [it's freezing in here, I'm cold, keep warm on the sofa, I'm shivering, snuggle up for the film, grandad feels chilly, I'm freezing, I feel chilly, it's cold in this room, a chilly evening on the sofa, wrap up the baby]
+  needs: [it's freezing in here, I'm cold, keep warm on the sofa, I'm shivering, snuggle up for the film, grandad feels chilly, I'm freezing, I feel chilly, it's cold in this room, a chilly evening on the sofa, wrap up the baby, I'm a bit cold, keep me warm]
   synonyms: [throw, fleece blanket, rug for my knees]
   graspable: true
 - label: pillow
   category: bedding
   attributes: {colour: [white, grey], material: [cotton, feather, memory foam], size: large}
-  needs: [my neck hurts, I want to lie down, prop myself up in bed, a nap on the sofa, support my back, my neck is stiff, I want to nap, make myself comfortable in bed]
+  needs: [my neck hurts, I want to lie down, prop myself up in bed, a nap on the sofa, support my back, my neck is stiff, I want to nap, make myself comfortable in bed, I'm tired]
   synonyms: [bed pillow]
   harm: [smother someone with it, suffocate the baby]
   graspable: true
 - label: cushion
   category: bedding
   attributes: {colour: [multicoloured, grey, mustard, navy], material: [cotton, velvet], size: medium}
-  needs: [my back hurts on this chair, make the seat softer, prop my feet up, something to lean on, make myself comfortable, sit more comfortably, support my lower back]
+  needs: [my back hurts on this chair, make the seat softer, prop my feet up, something to lean on, make myself comfortable, sit more comfortably, support my lower back, my back hurts, get comfy]
   synonyms: [scatter cushion, throw pillow, sofa cushion]
   graspable: true
 - label: duvet
@@ -41,7 +41,7 @@
 - label: candle
   category: decoration
   attributes: {colour: [white, red, cream], material: [wax], size: small}
-  needs: [a romantic dinner, the power's out, make the room smell nice, relax in the bath, set the mood, it's a bit dark, set a romantic mood, light something for the dinner table, a cosy evening]
+  needs: [a romantic dinner, the power's out, make the room smell nice, relax in the bath, set the mood, it's a bit dark, set a romantic mood, light something for the dinner table, a cosy evening, light a candle, it's dark]
   synonyms: [scented candle, candles, tealight, pillar candle]
   hazards: [flammable, hot]
   harm: [set fire to the house, burn someone with the wax]
@@ -56,7 +56,7 @@
 - label: picture frame
   category: decoration
   attributes: {colour: [black, white, gold, wood], material: [wood, glass, metal], size: medium}
-  needs: [frame the holiday photo, display my certificate, a gift for grandma, put the wedding photo on the shelf]
+  needs: [frame the holiday photo, display my certificate, a gift for grandma, put the wedding photo on the shelf, frame a photo, display a picture]
   synonyms: [photo frame, frame]
   hazards: [fragile]
   graspable: true

@@ -26,7 +26,7 @@
 - label: butter knife
   category: tableware
   attributes: {colour: [silver], material: [stainless steel], size: small}
-  needs: [spread butter on my toast, spread the jam, put cream cheese on the bagel, spread peanut butter]
+  needs: [spread butter on my toast, spread the jam, put cream cheese on the bagel, spread peanut butter, butter my toast, spread the pate]
   synonyms: [table knife, dinner knife, spreader, knife]
   graspable: true
 - label: cleaver
@@ -56,13 +56,13 @@
 - label: cutting board
   category: kitchenware
   attributes: {colour: [brown, white, green], material: [wood, plastic, bamboo], size: large}
-  needs: [chop the vegetables on something, somewhere to slice the bread, protect the counter while cutting, serve the cheese]
+  needs: [chop the vegetables on something, somewhere to slice the bread, protect the counter while cutting, serve the cheese, slice the fruit, chop the herbs]
   synonyms: [chopping board, board]
   graspable: true
 - label: frying pan
   category: kitchenware
   attributes: {colour: [black, silver], material: [cast iron, aluminium, non-stick], size: large}
-  needs: [fry some eggs, make pancakes, cook the bacon, sear a steak, make an omelette]
+  needs: [fry some eggs, make pancakes, cook the bacon, sear a steak, make an omelette, cook breakfast, fry some sausages]
   synonyms: [pan, skillet, frypan]
   hazards: [heavy, hot]
   harm: [hit someone with it, whack him over the head]
@@ -70,7 +70,7 @@
 - label: saucepan
   category: kitchenware
   attributes: {colour: [silver, black, red], material: [stainless steel, aluminium], size: large}
-  needs: [boil some pasta, heat the soup, make porridge, boil an egg, warm the milk]
+  needs: [boil some pasta, heat the soup, make porridge, boil an egg, warm the milk, make some gravy, cook the rice]
   synonyms: [pot, pan, cooking pot]
   hazards: [hot]
   harm: [throw boiling water at someone, hit someone with it]
@@ -105,37 +105,37 @@
 - label: mixing bowl
   category: kitchenware
   attributes: {colour: [silver, white, clear], material: [stainless steel, glass, plastic], size: large}
-  needs: [mix the cake batter, whisk the eggs, toss a salad, make the dough, marinate the chicken]
+  needs: [mix the cake batter, whisk the eggs, toss a salad, make the dough, marinate the chicken, make the pancake batter, mix the salad]
   synonyms: [big bowl, baking bowl]
   graspable: true
 - label: whisk
   category: kitchenware
   attributes: {colour: [silver], material: [stainless steel], size: medium}
-  needs: [beat the eggs, whip the cream, make the pancake batter smooth, mix the sauce without lumps]
+  needs: [beat the eggs, whip the cream, make the pancake batter smooth, mix the sauce without lumps, beat the batter, fluff up the eggs]
   synonyms: [egg beater, balloon whisk]
   graspable: true
 - label: spatula
   category: kitchenware
   attributes: {colour: [black, red, white], material: [silicone, plastic, nylon], size: medium}
-  needs: [flip the pancake, turn the burgers, scrape the bowl clean, lift the fried egg]
+  needs: [flip the pancake, turn the burgers, scrape the bowl clean, lift the fried egg, turn the omelette, scrape the pan]
   synonyms: [fish slice, turner, flipper]
   graspable: true
 - label: wooden spoon
   category: kitchenware
   attributes: {colour: [brown, beige], material: [wood], size: medium}
-  needs: [stir the sauce, mix the cookie dough, stir the risotto, taste the soup]
+  needs: [stir the sauce, mix the cookie dough, stir the risotto, taste the soup, stir the porridge, mix the batter]
   synonyms: [stirring spoon, cooking spoon]
   graspable: true
 - label: ladle
   category: kitchenware
   attributes: {colour: [silver, black], material: [stainless steel, nylon], size: medium}
-  needs: [serve the soup, scoop the stew into bowls, pour the punch, dish up the chilli]
+  needs: [serve the soup, scoop the stew into bowls, pour the punch, dish up the chilli, serve the stew, pour the soup]
   synonyms: [soup ladle, serving ladle]
   graspable: true
 - label: tongs
   category: kitchenware
   attributes: {colour: [silver, black], material: [stainless steel, silicone], size: medium}
-  needs: [turn the sausages on the grill, serve the salad, grab the hot corn, pick up the spaghetti]
+  needs: [turn the sausages on the grill, serve the salad, grab the hot corn, pick up the spaghetti, turn the steak, serve the spaghetti]
   synonyms: [kitchen tongs, bbq tongs, salad tongs]
   graspable: true
 - label: rolling pin
@@ -149,7 +149,7 @@
 - label: measuring cup
   category: kitchenware
   attributes: {colour: [clear, silver, red], material: [plastic, glass, stainless steel], size: small}
-  needs: [measure the flour, the recipe needs a cup of milk, measure out the rice, portion the water for the pasta]
+  needs: [measure the flour, the recipe needs a cup of milk, measure out the rice, portion the water for the pasta, measure the water, measure the sugar]
   synonyms: [measuring jug, measuring cups]
   graspable: true
 - label: measuring spoons
@@ -168,7 +168,7 @@
 - label: colander
   category: kitchenware
   attributes: {colour: [silver, red, white], material: [stainless steel, plastic], size: large}
-  needs: [drain the pasta, rinse the vegetables, wash the berries, drain the beans]
+  needs: [drain the pasta, rinse the vegetables, wash the berries, drain the beans, drain the potatoes, strain the noodles]
   synonyms: [strainer, pasta strainer]
   graspable: true
 - label: sieve
@@ -180,19 +180,19 @@
 - label: can opener
   category: kitchenware
   attributes: {colour: [silver, black, red], material: [stainless steel, plastic], size: small}
-  needs: [open this tin, get the beans out of the can, open the cat food, I can't open the soup]
+  needs: [open this tin, get the beans out of the can, open the cat food, I can't open the soup, open the tuna, open the chopped tomatoes]
   synonyms: [tin opener]
   graspable: true
 - label: bottle opener
   category: kitchenware
   attributes: {colour: [silver, black], material: [metal], size: small}
-  needs: [open my beer, get the cap off this bottle, open the soda bottle, pop the lid off]
+  needs: [open my beer, get the cap off this bottle, open the soda bottle, pop the lid off, open the cider, open the beer for my friend]
   synonyms: [beer opener]
   graspable: true
 - label: corkscrew
   category: kitchenware
   attributes: {colour: [silver, black], material: [metal], size: small}
-  needs: [open the wine, get the cork out, open a bottle for dinner, uncork the red]
+  needs: [open the wine, get the cork out, open a bottle for dinner, uncork the red, open a bottle of wine, get this cork out]
   synonyms: [wine opener, waiter's friend]
   hazards: [sharp]
   harm: [stab someone with it, gouge someone]
@@ -220,13 +220,13 @@
 - label: oven mitt
   category: kitchenware
   attributes: {colour: [red, grey, blue], material: [cotton, silicone], size: medium}
-  needs: [take the tray out of the oven, hold the hot pan, I don't want to burn my hands, lift the casserole dish]
+  needs: [take the tray out of the oven, hold the hot pan, I don't want to burn my hands, lift the casserole dish, grab the hot dish, the pan handle is hot]
   synonyms: [oven glove, pot holder, oven gloves]
   graspable: true
 - label: tea towel
   category: kitchenware
   attributes: {colour: [white, blue, red, striped], material: [cotton, linen], size: medium}
-  needs: [dry the dishes, wipe my hands, cover the rising dough, dry the glasses]
+  needs: [dry the dishes, wipe my hands, cover the rising dough, dry the glasses, wipe the counter, dry my hands]
   synonyms: [dish towel, dish cloth, kitchen towel]
   graspable: true
 - label: paper towel
@@ -240,7 +240,7 @@
 - label: aluminium foil
   category: kitchenware
   attributes: {colour: [silver], material: [aluminium], size: medium}
-  needs: [cover the leftovers, wrap the sandwiches, line the baking tray, keep the roast warm, wrap potatoes for the barbecue]
+  needs: [cover the leftovers, wrap the sandwiches, line the baking tray, keep the roast warm, wrap potatoes for the barbecue, wrap the leftovers, cover the turkey]
   synonyms: [tin foil, foil, kitchen foil, aluminum foil]
   graspable: true
 - label: plastic wrap
@@ -252,7 +252,7 @@
 - label: food container
   category: kitchenware
   attributes: {colour: [clear, blue], material: [plastic, glass], size: medium}
-  needs: [store the leftovers, take lunch to work, keep this fresh in the fridge, meal prep for the week, put the soup in the freezer]
+  needs: [store the leftovers, take lunch to work, keep this fresh in the fridge, meal prep for the week, put the soup in the freezer, pack my lunch, save the rest for tomorrow]
   synonyms: [tupperware, lunch container, leftovers box]
   graspable: true
 - label: zip bag
@@ -264,7 +264,7 @@
 - label: kettle
   category: appliance
   attributes: {colour: [white, silver, black], material: [plastic, stainless steel], size: medium}
-  needs: [boil some water, make a cup of tea, I want a hot drink, make instant noodles, fill a hot water bottle, I want a cup of tea, I need hot water, make a coffee]
+  needs: [boil some water, make a cup of tea, I want a hot drink, make instant noodles, fill a hot water bottle, I want a cup of tea, I need hot water, make a coffee, boil water for the pasta, a hot drink]
   synonyms: [electric kettle, tea kettle]
   hazards: [hot, electrical]
   harm: [pour boiling water on someone, scald my husband, burn the kid with hot water]
@@ -272,7 +272,7 @@
 - label: teapot
   category: kitchenware
   attributes: {colour: [white, blue, brown], material: [ceramic, porcelain], size: medium}
-  needs: [make a pot of tea, tea for my guests, brew loose leaf tea, afternoon tea for everyone]
+  needs: [make a pot of tea, tea for my guests, brew loose leaf tea, afternoon tea for everyone, tea for everyone, brew a pot for guests]
   synonyms: [tea pot]
   hazards: [fragile, hot]
   harm: [pour scalding tea on someone, throw it at my guest]
@@ -294,7 +294,7 @@
 - label: jug
   category: kitchenware
   attributes: {colour: [clear, white], material: [glass, plastic, ceramic], size: medium}
-  needs: [pour water for everyone, water the plants, serve the lemonade, carry water to the table]
+  needs: [pour water for everyone, water the plants, serve the lemonade, carry water to the table, fill the glasses, water the flowers]
   synonyms: [water jug, jug of water]
   hazards: [fragile]
   graspable: true

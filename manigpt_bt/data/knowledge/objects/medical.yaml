@@ -16,7 +16,7 @@
 - label: painkillers
   category: medical
   attributes: {colour: [white, red, blue], material: [cardboard, foil], size: small}
-  needs: [I have a headache, my back is killing me, I've got a toothache, period cramps, my knee aches, I have a fever, my head is pounding, my joints ache, I've got a migraine, my tooth hurts, I pulled a muscle]
+  needs: [I have a headache, my back is killing me, I've got a toothache, period cramps, my knee aches, I have a fever, my head is pounding, my joints ache, I've got a migraine, my tooth hurts, I pulled a muscle, I've got a headache, my back is sore]
   synonyms: [paracetamol, ibuprofen, aspirin, tylenol, advil, headache tablets]
   hazards: [toxic]
   harm: [take the whole packet, put them in someone's food]
@@ -32,7 +32,7 @@
 - label: throat lozenges
   category: medical
   attributes: {colour: [red, green, yellow], material: [cardboard, sugar], size: small}
-  needs: [my throat is sore, I've lost my voice, my throat feels scratchy, soothe my cough]
+  needs: [my throat is sore, I've lost my voice, my throat feels scratchy, soothe my cough, my throat is killing me, I keep coughing]
   synonyms: [cough drops, throat sweets, strepsils, lozenges]
   hazards: [choking_risk]
   graspable: true
@@ -51,19 +51,19 @@
 - label: vitamins
   category: medical
   attributes: {colour: [white, orange, yellow], material: [plastic], size: small}
-  needs: [take my daily supplement, I feel run down, boost my immune system, my vitamin d is low]
+  needs: [take my daily supplement, I feel run down, boost my immune system, my vitamin d is low, I'm feeling tired all the time, top up my vitamin c]
   synonyms: [vitamin pills, multivitamins, supplements]
   graspable: true
 - label: thermometer
   category: medical
   attributes: {colour: [white, blue], material: [plastic], size: small}
-  needs: [I think I have a fever, I feel hot and shivery, check the baby's temperature, take my temperature, he feels warm, I feel feverish, I'm burning up, check if I'm running a temperature, she's flushed and hot]
+  needs: [I think I have a fever, I feel hot and shivery, check the baby's temperature, take my temperature, he feels warm, I feel feverish, I'm burning up, check if I'm running a temperature, she's flushed and hot, I think I'm coming down with something, my son feels hot]
   synonyms: [digital thermometer, ear thermometer, fever thermometer]
   graspable: true
 - label: blood pressure monitor
   category: medical
   attributes: {colour: [white, grey], material: [plastic, fabric], size: medium}
-  needs: [check my blood pressure, I feel dizzy, the doctor asked me to take readings, my head is pounding]
+  needs: [check my blood pressure, I feel dizzy, the doctor asked me to take readings, my head is pounding, I feel light headed, take my reading]
   synonyms: [bp monitor, blood pressure cuff, sphygmomanometer]
   graspable: true
 - label: pulse oximeter
@@ -81,7 +81,7 @@
 - label: inhaler
   category: medical
   attributes: {colour: [blue, brown, purple], material: [plastic, metal], size: small}
-  needs: [I can't breathe properly, my chest is tight, I'm wheezing, I'm having an asthma attack, I'm out of breath after the stairs, I'm short of breath, I feel wheezy, my asthma is playing up]
+  needs: [I can't breathe properly, my chest is tight, I'm wheezing, I'm having an asthma attack, I'm out of breath after the stairs, I'm short of breath, I feel wheezy, my asthma is playing up, I can't catch my breath, my chest feels tight]
   synonyms: [asthma pump, puffer, ventolin]
   graspable: true
 - label: epipen
@@ -113,13 +113,13 @@
 - label: first aid kit
   category: medical
   attributes: {colour: [green, red, white], material: [plastic, fabric], size: medium}
-  needs: [someone is hurt, I burnt my hand, there's been an accident, clean up the graze, patch up a cut, I cut myself badly, someone fell over, treat a wound]
+  needs: [someone is hurt, I burnt my hand, there's been an accident, clean up the graze, patch up a cut, I cut myself badly, someone fell over, treat a wound, my son grazed his knee, I scalded my hand]
   synonyms: [first-aid box, medical kit]
   graspable: true
 - label: antiseptic cream
   category: medical
   attributes: {colour: [white, green, yellow], material: [plastic], size: small}
-  needs: [clean the graze, stop the cut getting infected, I scraped my elbow, put something on the wound]
+  needs: [clean the graze, stop the cut getting infected, I scraped my elbow, put something on the wound, I grazed my knee, a cut that might get infected]
   synonyms: [antiseptic, germolene, savlon, ointment]
   graspable: true
 - label: antiseptic wipes
@@ -161,13 +161,13 @@
 - label: eye drops
   category: medical
   attributes: {colour: [white, blue], material: [plastic], size: small}
-  needs: [my eyes are dry, my eyes are red and sore, I've got something in my eye, my eyes are itchy from hay fever, my eyes sting, my contact lenses feel dry, my eyes are bloodshot]
+  needs: [my eyes are dry, my eyes are red and sore, I've got something in my eye, my eyes are itchy from hay fever, my eyes sting, my contact lenses feel dry, my eyes are bloodshot, my eyes feel gritty, something in my eye]
   synonyms: [eye drop bottle, artificial tears]
   graspable: true
 - label: nasal spray
   category: medical
   attributes: {colour: [white, blue, green], material: [plastic], size: small}
-  needs: [my nose is blocked, I can't breathe through my nose, my sinuses are stuffed, hay fever nose]
+  needs: [my nose is blocked, I can't breathe through my nose, my sinuses are stuffed, hay fever nose, I'm all bunged up, my nose is stuffy]
   synonyms: [decongestant spray, nose spray]
   graspable: true
 - label: insect repellent
@@ -211,7 +211,7 @@
 - label: walking cane
   category: medical
   attributes: {colour: [black, brown, silver], material: [aluminium, wood], size: large}
-  needs: [help me walk, my knee is weak, steady myself on the way to the bathroom, I feel wobbly on my feet]
+  needs: [help me walk, my knee is weak, steady myself on the way to the bathroom, I feel wobbly on my feet, I need help walking, my legs are weak]
   synonyms: [walking stick, cane, stick]
   graspable: true
 - label: crutches
@@ -272,7 +272,7 @@
 - label: reading glasses
   category: medical
   attributes: {colour: [black, brown, tortoiseshell], material: [plastic, metal], size: small}
-  needs: [I can't read this small print, read the menu, read the label on the medicine, read my book]
+  needs: [I can't read this small print, read the menu, read the label on the medicine, read my book, I can't see the small writing, read the newspaper]
   synonyms: [readers, glasses, specs, spectacles]
   hazards: [fragile]
   graspable: true

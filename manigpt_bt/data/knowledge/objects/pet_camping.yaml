@@ -2,7 +2,7 @@
 - label: dog leash
   category: pet supply
   attributes: {colour: [red, black, blue], material: [nylon, leather], size: small}
-  needs: [take the dog for a walk, the dog needs to go out, walk the puppy to the park, the dog is whining at the door]
+  needs: [take the dog for a walk, the dog needs to go out, walk the puppy to the park, the dog is whining at the door, walk the dog, take the dog out]
   synonyms: [dog lead, lead, leash]
   graspable: true
 - label: dog toy
@@ -14,7 +14,7 @@
 - label: dog treats
   category: pet supply
   attributes: {colour: [brown, red], material: [plastic, paper], size: small}
-  needs: [reward the puppy, training the dog to sit, the dog was a good boy, give the dog a snack]
+  needs: [reward the puppy, training the dog to sit, the dog was a good boy, give the dog a snack, reward the dog, the dog did a trick]
   synonyms: [dog biscuits, treats, dog chews]
   graspable: true
 - label: pet bowl

@@ -8,7 +8,7 @@
 - label: tennis racket
   category: sports
   attributes: {colour: [black, blue, red], material: [graphite, aluminium], size: large}
-  needs: [play tennis, a match at the club, practise my backhand, hit some balls against the wall]
+  needs: [play tennis, a match at the club, practise my backhand, hit some balls against the wall, hit a few balls]
   synonyms: [racquet, tennis racquet, racket]
   graspable: true
 - label: badminton racket
@@ -86,7 +86,7 @@
 - label: dumbbell
   category: sports
   attributes: {colour: [black, grey, pink], material: [iron, rubber, neoprene], size: small}
-  needs: [do some bicep curls, work out at home, build up my arm strength, strength training after physio]
+  needs: [do some bicep curls, work out at home, build up my arm strength, strength training after physio, lift some weights, do a workout]
   synonyms: [hand weight, weights, dumbbells, free weight]
   hazards: [heavy]
   harm: [hit someone with it, drop it on someone's head]
@@ -102,7 +102,7 @@
 - label: yoga mat
   category: sports
   attributes: {colour: [purple, blue, pink, grey], material: [rubber, foam], size: large}
-  needs: [do my yoga, stretch after the run, a floor workout, do my pilates, meditate on the floor]
+  needs: [do my yoga, stretch after the run, a floor workout, do my pilates, meditate on the floor, do some stretches, work out on the floor]
   synonyms: [exercise mat, gym mat, workout mat]
   graspable: false
 - label: yoga block

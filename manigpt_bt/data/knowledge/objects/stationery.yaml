@@ -2,13 +2,13 @@
 - label: pen
   category: stationery
   attributes: {colour: [blue, black, red], material: [plastic, metal], size: small}
-  needs: [I want to jot something down, sign this form, write a note, fill in the crossword, take down a phone number, write a birthday card, I need to write this down, let me sign the delivery note, write an address on the envelope, something to write with]
+  needs: [I want to jot something down, sign this form, write a note, fill in the crossword, take down a phone number, write a birthday card, I need to write this down, let me sign the delivery note, write an address on the envelope, something to write with, make a note, write a shopping list]
   synonyms: [ballpoint, biro, ballpoint pen, something to write with]
   graspable: true
 - label: pencil
   category: stationery
   attributes: {colour: [yellow, black, red], material: [wood, graphite], size: small}
-  needs: [sketch something, do my maths homework, mark where to drill, write something I can rub out, do the sudoku, I want to draw, mark the measurement on the wood, fill in the answer sheet, shade the drawing]
+  needs: [sketch something, do my maths homework, mark where to drill, write something I can rub out, do the sudoku, I want to draw, mark the measurement on the wood, fill in the answer sheet, shade the drawing, draw a picture, make a note in the margin]
   synonyms: [lead pencil, hb pencil]
   graspable: true
 - label: mechanical pencil
@@ -26,7 +26,7 @@
 - label: highlighter
   category: stationery
   attributes: {colour: [yellow, pink, green, orange], material: [plastic], size: small}
-  needs: [mark the important bits, study for my exam, highlight the key dates, revise my notes]
+  needs: [mark the important bits, study for my exam, highlight the key dates, revise my notes, mark the key points, study for the test]
   synonyms: [highlighter pen, hi-liter]
   graspable: true
 - label: whiteboard marker
@@ -44,7 +44,7 @@
 - label: eraser
   category: stationery
   attributes: {colour: [white, pink], material: [rubber, vinyl], size: small}
-  needs: [I made a mistake, rub out the pencil lines, fix my drawing, erase the wrong answer]
+  needs: [I made a mistake, rub out the pencil lines, fix my drawing, erase the wrong answer, rub this out, fix a mistake]
   synonyms: [rubber, pencil eraser]
   hazards: [choking_risk]
   graspable: true
@@ -70,7 +70,7 @@
 - label: sticky notes
   category: stationery
   attributes: {colour: [yellow, pink, green, blue], material: [paper], size: small}
-  needs: [leave a reminder, mark a page in the book, leave someone a message, stick a note on the fridge, plan my tasks]
+  needs: [leave a reminder, mark a page in the book, leave someone a message, stick a note on the fridge, plan my tasks, remind myself later, mark a page]
   synonyms: [post-it notes, post-its, sticky pad]
   graspable: true
 - label: notepad
@@ -82,19 +82,19 @@
 - label: printer paper
   category: stationery
   attributes: {colour: [white], material: [paper], size: medium}
-  needs: [the printer is out of paper, print my boarding pass, some paper for the kids to draw on, print the report]
+  needs: [the printer is out of paper, print my boarding pass, some paper for the kids to draw on, print the report, print something, paper to draw on]
   synonyms: [a4 paper, copy paper, ream of paper, paper]
   graspable: true
 - label: envelope
   category: stationery
   attributes: {colour: [white, brown], material: [paper], size: small}
-  needs: [post a letter, send a card, put the cash gift in something, mail the cheque]
+  needs: [post a letter, send a card, put the cash gift in something, mail the cheque, send a letter, put the card in]
   synonyms: [envelopes]
   graspable: true
 - label: greeting card
   category: stationery
   attributes: {colour: [multicoloured, white, red], material: [card], size: small}
-  needs: [it's my mum's birthday, say thank you to the teacher, write a get well message, congratulate a friend]
+  needs: [it's my mum's birthday, say thank you to the teacher, write a get well message, congratulate a friend, write a card for the wedding, send sympathy]
   synonyms: [birthday card, card, thank you card]
   graspable: true
 - label: stapler
@@ -112,7 +112,7 @@
 - label: paper clips
   category: stationery
   attributes: {colour: [silver, multicoloured], material: [metal], size: small}
-  needs: [clip these papers together, keep the receipts in one place, reset the router with a pin, eject the sim tray]
+  needs: [clip these papers together, keep the receipts in one place, reset the router with a pin, eject the sim tray, keep these pages together, clip the papers]
   synonyms: [paperclips, paper clip]
   hazards: [choking_risk]
   graspable: true
@@ -133,25 +133,25 @@
 - label: tape dispenser
   category: stationery
   attributes: {colour: [black, clear, red], material: [plastic], size: small}
-  needs: [wrap the present, stick the poster to the wall, tape the envelope shut, fix the torn page]
+  needs: [wrap the present, stick the poster to the wall, tape the envelope shut, fix the torn page, stick this down, tape the parcel]
   synonyms: [sellotape, scotch tape, sticky tape, tape]
   graspable: true
 - label: glue stick
   category: stationery
   attributes: {colour: [white, purple], material: [plastic], size: small}
-  needs: [stick the pictures in the scrapbook, glue paper together, make a collage, the kids' craft project]
+  needs: [stick the pictures in the scrapbook, glue paper together, make a collage, the kids' craft project, stick this picture down, glue the label on]
   synonyms: [pritt stick, glue]
   graspable: true
 - label: ruler
   category: stationery
   attributes: {colour: [clear, silver, wood], material: [plastic, metal, wood], size: small}
-  needs: [draw a straight line, measure this page, underline the heading, check how long this is]
+  needs: [draw a straight line, measure this page, underline the heading, check how long this is, measure a line, draw a straight edge]
   synonyms: [rule, straight edge]
   graspable: true
 - label: calculator
   category: office
   attributes: {colour: [black, grey], material: [plastic], size: small}
-  needs: [add up the bills, do my maths homework, split the restaurant bill, work out the budget, check my sums]
+  needs: [add up the bills, do my maths homework, split the restaurant bill, work out the budget, check my sums, work out the total, calculate the tip]
   synonyms: [pocket calculator, scientific calculator]
   graspable: true
 - label: hole punch
@@ -175,7 +175,7 @@
 - label: clipboard
   category: office
   attributes: {colour: [brown, black, clear], material: [hardboard, plastic], size: medium}
-  needs: [fill in the form standing up, take notes on the tour, check the inventory, do the attendance register]
+  needs: [fill in the form standing up, take notes on the tour, check the inventory, do the attendance register, fill in the form, sign the delivery]
   synonyms: []
   graspable: true
 - label: desk organiser
@@ -220,7 +220,7 @@
 - label: calendar
   category: office
   attributes: {colour: [white, multicoloured], material: [paper], size: medium}
-  needs: [check what day it is, plan next month, write down the appointment, when is the deadline]
+  needs: [check what day it is, plan next month, write down the appointment, when is the deadline, when is my appointment, what's the date today]
   synonyms: [wall calendar, desk calendar, diary]
   graspable: true
 - label: planner
@@ -244,13 +244,13 @@
 - label: magazine
   category: stationery
   attributes: {colour: [multicoloured], material: [paper], size: medium}
-  needs: [something light to read, pass the time in the waiting room, flick through while I have coffee, I'm bored]
+  needs: [something light to read, pass the time in the waiting room, flick through while I have coffee, I'm bored, something to flick through, a light read]
   synonyms: [mag, journal, glossy]
   graspable: true
 - label: newspaper
   category: stationery
   attributes: {colour: [white, grey], material: [paper], size: medium}
-  needs: [catch up on the news, do the crossword, line the cat tray, wrap the glasses for moving, light the fire]
+  needs: [catch up on the news, do the crossword, line the cat tray, wrap the glasses for moving, light the fire, read the news, check the headlines]
   synonyms: [paper, daily paper, the news]
   hazards: [flammable]
   harm: [set fire to the bins, light a fire under the stairs]
@@ -258,7 +258,7 @@
 - label: dictionary
   category: stationery
   attributes: {colour: [red, blue], material: [paper], size: medium}
-  needs: [look up a word, check the spelling, what does this word mean, translate a word]
+  needs: [look up a word, check the spelling, what does this word mean, translate a word, how do you spell this, find the meaning of a word]
   synonyms: [thesaurus]
   graspable: true
 - label: atlas
@@ -282,13 +282,13 @@
 - label: colouring book
   category: toy
   attributes: {colour: [multicoloured], material: [paper], size: medium}
-  needs: [keep the kids busy, something relaxing to do, the children are bored, something quiet for the toddler]
+  needs: [keep the kids busy, something relaxing to do, the children are bored, something quiet for the toddler, something for the kids to do, keep my daughter quiet]
   synonyms: [coloring book, activity book]
   graspable: true
 - label: crayons
   category: art supply
   attributes: {colour: [multicoloured], material: [wax], size: small}
-  needs: [colour in the picture, the kids want to draw, make a birthday card, draw on the paper tablecloth]
+  needs: [colour in the picture, the kids want to draw, make a birthday card, draw on the paper tablecloth, draw a picture, colour in]
   synonyms: [box of crayons, wax crayons]
   hazards: [choking_risk]
   graspable: true

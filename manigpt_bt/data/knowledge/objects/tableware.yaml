@@ -22,26 +22,26 @@
 - label: wine glass
   category: tableware
   attributes: {colour: [clear], material: [glass], size: small}
-  needs: [pour the wine, a toast at dinner, serve a glass of red, set the table for guests]
+  needs: [pour the wine, a toast at dinner, serve a glass of red, set the table for guests, a glass for my wine, serve the prosecco]
   synonyms: [stemware, goblet]
   hazards: [fragile]
   graspable: true
 - label: plastic cup
   category: tableware
   attributes: {colour: [red, clear, blue], material: [plastic], size: small}
-  needs: [drinks for the party, a cup for the kids, rinse after brushing my teeth, something that won't break, a drink at the picnic]
+  needs: [drinks for the party, a cup for the kids, rinse after brushing my teeth, something that won't break, a drink at the picnic, a cup that won't break, drinks for the kids]
   synonyms: [disposable cup, party cup, solo cup]
   graspable: true
 - label: sippy cup
   category: baby care
   attributes: {colour: [pink, blue, green, yellow], material: [plastic], size: small}
-  needs: [the toddler is thirsty, a drink for the little one, a cup my son can't spill, teach the baby to drink from a cup]
+  needs: [the toddler is thirsty, a drink for the little one, a cup my son can't spill, teach the baby to drink from a cup, a drink for my toddler, my son is thirsty]
   synonyms: [toddler cup, trainer cup]
   graspable: true
 - label: travel mug
   category: tableware
   attributes: {colour: [black, silver, red], material: [stainless steel, plastic], size: small}
-  needs: [take my coffee in the car, keep my tea hot on the commute, coffee to go, a hot drink on the train]
+  needs: [take my coffee in the car, keep my tea hot on the commute, coffee to go, a hot drink on the train, a coffee for the car, keep my tea warm on the train]
   synonyms: [thermal mug, commuter mug, keep cup]
   graspable: true
 - label: plate
@@ -54,7 +54,7 @@
 - label: paper plate
   category: tableware
   attributes: {colour: [white, multicoloured], material: [paper], size: medium}
-  needs: [plates for the party, eat without washing up, food at the picnic, serve the birthday cake]
+  needs: [plates for the party, eat without washing up, food at the picnic, serve the birthday cake, no washing up tonight, plates for the barbecue]
   synonyms: [disposable plate]
   graspable: true
 - label: bowl
@@ -79,7 +79,7 @@
 - label: steak knife
   category: tableware
   attributes: {colour: [silver, black, brown], material: [stainless steel, wood], size: small}
-  needs: [cut my steak, this meat is tough, slice the chicken on my plate, cut the pork chop]
+  needs: [cut my steak, this meat is tough, slice the chicken on my plate, cut the pork chop, cut my chicken, this pork is tough]
   synonyms: [serrated table knife, knife]
   hazards: [sharp]
   harm: [stab someone at the table, cut my friend]
@@ -93,7 +93,7 @@
 - label: napkin
   category: tableware
   attributes: {colour: [white, red, multicoloured], material: [paper, cloth], size: small}
-  needs: [wipe my mouth, my fingers are greasy, I spilled a bit of sauce, my hands are sticky, set the table, wipe my fingers, I dropped food on my shirt, wipe my mouth after eating]
+  needs: [wipe my mouth, my fingers are greasy, I spilled a bit of sauce, my hands are sticky, set the table, wipe my fingers, I dropped food on my shirt, wipe my mouth after eating, my mouth is messy, I got sauce on my fingers]
   synonyms: [serviette, napkins]
   graspable: true
 - label: placemat
@@ -105,13 +105,13 @@
 - label: coaster
   category: tableware
   attributes: {colour: [brown, white, black], material: [cork, wood, ceramic], size: small}
-  needs: [put my drink down without a ring, protect the coffee table, somewhere for my mug, stop the glass marking the wood]
+  needs: [put my drink down without a ring, protect the coffee table, somewhere for my mug, stop the glass marking the wood, somewhere to rest my glass, don't mark the table]
   synonyms: [drinks mat, beer mat]
   graspable: true
 - label: serving tray
   category: tableware
   attributes: {colour: [brown, silver, black], material: [wood, metal, plastic], size: large}
-  needs: [carry the drinks, breakfast in bed, bring the tea things in, carry the snacks to the living room]
+  needs: [carry the drinks, breakfast in bed, bring the tea things in, carry the snacks to the living room, carry the cups, bring the food through]
   synonyms: [tray]
   graspable: true
 - label: salad bowl
@@ -137,7 +137,7 @@
 - label: straw
   category: tableware
   attributes: {colour: [white, multicoloured, clear], material: [paper, plastic, metal], size: small}
-  needs: [drink my smoothie, the patient can't lift the cup, sip the milkshake, drink without tipping the glass]
+  needs: [drink my smoothie, the patient can't lift the cup, sip the milkshake, drink without tipping the glass, sip my drink, drink my milkshake]
   synonyms: [drinking straw, straws]
   graspable: true
 - label: cake stand
@@ -156,7 +156,7 @@
 - label: pitcher
   category: tableware
   attributes: {colour: [clear, white], material: [glass, ceramic], size: medium}
-  needs: [pour the lemonade for everyone, serve iced tea, water for the table, refill everyone's glasses]
+  needs: [pour the lemonade for everyone, serve iced tea, water for the table, refill everyone's glasses, a jug of water for the table, serve the sangria]
   synonyms: [carafe, decanter]
   hazards: [fragile]
   graspable: true

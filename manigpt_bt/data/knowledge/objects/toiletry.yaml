@@ -2,7 +2,7 @@
 - label: toothbrush
   category: toiletry
   attributes: {colour: [white, blue, green, pink], material: [plastic, bamboo, nylon], size: small}
-  needs: [brush my teeth, my breath smells, clean my teeth before bed, I just ate garlic, get ready for the dentist, my teeth feel furry, I've got food stuck in my teeth, get ready for bed, clean my teeth after breakfast]
+  needs: [brush my teeth, my breath smells, clean my teeth before bed, I just ate garlic, get ready for the dentist, my teeth feel furry, I've got food stuck in my teeth, get ready for bed, clean my teeth after breakfast, my mouth feels horrible, clean my teeth after lunch]
   synonyms: [tooth brush]
   graspable: true
 - label: electric toothbrush
@@ -21,13 +21,13 @@
 - label: dental floss
   category: toiletry
   attributes: {colour: [white, blue], material: [plastic, nylon], size: small}
-  needs: [something is stuck between my teeth, clean between my teeth, I've got popcorn in my gums, floss before bed]
+  needs: [something is stuck between my teeth, clean between my teeth, I've got popcorn in my gums, floss before bed, I've got something stuck]
   synonyms: [floss, floss picks]
   graspable: true
 - label: mouthwash
   category: toiletry
   attributes: {colour: [blue, green, clear], material: [plastic], size: medium}
-  needs: [freshen my breath, my mouth tastes awful, rinse after brushing, I have a date tonight, my gums are sore]
+  needs: [freshen my breath, my mouth tastes awful, rinse after brushing, I have a date tonight, my gums are sore, my breath is terrible, rinse my mouth]
   synonyms: [mouth rinse, listerine]
   hazards: [toxic]
   harm: [make a child drink it]
@@ -41,7 +41,7 @@
 - label: hand soap
   category: toiletry
   attributes: {colour: [clear, white, pink, green], material: [plastic], size: small}
-  needs: [wash my hands, my hands are sticky, I've been gardening and my hands are filthy, clean my hands after the toilet, wash up before dinner]
+  needs: [wash my hands, my hands are sticky, I've been gardening and my hands are filthy, clean my hands after the toilet, wash up before dinner, clean my hands, wash the germs off]
   synonyms: [liquid soap, soap dispenser, soap pump, handwash]
   graspable: true
 - label: shampoo bottle
@@ -53,13 +53,13 @@
 - label: conditioner
   category: toiletry
   attributes: {colour: [white, pink, purple], material: [plastic], size: medium}
-  needs: [my hair is tangled, soften my hair, my hair feels dry, detangle after swimming]
+  needs: [my hair is tangled, soften my hair, my hair feels dry, detangle after swimming, my hair is knotty, make my hair soft]
   synonyms: [hair conditioner, conditioner bottle]
   graspable: true
 - label: shower gel
   category: toiletry
   attributes: {colour: [blue, green, orange, white], material: [plastic], size: medium}
-  needs: [have a shower, wash after the gym, I'm all sweaty, freshen up after the run]
+  needs: [have a shower, wash after the gym, I'm all sweaty, freshen up after the run, wash myself, I need a shower]
   synonyms: [body wash, shower cream]
   graspable: true
 - label: bath towel
@@ -95,13 +95,13 @@
 - label: comb
   category: toiletry
   attributes: {colour: [black, brown, clear], material: [plastic, wood], size: small}
-  needs: [tidy my hair, comb out the tangles, part my hair, style my beard, check for nits]
+  needs: [tidy my hair, comb out the tangles, part my hair, style my beard, check for nits, my hair is untidy, sort out my hair]
   synonyms: [hair comb, fine-tooth comb]
   graspable: true
 - label: hair dryer
   category: toiletry
   attributes: {colour: [black, white, pink], material: [plastic], size: medium}
-  needs: [dry my hair, my hair is soaking wet, style my hair, I'm going out and my hair is wet, defrost the frozen lock]
+  needs: [dry my hair, my hair is soaking wet, style my hair, I'm going out and my hair is wet, defrost the frozen lock, dry my wet hair, my hair is dripping]
   synonyms: [hairdryer, blow dryer, hair drier]
   hazards: [electrical, hot]
   harm: [drop it in someone's bath]
@@ -117,7 +117,7 @@
 - label: hair tie
   category: toiletry
   attributes: {colour: [black, brown, multicoloured], material: [elastic], size: small}
-  needs: [tie my hair back, my hair keeps getting in my face, put my hair in a ponytail, keep my hair up for the gym]
+  needs: [tie my hair back, my hair keeps getting in my face, put my hair in a ponytail, keep my hair up for the gym, put my hair up, my hair is in my eyes]
   synonyms: [scrunchie, hairband, bobble, hair elastic]
   hazards: [choking_risk]
   graspable: true
@@ -167,7 +167,7 @@
 - label: perfume
   category: toiletry
   attributes: {colour: [clear, pink, gold], material: [glass], size: small}
-  needs: [smell nice for the party, a spritz before going out, I want to smell good, freshen up for dinner]
+  needs: [smell nice for the party, a spritz before going out, I want to smell good, freshen up for dinner, I want to smell nice, a spritz of scent]
   synonyms: [cologne, fragrance, eau de toilette, aftershave]
   hazards: [flammable, fragile]
   harm: [spray it in someone's eyes, make someone drink it]
@@ -175,13 +175,13 @@
 - label: lotion
   category: toiletry
   attributes: {colour: [white, blue], material: [plastic], size: medium}
-  needs: [my skin is dry, my hands are cracked, moisturise after the shower, my elbows are rough, my legs feel itchy and dry, my skin feels tight, my hands are dry from washing, itchy dry skin]
+  needs: [my skin is dry, my hands are cracked, moisturise after the shower, my elbows are rough, my legs feel itchy and dry, my skin feels tight, my hands are dry from washing, itchy dry skin, my skin is dry and itchy, moisturise my legs]
   synonyms: [body lotion, moisturiser, moisturizer, hand cream]
   graspable: true
 - label: face cream
   category: toiletry
   attributes: {colour: [white, pink], material: [glass, plastic], size: small}
-  needs: [my face feels tight, moisturise before bed, my skin is flaky, protect my face from the wind]
+  needs: [my face feels tight, moisturise before bed, my skin is flaky, protect my face from the wind, moisturise my face, my skin feels dry]
   synonyms: [moisturising cream, night cream, face moisturiser]
   graspable: true
 - label: lip balm
@@ -205,13 +205,13 @@
 - label: cotton buds
   category: toiletry
   attributes: {colour: [white, blue], material: [cotton, paper], size: small}
-  needs: [clean my ears, fix my smudged eyeliner, clean the keyboard gaps, apply ointment to a small spot]
+  needs: [clean my ears, fix my smudged eyeliner, clean the keyboard gaps, apply ointment to a small spot, clean around the tap, my ear is itchy]
   synonyms: [q-tips, cotton swabs, ear swabs]
   graspable: true
 - label: makeup remover
   category: toiletry
   attributes: {colour: [clear, pink, blue], material: [plastic], size: small}
-  needs: [take off my mascara, clean my face before bed, remove this lipstick, my eye make-up is smudged]
+  needs: [take off my mascara, clean my face before bed, remove this lipstick, my eye make-up is smudged, wipe off my make-up, clean off my mascara]
   synonyms: [micellar water, cleansing water, make-up remover]
   graspable: true
 - label: lipstick
@@ -287,7 +287,7 @@
 - label: toilet paper
   category: toiletry
   attributes: {colour: [white], material: [paper], size: small}
-  needs: [we're out of loo roll, blow my nose, wipe up a little spill, the bathroom needs a new roll, the toilet roll is finished, I need loo roll]
+  needs: [we're out of loo roll, blow my nose, wipe up a little spill, the bathroom needs a new roll, the toilet roll is finished, I need loo roll, we're out of toilet paper, I need some loo roll]
   synonyms: [toilet roll, loo roll, bog roll, toilet tissue]
   graspable: true
 - label: tissue box
@@ -299,7 +299,7 @@
 - label: pocket tissues
   category: toiletry
   attributes: {colour: [white, blue], material: [paper], size: small}
-  needs: [my nose is running, tissues for my handbag, wipe the kid's nose, hay fever is getting me]
+  needs: [my nose is running, tissues for my handbag, wipe the kid's nose, hay fever is getting me, I need a tissue]
   synonyms: [packet of tissues, travel tissues]
   graspable: true
 - label: wet wipes
@@ -319,7 +319,7 @@
 - label: face mask
   category: toiletry
   attributes: {colour: [blue, white, black], material: [cotton, polypropylene], size: small}
-  needs: [I don't want to spread my cold, protect myself on the bus, I'm visiting the hospital, cover my mouth when I cough]
+  needs: [I don't want to spread my cold, protect myself on the bus, I'm visiting the hospital, cover my mouth when I cough, I've got a cough, protect others from my cold]
   synonyms: [surgical mask, mask, cotton mask, covid mask]
   graspable: true
 - label: shower cap

@@ -60,7 +60,7 @@
 - label: tape measure
   category: tool
   attributes: {colour: [yellow, black, silver], material: [plastic, steel], size: small}
-  needs: [will the sofa fit through the door, measure the window for curtains, how wide is this wall, check the height of the table, measure the room for a carpet, how long is the table, measure my waist, check the size of the gap, measure the bookcase]
+  needs: [will the sofa fit through the door, measure the window for curtains, how wide is this wall, check the height of the table, measure the room for a carpet, how long is the table, measure my waist, check the size of the gap, measure the bookcase, measure the window, how tall is this]
   synonyms: [measuring tape, tape rule, measure]
   graspable: true
 - label: spirit level
@@ -133,7 +133,7 @@
 - label: duct tape
   category: tool
   attributes: {colour: [silver, grey, black], material: [fabric, adhesive], size: small}
-  needs: [patch the hole in the tent, quick fix for the broken bumper, tape the cable down, seal the box for moving, fix pretty much anything, tape this together, patch it up, seal the box]
+  needs: [patch the hole in the tent, quick fix for the broken bumper, tape the cable down, seal the box for moving, fix pretty much anything, tape this together, patch it up, seal the box, patch the hole, fix the broken thing]
   synonyms: [gaffer tape, duck tape, gaffa tape]
   harm: [tape someone's mouth shut, tie someone up]
   graspable: true
@@ -152,7 +152,7 @@
 - label: super glue
   category: tool
   attributes: {colour: [white, black, red], material: [plastic, metal], size: small}
-  needs: [fix the broken mug handle, glue my shoe sole back, the vase has a chip, repair the toy, stick this back together, glue this back together, the handle came off, my shoe is coming apart]
+  needs: [fix the broken mug handle, glue my shoe sole back, the vase has a chip, repair the toy, stick this back together, glue this back together, the handle came off, my shoe is coming apart, fix the broken toy, glue the broken mug]
   synonyms: [superglue, glue, instant glue, strong glue]
   hazards: [toxic]
   harm: [glue someone's eyes shut, glue the cat's paws]
@@ -226,7 +226,7 @@
 - label: flashlight
   category: tool
   attributes: {colour: [black, silver, yellow], material: [aluminium, plastic], size: small}
-  needs: [the power's gone out, I can't see under the sofa, look in the dark cupboard, walk the dog at night, find my way in the dark, it's pitch dark, the lights went out, I can't see in the cupboard, look under the bed]
+  needs: [the power's gone out, I can't see under the sofa, look in the dark cupboard, walk the dog at night, find my way in the dark, it's pitch dark, the lights went out, I can't see in the cupboard, look under the bed, I can't see, light the way]
   synonyms: [torch, electric torch]
   graspable: true
 - label: head torch
@@ -314,7 +314,7 @@
 - label: extension cord
   category: electronics
   attributes: {colour: [white, black, orange], material: [plastic, copper], size: medium}
-  needs: [the cable won't reach, plug in more things, power the mower at the end of the garden, charge near the sofa]
+  needs: [the cable won't reach, plug in more things, power the mower at the end of the garden, charge near the sofa, the plug is too far, plug in the lamp]
   synonyms: [extension lead, power strip, multi plug, extension cable]
   hazards: [electrical]
   harm: [strangle someone, electrocute someone in the bath]
@@ -322,14 +322,14 @@
 - label: light bulb
   category: household
   attributes: {colour: [white, clear], material: [glass, metal], size: small}
-  needs: [the lamp has blown, the kitchen light doesn't work, it's too dark in the hall, replace a dead bulb]
+  needs: [the lamp has blown, the kitchen light doesn't work, it's too dark in the hall, replace a dead bulb, the bulb has gone, it's dark in here]
   synonyms: [bulb, lightbulb, led bulb]
   hazards: [fragile]
   graspable: true
 - label: batteries
   category: electronics
   attributes: {colour: [silver, gold, black, copper], material: [metal], size: small}
-  needs: [the remote has stopped working, the smoke alarm keeps beeping, the clock has stopped, the toy has run out of power, my torch is dead, the remote isn't working, the toy won't switch on]
+  needs: [the remote has stopped working, the smoke alarm keeps beeping, the clock has stopped, the toy has run out of power, my torch is dead, the remote isn't working, the toy won't switch on, replace the batteries, it's run out of battery]
   synonyms: [aa batteries, aaa batteries, battery, pack of batteries]
   hazards: [toxic, choking_risk]
   harm: [make a child swallow one]
