@@ -14,7 +14,7 @@ import threading
 import time
 from typing import Any
 
-from manigpt_bt.actions import Action
+from manigpt_bt.actions import Action, parse_action
 from manigpt_bt.daemon.events import EventHub
 from manigpt_bt.daemon.logs import log_event
 from manigpt_bt.daemon.store import EXPIRED, TurnRecord, TurnStore
@@ -41,8 +41,6 @@ def split_action(action: Any, objects: Any) -> tuple[str | None, tuple[str, ...]
         return action.name, tuple(action.objects)
     text = str(action)
     if "(" in text:
-        from manigpt_bt.actions import parse_action
-
         try:
             parsed = parse_action(text)
         except DataError:

@@ -133,24 +133,29 @@ class Daemon:
         """Lock the state dir, resume the conversation, start ticking and serving."""
         self._lock.acquire()
         try:
+            # Bind first: a busy port fails before the store or the tree is touched.
+            try:
+                self.server = ApiServer(self.config.listen, self, self.auth, self.config.limits)
+            except OSError as exc:
+                raise DaemonError(f"cannot listen on {self.config.listen}: {exc.strerror or exc}") from None
             self.store = TurnStore(self.config.state_dir)
             self.conversation = Conversation(self.store, self.services.inbox, self.hub,
                                              self.config.limits.max_pending_turns)
             self.services.outbox.subscribe(self.conversation.on_event)
             self.conversation.start_recorder()
             self.conversation.resume(self.app, self.config.resume_turns, self.config.requeue_max_age_s)
-            try:
-                self.server = ApiServer(self.config.listen, self, self.auth, self.config.limits)
-            except OSError as exc:
-                raise DaemonError(f"cannot listen on {self.config.listen}: {exc.strerror or exc}") from None
-            self._started_at = time.time()
-            self.tick_loop.start()
-            self._serve_thread = threading.Thread(target=self.server.serve_forever, kwargs={"poll_interval": 0.05},
-                                                  name="http", daemon=True)
-            self._serve_thread.start()
         except BaseException:
+            if self.conversation is not None:
+                self.conversation.stop_recorder()
+            if self.server is not None:
+                self.server.server_close()
             self._close_store_and_lock()
             raise
+        self._started_at = time.time()
+        self.tick_loop.start()
+        self._serve_thread = threading.Thread(target=self.server.serve_forever, kwargs={"poll_interval": 0.05},
+                                              name="http", daemon=True)
+        self._serve_thread.start()
         self._write_info_file()
         log_event(log, logging.INFO, "started", f"daemon listening on {self.url}", url=self.url,
                   backend=self.backend_name, tree=str(self.config.tree_path), rate_hz=self.config.rate_hz,
