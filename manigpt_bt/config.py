@@ -88,6 +88,8 @@ def load_yaml_text(text: str, file: str = "<string>") -> Any:
         mark = exc.problem_mark or exc.context_mark
         where = f"{file}:{mark.line + 1}:{mark.column + 1}" if mark else file
         raise ConfigError(f"YAML syntax error: {exc.problem or exc}", where=where) from None
+    except yaml.reader.ReaderError as exc:  # control or non-UTF-8 characters in the file
+        raise ConfigError(f"unreadable character {exc.character!r} in YAML", where=f"{file}:{exc.position}") from None
 
 
 def load_yaml(path: str | Path) -> Any:
