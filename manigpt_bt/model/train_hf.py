@@ -23,6 +23,7 @@ import dataclasses
 import importlib.util
 import json
 import logging
+import os
 import sys
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -35,7 +36,7 @@ from manigpt_bt.errors import ManiGptError, UsageError
 from manigpt_bt.model.examples import Example, read_examples
 from manigpt_bt.model.grammar import action_text
 from manigpt_bt.model.hf_causal import encode, fit_prompt, load_causal_lm, max_positions, reply_suffix
-from manigpt_bt.model.prompt import clean_utterance
+from manigpt_bt.model.prompt import clean_utterance, dialogue_prompt
 
 log = logging.getLogger(__name__)
 
@@ -258,8 +259,6 @@ def scratch_gpt_neo(tokenizer, spec: ScratchModel, seed: int = 0):
 
 def example_texts(examples: list[Example]) -> list[str]:
     """The strings a scratch tokenizer learns from: prompts, actions and replies."""
-    from manigpt_bt.model.prompt import dialogue_prompt
-
     return [dialogue_prompt(ex.ctx) + action_text(ex.action) + "AI: " + ex.reply + "\n" for ex in examples]
 
 
@@ -274,8 +273,9 @@ def _model_and_tokenizer(config: HFTrainConfig, examples: list[Example], resume:
 
         tokenizer = AutoTokenizer.from_pretrained(out, local_files_only=True)
     else:
-        tokenizer = scratch_tokenizer(example_texts(examples), config.scratch)
-        tokenizer.save_pretrained(out)
+        tokenizer = scratch_tokenizer(example_texts(examples), config.scratch)  # the same on every rank
+        if int(os.environ.get("RANK", "0")) == 0:
+            tokenizer.save_pretrained(out)
     return scratch_gpt_neo(tokenizer, config.scratch, config.seed), tokenizer
 
 

@@ -76,7 +76,7 @@ def model_dir(tmp_path_factory, dialogue_file) -> Path:
 
 @pytest.fixture(scope="module")
 def policy(model_dir) -> HFCausalPolicy:
-    return HFCausalPolicy.from_dir(model_dir)
+    return HFCausalPolicy.from_dir(model_dir, HFPolicyConfig(max_reply_tokens=12))
 
 
 def kitchen(query: str, history: list[Turn] | None = None, objects=KITCHEN) -> DialogueContext:
