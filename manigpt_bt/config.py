@@ -89,7 +89,9 @@ def load_yaml_text(text: str, file: str = "<string>") -> Any:
         where = f"{file}:{mark.line + 1}:{mark.column + 1}" if mark else file
         raise ConfigError(f"YAML syntax error: {exc.problem or exc}", where=where) from None
     except yaml.reader.ReaderError as exc:  # control or non-UTF-8 characters in the file
-        raise ConfigError(f"unreadable character {exc.character!r} in YAML", where=f"{file}:{exc.position}") from None
+        line = text.count("\n", 0, exc.position) + 1
+        col = exc.position - (text.rfind("\n", 0, exc.position) + 1) + 1
+        raise ConfigError(f"unreadable character {chr(exc.character)!r} in YAML", where=f"{file}:{line}:{col}") from None
 
 
 def load_yaml(path: str | Path) -> Any:
