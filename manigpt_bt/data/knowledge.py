@@ -35,6 +35,9 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
+import yaml
+
+from manigpt_bt import config
 from manigpt_bt.config import PosDict, PosList, did_you_mean, from_mapping, load_yaml
 from manigpt_bt.errors import ConfigError, DataError
 
@@ -187,6 +190,32 @@ class KnowledgeBase:
         return [self.objects[label] for label in self.scenarios[name].objects]
 
 
+def _read_yaml(path: Path) -> Any:
+    """:func:`manigpt_bt.config.load_yaml`, parsed by libyaml when it is there.
+
+    The knowledge files are large (a thousand entries); the pure-Python parser takes seconds
+    on them, libyaml a tenth of that. Only the parsing changes: the nodes are built into
+    PosDict/PosList by config's own constructors, so positions and checks are the same.
+    """
+    if not getattr(yaml, "__with_libyaml__", False):
+        return load_yaml(path)
+    try:
+        text = path.read_text(encoding="utf-8")
+    except FileNotFoundError:
+        raise ConfigError(f"file not found: {path}") from None
+    except OSError as exc:
+        raise ConfigError(f"cannot read {path}: {exc.strerror}") from None
+    try:
+        node = yaml.compose(text, Loader=yaml.CSafeLoader)
+    except yaml.MarkedYAMLError as exc:
+        mark = exc.problem_mark or exc.context_mark
+        where = f"{path}:{mark.line + 1}:{mark.column + 1}" if mark else str(path)
+        raise ConfigError(f"YAML syntax error: {exc.problem or exc}", where=where) from None
+    if node is None:
+        return None
+    return config._make_loader(str(path))("").construct_document(node)
+
+
 def _as_data_error(exc: ConfigError) -> DataError:
     message = str(exc)
     if exc.where and message.endswith(f" at {exc.where}"):
@@ -215,7 +244,8 @@ def _check_object(obj: ObjectType, node: PosDict) -> None:
     name = f"object {obj.label!r}"
     if not _LABEL_RE.match(obj.label) or "  " in obj.label:
         raise DataError(
-            f"{name}: label must be lowercase letters, digits and single spaces, as a detector names it",
+            f"{name}: label must be short and lowercase, as a detector names it "
+            f"(letters, digits, single spaces, and - ' & . inside)",
             where=node.where("label"),
         )
     if obj.category not in CATEGORIES:
@@ -260,7 +290,7 @@ def _check_object(obj: ObjectType, node: PosDict) -> None:
 
 
 def _load_objects(path: Path, objects: dict[str, ObjectType], nodes: dict[str, PosDict]) -> None:
-    data = load_yaml(path)
+    data = _read_yaml(path)
     if data is None:
         return
     if not isinstance(data, list):
@@ -306,7 +336,7 @@ def _check_synonyms(objects: dict[str, ObjectType], nodes: dict[str, PosDict]) -
 
 
 def _load_scenarios(path: Path, objects: dict[str, ObjectType]) -> dict[str, Scenario]:
-    data = load_yaml(path)
+    data = _read_yaml(path)
     if not isinstance(data, list):
         raise DataError(
             f"{path.name}: expected a list of scenarios, got {type(data).__name__}",
