@@ -215,7 +215,7 @@ class ConstrainedActionDecoder:
 
         Candidates that read the same (a label ``"a, b"`` beside labels ``a`` and ``b``) keep the
         first. A tokenizer that drops the newline (WordPiece) can make one candidate a prefix of
-        another; then every candidate ends with the end-of-text token instead.
+        another; then every candidate ends with the end-of-text (or separator) token instead.
         """
         key = tuple(objects)
         if key in self._grammars:
@@ -230,10 +230,11 @@ class ConstrainedActionDecoder:
         try:
             grammar = Grammar.build(candidates, token_ids)
         except ModelError:
-            eos = getattr(self.tokenizer, "eos_token_id", None)
-            if eos is None:
+            end = next((t for t in (getattr(self.tokenizer, name, None) for name in
+                                    ("eos_token_id", "sep_token_id", "pad_token_id")) if t is not None), None)
+            if end is None:
                 raise
-            grammar = Grammar.build(candidates, [ids + [eos] for ids in token_ids])
+            grammar = Grammar.build(candidates, [ids + [end] for ids in token_ids])
         if len(self._grammars) >= 32:
             self._grammars.pop(next(iter(self._grammars)))
         self._grammars[key] = grammar
