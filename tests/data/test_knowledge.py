@@ -293,3 +293,14 @@ def test_missing_parts(tmp_path: Path) -> None:
 def test_top_level_must_be_a_list(tmp_path: Path) -> None:
     msg = _error(tmp_path, "label: apple\n")
     assert "expected a list of object types" in msg and "food.yaml:1:1" in msg
+
+
+def test_pure_python_parser_gives_the_same_positions(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    import yaml
+
+    root = _write(tmp_path, GOOD_OBJECT + GOOD_OBJECT.replace("apple", "pear"))
+    fast = load_knowledge(root)
+    monkeypatch.setattr(yaml, "__with_libyaml__", False)
+    slow = load_knowledge(root)
+    assert fast.objects == slow.objects
+    assert [o.where for o in fast.objects.values()] == [o.where for o in slow.objects.values()]

@@ -328,3 +328,55 @@
     water gun, swimming goggles, book, magazine, e-reader, phone, bluetooth speaker, camera, binoculars, wet wipes, trash bags, camping chair,
     lip balm, insect repellent,
     swimsuit, shorts, beach ball, volleyball, snorkel, life jacket, swimming float, dry bag, hip flask, hammock, rugby ball]
+- name: office kitchen
+  description: the kitchen of an office
+  objects: [kettle, coffee machine, microwave, fridge, sink, water dispenser, mug, coffee cup, travel mug, glass, plate, bowl, fork, spoon,
+    teaspoon, butter knife, tea bags, coffee beans, sugar cubes, sweetener, milk carton, biscuit tin, cookies, granola bar, apple, banana,
+    instant noodles, yogurt, sandwich, lunch box, lunch bag, food container, bento box, paper towel, dish soap, sponge, tea towel, trash can,
+    hand soap, napkin, straw, chewing gum, mints, phone, laptop, id card]
+- name: waiting room
+  description: a doctor's waiting room
+  objects: [magazine, newspaper, book, picture book, toy car, building blocks, puzzle, tissue box, hand sanitizer, face mask, water dispenser,
+    plastic cup, water bottle, clipboard, pen, phone, phone charger, reading glasses, glasses case, handbag, wallet, keys, umbrella, walking cane,
+    coat rack, pill bottle, inhaler, bandage box, wall clock, chair, bench, potted plant, trash can, juice box, crackers, teddy bear]
+- name: child's bedroom
+  description: a child's bedroom
+  objects: [teddy bear, stuffed animal, night light, picture book, book, lego, doll, toy car, toy train, toy dinosaur, toy robot, puzzle,
+    crayons, colouring book, coloured pencils, stickers, pajamas, slippers, socks, blanket, pillow, bed, chest of drawers, lamp, alarm clock,
+    water bottle, sippy cup, tissue box, hairbrush, hair tie, backpack, pencil case, lunch box, handheld console, tablet,
+    headphones, rubik's cube, yo-yo, fidget spinner, dress-up costume, puppet, kite, balloon, globe, rug, curtains]
+- name: teenager's bedroom
+  description: a teenager's bedroom
+  objects: [phone, phone charger, laptop, headphones, earbuds, game controller, games console, handheld console, vr headset, bluetooth speaker,
+    textbook, notebook, pen, highlighter, calculator, backpack, water bottle, energy drink, soda can, chips, chocolate bar, deodorant,
+    hair gel, hair straightener, makeup bag, mirror, sweater, jeans, t-shirt, shoes, running shoes, skateboard, guitar, poster,
+    fairy lights, lava lamp, bed, desk, office chair, pillow, blanket, wardrobe, laundry basket, trash can, football, basketball]
+- name: care home room
+  description: a resident's room in a care home
+  objects: [pill organizer, pill bottle, water bottle, glass, plastic cup, straw, jug, reading glasses, glasses case, hearing aid, denture case,
+    walking cane, walking frame, wheelchair, family photo, photo album, picture frame, book, magazine, newspaper, tv remote,
+    radio, cordless phone, service bell, blanket, pillow, cushion, slippers, bathrobe, sweater, tissue box, wet wipes,
+    hand sanitizer, lotion, lip balm, hairbrush, comb, flowers, vase, greeting card, puzzle, playing cards, knitting needles, yarn,
+    biscuit tin, tea bags, mug, thermometer, blood pressure monitor, bed, armchair, nightstand, lamp, hot water bottle]
+- name: balcony
+  description: a flat's balcony
+  objects: [potted plant, herb pot, flower pot, cactus, watering can, plant mister, trowel, seed packet, hanging basket, camping chair,
+    cushion, blanket, mug, coffee cup, wine glass, beer bottle, water bottle, book, phone, sunglasses, sunhat, sunscreen, ashtray,
+    cigarettes, lighter, candle, fairy lights, solar lights, bird feeder, bird seed, clothes pegs, drying rack, umbrella, bench]
+- name: basement
+  description: a basement storeroom
+  objects: [storage box, cardboard box, toolbox, step ladder, flashlight, head torch, batteries, light bulb, fuse, extension cord,
+    paint can, paint brush, paint roller, paint tray, dehumidifier, mouse trap, rat poison, suitcase, christmas ornament, fairy lights,
+    sleeping bag, tent, camping chair, cool box, bike pump, bicycle helmet, skateboard, scooter, jerry can, wd-40, bucket, mop,
+    washing machine, tumble dryer, laundry basket, trash bags, fire extinguisher, smoke alarm]
+- name: sewing room
+  description: a sewing and craft room
+  objects: [sewing machine, sewing kit, pin cushion, fabric scissors, tape measure, safety pin, yarn, knitting needles, crochet hook,
+    embroidery hoop, iron, ironing board, garment steamer, clothes hanger, chalk, ruler, pencil, marker, cutting mat,
+    craft knife, glue gun, hot glue sticks, glitter, coloured paper, dress, t-shirt, lamp, magnifying glass, mug, storage box, radio]
+- name: veterinary clinic
+  description: the treatment room of a vet's clinic
+  objects: [pet carrier, dog leash, dog collar, dog treats, cat toy, pet bowl, pet food, pet brush, flea treatment, syringe, medicine cup,
+    thermometer, disposable gloves, stethoscope, bandage box, gauze roll, elastic bandage, antiseptic wipes, antiseptic cream, scissors,
+    tweezers, nail clippers, cotton pads, paper towel, spray bottle, sharps bin, clipboard, pen, digital scale, face mask, hand sanitizer,
+    poop bags, fish food, catnip, bath towel, trash can]
