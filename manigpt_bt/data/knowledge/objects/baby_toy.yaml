@@ -364,14 +364,14 @@
   category: toy
   attributes: {colour: [multicoloured, red, blue], material: [rubber], size: small}
   needs: [something to bounce, play catch with the kids, a party bag toy, a game in the hallway]
-  synonyms: [rubber ball, super ball]
+  synonyms: [rubber ball, super ball, ball]
   hazards: [choking_risk]
   graspable: true
 - label: beach ball
   category: toy
   attributes: {colour: [multicoloured], material: [vinyl], size: large}
   needs: [play at the beach, a game in the pool, throw something soft in the garden, fun at the pool party]
-  synonyms: [inflatable ball]
+  synonyms: [inflatable ball, ball]
   graspable: false
 - label: marbles
   category: toy

@@ -9,7 +9,7 @@
   category: accessory
   attributes: {colour: [silver, gold], material: [metal], size: small}
   needs: [I'm heading out, lock the front door, drive to work, open the shed, I'm off to the shops, I'm going out now, lock up the house, I need to start the car, open the front door, I'm leaving, I need to lock the door]
-  synonyms: [house keys, car keys, set of keys, bunch of keys, my keys]
+  synonyms: [house keys, car keys, set of keys, bunch of keys, my keys, key]
   graspable: true
 - label: glasses case
   category: accessory
@@ -21,7 +21,7 @@
   category: accessory
   attributes: {colour: [black, brown, tortoiseshell], material: [plastic, metal], size: small}
   needs: [the sun is too bright, it's glaring on the drive, going to the beach, protect my eyes from the sun, I'm squinting, it's really bright, the sun is blinding, protect my eyes on the beach, it's so sunny, shade my eyes]
-  synonyms: [shades, sunnies, sun glasses]
+  synonyms: [shades, sunnies, sun glasses, glasses]
   hazards: [fragile]
   graspable: true
 - label: handbag
@@ -34,13 +34,13 @@
   category: accessory
   attributes: {colour: [black, blue, grey, red], material: [nylon, canvas], size: large}
   needs: [pack for school, carry my laptop to class, a day out hiking, take my gym kit, carry everything on the bike, pack my things, carry my books]
-  synonyms: [rucksack, school bag, knapsack]
+  synonyms: [rucksack, school bag, knapsack, bag]
   graspable: true
 - label: tote bag
   category: accessory
   attributes: {colour: [beige, black, multicoloured], material: [canvas, cotton], size: medium}
   needs: [carry the shopping, take my books to the library, a bag for the beach, I forgot a shopping bag]
-  synonyms: [shopping bag, canvas bag, bag for life]
+  synonyms: [shopping bag, canvas bag, bag for life, bag]
   graspable: true
 - label: suitcase
   category: accessory

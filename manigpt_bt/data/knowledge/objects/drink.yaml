@@ -3,7 +3,7 @@
   category: drink
   attributes: {colour: [clear, blue], material: [plastic], size: small}
   needs: [I'm thirsty, my throat is parched, I need a drink, stay hydrated, take a pill with water, I just finished my workout, my mouth is dry, I feel dehydrated, I'm so thirsty, can I have something to drink, I've been coughing and need a sip, I need to wash this pill down, it's hot and I'm sweating]
-  synonyms: [bottle of water, water, drinking water]
+  synonyms: [bottle of water, water, drinking water, bottle, plastic bottle]
   graspable: true
 - label: reusable water bottle
   category: drink
@@ -51,7 +51,7 @@
   category: drink
   attributes: {colour: [clear, green, brown], material: [plastic], size: medium}
   needs: [drinks for the party, something fizzy to share, I'm thirsty, a mixer for the drinks]
-  synonyms: [bottle of coke, lemonade bottle, bottle of pop]
+  synonyms: [bottle of coke, lemonade bottle, bottle of pop, bottle]
   graspable: true
 - label: sparkling water
   category: drink
@@ -83,7 +83,7 @@
   category: drink
   attributes: {colour: [brown, green], material: [glass], size: small}
   needs: [a cold one after work, a drink to watch the game, relax after a long day, something to go with the barbecue, I fancy a beer, celebrate the win]
-  synonyms: [beer, bottle of beer, lager]
+  synonyms: [beer, bottle of beer, lager, bottle]
   hazards: [fragile]
   graspable: true
 - label: beer can
@@ -96,7 +96,7 @@
   category: drink
   attributes: {colour: [green, dark green, clear], material: [glass], size: medium}
   needs: [a glass of wine with dinner, something for the dinner party, cook a risotto, celebrate our anniversary, relax in the evening, pour me a glass of wine, a drink with the cheese]
-  synonyms: [wine, bottle of wine, red wine, white wine]
+  synonyms: [wine, bottle of wine, red wine, white wine, bottle]
   hazards: [fragile]
   harm: [hit someone over the head with it, smash it and cut someone]
   graspable: true

@@ -3,7 +3,7 @@
   category: electronics
   attributes: {colour: [black, white, silver, blue], material: [glass, aluminium], size: small}
   needs: [I need to call my mum, check my messages, what time is it, take a photo, order a taxi, look up the bus times, ring my daughter, text my friend, check the weather, set an alarm, look something up online, I need to make a call, call a taxi, ring the doctor]
-  synonyms: [mobile, cell phone, smartphone, mobile phone, my phone, iphone]
+  synonyms: [mobile, cell phone, smartphone, mobile phone, my phone, iphone, cellphone, telephone]
   hazards: [fragile]
   graspable: true
 - label: cordless phone
@@ -23,7 +23,7 @@
   category: electronics
   attributes: {colour: [silver, grey, black], material: [aluminium, plastic], size: large}
   needs: [check my email, finish the report, join the video meeting, do my homework, pay the bills online, write my essay, I need to do some work, send an email, write a document, look something up]
-  synonyms: [notebook computer, computer, macbook]
+  synonyms: [notebook computer, computer, macbook, notebook pc, laptop computer]
   hazards: [fragile, electrical]
   graspable: true
 - label: e-reader
@@ -36,7 +36,7 @@
   category: electronics
   attributes: {colour: [black, grey, silver], material: [plastic], size: small}
   needs: [change the channel, turn the telly off, turn the volume down, the tv is too loud, put on the news, find something to watch, I want to watch something, switch the tv on, turn the sound up, pause the film, go to netflix]
-  synonyms: [remote, clicker, remote control, tv controller, zapper, the doofer]
+  synonyms: [remote, clicker, remote control, tv controller, zapper, the doofer, tv clicker, television remote]
   graspable: true
 - label: air conditioner remote
   category: electronics
@@ -202,7 +202,7 @@
   category: decoration
   attributes: {colour: [white, black, wood], material: [plastic, wood, glass], size: medium}
   needs: [what time is it, am I going to be late, keep track of the time in class, time the exam]
-  synonyms: [kitchen clock, clock on the wall]
+  synonyms: [kitchen clock, clock on the wall, clock]
   hazards: [fragile]
   graspable: false
 - label: digital watch

@@ -3,19 +3,19 @@
   category: food
   attributes: {colour: [red, green, yellow], material: [fruit], size: small}
   needs: [I'm hungry, I want a healthy snack, something crunchy to eat, a piece of fruit, something for my lunchbox, I skipped breakfast, my stomach is rumbling, I could do with some fruit, something to keep me going till dinner]
-  synonyms: [red apple, green apple, fruit]
+  synonyms: [red apple, green apple, fruit, apples]
   graspable: true
 - label: banana
   category: food
   attributes: {colour: [yellow, green], material: [fruit], size: small}
   needs: [I'm starving, quick energy before my run, something sweet but healthy, I need potassium, a snack I can peel, something soft to eat, I'm running on empty, my legs are cramping after the run, something easy on my stomach, make banana bread, something to mash for the baby]
-  synonyms: [ripe banana, fruit]
+  synonyms: [ripe banana, fruit, bananas]
   graspable: true
 - label: orange
   category: food
   attributes: {colour: [orange], material: [fruit], size: small}
   needs: [I want some vitamin c, I feel a cold coming on, a juicy snack, something fresh and citrusy, I'm peckish, something to peel and share, something juicy to eat, I'm craving something sweet and tangy]
-  synonyms: [mandarin, citrus fruit, fruit]
+  synonyms: [mandarin, citrus fruit, fruit, oranges, satsuma, clementine]
   graspable: true
 - label: pear
   category: food

@@ -68,7 +68,7 @@
   category: garden
   attributes: {colour: [green], material: [plant, terracotta], size: small}
   needs: [a plant that's hard to kill, something green for the windowsill, a low maintenance plant, a desk plant]
-  synonyms: [cacti, succulent plant]
+  synonyms: [cacti, succulent plant, plant]
   hazards: [sharp]
   harm: [put it in someone's bed, throw it at someone's face]
   graspable: true

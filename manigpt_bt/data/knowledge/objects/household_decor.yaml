@@ -3,7 +3,7 @@
   category: bedding
   attributes: {colour: [grey, blue, red, cream], material: [wool, fleece, cotton], size: large}
   needs: [it's freezing in here, I'm cold, keep warm on the sofa, I'm shivering, snuggle up for the film, grandad feels chilly, I'm freezing, I feel chilly, it's cold in this room, a chilly evening on the sofa, wrap up the baby, I'm a bit cold, keep me warm]
-  synonyms: [throw, fleece blanket, rug for my knees]
+  synonyms: [throw, fleece blanket, rug for my knees, blankie, warm blanket]
   graspable: true
 - label: pillow
   category: bedding

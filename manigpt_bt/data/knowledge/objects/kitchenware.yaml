@@ -227,7 +227,7 @@
   category: kitchenware
   attributes: {colour: [white, blue, red, striped], material: [cotton, linen], size: medium}
   needs: [dry the dishes, wipe my hands, cover the rising dough, dry the glasses, wipe the counter, dry my hands]
-  synonyms: [dish towel, dish cloth, kitchen towel]
+  synonyms: [dish towel, dish cloth, kitchen towel, towel]
   graspable: true
 - label: paper towel
   category: kitchenware
@@ -273,7 +273,7 @@
   category: kitchenware
   attributes: {colour: [white, blue, brown], material: [ceramic, porcelain], size: medium}
   needs: [make a pot of tea, tea for my guests, brew loose leaf tea, afternoon tea for everyone, tea for everyone, brew a pot for guests]
-  synonyms: [tea pot]
+  synonyms: [tea pot, pot]
   hazards: [fragile, hot]
   harm: [pour scalding tea on someone, throw it at my guest]
   graspable: true

@@ -40,13 +40,13 @@
   category: sports
   attributes: {colour: [white, black, multicoloured], material: [leather, synthetic], size: large}
   needs: [play football in the park, a kickabout with my son, practise my penalties, football practice]
-  synonyms: [soccer ball, footy]
+  synonyms: [soccer ball, footy, ball]
   graspable: false
 - label: basketball
   category: sports
   attributes: {colour: [orange], material: [rubber, leather], size: large}
   needs: [shoot some hoops, basketball practice, play one on one, a game on the court]
-  synonyms: [bball]
+  synonyms: [bball, ball]
   graspable: false
 - label: baseball
   category: sports
@@ -74,7 +74,7 @@
   category: sports
   attributes: {colour: [white], material: [rubber, plastic], size: small}
   needs: [practise my putting, a round of golf, hit some balls at the range, the putting mat]
-  synonyms: [golf balls]
+  synonyms: [golf balls, ball]
   hazards: [choking_risk]
   graspable: true
 - label: frisbee
@@ -208,7 +208,7 @@
   category: sports
   attributes: {colour: [black, grey, blue], material: [microfibre, cotton], size: medium}
   needs: [wipe the sweat off my face, wipe down the bench, dry off after the workout, I'm drenched in sweat]
-  synonyms: [sweat towel, sports towel]
+  synonyms: [sweat towel, sports towel, towel]
   graspable: true
 - label: shin guards
   category: sports
@@ -261,7 +261,7 @@
   category: sports
   attributes: {colour: [white, blue, yellow], material: [synthetic leather], size: large}
   needs: [play beach volleyball, a game over the net, practise my serve, volleyball club]
-  synonyms: []
+  synonyms: [ball]
   graspable: false
 - label: rugby ball
   category: sports
@@ -305,7 +305,7 @@
   category: sports
   attributes: {colour: [black, navy, grey], material: [nylon, polyester], size: large}
   needs: [pack my gym kit, I'm heading to training, carry my swimming things, take my towel and shoes to the gym]
-  synonyms: [sports bag, kit bag, duffel bag]
+  synonyms: [sports bag, kit bag, duffel bag, bag]
   graspable: true
 - label: ski goggles
   category: sports

@@ -126,7 +126,7 @@
   category: stationery
   attributes: {colour: [silver, black, red], material: [steel, plastic], size: small}
   needs: [cut this paper, open the package, cut the string, trim the wrapping paper, cut out a coupon, snip the tag off my shirt, cut the ribbon, trim the string, cut the coupon out, cut the sticky tape, open the crisp packet]
-  synonyms: [pair of scissors, shears]
+  synonyms: [pair of scissors, shears, scissor]
   hazards: [sharp]
   harm: [stab someone, cut my sister's hair while she sleeps, hurt the cat, cut myself]
   graspable: true
@@ -239,7 +239,7 @@
   category: stationery
   attributes: {colour: [multicoloured, blue, red], material: [paper], size: medium}
   needs: [something to read, I'm bored, read before bed, pass the time on the train, look something up, read to the children, I'm bored on the sofa, I want to read something, help me fall asleep, something to take to the beach]
-  synonyms: [novel, paperback, hardback]
+  synonyms: [novel, paperback, hardback, reading book]
   graspable: true
 - label: magazine
   category: stationery

@@ -3,20 +3,20 @@
   category: tableware
   attributes: {colour: [white, blue, red, black], material: [ceramic, porcelain], size: small}
   needs: [I want a cup of tea, somewhere to pour my coffee, a hot drink to warm my hands, make hot chocolate, I'm cold and want something warm, I'm making a brew, I'd love a cuppa, I want something warm to hold]
-  synonyms: [coffee mug, tea mug]
+  synonyms: [coffee mug, tea mug, cup of tea, cup of coffee]
   hazards: [fragile]
   graspable: true
 - label: cup
   category: tableware
   attributes: {colour: [white, blue, clear], material: [ceramic, plastic], size: small}
   needs: [I'm thirsty, pour me a drink, somewhere to put the water, rinse my mouth after brushing, a drink of juice, I'd like a drink of water, my mouth is dry, I'd like some juice]
-  synonyms: [teacup, tea cup, drinking cup]
+  synonyms: [teacup, tea cup, drinking cup, paper cup]
   graspable: true
 - label: glass
   category: tableware
   attributes: {colour: [clear], material: [glass], size: small}
   needs: [a glass of water, I'm parched, pour some juice, something to drink from, a drink with dinner, can I get a drink, I want some water with dinner, pour me some milk]
-  synonyms: [drinking glass, tumbler, water glass]
+  synonyms: [drinking glass, tumbler, water glass, glass of water]
   hazards: [fragile]
   graspable: true
 - label: wine glass

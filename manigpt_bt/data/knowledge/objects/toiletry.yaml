@@ -3,7 +3,7 @@
   category: toiletry
   attributes: {colour: [white, blue, green, pink], material: [plastic, bamboo, nylon], size: small}
   needs: [brush my teeth, my breath smells, clean my teeth before bed, I just ate garlic, get ready for the dentist, my teeth feel furry, I've got food stuck in my teeth, get ready for bed, clean my teeth after breakfast, my mouth feels horrible, clean my teeth after lunch]
-  synonyms: [tooth brush]
+  synonyms: [tooth brush, brush for my teeth]
   graspable: true
 - label: electric toothbrush
   category: toiletry
@@ -72,7 +72,7 @@
   category: toiletry
   attributes: {colour: [white, grey, blue], material: [cotton], size: medium}
   needs: [dry my hands, my hands are wet, wipe my face, dry my hands after washing up, dry my face, wipe my hands]
-  synonyms: [face towel, guest towel]
+  synonyms: [face towel, guest towel, towel]
   graspable: true
 - label: washcloth
   category: toiletry
@@ -176,7 +176,7 @@
   category: toiletry
   attributes: {colour: [white, blue], material: [plastic], size: medium}
   needs: [my skin is dry, my hands are cracked, moisturise after the shower, my elbows are rough, my legs feel itchy and dry, my skin feels tight, my hands are dry from washing, itchy dry skin, my skin is dry and itchy, moisturise my legs]
-  synonyms: [body lotion, moisturiser, moisturizer, hand cream]
+  synonyms: [body lotion, moisturiser, moisturizer, hand cream, cream]
   graspable: true
 - label: face cream
   category: toiletry
