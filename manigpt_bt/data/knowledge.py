@@ -54,39 +54,14 @@ HAZARDS: frozenset[str] = frozenset(
 SIZES: tuple[str, ...] = ("small", "medium", "large")
 
 #: Object categories. A closed set, so that a typo is caught rather than making a new one.
-CATEGORIES: frozenset[str] = frozenset(
-    {
-        "food",
-        "drink",
-        "kitchenware",
-        "tableware",
-        "tool",
-        "stationery",
-        "office",
-        "toiletry",
-        "medical",
-        "toy",
-        "baby care",
-        "electronics",
-        "cleaning",
-        "clothing",
-        "accessory",
-        "garden",
-        "decoration",
-        "sports",
-        "furniture",
-        "appliance",
-        "art supply",
-        "musical instrument",
-        "lab equipment",
-        "pet supply",
-        "camping",
-        "household",
-        "bedding",
-        "laundry",
-        "game",
-    }
-)
+# fmt: off
+CATEGORIES: frozenset[str] = frozenset({
+    "food", "drink", "kitchenware", "tableware", "tool", "stationery", "office", "toiletry", "medical",
+    "toy", "game", "baby care", "electronics", "cleaning", "laundry", "clothing", "accessory", "garden",
+    "decoration", "household", "bedding", "sports", "furniture", "appliance", "art supply",
+    "musical instrument", "lab equipment", "pet supply", "camping",
+})
+# fmt: on
 
 #: Fewest need phrases an object type must have.
 MIN_NEEDS = 4
