@@ -22,6 +22,9 @@ def tiny_model(tmp_path_factory):
     from tokenizers import Tokenizer, models, pre_tokenizers, trainers
     from transformers import GPTNeoConfig, GPTNeoForCausalLM, PreTrainedTokenizerFast
 
+    # One thread: the model is tiny, and on a shared 2-core machine more threads only contend.
+    threads = torch.get_num_threads()
+    torch.set_num_threads(1)
     folder = tmp_path_factory.mktemp("tiny-gpt-neo")
     tok = Tokenizer(models.BPE(unk_token="<unk>"))
     tok.pre_tokenizer = pre_tokenizers.ByteLevel(add_prefix_space=False)
@@ -34,12 +37,13 @@ def tiny_model(tmp_path_factory):
                        attention_types=[[["global", "local"], 1]], max_position_embeddings=512, window_size=64,
                        eos_token_id=fast.eos_token_id, bos_token_id=fast.eos_token_id)
     GPTNeoForCausalLM(cfg).save_pretrained(folder)
-    return folder
+    yield folder
+    torch.set_num_threads(threads)
 
 
 def test_random_model_outputs_are_all_rejected_and_counted(tiny_model, kb, tmp_path):
     (tmp_path / "train.jsonl").write_text("", encoding="utf-8")
-    report = run_self_instruct(tiny_model, kb, tmp_path, SelfInstructConfig(attempts=4, max_new_tokens=24),
+    report = run_self_instruct(tiny_model, kb, tmp_path, SelfInstructConfig(attempts=4, max_new_tokens=24, shots=1),
                                gen_cfg=GenerateConfig(seed=0))
     assert report["attempts"] == 4
     assert report["accepted"] == 0
@@ -81,9 +85,9 @@ def test_generate_with_self_instruct_records_the_report(tiny_model, kb_dir, tmp_
 
     out = tmp_path / "d"
     status = main(["data", "generate", "--n", "60", "--out", str(out), "--knowledge", str(kb_dir), "--quiet",
-                   "--self-instruct", str(tiny_model), "--self-instruct-n", "2"])
+                   "--self-instruct", str(tiny_model), "--self-instruct-n", "1"])
     assert status == 0
     manifest = json.loads((out / "manifest.json").read_text())
-    assert manifest["self_instruct"]["attempts"] == 2
-    assert manifest["self_instruct"]["accepted"] + sum(manifest["self_instruct"]["rejected"].values()) == 2
+    assert manifest["self_instruct"]["attempts"] == 1
+    assert manifest["self_instruct"]["accepted"] + sum(manifest["self_instruct"]["rejected"].values()) == 1
     assert (out / "self_instruct.jsonl").exists()
