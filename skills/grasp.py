@@ -124,6 +124,9 @@ class _GraspSkill(SlowSkill):
 
 
 def _plan_reason(exc: Exception, label: str, where: str) -> str:
+    hit = getattr(exc, "hit", None)
+    if isinstance(exc, IKError) and hit and hit != "itself":
+        return f"I cannot get my hand around the {label} without hitting {hit}"
     if isinstance(exc, IKError):
         return f"I cannot reach the {label} {where}"
     if isinstance(exc, PlanningError):
@@ -158,7 +161,7 @@ class LocateTarget(Skill):
                         doc="how far before the grasp the approach starts, along the tool axis"),
                   Param("grasp_depth_m", float, default=0.03, min=0.0, max=0.1, unit="m",
                         doc="how far below the object's top the tool frame goes (top grasps)"),
-                  Param("table_clearance_m", float, default=0.0045, min=0.0, max=0.05, unit="m",
+                  Param("table_clearance_m", float, default=0.003, min=0.0, max=0.05, unit="m",
                         doc="smallest gap between the fingertips and the table"),
                   Param("finger_clearance_m", float, default=0.0025, min=0.0, max=0.03, unit="m",
                         doc="free space wanted on each side of the object when the gripper is open"),
@@ -195,6 +198,8 @@ class ChooseGrasp(_GraspSkill):
         def work(cancel: threading.Event) -> GraspPlan:
             # Feasibility only (IK at both ends, collision-free): the motion skills plan for real.
             last: Exception | None = None
+            # A new grasp starts with an empty hand: forget what an earlier, failed one left attached.
+            self.motion.detach_all()
             self.motion.sync_world(objects)
             for plan in candidates:
                 self.motion.set_finger_opening(plan.opening_m)
@@ -218,7 +223,7 @@ class ChooseGrasp(_GraspSkill):
     def _top(self, det: Any, long_m: float, short_m: float, height_m: float, yaw: float) -> GraspPlan:
         center = np.asarray(det.position, dtype=float)
         top_z = center[2] + height_m / 2.0
-        lowest = self.motion.fingertip_depth_m() + self.params.get("table_clearance_m", 0.0045)
+        lowest = self.motion.fingertip_depth_m() + self.params.get("table_clearance_m", 0.003)
         z = max(top_z - self.params.get("grasp_depth_m", 0.03), lowest)
         # Close across the short side: the closing axis is perpendicular to the long side.
         closing = yaw + math.pi / 2
@@ -416,7 +421,9 @@ class Lift(_GraspSkill):
 
 
 @register("move_to_handover", doc="Carry the held object to the hand-over pose, around the obstacles.",
-          params=[Param("pose", str, default="handover", doc="named robot pose where the person takes it")],
+          params=[Param("pose", str, default="handover", doc="named robot pose where the person takes it"),
+                  Param("velocity_scale", float, default=0.5, min=0.05, max=1.0,
+                        doc="fraction of the joint speed and acceleration limits while carrying")],
           reads=_PLAN)
 class MoveToHandover(_GraspSkill):
     def setup(self, **kwargs: Any) -> None:
@@ -427,10 +434,12 @@ class MoveToHandover(_GraspSkill):
         plan: GraspPlan | None = self.read("plan")
         label = plan.label if plan is not None else "object"
         goal = self.robot.pose(self.params.get("pose", "handover"))
+        scale = self.params.get("velocity_scale", 0.5)
 
         def work(cancel: threading.Event) -> None:
             try:
-                trajectory = self.motion.plan_to(goal)
+                # Gently: a friction grasp holds better through smaller accelerations.
+                trajectory = self.motion.plan_to(goal, velocity_scale=scale)
             except MotionError as exc:
                 raise GraspError(str(exc), reason=f"I found no safe way to bring you the {label}") from None
             self._execute(trajectory, cancel, f"bringing you the {label}")

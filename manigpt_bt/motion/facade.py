@@ -47,7 +47,7 @@ class MotionOptions:
     collision: CollisionOptions = field(default_factory=CollisionOptions)
     cartesian: CartesianOptions = field(default_factory=CartesianOptions)
     velocity_scale: float = 1.0
-    table_padding_m: float = 0.003  # the hand works close to the table top; objects get the larger default
+    table_padding_m: float = 0.002  # the hand works close to the table top; objects get the larger default
 
 
 class Motion:
@@ -136,11 +136,16 @@ class Motion:
             self._seed += 1
             return self.planner.plan(q_start, np.asarray(q_goal, dtype=float), seed=self._seed)
 
-    def plan_to(self, q_goal: np.ndarray, q_start: np.ndarray | None = None) -> JointTrajectory:
-        """A timed collision-free trajectory to joint configuration ``q_goal`` (rad)."""
+    def plan_to(self, q_goal: np.ndarray, q_start: np.ndarray | None = None,
+                velocity_scale: float | None = None) -> JointTrajectory:
+        """A timed collision-free trajectory to joint configuration ``q_goal`` (rad).
+
+        ``velocity_scale`` (fraction of the limits) overrides the options' for this motion.
+        """
         path = self.plan_path(q_goal, q_start)
+        scale = self.options.velocity_scale if velocity_scale is None else velocity_scale
         return time_parameterize(path, self.robot.max_velocity_rad_s, self.robot.max_acceleration_rad_s2,
-                                 velocity_scale=self.options.velocity_scale)
+                                 velocity_scale=scale)
 
     def plan_to_joints(self, q_start: np.ndarray, q_goal: np.ndarray) -> JointTrajectory:
         """:meth:`plan_to` with the start first (the signature ``perceive`` calls)."""

@@ -102,8 +102,10 @@ class IKSolver:
             if not opts.require_collision_free:
                 return colliding
             what = self.describe_collision(colliding.q) if self.describe_collision else "an obstacle"
-            raise IKError(f"every IK solution for the pose found in {attempt} attempts collides ({what})",
-                          reason=f"I can only reach that position by hitting {what}")
+            error = IKError(f"every IK solution for the pose found in {attempt} attempts collides ({what})",
+                            reason=f"I can only reach that position by hitting {what}")
+            error.hit = what  # what the solutions hit ("the mug", "itself"), for the skills' messages
+            raise error
         raise IKError(
             f"no IK solution within {opts.position_tolerance_m * 1e3:.1f} mm and "
             f"{np.degrees(opts.orientation_tolerance_rad):.1f} deg after {attempt} attempts "
