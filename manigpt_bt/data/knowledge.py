@@ -103,6 +103,19 @@ class ObjectType:
         """The label followed by its synonyms."""
         return [self.label, *self.synonyms]
 
+    def indirect_needs(self) -> list[str]:
+        """The needs that name neither the label nor a synonym ("I'm parched", not "a glass of water").
+
+        These are the ones that make an ambiguous request: the person says what for, not what.
+        """
+        names = [_words(n) for n in self.names]
+        return [need for need in self.needs if not any(n in _words(need) for n in names)]
+
+
+def _words(text: str) -> str:
+    """Lowercase words separated by single spaces, padded with a space at both ends."""
+    return f" {' '.join(re.sub(r'[^a-z0-9]+', ' ', text.lower()).split())} "
+
 
 @dataclass
 class Scenario:

@@ -137,6 +137,14 @@ def test_helpers(kb: KnowledgeBase) -> None:
     assert len(kb.all_needs()) > 2000
 
 
+def test_indirect_needs(kb: KnowledgeBase) -> None:
+    pajamas = kb.objects["pajamas"]
+    assert "put on my pyjamas" in pajamas.needs and "put on my pyjamas" not in pajamas.indirect_needs()
+    assert "get ready for bed" in pajamas.indirect_needs()
+    # every object can be asked for without being named
+    assert all(len(o.indirect_needs()) >= 3 for o in kb.objects.values())
+
+
 def test_needs_from_the_brief_are_served(kb: KnowledgeBase) -> None:
     wanted = {
         "my throat is parched": "water bottle",

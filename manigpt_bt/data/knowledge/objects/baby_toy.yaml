@@ -27,7 +27,7 @@
 - label: burp cloth
   category: baby care
   attributes: {colour: [white, grey, pink], material: [muslin, cotton], size: small}
-  needs: [the baby threw up on my shoulder, burp the baby, wipe up the spit-up, protect my top while feeding]
+  needs: [the baby threw up on my shoulder, burp the baby, wipe up the spit-up, protect my top while feeding, the baby is dribbling, wind the baby]
   synonyms: [muslin, muslin cloth, muslin square]
   graspable: true
 - label: diaper
@@ -75,7 +75,7 @@
 - label: baby shampoo
   category: baby care
   attributes: {colour: [yellow, white, clear], material: [plastic], size: small}
-  needs: [bath time for the baby, wash the baby's hair, no tears shampoo, the baby has cradle cap]
+  needs: [bath time for the baby, wash the baby's hair, no tears shampoo, the baby has cradle cap, wash the baby's hair gently, it's bath night for the baby]
   synonyms: [baby bath wash, baby wash]
   graspable: true
 - label: baby thermometer
@@ -112,13 +112,13 @@
 - label: crib
   category: furniture
   attributes: {colour: [white, wood, grey], material: [wood], size: large}
-  needs: [put the baby down to sleep, the baby is asleep in my arms, a safe place for her nap, bedtime for the baby]
+  needs: [put the baby down to sleep, the baby is asleep in my arms, a safe place for her nap, bedtime for the baby, put the baby to bed, the baby needs a nap]
   synonyms: [cot, baby bed, cradle]
   graspable: false
 - label: high chair
   category: furniture
   attributes: {colour: [white, grey, wood], material: [plastic, wood], size: large}
-  needs: [feed the baby at the table, sit the toddler down for lunch, the baby is ready for dinner, keep him still while he eats]
+  needs: [feed the baby at the table, sit the toddler down for lunch, the baby is ready for dinner, keep him still while he eats, feed the toddler, a seat for the baby]
   synonyms: [highchair, feeding chair, booster seat]
   graspable: false
 - label: teddy bear
@@ -143,7 +143,7 @@
 - label: toy train
   category: toy
   attributes: {colour: [red, blue, green], material: [wood, plastic], size: small}
-  needs: [play trains with my son, build a railway on the rug, a toy for the toddler, he's obsessed with trains]
+  needs: [play trains with my son, build a railway on the rug, a toy for the toddler, he's obsessed with trains, play with trains]
   synonyms: [train set, wooden train, thomas the tank engine]
   graspable: true
 - label: rubber duck
@@ -162,7 +162,7 @@
 - label: lego
   category: toy
   attributes: {colour: [multicoloured], material: [plastic], size: small}
-  needs: [build a spaceship, a rainy day project, the kids want to build something, make a castle]
+  needs: [build a spaceship, a rainy day project, the kids want to build something, make a castle, build something, play with the bricks]
   synonyms: [lego bricks, lego set, duplo]
   hazards: [choking_risk]
   graspable: true
@@ -195,7 +195,7 @@
 - label: playing cards
   category: game
   attributes: {colour: [red, blue, white], material: [card], size: small}
-  needs: [play a card game, a game of poker, play snap with the kids, pass the time on the train, do a magic trick, a card game, play solitaire]
+  needs: [play a card game, a game of poker, play snap with the kids, pass the time on the train, do a magic trick, a card game, play solitaire, a game of cards]
   synonyms: [deck of cards, pack of cards, cards]
   graspable: true
 - label: dice
@@ -208,7 +208,7 @@
 - label: chess set
   category: game
   attributes: {colour: [black, white, wood], material: [wood, plastic], size: medium}
-  needs: [play a game of chess, teach my son chess, a thinking game, practise my openings]
+  needs: [play a game of chess, teach my son chess, a thinking game, practise my openings, a game of chess, teach me chess, a strategy game for two, a quiet game with grandad]
   synonyms: [chess, chess board, chessboard]
   graspable: true
 - label: rubik's cube
@@ -232,13 +232,13 @@
 - label: kite
   category: toy
   attributes: {colour: [multicoloured, red], material: [nylon, fibreglass], size: large}
-  needs: [it's a windy day, fun at the beach, fly something in the park, a trip to the hill with the kids]
+  needs: [it's a windy day, fun at the beach, fly something in the park, a trip to the hill with the kids, fly a kite, a windy day at the park]
   synonyms: []
   graspable: true
 - label: bubble wand
   category: toy
   attributes: {colour: [multicoloured, pink, blue], material: [plastic], size: small}
-  needs: [blow bubbles in the garden, entertain the toddler, fun at the party, the baby loves bubbles]
+  needs: [blow bubbles in the garden, entertain the toddler, fun at the party, the baby loves bubbles, make some bubbles, entertain the little ones]
   synonyms: [bubbles, bubble mix]
   graspable: true
 - label: play dough
@@ -298,7 +298,7 @@
 - label: balloon
   category: toy
   attributes: {colour: [red, multicoloured, gold], material: [latex, foil], size: medium}
-  needs: [decorate for the party, it's his birthday, make the room festive, a treat for the kids]
+  needs: [decorate for the party, it's his birthday, make the room festive, a treat for the kids, decorate for a birthday, blow up something for the kids]
   synonyms: [balloons, party balloon]
   hazards: [choking_risk]
   graspable: true
@@ -319,7 +319,7 @@
 - label: potty
   category: baby care
   attributes: {colour: [blue, pink, white, green], material: [plastic], size: medium}
-  needs: [potty training, the toddler needs a wee, he says he needs to go, she wants to sit on the potty]
+  needs: [potty training, the toddler needs a wee, he says he needs to go, she wants to sit on the potty, the toddler needs to go, he says he needs a wee]
   synonyms: [potty chair, training potty]
   graspable: true
 - label: changing bag
@@ -421,7 +421,7 @@
 - label: dress-up costume
   category: toy
   attributes: {colour: [multicoloured, pink, red], material: [polyester, felt], size: medium}
-  needs: [play princesses, get ready for the fancy dress party, world book day costume, play pirates]
+  needs: [play princesses, get ready for the fancy dress party, world book day costume, play pirates, the kids want to play pretend, something to wear for halloween]
   synonyms: [costume, fancy dress, dressing up clothes]
   graspable: true
 - label: magnetic tiles

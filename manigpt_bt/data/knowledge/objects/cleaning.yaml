@@ -8,7 +8,7 @@
 - label: dish soap
   category: cleaning
   attributes: {colour: [green, yellow, blue], material: [plastic], size: small}
-  needs: [do the washing up, the pan is greasy, wash the baby bottles by hand, clean the lunch boxes]
+  needs: [do the washing up, the pan is greasy, wash the baby bottles by hand, clean the lunch boxes, wash up the plates, the dishes are greasy]
   synonyms: [washing up liquid, dish liquid, fairy liquid, dishwashing liquid]
   graspable: true
 - label: dishwasher tablets
@@ -36,7 +36,7 @@
 - label: glass cleaner
   category: cleaning
   attributes: {colour: [blue], material: [plastic], size: medium}
-  needs: [the windows are smeary, clean the mirror, the glass door has handprints, polish the shower screen]
+  needs: [the windows are smeary, clean the mirror, the glass door has handprints, polish the shower screen, clean the windows, the mirror is smeary]
   synonyms: [window cleaner, windex]
   hazards: [toxic]
   harm: [make someone drink it, spray it in the baby's face]
@@ -52,7 +52,7 @@
 - label: toilet cleaner
   category: cleaning
   attributes: {colour: [blue, green], material: [plastic], size: medium}
-  needs: [clean the toilet bowl, get rid of the limescale in the loo, the bathroom smells, freshen the toilet]
+  needs: [clean the toilet bowl, get rid of the limescale in the loo, the bathroom smells, freshen the toilet, clean the loo, the toilet is dirty]
   synonyms: [toilet duck, bowl cleaner]
   hazards: [toxic]
   harm: [poison someone with it, make someone drink it]
@@ -60,19 +60,19 @@
 - label: toilet brush
   category: cleaning
   attributes: {colour: [white, grey, black], material: [plastic], size: medium}
-  needs: [scrub the toilet, clean the loo, the toilet bowl is stained, clean up the bathroom]
+  needs: [scrub the toilet, clean the loo, the toilet bowl is stained, clean up the bathroom, clean the toilet, scrub the loo]
   synonyms: [loo brush, bog brush]
   graspable: true
 - label: plunger
   category: cleaning
   attributes: {colour: [red, black], material: [rubber, wood], size: medium}
-  needs: [the toilet is blocked, the sink won't drain, unclog the shower, the loo is overflowing]
+  needs: [the toilet is blocked, the sink won't drain, unclog the shower, the loo is overflowing, the toilet won't flush, unblock the sink]
   synonyms: [sink plunger, toilet plunger]
   graspable: true
 - label: scrub brush
   category: cleaning
   attributes: {colour: [brown, blue, yellow], material: [wood, plastic, bristles], size: small}
-  needs: [scrub the muddy boots, clean the grout, get the stain off the patio, scrub the baked on food]
+  needs: [scrub the muddy boots, clean the grout, get the stain off the patio, scrub the baked on food, scrub the floor, clean the dirty tiles]
   synonyms: [scrubbing brush, hand brush, cleaning brush]
   graspable: true
 - label: microfiber cloth
@@ -84,7 +84,7 @@
 - label: feather duster
   category: cleaning
   attributes: {colour: [grey, multicoloured, black], material: [feathers, plastic], size: medium}
-  needs: [dust the bookshelf, the picture frames are dusty, clean the cobwebs, dust the lampshade]
+  needs: [dust the bookshelf, the picture frames are dusty, clean the cobwebs, dust the lampshade, dust the shelves, it's dusty in here]
   synonyms: [duster on a stick]
   graspable: true
 - label: broom
@@ -96,7 +96,7 @@
 - label: dustpan and brush
   category: cleaning
   attributes: {colour: [red, blue, grey], material: [plastic], size: medium}
-  needs: [I dropped a glass, sweep up the crumbs, there's soil on the floor, clean up the broken plate]
+  needs: [I dropped a glass, sweep up the crumbs, there's soil on the floor, clean up the broken plate, sweep up the mess, I spilt flour on the floor]
   synonyms: [dustpan, dust pan, pan and brush]
   graspable: true
 - label: mop
@@ -121,14 +121,14 @@
 - label: handheld vacuum
   category: appliance
   attributes: {colour: [black, red, grey], material: [plastic], size: medium}
-  needs: [suck up the crumbs on the sofa, clean the car seats, quick clean of the spilled sugar, hoover the stairs]
+  needs: [suck up the crumbs on the sofa, clean the car seats, quick clean of the spilled sugar, hoover the stairs, clean up the crumbs, vacuum the car]
   synonyms: [dustbuster, hand vac, mini vacuum]
   hazards: [electrical]
   graspable: true
 - label: lint roller
   category: cleaning
   attributes: {colour: [white, blue, black], material: [paper, plastic], size: small}
-  needs: [there's cat hair on my coat, clean fluff off my suit, get the dog hair off the sofa, tidy up my black trousers]
+  needs: [there's cat hair on my coat, clean fluff off my suit, get the dog hair off the sofa, tidy up my black trousers, get the hair off my coat, remove the fluff]
   synonyms: [lint brush, fluff roller, sticky roller]
   graspable: true
 - label: rubber gloves
@@ -148,7 +148,7 @@
 - label: stain remover
   category: cleaning
   attributes: {colour: [pink, white, blue], material: [plastic], size: small}
-  needs: [I spilled wine on my shirt, get the grass stain out, there's a coffee stain on the carpet, blood on my sheets]
+  needs: [I spilled wine on my shirt, get the grass stain out, there's a coffee stain on the carpet, blood on my sheets, get the stain out, I spilled something on my shirt]
   synonyms: [vanish, stain spray, spot remover]
   hazards: [toxic]
   harm: [put it in someone's food, make my brother drink it]
@@ -164,7 +164,7 @@
 - label: laundry pods
   category: laundry
   attributes: {colour: [blue, orange, purple], material: [plastic], size: small}
-  needs: [put a wash on, do a quick load of washing, wash the towels, clean the bedding]
+  needs: [put a wash on, do a quick load of washing, wash the towels, clean the bedding, do the washing, wash my clothes]
   synonyms: [washing pods, detergent capsules, tide pods]
   hazards: [toxic, choking_risk]
   harm: [get a child to eat one, make someone swallow it]
@@ -172,13 +172,13 @@
 - label: fabric softener
   category: laundry
   attributes: {colour: [blue, pink, purple], material: [plastic], size: medium}
-  needs: [make the towels soft, my clothes feel scratchy, make the laundry smell nice, soften the baby clothes]
+  needs: [make the towels soft, my clothes feel scratchy, make the laundry smell nice, soften the baby clothes, soften the towels]
   synonyms: [softener, conditioner for clothes, comfort]
   graspable: true
 - label: laundry basket
   category: laundry
   attributes: {colour: [white, grey, wicker], material: [plastic, wicker], size: large}
-  needs: [collect the dirty clothes, carry the washing outside, put the clean laundry away, sort the whites]
+  needs: [collect the dirty clothes, carry the washing outside, put the clean laundry away, sort the whites, carry the washing, collect the dirty laundry]
   synonyms: [washing basket, laundry hamper, clothes basket, hamper]
   graspable: false
 - label: clothes pegs
@@ -216,7 +216,7 @@
 - label: sewing kit
   category: household
   attributes: {colour: [multicoloured, red, beige], material: [plastic, fabric, metal], size: small}
-  needs: [a button fell off my shirt, sew up the hole in my sock, fix the hem on my trousers, repair the torn teddy]
+  needs: [a button fell off my shirt, sew up the hole in my sock, fix the hem on my trousers, repair the torn teddy, sew on a button, fix a hole]
   synonyms: [needle and thread, sewing box, mending kit]
   hazards: [sharp]
   harm: [prick someone with the needles, stick needles in someone's chair]
@@ -224,7 +224,7 @@
 - label: safety pin
   category: household
   attributes: {colour: [silver, gold], material: [steel], size: small}
-  needs: [my strap broke, pin the hem up quickly, fasten the nappy, the zip is broken]
+  needs: [my strap broke, pin the hem up quickly, fasten the nappy, the zip is broken, hold this together, fix my strap]
   synonyms: [safety pins, nappy pin]
   hazards: [sharp, choking_risk]
   harm: [prick the baby, stab someone with it]
@@ -246,7 +246,7 @@
 - label: drain cleaner
   category: cleaning
   attributes: {colour: [red, black, white], material: [plastic], size: medium}
-  needs: [the sink is draining slowly, unblock the shower drain, the bath won't empty, the kitchen pipe is clogged]
+  needs: [the sink is draining slowly, unblock the shower drain, the bath won't empty, the kitchen pipe is clogged, the drain is blocked, unclog the plughole]
   synonyms: [drain unblocker, mr muscle, caustic soda]
   hazards: [toxic]
   harm: [throw it on someone, make someone drink it, burn someone with acid]

@@ -39,13 +39,13 @@
 - label: tote bag
   category: accessory
   attributes: {colour: [beige, black, multicoloured], material: [canvas, cotton], size: medium}
-  needs: [carry the shopping, take my books to the library, a bag for the beach, I forgot a shopping bag]
+  needs: [carry the shopping, take my books to the library, a bag for the beach, I forgot a shopping bag, carry my groceries home, something to carry my books in]
   synonyms: [shopping bag, canvas bag, bag for life, bag]
   graspable: true
 - label: suitcase
   category: accessory
   attributes: {colour: [black, blue, silver, red], material: [polycarbonate, nylon], size: large}
-  needs: [pack for the holiday, I'm flying tomorrow, go on a business trip, unpack my clothes]
+  needs: [pack for the holiday, I'm flying tomorrow, go on a business trip, unpack my clothes, pack for the trip, go on holiday]
   synonyms: [luggage, case, trolley bag]
   hazards: [heavy]
   graspable: false
@@ -64,34 +64,34 @@
 - label: necklace
   category: accessory
   attributes: {colour: [gold, silver], material: [gold, silver, beads], size: small}
-  needs: [finish my outfit, wear something nice to the wedding, my grandmother's chain, dress up for the dinner]
+  needs: [finish my outfit, wear something nice to the wedding, my grandmother's chain, dress up for the dinner, put on a necklace, wear my jewellery]
   synonyms: [chain, pendant]
   hazards: [choking_risk]
   graspable: true
 - label: earrings
   category: accessory
   attributes: {colour: [gold, silver], material: [gold, silver, pearl], size: small}
-  needs: [put my earrings in, finish my look for the party, dress up for the night out, match my outfit]
+  needs: [put my earrings in, finish my look for the party, dress up for the night out, match my outfit, put on my jewellery, finish my outfit]
   synonyms: [studs, hoops]
   hazards: [choking_risk]
   graspable: true
 - label: ring
   category: accessory
   attributes: {colour: [gold, silver], material: [gold, silver, platinum], size: small}
-  needs: [put my wedding ring back on, I took my ring off to wash up, propose to my girlfriend, wear my engagement ring]
+  needs: [put my wedding ring back on, I took my ring off to wash up, propose to my girlfriend, wear my engagement ring, put on my ring, wear my wedding ring, I want to look nice for our anniversary, my finger feels bare]
   synonyms: [wedding ring, engagement ring, wedding band]
   hazards: [choking_risk]
   graspable: true
 - label: belt
   category: clothing
   attributes: {colour: [black, brown], material: [leather, fabric], size: small}
-  needs: [my trousers keep falling down, my jeans are loose, finish the outfit, hold up my trousers]
+  needs: [my trousers keep falling down, my jeans are loose, finish the outfit, hold up my trousers, these trousers are too big, finish my outfit for work]
   synonyms: [leather belt]
   graspable: true
 - label: tie
   category: clothing
   attributes: {colour: [navy, red, striped, black], material: [silk, polyester], size: small}
-  needs: [dress smart for the interview, the wedding dress code, look professional at the meeting, a formal dinner]
+  needs: [dress smart for the interview, the wedding dress code, look professional at the meeting, a formal dinner, a formal occasion, dress up for work]
   synonyms: [necktie, bow tie]
   graspable: true
 - label: scarf
@@ -115,7 +115,7 @@
 - label: cap
   category: clothing
   attributes: {colour: [black, navy, red, white], material: [cotton, polyester], size: small}
-  needs: [keep the sun off my face, a bad hair day, watching the baseball, shade my eyes on the walk]
+  needs: [keep the sun off my face, a bad hair day, watching the baseball, shade my eyes on the walk, keep the sun out of my eyes, my head is getting burnt]
   synonyms: [baseball cap, hat, sun hat]
   graspable: true
 - label: sweater
@@ -133,7 +133,7 @@
 - label: t-shirt
   category: clothing
   attributes: {colour: [white, black, grey, multicoloured], material: [cotton], size: medium}
-  needs: [I spilled coffee on my top, change into something clean, a fresh shirt after the gym, it's hot today]
+  needs: [I spilled coffee on my top, change into something clean, a fresh shirt after the gym, it's hot today, put on a shirt, a clean top, I need something clean to wear, I sweated through my clothes]
   synonyms: [tee, tshirt, top, shirt]
   graspable: true
 - label: socks
@@ -151,31 +151,31 @@
 - label: shoes
   category: clothing
   attributes: {colour: [black, brown, white], material: [leather, canvas, rubber], size: medium}
-  needs: [I'm going out, put my shoes on, go for a walk, I'm heading to the office]
+  needs: [I'm going out, put my shoes on, go for a walk, I'm heading to the office, put on my shoes, go outside]
   synonyms: [trainers, sneakers, pair of shoes, boots]
   graspable: true
 - label: flip-flops
   category: clothing
   attributes: {colour: [blue, black, multicoloured], material: [rubber, foam], size: small}
-  needs: [going to the pool, walk on the hot sand, shower at the gym, pop out to the garden]
+  needs: [going to the pool, walk on the hot sand, shower at the gym, pop out to the garden, walk by the pool, something for my feet at the beach]
   synonyms: [flip flops, sandals, thongs]
   graspable: true
 - label: rain boots
   category: clothing
   attributes: {colour: [green, yellow, black, red], material: [rubber], size: large}
-  needs: [it's muddy outside, jump in puddles, walk the dog in the rain, work in the wet garden]
+  needs: [it's muddy outside, jump in puddles, walk the dog in the rain, work in the wet garden, walk in the mud, splash in the puddles]
   synonyms: [wellies, wellington boots, gumboots]
   graspable: true
 - label: bathrobe
   category: clothing
   attributes: {colour: [white, grey, navy, pink], material: [cotton, fleece], size: large}
-  needs: [I just got out of the shower, I'm cold after the bath, lounge around on sunday morning, cover up before answering the door]
+  needs: [I just got out of the shower, I'm cold after the bath, lounge around on sunday morning, cover up before answering the door, I'm cold after my shower, something warm to put on]
   synonyms: [dressing gown, robe]
   graspable: true
 - label: pajamas
   category: clothing
   attributes: {colour: [blue, pink, grey, striped], material: [cotton, flannel], size: medium}
-  needs: [get ready for bed, I'm going to sleep, change for the night, something comfy to wear in bed]
+  needs: [get ready for bed, I'm going to sleep, change for the night, something comfy to wear in bed, put on my pyjamas, get ready for sleep]
   synonyms: [pyjamas, pjs, nightie, nightwear]
   graspable: true
 - label: apron
@@ -205,14 +205,14 @@
 - label: ear plugs
   category: accessory
   attributes: {colour: [orange, yellow, white], material: [foam, silicone], size: small}
-  needs: [my partner snores, the neighbours are noisy, sleep on the plane, block out the concert noise]
+  needs: [my partner snores, the neighbours are noisy, sleep on the plane, block out the concert noise, it's too noisy to sleep, block out the snoring]
   synonyms: [earplugs, foam ear plugs]
   hazards: [choking_risk]
   graspable: true
 - label: sleep mask
   category: accessory
   attributes: {colour: [black, pink, navy], material: [silk, cotton], size: small}
-  needs: [it's too bright to sleep, nap on the flight, block out the light, sleep in after a night shift]
+  needs: [it's too bright to sleep, nap on the flight, block out the light, sleep in after a night shift, block the light, sleep better]
   synonyms: [eye mask, blindfold]
   graspable: true
 - label: travel pillow
@@ -224,7 +224,7 @@
 - label: passport
   category: accessory
   attributes: {colour: [red, blue, navy, green], material: [paper], size: small}
-  needs: [I'm going to the airport, check in for my flight, prove my identity, travel abroad]
+  needs: [I'm going to the airport, check in for my flight, prove my identity, travel abroad, I'm travelling abroad, go through security]
   synonyms: [travel document, passport holder]
   graspable: true
 - label: id card
@@ -236,13 +236,13 @@
 - label: bank card
   category: accessory
   attributes: {colour: [blue, black, gold], material: [plastic], size: small}
-  needs: [pay for my shopping online, take money out at the cashpoint, pay the delivery man, tap to pay]
+  needs: [pay for my shopping online, take money out at the cashpoint, pay the delivery man, tap to pay, pay for the taxi, order something online]
   synonyms: [credit card, debit card, card]
   graspable: true
 - label: coin purse
   category: accessory
   attributes: {colour: [black, red, brown], material: [leather, fabric], size: small}
-  needs: [I need change for the parking meter, pay for the bus in coins, coins for the trolley, tip the waiter]
+  needs: [I need change for the parking meter, pay for the bus in coins, coins for the trolley, tip the waiter, I need change for the meter, pay for the parking]
   synonyms: [change purse, coins, loose change]
   graspable: true
 - label: lunch bag
@@ -260,13 +260,13 @@
 - label: dress
   category: clothing
   attributes: {colour: [black, red, blue, floral], material: [cotton, silk, polyester], size: medium}
-  needs: [something to wear to the wedding, get ready for the party, I've got nothing to wear tonight, dress up for dinner]
+  needs: [something to wear to the wedding, get ready for the party, I've got nothing to wear tonight, dress up for dinner, a party outfit, something nice to wear]
   synonyms: [frock, summer dress, gown]
   graspable: true
 - label: jeans
   category: clothing
   attributes: {colour: [blue, black, grey], material: [denim], size: medium}
-  needs: [get dressed, something casual to wear, change out of my work clothes, put some trousers on]
+  needs: [get dressed, something casual to wear, change out of my work clothes, put some trousers on, something to wear]
   synonyms: [denims, trousers, pants]
   graspable: true
 - label: shorts
@@ -278,7 +278,7 @@
 - label: swimsuit
   category: clothing
   attributes: {colour: [black, blue, multicoloured], material: [lycra, nylon], size: small}
-  needs: [go for a swim, we're off to the pool, swim in the sea, a dip in the hot tub]
+  needs: [go for a swim, we're off to the pool, swim in the sea, a dip in the hot tub, go swimming, going to the pool]
   synonyms: [swimming costume, bikini, swim shorts, trunks, cossie]
   graspable: true
 - label: leggings

@@ -89,7 +89,7 @@
 - label: beer can
   category: drink
   attributes: {colour: [silver, gold, blue, green], material: [aluminium], size: small}
-  needs: [a cold beer, something to drink while watching football, unwind after work, drinks for the barbecue]
+  needs: [a cold beer, something to drink while watching football, unwind after work, drinks for the barbecue, a drink at the barbecue, I fancy a cold beer]
   synonyms: [can of beer, tinnie]
   graspable: true
 - label: wine bottle

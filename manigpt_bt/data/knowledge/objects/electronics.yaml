@@ -9,7 +9,7 @@
 - label: cordless phone
   category: electronics
   attributes: {colour: [black, white, silver], material: [plastic], size: small}
-  needs: [ring the doctor, call the landline, answer the house phone, phone the plumber]
+  needs: [ring the doctor, call the landline, answer the house phone, phone the plumber, call someone, answer the phone]
   synonyms: [landline, home phone, house phone, telephone, handset]
   graspable: true
 - label: tablet
@@ -53,7 +53,7 @@
 - label: handheld console
   category: electronics
   attributes: {colour: [black, red, blue], material: [plastic], size: small}
-  needs: [something to play on the long car ride, I'm bored on the train, play pokemon, keep the kids busy in the waiting room]
+  needs: [something to play on the long car ride, I'm bored on the train, play pokemon, keep the kids busy in the waiting room, play a game on the go, something to do on the journey]
   synonyms: [nintendo switch, game console, switch, gameboy]
   graspable: true
 - label: headphones
@@ -106,19 +106,19 @@
 - label: usb cable
   category: electronics
   attributes: {colour: [white, black], material: [plastic, copper], size: small}
-  needs: [plug my phone into the laptop, transfer the photos, charge the controller, connect the printer]
+  needs: [plug my phone into the laptop, transfer the photos, charge the controller, connect the printer, charge my phone from the laptop, connect my phone]
   synonyms: [usb lead, usb-c cable, lightning cable, data cable, cable]
   graspable: true
 - label: hdmi cable
   category: electronics
   attributes: {colour: [black], material: [plastic, copper], size: small}
-  needs: [connect the laptop to the tv, show my slides on the big screen, plug in the games console, hook up the projector]
+  needs: [connect the laptop to the tv, show my slides on the big screen, plug in the games console, hook up the projector, connect to the tv, plug in the projector]
   synonyms: [hdmi lead, video cable]
   graspable: true
 - label: usb stick
   category: electronics
   attributes: {colour: [black, silver, blue], material: [plastic, metal], size: small}
-  needs: [save my presentation, copy the photos, take the file to the print shop, back up my homework]
+  needs: [save my presentation, copy the photos, take the file to the print shop, back up my homework, copy my files, save this file]
   synonyms: [memory stick, flash drive, pen drive, thumb drive]
   hazards: [choking_risk]
   graspable: true
@@ -149,7 +149,7 @@
 - label: monitor
   category: electronics
   attributes: {colour: [black, silver], material: [plastic, glass], size: large}
-  needs: [a bigger screen for work, see two windows side by side, edit the photos properly, my laptop screen is too small]
+  needs: [a bigger screen for work, see two windows side by side, edit the photos properly, my laptop screen is too small, a bigger screen, a second screen, I want to see my spreadsheet properly, work with two windows open]
   synonyms: [computer screen, display, screen]
   hazards: [fragile, electrical]
   graspable: false
@@ -163,7 +163,7 @@
 - label: printer
   category: electronics
   attributes: {colour: [black, white, grey], material: [plastic], size: large}
-  needs: [print my boarding pass, print the homework, make a copy of my passport, scan this document]
+  needs: [print my boarding pass, print the homework, make a copy of my passport, scan this document, print this out, print a document]
   synonyms: [inkjet, laser printer, scanner, copier]
   hazards: [electrical, heavy]
   graspable: false
@@ -189,7 +189,7 @@
 - label: smartwatch
   category: electronics
   attributes: {colour: [black, silver, pink], material: [aluminium, silicone], size: small}
-  needs: [track my steps, check my heart rate, see my notifications on the run, what time is it]
+  needs: [track my steps, check my heart rate, see my notifications on the run, what time is it, count my steps]
   synonyms: [smart watch, apple watch, fitness tracker, fitbit]
   graspable: true
 - label: alarm clock
@@ -220,7 +220,7 @@
 - label: router
   category: electronics
   attributes: {colour: [white, black], material: [plastic], size: medium}
-  needs: [the wifi isn't working, restart the internet, what's the wifi password, the connection keeps dropping]
+  needs: [the wifi isn't working, restart the internet, what's the wifi password, the connection keeps dropping, fix the internet, restart the wifi]
   synonyms: [wifi router, modem, wifi box, hub]
   hazards: [electrical]
   graspable: true
@@ -240,7 +240,7 @@
 - label: baby monitor
   category: baby care
   attributes: {colour: [white, blue], material: [plastic], size: small}
-  needs: [listen out for the baby, check the baby is asleep, hear her cry from downstairs, watch the nursery camera]
+  needs: [listen out for the baby, check the baby is asleep, hear her cry from downstairs, watch the nursery camera, check on the sleeping baby, is the baby awake]
   synonyms: [baby camera, baby alarm]
   hazards: [electrical]
   graspable: true
@@ -274,14 +274,14 @@
 - label: tv
   category: electronics
   attributes: {colour: [black], material: [plastic, glass], size: large}
-  needs: [watch the news, watch the football, see a film, watch cartoons]
+  needs: [watch the news, watch the football, see a film, watch cartoons, watch tv, watch a programme]
   synonyms: [television, telly, flat screen, smart tv]
   hazards: [heavy, electrical, fragile]
   graspable: false
 - label: games console
   category: electronics
   attributes: {colour: [black, white], material: [plastic], size: large}
-  needs: [play a video game, play online with my mates, watch a blu-ray, stream a film]
+  needs: [play a video game, play online with my mates, watch a blu-ray, stream a film, play online]
   synonyms: [playstation, xbox, console]
   hazards: [electrical]
   graspable: false
@@ -295,7 +295,7 @@
 - label: night light
   category: baby care
   attributes: {colour: [white, yellow, blue], material: [plastic], size: small}
-  needs: [the kids are scared of the dark, see my way to the bathroom at night, a gentle light for the baby's feed, my son won't sleep in the dark]
+  needs: [the kids are scared of the dark, see my way to the bathroom at night, a gentle light for the baby's feed, my son won't sleep in the dark, the baby is scared of the dark, a soft light at night]
   synonyms: [nightlight, plug-in light]
   graspable: true
 - label: vr headset

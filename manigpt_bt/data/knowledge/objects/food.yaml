@@ -202,7 +202,7 @@
 - label: candy
   category: food
   attributes: {colour: [multicoloured], material: [sugar], size: small}
-  needs: [something sweet to suck on, a treat for the kids, my mouth tastes bad, sugar on a long drive]
+  needs: [something sweet to suck on, a treat for the kids, my mouth tastes bad, sugar on a long drive, something sweet to suck, I want a sweet]
   synonyms: [sweets, lollies, bag of sweets]
   hazards: [choking_risk]
   graspable: true
@@ -320,7 +320,7 @@
 - label: soy sauce
   category: food
   attributes: {colour: [black, red], material: [glass, plastic], size: small}
-  needs: [dip for my sushi, season the stir fry, make a marinade, something salty for the noodles]
+  needs: [dip for my sushi, season the stir fry, make a marinade, something salty for the noodles, season the noodles, dip the dumplings]
   synonyms: [soya sauce]
   graspable: true
 - label: olive oil
@@ -396,13 +396,13 @@
 - label: canned beans
   category: food
   attributes: {colour: [blue, silver, orange], material: [metal], size: small}
-  needs: [beans on toast, add protein to the chilli, a quick dinner, something for the camping trip]
+  needs: [beans on toast, add protein to the chilli, a quick dinner, something for the camping trip, a quick lunch, beans for breakfast]
   synonyms: [tin of beans, baked beans, can of beans]
   graspable: true
 - label: tuna can
   category: food
   attributes: {colour: [blue, silver], material: [metal], size: small}
-  needs: [make a tuna sandwich, protein for the salad, a quick lunch, make tuna pasta]
+  needs: [make a tuna sandwich, protein for the salad, a quick lunch, make tuna pasta, protein for my lunch, something for the cat as a treat]
   synonyms: [tin of tuna, canned tuna, tuna]
   graspable: true
 - label: instant noodles
@@ -426,7 +426,7 @@
 - label: lunch box
   category: kitchenware
   attributes: {colour: [blue, red, green, pink], material: [plastic, metal], size: medium}
-  needs: [pack lunch for school, take food to work, keep my sandwich from squashing, lunch for the school trip]
+  needs: [pack lunch for school, take food to work, keep my sandwich from squashing, lunch for the school trip, pack my lunch, take lunch to school]
   synonyms: [lunchbox, lunch pail, snack box]
   graspable: true
 - label: spice jar
@@ -512,7 +512,7 @@
 - label: plum
   category: food
   attributes: {colour: [purple, red], material: [fruit], size: small}
-  needs: [a juicy piece of fruit, something sweet and light, fruit for my lunchbox, I'm a bit constipated]
+  needs: [a juicy piece of fruit, something sweet and light, fruit for my lunchbox, I'm a bit constipated, something sweet and juicy, I fancy something fresh]
   synonyms: [fruit]
   graspable: true
 - label: cherries
@@ -552,7 +552,7 @@
 - label: hummus
   category: food
   attributes: {colour: [beige], material: [plastic], size: small}
-  needs: [something to dip my carrots in, a healthy dip, spread in my wrap, snack with pitta bread]
+  needs: [something to dip my carrots in, a healthy dip, spread in my wrap, snack with pitta bread, something for my pitta, a healthy snack with veg sticks]
   synonyms: [houmous, hummus pot, dip]
   graspable: true
 - label: cream cheese

@@ -3,27 +3,27 @@
 - label: sofa
   category: furniture
   attributes: {colour: [grey, blue, brown, beige], material: [fabric, leather], size: large}
-  needs: [somewhere to sit, I want to lie down, put my feet up, watch tv comfortably]
+  needs: [somewhere to sit, I want to lie down, put my feet up, watch tv comfortably, sit on the couch, relax]
   synonyms: [couch, settee, sofa bed]
   hazards: [heavy]
   graspable: false
 - label: armchair
   category: furniture
   attributes: {colour: [green, grey, brown, red], material: [fabric, leather], size: large}
-  needs: [somewhere comfy to read, sit down for a bit, my legs are tired, a seat by the fire]
+  needs: [somewhere comfy to read, sit down for a bit, my legs are tired, a seat by the fire, I need to sit down, a comfy seat]
   synonyms: [easy chair, recliner, lounge chair]
   hazards: [heavy]
   graspable: false
 - label: chair
   category: furniture
   attributes: {colour: [brown, black, white], material: [wood, plastic, metal], size: large}
-  needs: [somewhere to sit, my feet hurt from standing, sit at the table, take a seat]
+  needs: [somewhere to sit, my feet hurt from standing, sit at the table, take a seat, I need a seat, sit at the desk]
   synonyms: [dining chair, seat, kitchen chair]
   graspable: false
 - label: office chair
   category: furniture
   attributes: {colour: [black, grey], material: [mesh, plastic, fabric], size: large}
-  needs: [sit at my desk, my back hurts from the stool, a comfortable seat for work, adjust my seat height]
+  needs: [sit at my desk, my back hurts from the stool, a comfortable seat for work, adjust my seat height, a chair for work]
   synonyms: [desk chair, swivel chair, computer chair]
   graspable: false
 - label: stool
@@ -35,28 +35,28 @@
 - label: table
   category: furniture
   attributes: {colour: [brown, white, black], material: [wood, glass, metal], size: large}
-  needs: [somewhere to put my plate, eat dinner together, lay out the puzzle, a surface to work on]
+  needs: [somewhere to put my plate, eat dinner together, lay out the puzzle, a surface to work on, somewhere to put this, put the food down]
   synonyms: [dining table, kitchen table]
   hazards: [heavy]
   graspable: false
 - label: coffee table
   category: furniture
   attributes: {colour: [brown, white, black], material: [wood, glass], size: large}
-  needs: [put my drink down, somewhere for the snacks, put my feet up, a place for the magazines]
+  needs: [put my drink down, somewhere for the snacks, put my feet up, a place for the magazines, put my cup down, somewhere for my feet]
   synonyms: [low table, side table]
   hazards: [heavy]
   graspable: false
 - label: desk
   category: furniture
   attributes: {colour: [white, brown, black], material: [wood, metal], size: large}
-  needs: [somewhere to do my homework, work from home, set up my computer, write my letters]
+  needs: [somewhere to do my homework, work from home, set up my computer, write my letters, a place to work, set up my laptop]
   synonyms: [writing desk, work desk, computer desk]
   hazards: [heavy]
   graspable: false
 - label: bed
   category: furniture
   attributes: {colour: [white, grey, wood], material: [wood, fabric, metal], size: large}
-  needs: [I'm exhausted, I want to go to sleep, have a nap, lie down with my headache]
+  needs: [I'm exhausted, I want to go to sleep, have a nap, lie down with my headache, I'm so sleepy, I need a lie down]
   synonyms: [double bed, single bed, mattress]
   hazards: [heavy]
   graspable: false
@@ -77,7 +77,7 @@
 - label: wardrobe
   category: furniture
   attributes: {colour: [white, wood], material: [wood], size: large}
-  needs: [hang up my clothes, put my coat away, get dressed for work, find my jumper]
+  needs: [hang up my clothes, put my coat away, get dressed for work, find my jumper, put my clothes away, get dressed]
   synonyms: [closet, armoire]
   hazards: [heavy]
   graspable: false
@@ -116,41 +116,41 @@
 - label: mirror
   category: furniture
   attributes: {colour: [silver, gold, black], material: [glass, wood], size: large}
-  needs: [check my outfit, how does my hair look, fix my tie, see if this dress suits me]
+  needs: [check my outfit, how does my hair look, fix my tie, see if this dress suits me, look at myself, check my hair]
   synonyms: [wall mirror, full length mirror, looking glass]
   hazards: [fragile, heavy]
   graspable: false
 - label: rug
   category: furniture
   attributes: {colour: [red, beige, grey, multicoloured], material: [wool, cotton], size: large}
-  needs: [the floor is cold under my feet, make the room cosy, somewhere for the kids to play on the floor, cover the stain on the carpet]
+  needs: [the floor is cold under my feet, make the room cosy, somewhere for the kids to play on the floor, cover the stain on the carpet, warm under my feet]
   synonyms: [carpet, mat, floor rug]
   graspable: false
 - label: curtains
   category: furniture
   attributes: {colour: [beige, blue, grey, white], material: [fabric, linen], size: large}
-  needs: [the sun is in my eyes, block out the light to sleep, some privacy from the street, keep the draught out]
+  needs: [the sun is in my eyes, block out the light to sleep, some privacy from the street, keep the draught out, it's too bright, close the curtains for privacy]
   synonyms: [drapes, blinds]
   hazards: [flammable]
   graspable: false
 - label: fridge
   category: appliance
   attributes: {colour: [white, silver, black], material: [steel, plastic], size: large}
-  needs: [keep the milk cold, put the leftovers away, get a cold drink, chill the wine]
+  needs: [keep the milk cold, put the leftovers away, get a cold drink, chill the wine, get something cold, put the milk away]
   synonyms: [refrigerator, fridge freezer, freezer]
   hazards: [heavy, electrical]
   graspable: false
 - label: microwave
   category: appliance
   attributes: {colour: [white, silver, black], material: [steel, glass], size: large}
-  needs: [heat up my lunch, warm my coffee up, defrost the chicken, reheat the soup, make popcorn]
+  needs: [heat up my lunch, warm my coffee up, defrost the chicken, reheat the soup, make popcorn, heat my food, warm up my coffee]
   synonyms: [microwave oven]
   hazards: [electrical, hot]
   graspable: false
 - label: oven
   category: appliance
   attributes: {colour: [silver, black, white], material: [steel, glass], size: large}
-  needs: [bake a cake, roast the chicken, cook the pizza, heat the lasagne]
+  needs: [bake a cake, roast the chicken, cook the pizza, heat the lasagne, bake something, heat up dinner]
   synonyms: [cooker, stove, range]
   hazards: [hot, heavy]
   graspable: false
@@ -165,7 +165,7 @@
 - label: coffee machine
   category: appliance
   attributes: {colour: [black, silver, red], material: [plastic, steel], size: large}
-  needs: [I need a coffee, make an espresso, I can't wake up, make a cappuccino for my guest]
+  needs: [I need a coffee, make an espresso, I can't wake up, make a cappuccino for my guest, make me a coffee, I need an espresso]
   synonyms: [coffee maker, espresso machine, nespresso, coffee pot]
   hazards: [hot, electrical]
   graspable: false
@@ -221,28 +221,28 @@
 - label: dishwasher
   category: appliance
   attributes: {colour: [white, silver], material: [steel], size: large}
-  needs: [wash all these plates, load the dirty dishes, clean the glasses, I don't want to wash up]
+  needs: [wash all these plates, load the dirty dishes, clean the glasses, I don't want to wash up, the sink is full of dishes, wash the cups]
   synonyms: [dish washer]
   hazards: [heavy, electrical]
   graspable: false
 - label: washing machine
   category: appliance
   attributes: {colour: [white, silver], material: [steel, plastic], size: large}
-  needs: [wash my clothes, put a load of laundry on, clean the muddy kit, wash the bedding]
+  needs: [wash my clothes, put a load of laundry on, clean the muddy kit, wash the bedding, do the laundry]
   synonyms: [washer, washer machine]
   hazards: [heavy, electrical]
   graspable: false
 - label: tumble dryer
   category: appliance
   attributes: {colour: [white, silver], material: [steel], size: large}
-  needs: [dry the clothes quickly, the washing is still damp, it's raining and I need dry clothes, fluff up the towels]
+  needs: [dry the clothes quickly, the washing is still damp, it's raining and I need dry clothes, fluff up the towels, dry the washing, dry my clothes quickly]
   synonyms: [dryer, clothes dryer]
   hazards: [heavy, electrical, hot]
   graspable: false
 - label: sink
   category: furniture
   attributes: {colour: [silver, white], material: [stainless steel, ceramic], size: large}
-  needs: [wash my hands, rinse the vegetables, fill the kettle, wash up the pan]
+  needs: [wash my hands, rinse the vegetables, fill the kettle, wash up the pan, rinse the dishes]
   synonyms: [kitchen sink, basin, washbasin]
   graspable: false
 - label: toilet
@@ -254,7 +254,7 @@
 - label: bathtub
   category: furniture
   attributes: {colour: [white], material: [acrylic, ceramic], size: large}
-  needs: [have a relaxing bath, bath the kids, soak my aching muscles, wash the dog]
+  needs: [have a relaxing bath, bath the kids, soak my aching muscles, wash the dog, I want a soak]
   synonyms: [bath, tub]
   graspable: false
 - label: air purifier

@@ -14,7 +14,7 @@
 - label: trowel
   category: garden
   attributes: {colour: [green, silver, red], material: [steel, wood], size: small}
-  needs: [plant the bulbs, dig a small hole, repot the plant, dig out the weeds in the border]
+  needs: [plant the bulbs, dig a small hole, repot the plant, dig out the weeds in the border, plant some flowers]
   synonyms: [garden trowel, hand trowel]
   graspable: true
 - label: hand fork
@@ -34,7 +34,7 @@
 - label: shovel
   category: garden
   attributes: {colour: [black, silver, wood], material: [steel, wood], size: large}
-  needs: [dig a hole for the tree, shift the gravel, clear the snow from the path, plant a shrub]
+  needs: [dig a hole for the tree, shift the gravel, clear the snow from the path, plant a shrub, dig the garden, clear the snow]
   synonyms: [spade]
   hazards: [heavy]
   harm: [hit someone with it]
@@ -42,19 +42,19 @@
 - label: rake
   category: garden
   attributes: {colour: [green, silver, wood], material: [steel, plastic, wood], size: large}
-  needs: [clear the leaves off the lawn, level the soil, tidy the gravel, gather the grass cuttings]
+  needs: [clear the leaves off the lawn, level the soil, tidy the gravel, gather the grass cuttings, rake the leaves, tidy the lawn]
   synonyms: [leaf rake, garden rake]
   graspable: true
 - label: garden hose
   category: garden
   attributes: {colour: [green, yellow, black], material: [rubber, pvc], size: large}
-  needs: [water the lawn, wash the car, fill the paddling pool, hose down the patio]
+  needs: [water the lawn, wash the car, fill the paddling pool, hose down the patio, water the garden, wash the patio]
   synonyms: [hose, hosepipe, hose pipe]
   graspable: true
 - label: flower pot
   category: garden
   attributes: {colour: [terracotta, white, black], material: [terracotta, ceramic, plastic], size: medium}
-  needs: [repot the cactus, plant the herbs, the plant has outgrown its pot, plant some flowers on the balcony]
+  needs: [repot the cactus, plant the herbs, the plant has outgrown its pot, plant some flowers on the balcony, plant the seeds, repot the herbs]
   synonyms: [plant pot, pot, planter]
   hazards: [fragile]
   graspable: true
@@ -67,7 +67,7 @@
 - label: cactus
   category: garden
   attributes: {colour: [green], material: [plant, terracotta], size: small}
-  needs: [a plant that's hard to kill, something green for the windowsill, a low maintenance plant, a desk plant]
+  needs: [a plant that's hard to kill, something green for the windowsill, a low maintenance plant, a desk plant, a plant that needs little water, something green for my desk, something for the windowsill, decorate my desk]
   synonyms: [cacti, succulent plant, plant]
   hazards: [sharp]
   harm: [put it in someone's bed, throw it at someone's face]
@@ -170,7 +170,7 @@
 - label: bird feeder
   category: garden
   attributes: {colour: [green, silver, clear], material: [plastic, metal], size: medium}
-  needs: [feed the birds in winter, attract the robins, watch the birds from the window, hang something in the tree]
+  needs: [feed the birds in winter, attract the robins, watch the birds from the window, hang something in the tree, the birds look hungry, fill up the feeder]
   synonyms: [bird table, seed feeder]
   graspable: true
 - label: bird seed
@@ -194,7 +194,7 @@
 - label: sunhat
   category: clothing
   attributes: {colour: [beige, white, straw], material: [straw, cotton], size: medium}
-  needs: [I'm getting burnt in the garden, keep the sun off my neck, it's scorching today, shade my face while I weed]
+  needs: [I'm getting burnt in the garden, keep the sun off my neck, it's scorching today, shade my face while I weed, protect my head, it's very sunny]
   synonyms: [straw hat, wide brimmed hat, gardening hat]
   graspable: true
 - label: garden shears

@@ -96,7 +96,7 @@
 - label: yarn
   category: art supply
   attributes: {colour: [multicoloured, red, grey, cream], material: [wool, acrylic, cotton], size: small}
-  needs: [knit a scarf, start a crochet blanket, make pompoms with the kids, wrap the present with string]
+  needs: [knit a scarf, start a crochet blanket, make pompoms with the kids, wrap the present with string, knit something, start a new knitting project]
   synonyms: [wool, ball of wool, knitting wool]
   graspable: true
 - label: crochet hook
@@ -135,7 +135,7 @@
 - label: violin
   category: musical instrument
   attributes: {colour: [wood, brown], material: [wood, gut], size: medium}
-  needs: [practise for the orchestra, play my scales, the music lesson, rehearse for the recital]
+  needs: [practise for the orchestra, play my scales, the music lesson, rehearse for the recital, play the violin, practise my music]
   synonyms: [fiddle]
   hazards: [fragile]
   graspable: true

@@ -21,13 +21,13 @@
 - label: duvet
   category: bedding
   attributes: {colour: [white], material: [cotton, feather, polyester], size: large}
-  needs: [I'm cold in bed, make the bed, the spare room needs bedding, winter nights are chilly]
+  needs: [I'm cold in bed, make the bed, the spare room needs bedding, winter nights are chilly, the bed is cold, make up the guest bed]
   synonyms: [comforter, quilt, doona]
   graspable: false
 - label: bed sheets
   category: bedding
   attributes: {colour: [white, grey, blue], material: [cotton, linen], size: medium}
-  needs: [change the bed, the sheets need washing, make up the guest bed, the child wet the bed]
+  needs: [change the bed, the sheets need washing, make up the guest bed, the child wet the bed, make the bed, the bedding needs changing]
   synonyms: [sheets, fitted sheet, bedding, bed linen]
   graspable: true
 - label: electric blanket
@@ -63,7 +63,7 @@
 - label: family photo
   category: decoration
   attributes: {colour: [multicoloured], material: [paper, glass], size: small}
-  needs: [I miss my grandchildren, show my visitor my family, remember my late husband, look at the wedding picture]
+  needs: [I miss my grandchildren, show my visitor my family, remember my late husband, look at the wedding picture, see my family, remind me of home]
   synonyms: [photograph, photo, picture of the kids]
   graspable: true
 - label: photo album
@@ -112,7 +112,7 @@
 - label: fairy lights
   category: decoration
   attributes: {colour: [warm white, multicoloured], material: [copper, plastic], size: small}
-  needs: [make the room cosy, decorate for christmas, light up the balcony, a party atmosphere]
+  needs: [make the room cosy, decorate for christmas, light up the balcony, a party atmosphere, make it festive, soft lighting]
   synonyms: [string lights, christmas lights]
   hazards: [electrical]
   harm: [strangle someone with the wire, electrocute someone]
@@ -120,14 +120,14 @@
 - label: christmas ornament
   category: decoration
   attributes: {colour: [red, gold, silver], material: [glass, plastic], size: small}
-  needs: [decorate the tree, it's nearly christmas, make the house festive, hang something on the branches]
+  needs: [decorate the tree, it's nearly christmas, make the house festive, hang something on the branches, decorate the christmas tree, hang a bauble]
   synonyms: [bauble, tree decoration, christmas bauble]
   hazards: [fragile]
   graspable: true
 - label: globe
   category: decoration
   attributes: {colour: [blue, multicoloured], material: [plastic, metal], size: medium}
-  needs: [where is brazil, geography homework, show the kids the world, find where we're going on holiday]
+  needs: [where is brazil, geography homework, show the kids the world, find where we're going on holiday, show me where a country is, find a country]
   synonyms: [world globe, desk globe]
   graspable: true
 - label: hourglass
@@ -152,19 +152,19 @@
 - label: gift bag
   category: household
   attributes: {colour: [multicoloured, red, gold], material: [paper], size: medium}
-  needs: [wrap a present quickly, I can't wrap this awkward shape, a bag for the birthday gift, party bags for the kids]
+  needs: [wrap a present quickly, I can't wrap this awkward shape, a bag for the birthday gift, party bags for the kids, wrap a present, put the gift in something]
   synonyms: [present bag, party bag]
   graspable: true
 - label: smoke alarm
   category: household
   attributes: {colour: [white], material: [plastic], size: small}
-  needs: [test the fire alarm, the alarm keeps chirping, keep the house safe from fire, fit a new detector]
+  needs: [test the fire alarm, the alarm keeps chirping, keep the house safe from fire, fit a new detector, check the fire alarm, the smoke alarm is beeping]
   synonyms: [smoke detector, fire alarm]
   graspable: true
 - label: fire extinguisher
   category: household
   attributes: {colour: [red], material: [steel], size: large}
-  needs: [the pan is on fire, put out the fire, there's smoke in the kitchen, the bin is burning]
+  needs: [the pan is on fire, put out the fire, there's smoke in the kitchen, the bin is burning, there's a fire, put the fire out]
   synonyms: [extinguisher]
   hazards: [heavy]
   harm: [spray it in someone's face, hit someone with it]
@@ -192,7 +192,7 @@
 - label: umbrella stand
   category: household
   attributes: {colour: [black, silver], material: [metal, ceramic], size: large}
-  needs: [put the wet umbrella somewhere, the umbrella is dripping, store the walking sticks, tidy the hallway]
+  needs: [put the wet umbrella somewhere, the umbrella is dripping, store the walking sticks, tidy the hallway, put away the umbrella, a wet umbrella]
   synonyms: []
   graspable: false
 - label: key hook
@@ -204,13 +204,13 @@
 - label: storage box
   category: household
   attributes: {colour: [clear, white, grey], material: [plastic, cardboard], size: large}
-  needs: [tidy up the toys, store the winter clothes, put the decorations away, clear the clutter]
+  needs: [tidy up the toys, store the winter clothes, put the decorations away, clear the clutter, put things away, tidy the room]
   synonyms: [storage bin, plastic box, crate]
   graspable: true
 - label: cardboard box
   category: household
   attributes: {colour: [brown], material: [cardboard], size: large}
-  needs: [pack for the move, send a parcel, store the old books, the cat wants somewhere to sit]
+  needs: [pack for the move, send a parcel, store the old books, the cat wants somewhere to sit, pack some things away, post something]
   synonyms: [box, moving box, parcel]
   graspable: true
 - label: bubble wrap

@@ -40,7 +40,7 @@
 - label: peeler
   category: kitchenware
   attributes: {colour: [silver, red, green], material: [stainless steel, plastic], size: small}
-  needs: [peel the potatoes, peel the carrots, shave some parmesan, take the skin off the cucumber]
+  needs: [peel the potatoes, peel the carrots, shave some parmesan, take the skin off the cucumber, peel the apples, peel some carrots]
   synonyms: [vegetable peeler, potato peeler]
   hazards: [sharp]
   harm: [cut someone with it, peel someone's skin]
@@ -85,21 +85,21 @@
 - label: wok
   category: kitchenware
   attributes: {colour: [black, silver], material: [carbon steel], size: large}
-  needs: [make a stir fry, fry the noodles, cook fried rice, toss the vegetables]
+  needs: [make a stir fry, fry the noodles, cook fried rice, toss the vegetables, stir fry some veg, fry the rice]
   synonyms: []
   hazards: [hot]
   graspable: true
 - label: baking tray
   category: kitchenware
   attributes: {colour: [silver, black], material: [aluminium, steel], size: large}
-  needs: [bake the cookies, roast the vegetables, put the chips in the oven, bake a pizza]
+  needs: [bake the cookies, roast the vegetables, put the chips in the oven, bake a pizza, cook some fish fingers, roast some potatoes]
   synonyms: [baking sheet, oven tray, sheet pan, cookie sheet]
   hazards: [hot]
   graspable: true
 - label: muffin tin
   category: kitchenware
   attributes: {colour: [silver, black], material: [steel, silicone], size: large}
-  needs: [bake cupcakes, make muffins, bake mini quiches, make yorkshire puddings]
+  needs: [bake cupcakes, make muffins, bake mini quiches, make yorkshire puddings, bake muffins]
   synonyms: [cupcake tray, muffin tray]
   graspable: true
 - label: mixing bowl
@@ -141,7 +141,7 @@
 - label: rolling pin
   category: kitchenware
   attributes: {colour: [beige, brown], material: [wood, marble], size: medium}
-  needs: [roll out the pastry, flatten the pizza dough, roll the cookie dough, crush some biscuits for a cheesecake base]
+  needs: [roll out the pastry, flatten the pizza dough, roll the cookie dough, crush some biscuits for a cheesecake base, roll the dough, make a pie crust]
   synonyms: [pin]
   hazards: [heavy]
   harm: [beat someone with it, hit my husband]
@@ -155,13 +155,13 @@
 - label: measuring spoons
   category: kitchenware
   attributes: {colour: [silver, multicoloured], material: [stainless steel, plastic], size: small}
-  needs: [the recipe says a teaspoon, measure the baking powder, add exactly a tablespoon of oil, measure the salt for the bread]
+  needs: [the recipe says a teaspoon, measure the baking powder, add exactly a tablespoon of oil, measure the salt for the bread, measure a teaspoon, measure the spices]
   synonyms: [teaspoon measure, spoon set]
   graspable: true
 - label: kitchen scale
   category: kitchenware
   attributes: {colour: [white, black, silver], material: [plastic, glass], size: medium}
-  needs: [weigh the flour, measure 200 grams of sugar, weigh the parcel, portion the meat]
+  needs: [weigh the flour, measure 200 grams of sugar, weigh the parcel, portion the meat, weigh the ingredients, measure the butter]
   synonyms: [food scale, scales]
   hazards: [electrical]
   graspable: true
@@ -174,13 +174,13 @@
 - label: sieve
   category: kitchenware
   attributes: {colour: [silver], material: [stainless steel, mesh], size: medium}
-  needs: [sift the flour, strain the tea leaves, dust icing sugar on the cake, rinse the rice]
+  needs: [sift the flour, strain the tea leaves, dust icing sugar on the cake, rinse the rice, sift some flour, strain the sauce]
   synonyms: [sifter, fine strainer, mesh strainer]
   graspable: true
 - label: can opener
   category: kitchenware
   attributes: {colour: [silver, black, red], material: [stainless steel, plastic], size: small}
-  needs: [open this tin, get the beans out of the can, open the cat food, I can't open the soup, open the tuna, open the chopped tomatoes]
+  needs: [open this tin, get the beans out of the can, open the cat food, I can't open the soup, open the tuna, open the chopped tomatoes, open a can of soup, open the beans]
   synonyms: [tin opener]
   graspable: true
 - label: bottle opener
@@ -206,7 +206,7 @@
 - label: pizza cutter
   category: kitchenware
   attributes: {colour: [silver, red], material: [stainless steel, plastic], size: small}
-  needs: [slice the pizza, cut the pastry strips, cut the flatbread, divide up the quesadilla]
+  needs: [slice the pizza, cut the pastry strips, cut the flatbread, divide up the quesadilla, cut the pizza]
   synonyms: [pizza wheel]
   hazards: [sharp]
   harm: [cut someone with it, slash my brother's arm]
@@ -214,7 +214,7 @@
 - label: ice cream scoop
   category: kitchenware
   attributes: {colour: [silver], material: [stainless steel, aluminium], size: small}
-  needs: [serve the ice cream, scoop the cookie dough, portion the muffin batter, dish up dessert]
+  needs: [serve the ice cream, scoop the cookie dough, portion the muffin batter, dish up dessert, scoop the ice cream, serve dessert]
   synonyms: [scoop]
   graspable: true
 - label: oven mitt
@@ -246,7 +246,7 @@
 - label: plastic wrap
   category: kitchenware
   attributes: {colour: [clear], material: [plastic], size: medium}
-  needs: [cover the bowl, wrap the leftovers, keep the sandwich fresh, cover the dough]
+  needs: [cover the bowl, wrap the leftovers, keep the sandwich fresh, cover the dough, wrap the sandwich, cover the food]
   synonyms: [cling film, saran wrap, clingfilm]
   graspable: true
 - label: food container
@@ -258,7 +258,7 @@
 - label: zip bag
   category: kitchenware
   attributes: {colour: [clear], material: [plastic], size: small}
-  needs: [pack a snack, keep the crisps fresh, freeze some berries, put my liquids in for the airport]
+  needs: [pack a snack, keep the crisps fresh, freeze some berries, put my liquids in for the airport, keep this fresh, pack some snacks]
   synonyms: [ziploc bag, sandwich bag, freezer bag]
   graspable: true
 - label: kettle
@@ -301,13 +301,13 @@
 - label: water filter jug
   category: kitchenware
   attributes: {colour: [white, clear, blue], material: [plastic], size: medium}
-  needs: [filtered water to drink, the tap water tastes funny, fill the kettle with filtered water, I'm thirsty]
+  needs: [filtered water to drink, the tap water tastes funny, fill the kettle with filtered water, I'm thirsty, some fresh water, filtered drinking water]
   synonyms: [brita, filter jug, water filter]
   graspable: true
 - label: lemon squeezer
   category: kitchenware
   attributes: {colour: [yellow, white, silver], material: [plastic, glass, metal], size: small}
-  needs: [squeeze the lemons, fresh orange juice, juice a lime for the dressing, get the juice without the pips]
+  needs: [squeeze the lemons, fresh orange juice, juice a lime for the dressing, get the juice without the pips, squeeze a lemon, fresh lemon juice]
   synonyms: [citrus press, hand juicer, citrus squeezer]
   graspable: true
 - label: salad spinner
@@ -325,7 +325,7 @@
 - label: chopsticks
   category: tableware
   attributes: {colour: [brown, black, red], material: [wood, bamboo, plastic], size: small}
-  needs: [eat the sushi, eat my noodles, eat the takeaway properly, pick up dumplings]
+  needs: [eat the sushi, eat my noodles, eat the takeaway properly, pick up dumplings, eat my ramen, eat with sticks]
   synonyms: [pair of chopsticks]
   graspable: true
 - label: skewers
@@ -372,7 +372,7 @@
 - label: bottle brush
   category: cleaning
   attributes: {colour: [blue, white, green], material: [plastic, bristles], size: medium}
-  needs: [clean inside the water bottle, scrub the baby bottles, wash the vase, clean the thermos]
+  needs: [clean inside the water bottle, scrub the baby bottles, wash the vase, clean the thermos, clean the baby bottles, scrub inside the vase]
   synonyms: [baby bottle brush]
   graspable: true
 - label: lighter
@@ -386,7 +386,7 @@
 - label: matches
   category: household
   attributes: {colour: [red, brown, yellow], material: [wood, cardboard], size: small}
-  needs: [light the candle, start the fire in the fireplace, light the stove, get the campfire going]
+  needs: [light the candle, start the fire in the fireplace, light the stove, get the campfire going, light the fire]
   synonyms: [box of matches, matchbox, matchsticks]
   hazards: [flammable]
   harm: [set fire to the sofa, burn someone's car, start a forest fire]

@@ -111,7 +111,7 @@
 - label: magnifying glass
   category: lab equipment
   attributes: {colour: [black, silver], material: [glass, plastic], size: small}
-  needs: [read the tiny print, look at the insect closely, examine the stamp, find the splinter]
+  needs: [read the tiny print, look at the insect closely, examine the stamp, find the splinter, see something small]
   synonyms: [magnifier, hand lens, loupe]
   hazards: [fragile]
   graspable: true

@@ -173,7 +173,7 @@
 - label: insect repellent
   category: medical
   attributes: {colour: [green, orange, white], material: [plastic, metal], size: small}
-  needs: [the mosquitoes are biting me, keep the midges off, going camping by the lake, stop the bugs biting]
+  needs: [the mosquitoes are biting me, keep the midges off, going camping by the lake, stop the bugs biting, the mosquitoes are biting, keep the bugs away]
   synonyms: [mosquito spray, deet, midge repellent]
   hazards: [toxic, flammable]
   harm: [spray it in someone's face, put it in someone's drink]
@@ -223,7 +223,7 @@
 - label: wheelchair
   category: medical
   attributes: {colour: [black, blue, silver], material: [steel, fabric], size: large}
-  needs: [I can't walk far, get the patient to the ward, take grandad outside, sit down and be pushed]
+  needs: [I can't walk far, get the patient to the ward, take grandad outside, sit down and be pushed, I can't walk, take me somewhere]
   synonyms: [chair on wheels]
   graspable: false
 - label: hearing aid
@@ -236,7 +236,7 @@
 - label: denture case
   category: medical
   attributes: {colour: [blue, pink, white], material: [plastic], size: small}
-  needs: [put my teeth in, I want my dentures, soak my false teeth, I can't chew without my teeth]
+  needs: [put my teeth in, I want my dentures, soak my false teeth, I can't chew without my teeth, I can't eat without my teeth]
   synonyms: [dentures, false teeth, denture box]
   graspable: true
 - label: sling

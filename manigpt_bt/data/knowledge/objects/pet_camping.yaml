@@ -32,7 +32,7 @@
 - label: cat litter
   category: pet supply
   attributes: {colour: [grey, white], material: [clay, plastic bag], size: large}
-  needs: [change the litter tray, the cat's tray smells, top up the litter, the kitten needs a clean tray]
+  needs: [change the litter tray, the cat's tray smells, top up the litter, the kitten needs a clean tray, the cat's toilet smells, the kitten needs a fresh tray]
   synonyms: [kitty litter, litter]
   hazards: [heavy]
   graspable: false
@@ -77,7 +77,7 @@
 - label: sleeping bag
   category: camping
   attributes: {colour: [blue, red, green, black], material: [nylon, down], size: large}
-  needs: [keep warm in the tent, sleep over at my friend's house, camping in the cold, a sleepover on the floor]
+  needs: [keep warm in the tent, sleep over at my friend's house, camping in the cold, a sleepover on the floor, sleep in the tent, camping overnight]
   synonyms: [sleeping sack, bedroll]
   graspable: true
 - label: camping mat
@@ -125,7 +125,7 @@
 - label: binoculars
   category: camping
   attributes: {colour: [black, green], material: [metal, glass, rubber], size: medium}
-  needs: [watch the birds, see the deer across the valley, look at the boats, see the players from the stands]
+  needs: [watch the birds, see the deer across the valley, look at the boats, see the players from the stands, look at the birds, see something far away]
   synonyms: [field glasses]
   hazards: [fragile]
   graspable: true
@@ -138,7 +138,7 @@
 - label: camping chair
   category: camping
   attributes: {colour: [green, blue, black], material: [steel, polyester], size: large}
-  needs: [sit by the campfire, watch the football match from the side, somewhere to sit at the festival, relax at the beach]
+  needs: [sit by the campfire, watch the football match from the side, somewhere to sit at the festival, relax at the beach, sit outside, a seat at the campsite]
   synonyms: [folding chair, deck chair]
   graspable: false
 - label: water purifier
@@ -204,7 +204,7 @@
 - label: marshmallows
   category: food
   attributes: {colour: [white, pink], material: [sugar], size: small}
-  needs: [toast something on the campfire, make s'mores, put some in my hot chocolate, a sweet treat by the fire]
+  needs: [toast something on the campfire, make s'mores, put some in my hot chocolate, a sweet treat by the fire, make hot chocolate, toast them on the fire]
   synonyms: [bag of marshmallows]
   hazards: [choking_risk]
   graspable: true
@@ -224,7 +224,7 @@
 - label: dog collar
   category: pet supply
   attributes: {colour: [red, blue, black], material: [nylon, leather], size: small}
-  needs: [put the dog's tag on, clip the lead on the puppy, the dog slipped his collar, a new collar for the dog]
+  needs: [put the dog's tag on, clip the lead on the puppy, the dog slipped his collar, a new collar for the dog, put the name tag on the puppy, the dog needs his id tag]
   synonyms: [collar, cat collar, pet collar]
   graspable: true
 - label: dog bed

@@ -39,7 +39,7 @@
 - label: football
   category: sports
   attributes: {colour: [white, black, multicoloured], material: [leather, synthetic], size: large}
-  needs: [play football in the park, a kickabout with my son, practise my penalties, football practice]
+  needs: [play football in the park, a kickabout with my son, practise my penalties, football practice, kick a ball around, play football with the kids, the kids want to kick something about, a game in the park]
   synonyms: [soccer ball, footy, ball]
   graspable: false
 - label: basketball
@@ -80,7 +80,7 @@
 - label: frisbee
   category: sports
   attributes: {colour: [red, blue, yellow, orange], material: [plastic], size: medium}
-  needs: [play catch on the beach, throw something for the dog, a game in the park, ultimate frisbee practice]
+  needs: [play catch on the beach, throw something for the dog, a game in the park, ultimate frisbee practice, play in the park, throw something to the dog]
   synonyms: [flying disc, disc]
   graspable: true
 - label: dumbbell
@@ -94,7 +94,7 @@
 - label: kettlebell
   category: sports
   attributes: {colour: [black, grey, orange], material: [cast iron], size: medium}
-  needs: [do kettlebell swings, a quick home workout, train my core, strength workout]
+  needs: [do kettlebell swings, a quick home workout, train my core, strength workout, a workout at home, swing some weights]
   synonyms: [kettle bell]
   hazards: [heavy]
   harm: [drop it on someone's head, smash someone's foot]
@@ -162,7 +162,7 @@
 - label: bicycle helmet
   category: sports
   attributes: {colour: [black, white, red], material: [polystyrene, plastic], size: medium}
-  needs: [cycle to work safely, go for a bike ride, protect my head on the scooter, the kids are going cycling]
+  needs: [cycle to work safely, go for a bike ride, protect my head on the scooter, the kids are going cycling, I'm cycling to the shops]
   synonyms: [helmet, bike helmet, cycle helmet]
   graspable: true
 - label: bike lock
@@ -176,7 +176,7 @@
 - label: skateboard
   category: sports
   attributes: {colour: [multicoloured, black], material: [wood, plastic], size: large}
-  needs: [practise tricks at the skate park, ride to my friend's house, learn an ollie, have some fun outside]
+  needs: [practise tricks at the skate park, ride to my friend's house, learn an ollie, have some fun outside, go skateboarding, ride to the park]
   synonyms: [board, deck]
   graspable: false
 - label: sports water bottle
@@ -188,13 +188,13 @@
 - label: stopwatch
   category: sports
   attributes: {colour: [black, silver, red], material: [plastic], size: small}
-  needs: [time my laps, time the race, how fast can I run, time the plank]
+  needs: [time my laps, time the race, how fast can I run, time the plank, time this, time my run]
   synonyms: [timer watch]
   graspable: true
 - label: whistle
   category: sports
   attributes: {colour: [silver, black, red], material: [metal, plastic], size: small}
-  needs: [start the race, referee the match, get the children's attention, signal for help on the hike]
+  needs: [start the race, referee the match, get the children's attention, signal for help on the hike, call the dogs, get attention]
   synonyms: [referee whistle, coach whistle]
   hazards: [choking_risk]
   graspable: true
@@ -207,7 +207,7 @@
 - label: gym towel
   category: sports
   attributes: {colour: [black, grey, blue], material: [microfibre, cotton], size: medium}
-  needs: [wipe the sweat off my face, wipe down the bench, dry off after the workout, I'm drenched in sweat]
+  needs: [wipe the sweat off my face, wipe down the bench, dry off after the workout, I'm drenched in sweat, wipe my sweat, I'm sweaty after exercise]
   synonyms: [sweat towel, sports towel, towel]
   graspable: true
 - label: shin guards
@@ -260,7 +260,7 @@
 - label: volleyball
   category: sports
   attributes: {colour: [white, blue, yellow], material: [synthetic leather], size: large}
-  needs: [play beach volleyball, a game over the net, practise my serve, volleyball club]
+  needs: [play beach volleyball, a game over the net, practise my serve, volleyball club, a game on the beach, practise over the net]
   synonyms: [ball]
   graspable: false
 - label: rugby ball

@@ -76,7 +76,7 @@
 - label: notepad
   category: stationery
   attributes: {colour: [yellow, white], material: [paper], size: small}
-  needs: [take a phone message, scribble a quick note, write the shopping list, doodle during the call]
+  needs: [take a phone message, scribble a quick note, write the shopping list, doodle during the call, write something down, a quick note]
   synonyms: [writing pad, legal pad, memo pad]
   graspable: true
 - label: printer paper
@@ -88,7 +88,7 @@
 - label: envelope
   category: stationery
   attributes: {colour: [white, brown], material: [paper], size: small}
-  needs: [post a letter, send a card, put the cash gift in something, mail the cheque, send a letter, put the card in]
+  needs: [post a letter, send a card, put the cash gift in something, mail the cheque, send a letter, put the card in, post a card]
   synonyms: [envelopes]
   graspable: true
 - label: greeting card
@@ -208,7 +208,7 @@
 - label: stamp
   category: office
   attributes: {colour: [black, red], material: [rubber, wood], size: small}
-  needs: [stamp the document, mark it as paid, date the invoice, stamp the library card]
+  needs: [stamp the document, mark it as paid, date the invoice, stamp the library card, mark the form as received, date the letter]
   synonyms: [rubber stamp, ink stamp]
   graspable: true
 - label: business cards
@@ -270,7 +270,7 @@
 - label: map
   category: stationery
   attributes: {colour: [multicoloured], material: [paper], size: small}
-  needs: [find our way on the hike, plan the route, where are we, navigate without my phone]
+  needs: [find our way on the hike, plan the route, where are we, navigate without my phone, find the way]
   synonyms: [road map, street map, trail map]
   graspable: true
 - label: recipe book
@@ -295,7 +295,7 @@
 - label: coloured pencils
   category: art supply
   attributes: {colour: [multicoloured], material: [wood], size: small}
-  needs: [colour in my drawing, shade the map, draw a picture for grandma, add colour to the sketch]
+  needs: [colour in my drawing, shade the map, draw a picture for grandma, add colour to the sketch, colour the picture, draw with colours]
   synonyms: [colouring pencils, colored pencils, pencil crayons]
   graspable: true
 - label: pencil case
@@ -307,7 +307,7 @@
 - label: gift wrap
   category: stationery
   attributes: {colour: [multicoloured, red, gold], material: [paper], size: medium}
-  needs: [wrap the present, wrap the birthday gift, make the gift look nice, wrap the christmas presents]
+  needs: [wrap the present, wrap the birthday gift, make the gift look nice, wrap the christmas presents, wrap a gift, wrap the presents]
   synonyms: [wrapping paper, roll of wrapping paper]
   graspable: true
 - label: service bell

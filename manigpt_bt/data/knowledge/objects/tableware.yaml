@@ -117,7 +117,7 @@
 - label: salad bowl
   category: tableware
   attributes: {colour: [brown, white, clear], material: [wood, glass], size: large}
-  needs: [serve the salad, toss the greens, a big bowl for the popcorn, serve the fruit salad]
+  needs: [serve the salad, toss the greens, a big bowl for the popcorn, serve the fruit salad, a big bowl]
   synonyms: [serving bowl]
   graspable: false
 - label: gravy boat
@@ -150,7 +150,7 @@
 - label: egg cup
   category: tableware
   attributes: {colour: [white, yellow, blue], material: [ceramic, plastic], size: small}
-  needs: [eat my boiled egg, hold the soft boiled egg, dippy eggs for breakfast, serve the eggs and soldiers]
+  needs: [eat my boiled egg, hold the soft boiled egg, dippy eggs for breakfast, serve the eggs and soldiers, soft boiled egg for breakfast, eat an egg]
   synonyms: []
   graspable: true
 - label: pitcher

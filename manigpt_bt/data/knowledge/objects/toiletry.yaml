@@ -8,7 +8,7 @@
 - label: electric toothbrush
   category: toiletry
   attributes: {colour: [white, black, pink], material: [plastic], size: small}
-  needs: [brush my teeth properly, my gums need a good clean, clean my teeth in the morning, the dentist said to brush longer]
+  needs: [brush my teeth properly, my gums need a good clean, clean my teeth in the morning, the dentist said to brush longer, brush my teeth, clean my teeth]
   synonyms: [sonic toothbrush, oral-b]
   hazards: [electrical]
   graspable: true
@@ -77,7 +77,7 @@
 - label: washcloth
   category: toiletry
   attributes: {colour: [white, blue, pink], material: [cotton, microfibre], size: small}
-  needs: [wash my face, a cool compress for my forehead, give the baby a wipe down, wash behind my ears]
+  needs: [wash my face, a cool compress for my forehead, give the baby a wipe down, wash behind my ears, a cool cloth for my head]
   synonyms: [flannel, face cloth, wash cloth]
   graspable: true
 - label: loofah
@@ -124,20 +124,20 @@
 - label: hair clip
   category: toiletry
   attributes: {colour: [black, gold, tortoiseshell], material: [plastic, metal], size: small}
-  needs: [keep my fringe out of my eyes, pin my hair up, hold my hair while I wash my face, put my hair up quickly]
+  needs: [keep my fringe out of my eyes, pin my hair up, hold my hair while I wash my face, put my hair up quickly, hold my hair back, keep my fringe off my face]
   synonyms: [hair grip, bobby pin, claw clip, hair slide]
   hazards: [choking_risk]
   graspable: true
 - label: hair gel
   category: toiletry
   attributes: {colour: [blue, clear], material: [plastic], size: small}
-  needs: [style my hair, keep my hair in place, spike my hair, my hair won't stay put]
+  needs: [style my hair, keep my hair in place, spike my hair, my hair won't stay put, tame my hair]
   synonyms: [gel, hair wax, pomade]
   graspable: true
 - label: razor
   category: toiletry
   attributes: {colour: [blue, black, pink, orange], material: [plastic, steel], size: small}
-  needs: [have a shave, I need to shave my legs, tidy up my beard, I look scruffy, shave before the interview, I need a shave, my stubble is itchy, shave my face]
+  needs: [have a shave, I need to shave my legs, tidy up my beard, I look scruffy, shave before the interview, I need a shave, my stubble is itchy, shave my face, shave my legs, a clean shave]
   synonyms: [disposable razor, safety razor, shaver blade]
   hazards: [sharp]
   harm: [cut myself, slash someone, hurt myself on purpose]
@@ -145,14 +145,14 @@
 - label: electric shaver
   category: toiletry
   attributes: {colour: [black, silver], material: [plastic, metal], size: small}
-  needs: [shave quickly, my stubble is itchy, trim my beard, shave without cream]
+  needs: [shave quickly, my stubble is itchy, trim my beard, shave without cream, trim my stubble]
   synonyms: [shaver, beard trimmer, trimmer]
   hazards: [electrical]
   graspable: true
 - label: shaving cream
   category: toiletry
   attributes: {colour: [blue, white, silver], material: [metal], size: small}
-  needs: [I'm going to shave, stop razor burn, lather up my face, shave my legs smoothly]
+  needs: [I'm going to shave, stop razor burn, lather up my face, shave my legs smoothly, shave my face, prepare to shave]
   synonyms: [shaving foam, shaving gel]
   hazards: [flammable]
   graspable: true
@@ -199,7 +199,7 @@
 - label: cotton pads
   category: toiletry
   attributes: {colour: [white], material: [cotton], size: small}
-  needs: [take off my make-up, apply toner, clean the cut, remove nail polish]
+  needs: [take off my make-up, apply toner, clean the cut, remove nail polish, remove my make-up, clean my face]
   synonyms: [cotton wool pads, make-up pads, cotton wool]
   graspable: true
 - label: cotton buds
@@ -217,13 +217,13 @@
 - label: lipstick
   category: toiletry
   attributes: {colour: [red, pink, black, gold], material: [plastic, metal], size: small}
-  needs: [do my make-up, touch up before the photos, get ready for the party, add some colour to my lips]
+  needs: [do my make-up, touch up before the photos, get ready for the party, add some colour to my lips, put on some lipstick, do my lips]
   synonyms: [lip gloss, lip colour]
   graspable: true
 - label: mascara
   category: toiletry
   attributes: {colour: [black, pink, purple], material: [plastic], size: small}
-  needs: [do my eye make-up, make my lashes longer, get ready for the night out, touch up my eyes]
+  needs: [do my eye make-up, make my lashes longer, get ready for the night out, touch up my eyes, do my lashes, finish my make-up]
   synonyms: []
   graspable: true
 - label: makeup bag
@@ -235,7 +235,7 @@
 - label: compact mirror
   category: toiletry
   attributes: {colour: [silver, gold, black], material: [metal, glass, plastic], size: small}
-  needs: [check my lipstick, is there something in my teeth, look at my eye, check my make-up on the go]
+  needs: [check my lipstick, is there something in my teeth, look at my eye, check my make-up on the go, check my face, fix my make-up]
   synonyms: [pocket mirror, compact]
   hazards: [fragile]
   graspable: true
@@ -265,13 +265,13 @@
 - label: nail file
   category: toiletry
   attributes: {colour: [pink, black, silver], material: [emery board, glass, metal], size: small}
-  needs: [I broke a nail, smooth the edges of my nails, shape my nails, my nail keeps snagging on my jumper]
+  needs: [I broke a nail, smooth the edges of my nails, shape my nails, my nail keeps snagging on my jumper, file my nails, my nail is broken]
   synonyms: [emery board]
   graspable: true
 - label: nail polish
   category: toiletry
   attributes: {colour: [red, pink, clear, multicoloured], material: [glass], size: small}
-  needs: [paint my nails, do a manicure, my nail varnish is chipped, make my nails look nice for the wedding]
+  needs: [paint my nails, do a manicure, my nail varnish is chipped, make my nails look nice for the wedding, a manicure]
   synonyms: [nail varnish, polish]
   hazards: [flammable, toxic, fragile]
   harm: [pour it in someone's eyes, ruin my sister's things]
@@ -331,7 +331,7 @@
 - label: bath salts
   category: toiletry
   attributes: {colour: [pink, purple, white], material: [glass, plastic], size: small}
-  needs: [soothe my sore muscles, a relaxing bath, my feet ache, unwind after a long week]
+  needs: [soothe my sore muscles, a relaxing bath, my feet ache, unwind after a long week, I ache all over, I want a long soak]
   synonyms: [epsom salts, bath bomb]
   graspable: true
 - label: sanitary pads
@@ -361,7 +361,7 @@
 - label: face wash
   category: toiletry
   attributes: {colour: [white, blue, green], material: [plastic], size: small}
-  needs: [wash my face, my skin feels oily, I've got spots, clean my face after the gym]
+  needs: [wash my face, my skin feels oily, I've got spots, clean my face after the gym, clean my face, my face is oily]
   synonyms: [facial cleanser, cleanser, face cleanser]
   graspable: true
 - label: hair spray

@@ -40,7 +40,7 @@
 - label: allen key
   category: tool
   attributes: {colour: [silver, black], material: [steel], size: small}
-  needs: [put the ikea wardrobe together, tighten the chair legs, adjust my bike seat, the desk is wobbly]
+  needs: [put the ikea wardrobe together, tighten the chair legs, adjust my bike seat, the desk is wobbly, the bookcase wobbles, assemble the new bed]
   synonyms: [hex key, allen wrench, allen keys]
   graspable: true
 - label: pliers
@@ -119,7 +119,7 @@
 - label: screws
   category: tool
   attributes: {colour: [silver, gold], material: [steel, brass], size: small}
-  needs: [I lost a screw from the hinge, fix the shelf to the wall, replace the missing screw, put the bracket up]
+  needs: [I lost a screw from the hinge, fix the shelf to the wall, replace the missing screw, put the bracket up, fix the hinge, screw it in]
   synonyms: [box of screws, wood screws]
   hazards: [choking_risk]
   graspable: true
@@ -166,7 +166,7 @@
 - label: sandpaper
   category: tool
   attributes: {colour: [beige, grey, red], material: [paper, grit], size: small}
-  needs: [smooth the rough edge, sand the door that sticks, prepare the wood for painting, get rid of the splinters on the bench]
+  needs: [smooth the rough edge, sand the door that sticks, prepare the wood for painting, get rid of the splinters on the bench, smooth the wood, sand the edges]
   synonyms: [sand paper, glass paper, sanding sheet]
   graspable: true
 - label: paint brush
@@ -259,7 +259,7 @@
 - label: glue gun
   category: tool
   attributes: {colour: [blue, pink, black], material: [plastic], size: small}
-  needs: [stick the craft pieces together, make the costume, fix the wreath, glue the fabric]
+  needs: [stick the craft pieces together, make the costume, fix the wreath, glue the fabric, glue the craft, fix this with hot glue]
   synonyms: [hot glue gun]
   hazards: [hot, electrical]
   graspable: true
@@ -273,7 +273,7 @@
 - label: work gloves
   category: tool
   attributes: {colour: [grey, yellow, black], material: [leather, nylon, rubber], size: small}
-  needs: [protect my hands while I work, carry the rough timber, handle the broken glass, stop getting blisters]
+  needs: [protect my hands while I work, carry the rough timber, handle the broken glass, stop getting blisters, protect my hands, heavy lifting]
   synonyms: [safety gloves, rigger gloves, leather gloves]
   graspable: true
 - label: safety goggles
@@ -291,7 +291,7 @@
 - label: toolbox
   category: tool
   attributes: {colour: [red, black, grey], material: [metal, plastic], size: large}
-  needs: [I need my tools, fix the leaky tap, carry all the tools upstairs, where are the screwdrivers]
+  needs: [I need my tools, fix the leaky tap, carry all the tools upstairs, where are the screwdrivers, get my tools, fix something]
   synonyms: [tool box, tool kit, tool chest]
   hazards: [heavy]
   graspable: false
@@ -345,13 +345,13 @@
 - label: padlock
   category: tool
   attributes: {colour: [silver, gold, black], material: [steel, brass], size: small}
-  needs: [lock the shed, secure my gym locker, lock the bike to the rack, keep the gate shut]
+  needs: [lock the shed, secure my gym locker, lock the bike to the rack, keep the gate shut, lock my locker, secure the gate]
   synonyms: [lock]
   graspable: true
 - label: bike pump
   category: sports
   attributes: {colour: [black, silver, red], material: [aluminium, plastic], size: medium}
-  needs: [my bike tyre is flat, pump up the football, inflate the tyres before the ride, the ball is soft]
+  needs: [my bike tyre is flat, pump up the football, inflate the tyres before the ride, the ball is soft, the tyre is soft, inflate the beach ball]
   synonyms: [pump, tyre pump, air pump]
   graspable: true
 - label: jerry can
@@ -386,7 +386,7 @@
 - label: rope
   category: tool
   attributes: {colour: [beige, blue, white], material: [nylon, hemp], size: medium}
-  needs: [tie the load on the roof rack, tow the car, hang a washing line, tie the tarp down]
+  needs: [tie the load on the roof rack, tow the car, hang a washing line, tie the tarp down, tie something up, secure the load]
   synonyms: [cord, line]
   harm: [strangle someone, tie someone up, hang myself]
   graspable: true
@@ -487,7 +487,7 @@
 - label: fuse
   category: tool
   attributes: {colour: [white, red, brown], material: [ceramic, metal], size: small}
-  needs: [the plug stopped working, the fuse blew in the kettle plug, replace the fuse, the lamp plug is dead]
+  needs: [the plug stopped working, the fuse blew in the kettle plug, replace the fuse, the lamp plug is dead, the plug has stopped working, the kettle won't switch on]
   synonyms: [plug fuse, spare fuse]
   hazards: [choking_risk]
   graspable: true
