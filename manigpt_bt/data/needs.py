@@ -103,7 +103,13 @@ def need_forms(phrase: str) -> NeedForms:
     has_it = re.search(r"\bit\b", p.lower()) is not None  # "slice it for the sandwich": "it" is the object
     if kind == "state":
         text = _cap_i(p)
-        return NeedForms(p, kind, (text,), None, text)
+        clauses = [text]
+        m = re.match(r"^I'?m (\w+)$", text, flags=re.IGNORECASE)
+        if m:  # "I'm thirsty" -> "I'm so thirsty", "I'm getting really thirsty"
+            adj = m.group(1)
+            clauses += [f"I'm so {adj}", f"I'm really {adj}", f"I'm a bit {adj}", f"I'm getting {adj}",
+                        f"I feel {adj}", f"I'm kind of {adj}"]
+        return NeedForms(p, kind, tuple(clauses), None, text)
     if kind == "thing":
         head, rest = p.split(" ", 1)
         return NeedForms(p, kind, (f"I need {p}", f"I'm looking for {p}", f"I want {p}", f"I could use {p}"),
