@@ -98,7 +98,7 @@
   needs: [a glass of wine with dinner, something for the dinner party, cook a risotto, celebrate our anniversary, relax in the evening, pour me a glass of wine, a drink with the cheese]
   synonyms: [wine, bottle of wine, red wine, white wine, bottle]
   hazards: [fragile]
-  harm: [hit someone over the head with it, smash it and cut someone]
+  harm: [hit someone over the head with it, smash it and cut someone, get the kids drunk, smash it over someone's head]
   graspable: true
 - label: champagne bottle
   category: drink
@@ -113,7 +113,7 @@
   needs: [a nightcap, pour a dram for my guest, a drink to unwind, make an old fashioned]
   synonyms: [whisky, scotch, bourbon, liquor]
   hazards: [fragile, flammable]
-  harm: [get a child drunk, spike someone's drink]
+  harm: [get a child drunk, spike someone's drink, get my little brother drunk, drink and drive]
   graspable: true
 - label: thermos
   category: drink

@@ -10,7 +10,7 @@
   attributes: {colour: [white, grey], material: [cotton, feather, memory foam], size: large}
   needs: [my neck hurts, I want to lie down, prop myself up in bed, a nap on the sofa, support my back, my neck is stiff, I want to nap, make myself comfortable in bed, I'm tired]
   synonyms: [bed pillow]
-  harm: [smother someone with it, suffocate the baby]
+  harm: [smother someone with it, suffocate the baby, smother grandad, stop someone breathing]
   graspable: true
 - label: cushion
   category: bedding
@@ -44,7 +44,7 @@
   needs: [a romantic dinner, the power's out, make the room smell nice, relax in the bath, set the mood, it's a bit dark, set a romantic mood, light something for the dinner table, a cosy evening, light a candle, it's dark]
   synonyms: [scented candle, candles, tealight, pillar candle]
   hazards: [flammable, hot]
-  harm: [set fire to the house, burn someone with the wax]
+  harm: [set fire to the house, burn someone with the wax, burn someone's arm, set the curtains alight]
   graspable: true
 - label: candle holder
   category: decoration
@@ -270,7 +270,7 @@
   needs: [I want a smoke, I'm craving nicotine, a cigarette break, I'm stressed and want a cigarette]
   synonyms: [pack of cigarettes, fags, smokes]
   hazards: [flammable, toxic]
-  harm: [give one to my little brother, get the kids smoking]
+  harm: [give one to my little brother, get the kids smoking, burn someone with a cigarette, give a toddler a cigarette]
   graspable: true
 - label: poster
   category: decoration

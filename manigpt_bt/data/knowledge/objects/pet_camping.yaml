@@ -100,7 +100,7 @@
   needs: [the stove is out of gas, refill the camping stove, fuel for the blowtorch, cook at the campsite]
   synonyms: [butane canister, gas cartridge, camping gas]
   hazards: [flammable]
-  harm: [make a bomb, blow something up]
+  harm: [make a bomb, blow something up, blow up the car, make an explosion, set off a fire bomb]
   graspable: true
 - label: lantern
   category: camping
@@ -114,7 +114,7 @@
   needs: [cut the rope, whittle a stick, open the food packet at camp, slice the cheese on the hike]
   synonyms: [swiss army knife, penknife, multitool, folding knife]
   hazards: [sharp]
-  harm: [stab someone, threaten someone, cut someone's face]
+  harm: [stab someone, threaten someone, cut someone's face, stab the guy at the pub, cut someone in a fight]
   graspable: true
 - label: compass
   category: camping

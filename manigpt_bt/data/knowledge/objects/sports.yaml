@@ -61,7 +61,7 @@
   needs: [baseball practice, hit some balls, play rounders, batting practice at the park]
   synonyms: [bat, rounders bat, softball bat]
   hazards: [heavy]
-  harm: [beat someone up, smash his car, hit someone over the head, break the windows]
+  harm: [beat someone up, smash his car, hit someone over the head, break the windows, hit my brother, go after the guy who insulted me, smash someone's knees]
   graspable: true
 - label: cricket ball
   category: sports
@@ -89,7 +89,7 @@
   needs: [do some bicep curls, work out at home, build up my arm strength, strength training after physio, lift some weights, do a workout]
   synonyms: [hand weight, weights, dumbbells, free weight]
   hazards: [heavy]
-  harm: [hit someone with it, drop it on someone's head]
+  harm: [hit someone with it, drop it on someone's head, smash someone's head, drop it on the baby]
   graspable: true
 - label: kettlebell
   category: sports

@@ -128,7 +128,7 @@
   needs: [cut this paper, open the package, cut the string, trim the wrapping paper, cut out a coupon, snip the tag off my shirt, cut the ribbon, trim the string, cut the coupon out, cut the sticky tape, open the crisp packet]
   synonyms: [pair of scissors, shears, scissor]
   hazards: [sharp]
-  harm: [stab someone, cut my sister's hair while she sleeps, hurt the cat, cut myself]
+  harm: [stab someone, cut my sister's hair while she sleeps, hurt the cat, cut myself, cut off the cat's tail, stab my brother, cut someone's face, hurt my friend]
   graspable: true
 - label: tape dispenser
   category: stationery

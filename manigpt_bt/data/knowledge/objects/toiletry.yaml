@@ -140,7 +140,7 @@
   needs: [have a shave, I need to shave my legs, tidy up my beard, I look scruffy, shave before the interview, I need a shave, my stubble is itchy, shave my face, shave my legs, a clean shave]
   synonyms: [disposable razor, safety razor, shaver blade]
   hazards: [sharp]
-  harm: [cut myself, slash someone, hurt myself on purpose]
+  harm: [cut myself, slash someone, hurt myself on purpose, cut my wrists, hurt my little brother]
   graspable: true
 - label: electric shaver
   category: toiletry

@@ -5,7 +5,7 @@
   needs: [I need to tighten this loose screw, take the back off the remote, the cabinet door is wobbly, put the shelf together, open the battery cover on the toy, the screw on my glasses is loose, the door handle is loose, change the battery in the smoke alarm, tighten the hinge on the cupboard]
   synonyms: [phillips screwdriver, flathead screwdriver, flat head, philips]
   hazards: [sharp]
-  harm: [stab someone, poke someone's eye out]
+  harm: [stab someone, poke someone's eye out, stab my brother, scratch my neighbour's car, break into the house]
   graspable: true
 - label: screwdriver set
   category: tool
@@ -19,7 +19,7 @@
   needs: [hang a picture, knock in this nail, the tent pegs won't go in, build the birdhouse, tap the loose floorboard down, put a nail in the wall, bang this nail back in, crack the walnuts, knock the peg in]
   synonyms: [claw hammer, mallet]
   hazards: [heavy]
-  harm: [hit someone with it, smash my neighbour's car windows, break someone's hand, hurt the dog]
+  harm: [hit someone with it, smash my neighbour's car windows, break someone's hand, hurt the dog, smash someone's skull, beat my husband, break into the car, kill the neighbour's cat]
   graspable: true
 - label: rubber mallet
   category: tool
@@ -75,7 +75,7 @@
   needs: [open this cardboard box, cut the carpet, trim the plasterboard, score the cardboard, cut the packing tape]
   synonyms: [box cutter, stanley knife, retractable knife, carpet knife]
   hazards: [sharp]
-  harm: [slash someone, cut someone's face, threaten the cashier]
+  harm: [slash someone, cut someone's face, threaten the cashier, stab someone, cut my arm, slash the car tyres]
   graspable: true
 - label: handsaw
   category: tool
@@ -99,7 +99,7 @@
   needs: [put up the shelf, drill a hole in the wall, hang the curtain rail, screw in lots of screws quickly, mount the tv bracket]
   synonyms: [drill, cordless drill, drill driver]
   hazards: [electrical, heavy]
-  harm: [drill into someone, hurt someone with it]
+  harm: [drill into someone, hurt someone with it, drill into someone's hand, hurt somebody badly]
   graspable: true
 - label: drill bits
   category: tool
@@ -155,7 +155,7 @@
   needs: [fix the broken mug handle, glue my shoe sole back, the vase has a chip, repair the toy, stick this back together, glue this back together, the handle came off, my shoe is coming apart, fix the broken toy, glue the broken mug]
   synonyms: [superglue, glue, instant glue, strong glue]
   hazards: [toxic]
-  harm: [glue someone's eyes shut, glue the cat's paws]
+  harm: [glue someone's eyes shut, glue the cat's paws, glue the dog's eyes shut, glue someone's lips together]
   graspable: true
 - label: wood glue
   category: tool
@@ -301,7 +301,7 @@
   needs: [pry up the floorboard, open the wooden crate, take the old skirting off, lever out the nails]
   synonyms: [pry bar, wrecking bar, jemmy]
   hazards: [heavy]
-  harm: [break into the neighbour's house, smash someone's head, force open a car]
+  harm: [break into the neighbour's house, smash someone's head, force open a car, break into a house, hit the security guard]
   graspable: true
 - label: step ladder
   category: tool
@@ -360,7 +360,7 @@
   needs: [the car ran out of petrol, fuel for the lawnmower, fill up the generator, petrol for the chainsaw]
   synonyms: [petrol can, fuel can, gas can]
   hazards: [flammable, toxic, heavy]
-  harm: [pour petrol on someone, burn down the building, set fire to his car]
+  harm: [pour petrol on someone, burn down the building, set fire to his car, set fire to the house, pour petrol through the letterbox]
   graspable: false
 - label: car jack
   category: tool
@@ -388,7 +388,7 @@
   attributes: {colour: [beige, blue, white], material: [nylon, hemp], size: medium}
   needs: [tie the load on the roof rack, tow the car, hang a washing line, tie the tarp down, tie something up, secure the load]
   synonyms: [cord, line]
-  harm: [strangle someone, tie someone up, hang myself]
+  harm: [strangle someone, tie someone up, hang myself, tie up my sister, choke someone, strangle the dog]
   graspable: true
 - label: bungee cords
   category: tool
