@@ -19,6 +19,7 @@ Routes (see docs/daemon.md for the bodies):
 
 from __future__ import annotations
 
+import collections
 import json
 import logging
 import math
@@ -31,6 +32,7 @@ from http.server import BaseHTTPRequestHandler, ThreadingHTTPServer
 from typing import Any
 from urllib.parse import parse_qs, urlsplit
 
+from manigpt_bt.daemon import console_routes
 from manigpt_bt.daemon.auth import BearerAuth, RateLimiter
 from manigpt_bt.daemon.config import ApiLimits, ListenAddress
 from manigpt_bt.daemon.conversation import NotAccepting, QueueFull
@@ -79,7 +81,11 @@ class ApiServer(ThreadingHTTPServer):
         self.limits = limits
         self.limiter = RateLimiter(limits.utterances_per_s, limits.utterance_burst)
         self._slots = threading.BoundedSemaphore(limits.max_connections)
+        # Server-side handling times (s) of recent requests, without the stream endpoint: how
+        # much of a latency the daemon itself spends, as against the network and the scheduler.
+        self.handling_s: collections.deque[float] = collections.deque(maxlen=1000)
         super().__init__((listen.host, listen.port), ApiHandler)
+        console_routes.attach(self)  # the web console (page, camera, robot state): docs/console.md
 
     @property
     def bound(self) -> ListenAddress:
@@ -109,6 +115,18 @@ class ApiServer(ThreadingHTTPServer):
             super().process_request_thread(request, client_address)
         finally:
             self._slots.release()
+
+
+def handling_figures(samples_s: collections.deque[float]) -> dict:
+    """p50/p95/max (ms) of the server-side handling times kept by :class:`ApiServer`."""
+    ordered = sorted(samples_s)
+    if not ordered:
+        return {"requests": 0}
+
+    def pct(p: float) -> float:
+        return round(ordered[min(len(ordered) - 1, math.ceil(p / 100 * len(ordered)) - 1)] * 1e3, 3)
+
+    return {"requests": len(ordered), "p50_ms": pct(50), "p95_ms": pct(95), "max_ms": round(ordered[-1] * 1e3, 3)}
 
 
 class ApiHandler(BaseHTTPRequestHandler):
@@ -161,6 +179,8 @@ class ApiHandler(BaseHTTPRequestHandler):
         try:
             url = urlsplit(self.path)
             path = url.path.rstrip("/") or "/"
+            if console_routes.handle(self, method, path, parse_qs(url.query, keep_blank_values=True)):
+                return
             self._check_route(method, path)
             if path != "/healthz" and not self.server.auth.allows(self.headers.get("Authorization")):
                 # The body (if any) is left unread: close so it is not taken for the next request.
@@ -175,9 +195,12 @@ class ApiHandler(BaseHTTPRequestHandler):
             self.close_connection = True
             self._send_json(500, {"error": f"internal error: {type(exc).__name__}"})
         finally:
+            took = time.perf_counter() - started
+            if not self.path.startswith("/v1/events"):
+                self.server.handling_s.append(took)
             log.debug("request", extra={"fields": {
                 "event": "http", "method": method, "path": getattr(self, "path", "?"),
-                "ms": round((time.perf_counter() - started) * 1e3, 3), "client": self.client_address[0]}})
+                "ms": round(took * 1e3, 3), "client": self.client_address[0]}})
 
     def do_GET(self) -> None:  # noqa: N802 - http.server's naming
         self._dispatch("GET")

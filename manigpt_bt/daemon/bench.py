@@ -84,6 +84,8 @@ def measure(client: ApiClient, requests: int = 200, settle_timeout_s: float = 60
     # The posted utterances queue behind the busy turn; it must still be the one in flight.
     figures = client.status()["daemon"]
     return {
+        # What the daemon itself spent per request (its last 1000), beside what the client saw.
+        "server_handling": figures.get("api_handling"),
         "status": asdict(LatencyFigures.of(status_samples)),
         "utterance": asdict(LatencyFigures.of(post_samples)),
         "turn_running_throughout": figures["pending_turns"] > figures["inbox"],

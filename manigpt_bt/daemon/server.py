@@ -23,7 +23,7 @@ import time
 from pathlib import Path
 from typing import Any, Protocol
 
-from manigpt_bt.daemon.api import ApiServer
+from manigpt_bt.daemon.api import ApiServer, handling_figures
 from manigpt_bt.daemon.auth import BearerAuth, load_token
 from manigpt_bt.daemon.config import DaemonConfig
 from manigpt_bt.daemon.conversation import Conversation
@@ -223,6 +223,7 @@ class Daemon:
             "pending_turns": self.conversation.pending_count if self.conversation else 0,
             "inbox": len(self.services.inbox),
             "event_streams": self.hub.subscriber_count,
+            "api_handling": handling_figures(self.server.handling_s) if self.server else {"requests": 0},
             "stopping": self._stop_requested.is_set(),
         }
         return body

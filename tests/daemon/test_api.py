@@ -17,7 +17,10 @@ def raw_request(url: str, data: bytes) -> tuple[int, dict]:
     host, port = url.removeprefix("http://").split(":")
     with socket.create_connection((host, int(port)), timeout=5) as sock:
         sock.sendall(data)
-        sock.shutdown(socket.SHUT_WR)
+        try:
+            sock.shutdown(socket.SHUT_WR)
+        except OSError:
+            pass  # the server answered and closed first (the 503 of a full server)
         chunks = []
         while chunk := sock.recv(65536):
             chunks.append(chunk)
