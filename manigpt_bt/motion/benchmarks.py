@@ -28,12 +28,38 @@ from manigpt_bt.motion.kinematics import ArmModel
 from manigpt_bt.motion.pose import pose_error
 
 
-def _stats_ms(seconds: list[float]) -> dict[str, float]:
+def _stats_ms(seconds: list[float], prefix: str = "") -> dict[str, float]:
     ms = np.asarray(seconds, dtype=float) * 1e3
     if len(ms) == 0:
-        return {"median_ms": float("nan"), "p95_ms": float("nan"), "p99_ms": float("nan")}
-    return {"median_ms": round(float(np.median(ms)), 4), "p95_ms": round(float(np.percentile(ms, 95)), 4),
-            "p99_ms": round(float(np.percentile(ms, 99)), 4)}
+        return {f"{prefix}median_ms": float("nan"), f"{prefix}p95_ms": float("nan"), f"{prefix}p99_ms": float("nan")}
+    return {f"{prefix}median_ms": round(float(np.median(ms)), 4),
+            f"{prefix}p95_ms": round(float(np.percentile(ms, 95)), 4),
+            f"{prefix}p99_ms": round(float(np.percentile(ms, 99)), 4)}
+
+
+class _Clock:
+    """Wall-clock and this thread's CPU time of one timed call (s).
+
+    Both are reported: on a machine shared with other jobs the wall clock measures the queue for
+    a core as much as the solver; the thread's CPU time measures the solver.
+    """
+
+    def __enter__(self) -> _Clock:
+        self.wall0, self.cpu0 = time.perf_counter(), time.thread_time()
+        return self
+
+    def __exit__(self, *exc: Any) -> None:
+        self.wall_s = time.perf_counter() - self.wall0
+        self.cpu_s = time.thread_time() - self.cpu0
+
+
+def _load_average() -> float | None:
+    import os
+
+    try:
+        return round(os.getloadavg()[0], 2)
+    except OSError:
+        return None
 
 
 def random_reachable_targets(arm: ArmModel, world: CollisionWorld, n: int, rng: np.random.Generator) -> list:
@@ -55,23 +81,25 @@ def bench_ik(robot: Any, n: int, seed: int = 0, with_pybullet: bool = True) -> d
     rng = np.random.default_rng(seed)
     targets = random_reachable_targets(arm, world, n, rng)
     home = robot.pose("home")
-    ok, times, iterations = 0, [], []
+    ok, times, cpu, iterations = 0, [], [], []
     from manigpt_bt.errors import IKError
 
     for _, base_T_tool in targets:
-        t0 = time.perf_counter()
-        try:
-            result = solver.solve(base_T_tool, home, rng)
-            ok += 1
-            iterations.append(result.iterations)
-        except IKError:
-            pass
-        times.append(time.perf_counter() - t0)
+        with _Clock() as clock:
+            try:
+                result = solver.solve(base_T_tool, home, rng)
+                ok += 1
+                iterations.append(result.iterations)
+            except IKError:
+                pass
+        times.append(clock.wall_s)
+        cpu.append(clock.cpu_s)
     out: dict[str, Any] = {
         "n": n, "seed": seed, "start": "home (fixed nominal), then random restarts",
         "position_tolerance_m": options.position_tolerance_m,
         "orientation_tolerance_rad": options.orientation_tolerance_rad,
-        "pinocchio_dls": {"success_rate": round(ok / n, 4), **_stats_ms(times),
+        "load_average_1min": _load_average(),
+        "pinocchio_dls": {"success_rate": round(ok / n, 4), **_stats_ms(times), **_stats_ms(cpu, "cpu_"),
                           "median_iterations": float(np.median(iterations)) if iterations else None},
     }
     if with_pybullet:
@@ -96,23 +124,24 @@ def _bench_pybullet_ik(robot: Any, arm: ArmModel, targets: list, home: np.ndarra
         rest = [0.0] * len(movable)
         for k, i in enumerate(arm_index):
             rest[i] = float(home[k])
-        ok, times = 0, []
+        ok, times, cpu = 0, [], []
         for _, base_T_tool in targets:
             for j, value in zip(movable, rest, strict=False):  # the same start as ours: Home
                 pb.resetJointState(body, j, value, physicsClientId=client)
             quat = _quaternion_xyzw(base_T_tool.rotation)
-            t0 = time.perf_counter()
-            # Without null-space limits: with lowerLimits/upperLimits/restPoses it solved fewer poses here.
-            sol = pb.calculateInverseKinematics(body, tool, base_T_tool.translation.tolist(), quat,
-                                                maxNumIterations=100, residualThreshold=1e-5,
-                                                physicsClientId=client)
-            times.append(time.perf_counter() - t0)
+            with _Clock() as clock:
+                # Without null-space limits: with lowerLimits/upperLimits/restPoses it solved fewer poses here.
+                sol = pb.calculateInverseKinematics(body, tool, base_T_tool.translation.tolist(), quat,
+                                                    maxNumIterations=100, residualThreshold=1e-5,
+                                                    physicsClientId=client)
+            times.append(clock.wall_s)
+            cpu.append(clock.cpu_s)
             q = np.array([sol[i] for i in arm_index])
             pos, rot = pose_error(arm.forward_kinematics(q), base_T_tool)
             if (pos <= options.position_tolerance_m and rot <= options.orientation_tolerance_rad
                     and arm.within_limits(q, 1e-6)):
                 ok += 1
-        return {"success_rate": round(ok / len(targets), 4), **_stats_ms(times),
+        return {"success_rate": round(ok / len(targets), 4), **_stats_ms(times), **_stats_ms(cpu, "cpu_"),
                 "settings": "from home, maxNumIterations=100, residualThreshold=1e-5, one call per pose"}
     finally:
         pb.disconnect(physicsClientId=client)
@@ -155,7 +184,7 @@ def bench_plan(robot: Any, n: int, seed: int = 0, options: Any = None) -> dict[s
 
     motion = Motion(robot, None, options, seed=seed)
     rng = np.random.default_rng(seed)
-    ok, times, timing_s, lengths, durations, waypoints = 0, [], [], [], [], []
+    ok, times, cpu, timing_s, lengths, durations, waypoints = 0, [], [], [], [], [], []
     scenes: Counter[str] = Counter()
     for i in range(n):
         if i % 10 == 0:  # a new table every ten queries
@@ -163,21 +192,24 @@ def bench_plan(robot: Any, n: int, seed: int = 0, options: Any = None) -> dict[s
             scenes[name] += 1
             motion.world.set_obstacles([motion._table_obstacle(), *obstacles])
         start, goal = (_random_above_table(motion, rng) for _ in range(2))
-        t0 = time.perf_counter()
-        try:
-            path = motion.plan_path(goal, start)
-            t1 = time.perf_counter()
-            trajectory = time_parameterize(path, robot.max_velocity_rad_s, robot.max_acceleration_rad_s2)
-            t2 = time.perf_counter()
+        path = None
+        with _Clock() as clock:
+            try:
+                path = motion.plan_path(goal, start)
+                t1 = time.perf_counter()
+                trajectory = time_parameterize(path, robot.max_velocity_rad_s, robot.max_acceleration_rad_s2)
+                timing_s.append(time.perf_counter() - t1)
+            except PlanningError:
+                path = None
+        times.append(clock.wall_s)
+        cpu.append(clock.cpu_s)
+        if path is not None:
             ok += 1
-            times.append(t2 - t0)
-            timing_s.append(t2 - t1)
             lengths.append(path_length_rad(path))
             durations.append(trajectory.duration_s)
             waypoints.append(len(path))
-        except PlanningError:
-            times.append(time.perf_counter() - t0)
-    return {"n": n, "seed": seed, "scenes": dict(scenes), "success_rate": round(ok / n, 4), **_stats_ms(times),
+    return {"n": n, "seed": seed, "load_average_1min": _load_average(), "scenes": dict(scenes),
+            "success_rate": round(ok / n, 4), **_stats_ms(times), **_stats_ms(cpu, "cpu_"),
             "timing_median_ms": round(float(np.median(timing_s)) * 1e3, 4) if timing_s else None,
             "median_path_length_rad": round(float(np.median(lengths)), 4) if lengths else None,
             "median_waypoints": float(np.median(waypoints)) if waypoints else None,
