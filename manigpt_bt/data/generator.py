@@ -463,20 +463,31 @@ class Writer:
                 return obj, name
         return None
 
+    def _absent_with_substitute(self) -> tuple[ObjectType, str] | None:
+        """An absent object type that something on the table could stand in for (salt -> pepper)."""
+        rng, kb = self.rng, self.world.kb
+        candidates = {o.label for t in self.table.objects for n in t.needs for o in kb.objects_serving(n)}
+        candidates = sorted(c for c in candidates if c in self.world.absent_labels and c not in self.table.label_set)
+        rng.shuffle(candidates)
+        for label in candidates[:8]:
+            obj = kb.objects[label]
+            if self.table.mentions_nothing_here(label) and self.table.substitutes_for(obj):
+                return obj, label
+        return None
+
     def ep_absent(self) -> list[DialogueTurn] | None:
         rng = self.rng
-        hit = self._absent_object()
+        hit = (self._absent_with_substitute() if rng.random() < 0.45 else None) or self._absent_object()
         if hit is None:
             return None
         obj, name = hit
         ref = rng.choices([f"the {name}", article(name), name, f"any {name}"], [55, 28, 12, 5])[0]
         human = self.say(HUMAN, "direct", decorate=True, context=True, obj=ref)
-        subs = [s for s in self.table.similar_to(obj) if s.label not in self.given]
-        absent_np = name if article(name) == name else article(name)
+        subs = [s for s in self.table.substitutes_for(obj) if s.label not in self.given]
+        absent_np = article(name).replace("some ", "any ", 1) if article(name).startswith("some ") else article(name)
         if subs and rng.random() < 0.85:
             sub = rng.choice(subs)
-            reply = self.reply("absent_sub", self.plural([sub.label]), absent=name, absent_np=absent_np,
-                               sub=f"the {sub.label}")
+            reply = self.reply("absent_sub", absent=name, absent_np=absent_np, sub=f"the {sub.label}")
             turns = [DialogueTurn(human, "respond()", reply, "absent_substitute")]
             return turns + self._after_offer(sub, "substitute")
         reply = self.reply("absent", self.plural([name]), absent=name, absent_np=absent_np, visible=self.visible())

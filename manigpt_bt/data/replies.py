@@ -44,7 +44,7 @@ REPLY_TEMPLATES: dict[str, list[str]] = {
     "absent_sub": [
         "I don't see {absent_np} here. Would {sub} do?", "There's no {absent} on the table, sorry. I could give you {sub} instead.",
         "Sorry, no {absent} here. Would {sub} work instead?", "I can't find {absent_np}, but there's {sub}. Want that?",
-        "I'm afraid there's no {absent}. How about {sub}?", "No {absent} in sight, sorry. {Sub} is here, though. Would that help?",
+        "I'm afraid there's no {absent}. How about {sub}?", "No {absent} in sight, sorry. I do have {sub}, though. Would that help?",
         "I don't have {absent_np} here. Would you like {sub} instead?",
     ],
     "absent": [
@@ -117,7 +117,7 @@ def reply_bank() -> TemplateBank:
 
 
 # Reply words that change when the object is plural ("Here are the scissors", "pass them").
-_PLURAL = [(r"\bHere's\b", "Here are"), (r"\bThere's\b", "There are"), (r"\bthere's\b", "there are"),
+_PLURAL = [(r"\bHere's\b", "Here are"), (r"\b([Hh])ere is\b", r"\1ere are"), (r"\bThere's\b", "There are"), (r"\bthere's\b", "there are"),
            (r"\bis in your hand\b", "are in your hand"), (r"\bis here, though\b", "are here, though"),
            (r"\bisn't\b", "aren't"), (r"\b(hand|pass|get|want|Want|grab|bring) it\b", r"\1 them"),
            (r"\bit to you\b", "them to you"), (r"\bWould it\b", "Would they")]

@@ -77,6 +77,16 @@ class Table:
         sig = signature(obj)
         return [o for o in self.objects if o.label != obj.label and sig.similar(self._sig[o.label])]
 
+    def substitutes_for(self, obj: ObjectType) -> list[ObjectType]:
+        """Objects here that could stand in for a missing ``obj``: they share a need or a name.
+
+        Stricter than :meth:`similar_to` (which also counts the same category and material),
+        because offering a laptop for a missing flash drive would be a poor suggestion.
+        """
+        sig = signature(obj)
+        return [o for o in self.objects if o.label != obj.label
+                and (sig.needs & self._sig[o.label].needs or sig.names & self._sig[o.label].names)]
+
     def unique_needs(self, obj: ObjectType) -> list[str]:
         """Need phrases of ``obj`` that nothing else on the table serves or could serve."""
         if self.has_similar(obj):
