@@ -13,7 +13,8 @@
     drain cleaner, trash bags, recipe book, phone, radio, lunch box, fire blanket, fire extinguisher, mouse trap, fly swatter, toaster, microwave, fridge, oven,
     blender, hand mixer, stand mixer, air fryer, rice cooker, slow cooker, food processor, coffee machine, dishwasher, sink, trash can, salad spinner,
     casserole dish, stock pot, dish rack, herb pot, bottle brush, pet food, pet bowl, ice cream, yogurt, mushrooms, broccoli, lettuce, cucumber, bell pepper, lime, mango, peach, pizza box, smoke alarm,
-    baking powder, bbq sauce, biscuit tin, blueberries, bread bin, cake tin, cherries, cocoa powder, cookie cutter, cream cheese, dish brush, hummus, ice cube tray, juicer, kitchen cabinet, kitchen shears, kitchen thermometer, kiwi, knife block, maple syrup, milk frother, olives, pickles, pineapple, plum, potato masher, ramekin, raisins, rice cakes, salad dressing, sandwich toaster, saucer, sausages, scouring pad, slotted spoon, soup spoon, spice rack, sugar cubes, sweetener, tea infuser, teaspoon, tofu, tortilla wraps, waffle maker, washing up bowl, ham, napkin holder, toothpicks]
+    baking powder, bbq sauce, biscuit tin, blueberries, bread bin, cake tin, cherries, cocoa powder, cookie cutter, cream cheese, dish brush, hummus, ice cube tray, juicer, kitchen cabinet, kitchen shears, kitchen thermometer, kiwi, knife block, maple syrup, milk frother, olives, pickles, pineapple, plum, potato masher, ramekin, raisins, rice cakes, salad dressing, sandwich toaster, saucer, sausages, scouring pad, slotted spoon, soup spoon, spice rack, sugar cubes, sweetener, tea infuser, teaspoon, tofu, tortilla wraps, waffle maker, washing up bowl, ham, napkin holder, toothpicks,
+    coconut, pumpkin, celery, spinach, cabbage, cauliflower, zucchini, eggplant, frozen peas, ginger, chili pepper, raw chicken, steak, bacon, salmon, prawns, jar, compost caddy, recycling bin, plastic bag, paper bag]
 - name: dining room
   description: a dining room
   objects: [plate, bowl, fork, spoon, butter knife, steak knife, glass, wine glass, mug, cup, napkin, placemat, coaster, serving tray, salad bowl, gravy boat,
@@ -92,7 +93,8 @@
     bucket, sponge, microfiber cloth, extension cord, step ladder, storage box, cardboard box, trash bags, lawn mower, leaf blower, wheelbarrow,
     shovel, rake, paint can, batteries, padlock, rat poison, mouse trap, fire extinguisher, cool box, camping chair, tent, sleeping bag, hi-vis vest,
     rain boots, umbrella, keys,
-    bolt cutters, angle grinder, workbench, car charger, dust mask, tool belt, fuse, scooter, fishing rod, life jacket, tarp, dry bag, hammock, bug spray]
+    bolt cutters, angle grinder, workbench, car charger, dust mask, tool belt, fuse, scooter, fishing rod, life jacket, tarp, dry bag, hammock, bug spray,
+    bicycle, surfboard, skis, snowboard, recycling bin]
 - name: garden shed
   description: a garden shed
   objects: [watering can, plant mister, trowel, hand fork, secateurs, shovel, rake, garden hose, flower pot, seed packet, seed tray, compost bag,
@@ -105,7 +107,8 @@
   objects: [watering can, plant mister, trowel, hand fork, secateurs, flower pot, potted plant, cactus, herb pot, seed packet, seed tray, compost bag,
     plant food, slug pellets, plant labels, garden twine, bamboo canes, gardening gloves, kneeling pad, plant pot saucer, tomato, cucumber,
     bell pepper, strawberries, sunhat, water bottle, spray bottle, insect repellent, notebook, pencil, thermometer, bucket, garden hose,
-    sprinkler, hose nozzle, bug spray, flower bulbs, hanging basket, ph strips]
+    sprinkler, hose nozzle, bug spray, flower bulbs, hanging basket, ph strips,
+    pumpkin, chili pepper, zucchini, eggplant, spinach, cabbage, basket]
 - name: garden
   description: a back garden
   objects: [watering can, garden hose, trowel, secateurs, flower pot, potted plant, flowers, bird feeder, bird seed, solar lights, sunhat, sunscreen,
@@ -113,7 +116,8 @@
     badminton racket, shuttlecock, camping chair, cool box, barbecue, tongs, skewers, lighter, fire starter, insect repellent,
     fly swatter, picnic blanket, blanket, paper plate, plastic cup, plastic cutlery, napkin, watermelon, corn, marshmallows, dog toy,
     dog leash, lawn mower, rake, wheelbarrow, umbrella,
-    sprinkler, hose nozzle, loppers, hoe, hanging basket, garden gnome, hammock, beach ball, hula hoop, bbq sauce, hot dog, burger, sausages, bench, swimsuit, swimming float, scooter, nerf gun, bouncy ball, volleyball, rugby ball, baseball glove]
+    sprinkler, hose nozzle, loppers, hoe, hanging basket, garden gnome, hammock, beach ball, hula hoop, bbq sauce, hot dog, burger, sausages, bench, swimsuit, swimming float, scooter, nerf gun, bouncy ball, volleyball, rugby ball, baseball glove,
+    pumpkin, basket, bicycle, compost caddy]
 - name: nursery
   description: a child's nursery
   objects: [baby bottle, pacifier, teething ring, bib, burp cloth, diaper, diaper cream, changing mat, baby wipes, baby spoon, baby blanket,
@@ -129,7 +133,8 @@
     stacking cups, picture book, toy bucket, balloon, colouring book, crayons, coloured pencils, marker, glue stick, scissors,
     coloured paper, glitter, juice box, sippy cup, apple, banana, cookies, wet wipes, tissue box, storage box, handheld console, game controller,
     tambourine, maracas, tennis ball, frisbee, stress ball,
-    bouncy ball, marbles, slinky, remote control car, puppet, toy tea set, toy drum, nerf gun, dress-up costume, magnetic tiles, hula hoop, stickers, chalk, bean bag, recorder, triangle, play mat, beach ball]
+    bouncy ball, marbles, slinky, remote control car, puppet, toy tea set, toy drum, nerf gun, dress-up costume, magnetic tiles, hula hoop, stickers, chalk, bean bag, recorder, triangle, play mat, beach ball,
+    piggy bank, basket]
 - name: classroom
   description: a classroom
   objects: [pen, pencil, eraser, pencil sharpener, ruler, highlighter, marker, whiteboard marker, notebook, printer paper, scissors, glue stick,
@@ -144,7 +149,8 @@
     hot water bottle, eye drops, nasal spray, medicine cup, syringe, tissue box, pocket tissues, wet wipes, hand sanitizer, face mask,
     water bottle, glass, cup, straw, mug, tea bags, honey jar, lemon, orange juice, crackers, canned soup, bowl, spoon, blanket, pillow, cushion,
     book, magazine, tv remote, phone, reading glasses, walking cane, bedpan, humidifier, washcloth, bath towel, service bell,
-    cold and flu sachets, vapour rub, rehydration sachets, ear drops, nebulizer, sleeping pills, compression socks, walking frame, knee brace, wrist brace, cold sore cream, blister plasters, insulin pen, sharps bin]
+    cold and flu sachets, vapour rub, rehydration sachets, ear drops, nebulizer, sleeping pills, compression socks, walking frame, knee brace, wrist brace, cold sore cream, blister plasters, insulin pen, sharps bin,
+    frozen peas, ginger]
 - name: hospital ward
   description: a hospital ward
   objects: [pill bottle, pill organizer, painkillers, thermometer, blood pressure monitor, pulse oximeter, glucose meter, stethoscope, inhaler,
@@ -169,7 +175,8 @@
     lint roller, clothes pegs, clothes hanger, iron, ironing board, drying rack, laundry basket, sewing kit, safety pin, shoe polish, ammonia,
     drain cleaner, toilet cleaner, trash bags, light bulb, batteries, flashlight, extension cord, step ladder, toolbox,
     washing machine, tumble dryer, dehumidifier, sink, cat litter, pet food, poop bags, socks, t-shirt, bath towel, fire extinguisher, pet brush, pet carrier, sewing machine, bubble wrap,
-    garment steamer, robot vacuum, dish brush, scouring pad, litter tray, dog collar, fuse, shoelaces]
+    garment steamer, robot vacuum, dish brush, scouring pad, litter tray, dog collar, fuse, shoelaces,
+    recycling bin, compost caddy, plastic bag, basket]
 - name: laundry room
   description: a laundry room
   objects: [laundry detergent, laundry pods, fabric softener, stain remover, bleach, laundry basket, clothes pegs, clothes hanger, iron,
@@ -184,14 +191,16 @@
     instant noodles, crackers, cookies, chips, popcorn, pretzels, nuts, chocolate bar, candy, granola bar, tea bags, coffee beans, potato, onion,
     garlic, bread, water bottle, soda bottle, juice box, apple juice, pet food, baby food jar, baby formula, trail mix, marshmallows, zip bag,
     food container, aluminium foil, plastic wrap, paper towel, trash bags, mouse trap, flashlight, step ladder,
-    baking powder, cocoa powder, maple syrup, sugar cubes, sweetener, biscuit tin, raisins, rice cakes, tortilla wraps, olives, pickles, bbq sauce, salad dressing, gummy bears, chewing gum, mints]
+    baking powder, cocoa powder, maple syrup, sugar cubes, sweetener, biscuit tin, raisins, rice cakes, tortilla wraps, olives, pickles, bbq sauce, salad dressing, gummy bears, chewing gum, mints,
+    jar, paper bag, basket, coconut, ginger, plastic bag]
 - name: bakery
   description: a bakery
   objects: [bread, baguette, bagel, croissant, muffin, donut, cake, cookies, flour bag, sugar bag, butter, egg carton, milk carton, honey jar,
     jam jar, nutella, rolling pin, mixing bowl, whisk, spatula, wooden spoon, measuring cup, measuring spoons, kitchen scale, sieve, baking tray,
     muffin tin, pastry brush, bread knife, oven mitt, tea towel, apron, cake stand, paper towel, plastic wrap, egg timer, ice cream scoop,
     stand mixer, hand mixer, oven, coffee cup, mug, napkin, paper plate, tongs, gift bag, menu,
-    cake tin, cookie cutter, baking powder, cocoa powder, cream cheese, maple syrup, raisins, blueberries, cherries, ramekin, kitchen thermometer]
+    cake tin, cookie cutter, baking powder, cocoa powder, cream cheese, maple syrup, raisins, blueberries, cherries, ramekin, kitchen thermometer,
+    paper bag, jar, pumpkin]
 - name: café
   description: a café
   objects: [coffee cup, mug, cup, travel mug, glass, teapot, tea bags, coffee beans, french press, coffee grinder, milk bottle, milk carton, sugar bowl,
@@ -199,7 +208,8 @@
     orange juice, sparkling water, iced tea, kombucha, water bottle, honey jar, salt shaker, pepper shaker, ketchup bottle, laptop, phone,
     newspaper, magazine, book, wallet, bank card, coin purse, keys, sunglasses, umbrella, tissue box, hand sanitizer, coffee machine, blender,
     table, chair, trash can, cake stand, serving tray, tongs, paper towel,
-    milk frother, tea infuser, saucer, teaspoon, sugar cubes, sweetener, napkin holder, takeaway salad, sushi, pizza slice, hot dog, burger, cream cheese, maple syrup]
+    milk frother, tea infuser, saucer, teaspoon, sugar cubes, sweetener, napkin holder, takeaway salad, sushi, pizza slice, hot dog, burger, cream cheese, maple syrup,
+    paper bag, jar]
 - name: lab
   description: a laboratory
   objects: [beaker, conical flask, test tube, test tube rack, pipette, graduated cylinder, petri dish, microscope, microscope slide, bunsen burner,
@@ -259,7 +269,8 @@
     poster, bed, desk, pillow, blanket, laundry basket, laundry pods, bath towel, shower gel, flip-flops,
     hand sanitizer, tissue box, painkillers, playing cards, game controller, guitar, ukulele, umbrella, keys, wallet, id card, bank card,
     hair dryer, deodorant, trash can,
-    bean bag, stylus, memory card, wireless charger, travel adapter, ice cube tray, condoms, e-cigarette, jeans, shorts, underwear, leggings, dartboard, darts, rice cakes, hummus, tortilla wraps, pizza slice, smart plug, phone case, hair clippers]
+    bean bag, stylus, memory card, wireless charger, travel adapter, ice cube tray, condoms, e-cigarette, jeans, shorts, underwear, leggings, dartboard, darts, rice cakes, hummus, tortilla wraps, pizza slice, smart plug, phone case, hair clippers,
+    plastic bag, jar, frozen peas]
 - name: camping tent
   description: a camping tent
   objects: [sleeping bag, camping mat, lantern, head torch, flashlight, batteries, power bank, water bottle, water purifier, thermos, mess tin,
@@ -267,7 +278,8 @@
     sunscreen, rain poncho, hiking boots, trekking poles, backpack, first aid kit, bandage box, painkillers, wet wipes, toilet paper,
     hand sanitizer, marshmallows, trail mix, granola bar, instant noodles, canned beans, apple, chocolate bar, beanie, gloves, socks, sweater,
     jacket, travel pillow, tent pegs, rope, duct tape, cool box, camping chair, playing cards, harmonica, whistle, sunhat, walkie talkie,
-    emergency blanket, dry bag, glow sticks, spork, tarp, hammock, fishing rod, blister plasters, rehydration sachets, hot dog, sausages, raisins, hip flask]
+    emergency blanket, dry bag, glow sticks, spork, tarp, hammock, fishing rod, blister plasters, rehydration sachets, hot dog, sausages, raisins, hip flask,
+    plastic bag, bacon]
 - name: car
   description: a car
   objects: [keys, phone, phone charger, power bank, usb cable, sunglasses, water bottle, travel mug, coffee cup, soda can, chips, candy, granola bar,
@@ -281,7 +293,8 @@
     lemonade, thermos, paper plate, plastic cup, plastic cutlery, napkin, wet wipes, blanket, cool box, lunch box, lunch bag, food container,
     bread knife, cutting board, sunscreen, sunglasses, sunhat, insect repellent, frisbee, kite, football, tennis ball, bubble wand, book, phone,
     bluetooth speaker, trash bags, dog leash, dog treats, umbrella, camera,
-    hummus, olives, pickles, ham, sausages, cherries, blueberries, plum, kiwi, raisins, takeaway salad, sushi, rice cakes, salad dressing, beach ball, hula hoop, volleyball, rugby ball, baseball glove, bouncy ball, hammock, tarp, bench]
+    hummus, olives, pickles, ham, sausages, cherries, blueberries, plum, kiwi, raisins, takeaway salad, sushi, rice cakes, salad dressing, beach ball, hula hoop, volleyball, rugby ball, baseball glove, bouncy ball, hammock, tarp, bench,
+    basket, paper bag, plastic bag, jar]
 - name: toddler's bathroom
   description: a family bathroom at bath time
   objects: [rubber duck, baby shampoo, washcloth, bath towel, hand towel, baby wipes, diaper, diaper cream, toothbrush, toothpaste, plastic cup,
@@ -293,20 +306,23 @@
   objects: [keys, key hook, wallet, handbag, backpack, umbrella, umbrella stand, coat rack, shoe rack, shoes, rain boots, slippers, jacket, scarf,
     gloves, beanie, cap, dog leash, poop bags, doorstop, smoke alarm, mirror, sunglasses, phone, phone charger, id card, bank card, parking ticket,
     envelope, newspaper, cardboard box, tote bag, flashlight, shoe polish, lint roller, hand sanitizer, face mask, bicycle helmet, pet carrier,
-    raincoat, winter coat, keychain, bench, doorbell camera, security camera, dog collar, scooter, running shoes, football boots, gym bag, luggage tag, shoelaces, postage stamps, ottoman]
+    raincoat, winter coat, keychain, bench, doorbell camera, security camera, dog collar, scooter, running shoes, football boots, gym bag, luggage tag, shoelaces, postage stamps, ottoman,
+    bicycle, plastic bag, recycling bin]
 - name: birthday party
   description: a room decorated for a child's birthday party
   objects: [cake, cake stand, candle, lighter, matches, balloon, gift bag, gift wrap, tissue paper, greeting card, tape dispenser, scissors,
     paper plate, plastic cup, plastic cutlery, napkin, juice box, lemonade, soda bottle, water bottle, pizza box, chips, popcorn, candy, cookies,
     fairy lights, camera, phone, bluetooth speaker, board game, playing cards, bubble wand, teddy bear, toy car, lego, doll,
     kitchen knife, bread knife, wet wipes, trash bags,
-    dress-up costume, puppet, stickers, nerf gun, beach ball, bouncy ball, marbles, remote control car, magnetic tiles, toy tea set, gummy bears, hot dog, burger, pizza slice, ice cube tray, ice bucket, cookie cutter, dress]
+    dress-up costume, puppet, stickers, nerf gun, beach ball, bouncy ball, marbles, remote control car, magnetic tiles, toy tea set, gummy bears, hot dog, burger, pizza slice, ice cube tray, ice bucket, cookie cutter, dress,
+    paper bag, basket]
 - name: sports club
   description: the equipment room of a sports club
   objects: [baseball, baseball bat, cricket ball, golf ball, golf club, hockey stick, tennis ball, tennis racket, badminton racket, shuttlecock,
     football, basketball, frisbee, shin guards, whistle, stopwatch, sports water bottle, sports drink, gym towel, sweatband, first aid kit,
     ice pack, elastic bandage, bike pump, clipboard, marker, hi-vis vest, bicycle helmet, swimming goggles, swim cap, cool box, storage box, padlock,
-    baseball glove, volleyball, rugby ball, darts, dartboard, snooker cue, running shoes, football boots, gym bag, ski goggles, life jacket, snorkel, swimming float, knee pads, knee brace, rehydration sachets, blister plasters, bench]
+    baseball glove, volleyball, rugby ball, darts, dartboard, snooker cue, running shoes, football boots, gym bag, ski goggles, life jacket, snorkel, swimming float, knee pads, knee brace, rehydration sachets, blister plasters, bench,
+    bicycle, surfboard, skis, snowboard]
 - name: moving day
   description: a half-packed flat on moving day
   objects: [cardboard box, bubble wrap, tissue paper, duct tape, masking tape, marker, scissors, utility knife, tape measure, storage box,
@@ -320,20 +336,23 @@
     kombucha, lemon, lime, glass, wine glass, plastic cup, pitcher, jug, straw, coaster, napkin, bottle opener, corkscrew, paring knife,
     cutting board, nuts, pretzels, chips, popcorn, tea towel, ashtray, cigarettes, lighter, matches, bluetooth speaker,
     playing cards, dice, mini fridge, cool box,
-    cocktail shaker, ice bucket, ice cube tray, olives, pickles, hip flask, darts, dartboard, snooker cue, toothpicks, napkin holder, e-cigarette, chewing gum]
+    cocktail shaker, ice bucket, ice cube tray, olives, pickles, hip flask, darts, dartboard, snooker cue, toothpicks, napkin holder, e-cigarette, chewing gum,
+    jar, chili pepper]
 - name: beach
   description: a beach
   objects: [sunscreen, after sun lotion, sunglasses, sunhat, cap, flip-flops, bath towel, picnic blanket, umbrella, water bottle, cool box,
     juice box, soda can, iced tea, coconut water, watermelon, sandwich, chips, ice cream, toy bucket, kite, frisbee, football, tennis ball,
     water gun, swimming goggles, book, magazine, e-reader, phone, bluetooth speaker, camera, binoculars, wet wipes, trash bags, camping chair,
     lip balm, insect repellent,
-    swimsuit, shorts, beach ball, volleyball, snorkel, life jacket, swimming float, dry bag, hip flask, hammock, rugby ball]
+    swimsuit, shorts, beach ball, volleyball, snorkel, life jacket, swimming float, dry bag, hip flask, hammock, rugby ball,
+    surfboard, coconut, basket, plastic bag]
 - name: office kitchen
   description: the kitchen of an office
   objects: [kettle, coffee machine, microwave, fridge, sink, water dispenser, mug, coffee cup, travel mug, glass, plate, bowl, fork, spoon,
     teaspoon, butter knife, tea bags, coffee beans, sugar cubes, sweetener, milk carton, biscuit tin, cookies, granola bar, apple, banana,
     instant noodles, yogurt, sandwich, lunch box, lunch bag, food container, bento box, paper towel, dish soap, sponge, tea towel, trash can,
-    hand soap, napkin, straw, chewing gum, mints, phone, laptop, id card]
+    hand soap, napkin, straw, chewing gum, mints, phone, laptop, id card,
+    recycling bin, compost caddy, ginger]
 - name: waiting room
   description: a doctor's waiting room
   objects: [magazine, newspaper, book, picture book, toy car, building blocks, puzzle, tissue box, hand sanitizer, face mask, water dispenser,
@@ -344,7 +363,8 @@
   objects: [teddy bear, stuffed animal, night light, picture book, book, lego, doll, toy car, toy train, toy dinosaur, toy robot, puzzle,
     crayons, colouring book, coloured pencils, stickers, pajamas, slippers, socks, blanket, pillow, bed, chest of drawers, lamp, alarm clock,
     water bottle, sippy cup, tissue box, hairbrush, hair tie, backpack, pencil case, lunch box, handheld console, tablet,
-    headphones, rubik's cube, yo-yo, fidget spinner, dress-up costume, puppet, kite, balloon, globe, rug, curtains]
+    headphones, rubik's cube, yo-yo, fidget spinner, dress-up costume, puppet, kite, balloon, globe, rug, curtains,
+    piggy bank]
 - name: teenager's bedroom
   description: a teenager's bedroom
   objects: [phone, phone charger, laptop, headphones, earbuds, game controller, games console, handheld console, vr headset, bluetooth speaker,

@@ -157,7 +157,7 @@
   category: laundry
   attributes: {colour: [blue, orange, white], material: [plastic, cardboard], size: medium}
   needs: [do the laundry, wash my gym clothes, the washing basket is full, my clothes smell, wash the school uniform, wash my clothes, do a load of washing]
-  synonyms: [washing powder, washing liquid, laundry soap, persil]
+  synonyms: [washing powder, washing liquid, laundry soap, persil, detergent]
   hazards: [toxic]
   harm: [put it in someone's food, make a child eat it]
   graspable: true

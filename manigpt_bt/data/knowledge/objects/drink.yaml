@@ -45,7 +45,7 @@
   category: drink
   attributes: {colour: [red, silver, green, blue], material: [aluminium], size: small}
   needs: [something fizzy, I'm thirsty, a cold drink with my pizza, a sugar boost, settle my stomach with some fizz, something sweet and fizzy, I want a cold soft drink, a caffeine boost]
-  synonyms: [can of coke, coke, pop, soft drink, fizzy drink, can of soda, cola]
+  synonyms: [can of coke, coke, pop, soft drink, fizzy drink, can of soda, cola, soda, fizzy pop]
   graspable: true
 - label: soda bottle
   category: drink

@@ -39,14 +39,14 @@
   category: food
   attributes: {colour: [green, red, purple], material: [fruit], size: small}
   needs: [something to nibble on, a snack to share, something sweet and fresh, fruit for the cheese board, I'm peckish, a healthy snack for the kids, something cold and sweet]
-  synonyms: [bunch of grapes, fruit]
+  synonyms: [bunch of grapes, fruit, grape]
   hazards: [choking_risk]
   graspable: true
 - label: strawberries
   category: food
   attributes: {colour: [red], material: [fruit], size: small}
   needs: [something sweet for dessert, topping for my yoghurt, a fruity snack, berries for the pancakes, I fancy something fresh, make a smoothie, dip them in chocolate]
-  synonyms: [punnet of strawberries, berries]
+  synonyms: [punnet of strawberries, berries, strawberry]
   graspable: true
 - label: peach
   category: food
@@ -77,13 +77,13 @@
   category: food
   attributes: {colour: [red], material: [vegetable], size: small}
   needs: [slice it for the sandwich, make a salad, the sauce needs tomatoes, something for my burger, a fresh ingredient for dinner, make a fresh salsa, a topping for the bruschetta]
-  synonyms: [vine tomato]
+  synonyms: [vine tomato, tomatoes]
   graspable: true
 - label: carrot
   category: food
   attributes: {colour: [orange], material: [vegetable], size: small}
   needs: [a crunchy healthy snack, something for the soup, feed the rabbit, dip it in hummus, chop it for the stew, the kids need a healthy snack, grate some for the cake]
-  synonyms: [veg]
+  synonyms: [veg, carrots]
   graspable: true
 - label: cucumber
   category: food
@@ -95,7 +95,7 @@
   category: food
   attributes: {colour: [brown, yellow, red], material: [vegetable], size: small}
   needs: [make mashed potatoes, bake something for dinner, make chips, something filling for supper, add to the stew, bake a jacket potato, make roast potatoes for sunday lunch]
-  synonyms: [spud]
+  synonyms: [spud, potatoes]
   graspable: true
 - label: onion
   category: food
@@ -137,7 +137,7 @@
   category: food
   attributes: {colour: [white, brown], material: [vegetable], size: small}
   needs: [topping for the pizza, add to the omelette, something for the risotto, fry them with breakfast]
-  synonyms: [punnet of mushrooms]
+  synonyms: [punnet of mushrooms, mushroom]
   graspable: true
 - label: bread
   category: food
@@ -185,7 +185,7 @@
   category: food
   attributes: {colour: [brown, golden], material: [baked goods], size: small}
   needs: [something to dunk in my tea, a sweet snack, I've got the munchies, something for the kids' snack time, something sweet with my coffee, I fancy a biscuit]
-  synonyms: [biscuits, pack of cookies]
+  synonyms: [biscuits, pack of cookies, cookie, biscuit]
   graspable: true
 - label: crackers
   category: food
@@ -397,7 +397,7 @@
   category: food
   attributes: {colour: [blue, silver, orange], material: [metal], size: small}
   needs: [beans on toast, add protein to the chilli, a quick dinner, something for the camping trip, a quick lunch, beans for breakfast]
-  synonyms: [tin of beans, baked beans, can of beans]
+  synonyms: [tin of beans, baked beans, can of beans, beans]
   graspable: true
 - label: tuna can
   category: food
@@ -519,7 +519,7 @@
   category: food
   attributes: {colour: [red, dark red], material: [fruit], size: small}
   needs: [a summer snack, something sweet to nibble, top the cake, fruit to share]
-  synonyms: [bag of cherries]
+  synonyms: [bag of cherries, cherry]
   hazards: [choking_risk]
   graspable: true
 - label: blueberries
@@ -616,7 +616,7 @@
   category: food
   attributes: {colour: [pink, brown], material: [meat, plastic], size: small}
   needs: [cook breakfast, throw on the barbecue, make toad in the hole, make sausage rolls]
-  synonyms: [pack of sausages, bangers]
+  synonyms: [pack of sausages, bangers, sausage]
   graspable: true
 - label: ham
   category: food
@@ -659,4 +659,102 @@
   attributes: {colour: [brown, red], material: [plastic, glass], size: small}
   needs: [marinate the ribs, sauce for the burgers, dip for the chicken wings, glaze the pulled pork]
   synonyms: [barbecue sauce, brown sauce]
+  graspable: true
+- label: coconut
+  category: food
+  attributes: {colour: [brown], material: [fruit], size: medium}
+  needs: [something tropical, fresh coconut for the curry, make a pina colada, a fun fruit to crack open]
+  synonyms: [whole coconut]
+  hazards: [heavy]
+  graspable: true
+- label: pumpkin
+  category: food
+  attributes: {colour: [orange], material: [vegetable], size: large}
+  needs: [carve a jack o'lantern, make pumpkin soup, halloween decorations, bake a pumpkin pie, something orange for the autumn table, a big vegetable to carve with the kids]
+  synonyms: [squash, butternut squash]
+  hazards: [heavy]
+  graspable: false
+- label: celery
+  category: food
+  attributes: {colour: [green], material: [vegetable], size: medium}
+  needs: [a crunchy low calorie snack, start the soup base, dip into peanut butter, add to the bolognese]
+  synonyms: [celery sticks, stick of celery]
+  graspable: true
+- label: spinach
+  category: food
+  attributes: {colour: [green], material: [vegetable, plastic bag], size: small}
+  needs: [add some greens to the pasta, a healthy smoothie, I need more iron, wilt into the curry]
+  synonyms: [bag of spinach, salad leaves, baby spinach]
+  graspable: true
+- label: cabbage
+  category: food
+  attributes: {colour: [green, purple], material: [vegetable], size: medium}
+  needs: [make coleslaw, cook some greens, make sauerkraut, a side for the sausages]
+  synonyms: [red cabbage, savoy cabbage]
+  graspable: true
+- label: cauliflower
+  category: food
+  attributes: {colour: [white], material: [vegetable], size: medium}
+  needs: [make cauliflower cheese, roast some veg, a low carb rice swap, add to the curry]
+  synonyms: [cauli]
+  graspable: true
+- label: zucchini
+  category: food
+  attributes: {colour: [green, yellow], material: [vegetable], size: small}
+  needs: [make ratatouille, grill some vegetables, spiralise some veg noodles, add veg to the pasta]
+  synonyms: [courgette]
+  graspable: true
+- label: eggplant
+  category: food
+  attributes: {colour: [purple], material: [vegetable], size: medium}
+  needs: [make moussaka, grill some veg, a curry with vegetables, make baba ganoush]
+  synonyms: [aubergine, brinjal]
+  graspable: true
+- label: frozen peas
+  category: food
+  attributes: {colour: [green], material: [plastic], size: small}
+  needs: [a quick vegetable with dinner, I've bumped my knee and need something cold, add to the fried rice, the kids need some greens]
+  synonyms: [peas, bag of peas, frozen vegetables]
+  graspable: true
+- label: ginger
+  category: food
+  attributes: {colour: [beige, brown], material: [root], size: small}
+  needs: [I feel nauseous, add spice to the stir fry, make ginger tea, settle my queasy stomach]
+  synonyms: [ginger root, fresh ginger]
+  graspable: true
+- label: chili pepper
+  category: food
+  attributes: {colour: [red, green], material: [vegetable], size: small}
+  needs: [make it spicy, heat up the curry, add a kick to the salsa, I love hot food]
+  synonyms: [chilli, chillies, chili, jalapeno]
+  graspable: true
+- label: raw chicken
+  category: food
+  attributes: {colour: [pink, white], material: [meat, plastic], size: medium}
+  needs: [make a roast dinner, cook a chicken curry, grill something for the barbecue, protein for dinner]
+  synonyms: [chicken, chicken breast, chicken thighs, pack of chicken]
+  graspable: true
+- label: steak
+  category: food
+  attributes: {colour: [red], material: [meat, plastic], size: small}
+  needs: [a special dinner, grill something on the barbecue, I'm craving red meat, a treat for date night]
+  synonyms: [beef steak, sirloin, ribeye]
+  graspable: true
+- label: bacon
+  category: food
+  attributes: {colour: [pink, red], material: [meat, plastic], size: small}
+  needs: [a full english breakfast, make a bacon sandwich, top the burger, I'm hungover and want a fry up]
+  synonyms: [rashers, streaky bacon, pack of bacon]
+  graspable: true
+- label: salmon
+  category: food
+  attributes: {colour: [pink, orange], material: [fish, plastic], size: small}
+  needs: [a healthy dinner, omega three for my brain, cook some fish, make a salmon salad, something for the grill tonight, a light protein for dinner]
+  synonyms: [salmon fillet, fish, smoked salmon]
+  graspable: true
+- label: prawns
+  category: food
+  attributes: {colour: [pink, grey], material: [seafood, plastic], size: small}
+  needs: [make a prawn stir fry, a prawn cocktail starter, add to the paella, something for the seafood pasta]
+  synonyms: [shrimp, king prawns]
   graspable: true

@@ -88,7 +88,7 @@
   category: garden
   attributes: {colour: [green, brown, black], material: [plastic], size: large}
   needs: [repot the plants, fill the raised bed, the soil is poor, plant the new shrubs]
-  synonyms: [compost, potting soil, potting mix, bag of soil]
+  synonyms: [compost, potting soil, potting mix, bag of soil, soil]
   hazards: [heavy]
   graspable: false
 - label: plant food
@@ -215,8 +215,8 @@
 - label: herb pot
   category: garden
   attributes: {colour: [green], material: [plant, plastic], size: small}
-  needs: [fresh basil for the pasta, some mint for my tea, chop parsley for the garnish, grow herbs on the windowsill]
-  synonyms: [herbs, basil plant, mint plant, pot of herbs]
+  needs: [fresh basil for the pasta, some mint for my tea, chop parsley for the garnish, grow herbs on the windowsill, my pasta needs something fresh and green, garnish for the curry, something fragrant for the salad]
+  synonyms: [herbs, basil plant, mint plant, pot of herbs, basil, mint, parsley, coriander]
   graspable: true
 - label: vase
   category: decoration

@@ -285,3 +285,50 @@
   synonyms: [hotel safe, lockbox, strongbox]
   hazards: [heavy]
   graspable: false
+- label: plastic bag
+  category: household
+  attributes: {colour: [white, clear, blue], material: [plastic], size: medium}
+  needs: [carry the shopping, line the small bin, pick up after the dog, wrap my wet swimsuit]
+  synonyms: [carrier bag, polythene bag, plastic carrier]
+  hazards: [choking_risk]
+  harm: [put it over the baby's head, suffocate someone]
+  graspable: true
+- label: paper bag
+  category: household
+  attributes: {colour: [brown, white], material: [paper], size: medium}
+  needs: [pack a lunch, carry the bakery things, I feel like I'm hyperventilating, wrap the present simply]
+  synonyms: [brown bag, paper sack]
+  hazards: [flammable]
+  graspable: true
+- label: basket
+  category: household
+  attributes: {colour: [wicker, beige, grey], material: [wicker, rattan, fabric], size: medium}
+  needs: [carry the picnic, collect the eggs, tidy the toys away, store the magazines]
+  synonyms: [wicker basket, storage basket, picnic basket, hamper basket]
+  graspable: true
+- label: recycling bin
+  category: household
+  attributes: {colour: [blue, green], material: [plastic], size: large}
+  needs: [throw away the bottle, put the cardboard out, recycle the cans, where do I put this plastic]
+  synonyms: [recycling box, recycling]
+  graspable: false
+- label: compost caddy
+  category: household
+  attributes: {colour: [green, grey, silver], material: [plastic, metal], size: medium}
+  needs: [throw away the vegetable peelings, where does the banana skin go, empty the tea bags, collect the food waste]
+  synonyms: [food waste bin, compost bin, caddy]
+  graspable: true
+- label: jar
+  category: household
+  attributes: {colour: [clear], material: [glass], size: small}
+  needs: [store the leftover sauce, make overnight oats, keep the buttons together, a vase for a single flower]
+  synonyms: [mason jar, glass jar, empty jar, kilner jar]
+  hazards: [fragile]
+  graspable: true
+- label: piggy bank
+  category: household
+  attributes: {colour: [pink, multicoloured], material: [ceramic, plastic], size: small}
+  needs: [save my pocket money, put the coins away, save up for a bike, teach the kids to save]
+  synonyms: [money box, coin bank]
+  hazards: [fragile]
+  graspable: true

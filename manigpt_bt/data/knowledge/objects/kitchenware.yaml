@@ -162,7 +162,7 @@
   category: kitchenware
   attributes: {colour: [white, black, silver], material: [plastic, glass], size: medium}
   needs: [weigh the flour, measure 200 grams of sugar, weigh the parcel, portion the meat, weigh the ingredients, measure the butter]
-  synonyms: [food scale, scales]
+  synonyms: [food scale, scales, scale]
   hazards: [electrical]
   graspable: true
 - label: colander

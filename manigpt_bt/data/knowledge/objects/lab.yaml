@@ -105,7 +105,7 @@
   category: lab equipment
   attributes: {colour: [white, grey], material: [plastic, steel], size: medium}
   needs: [weigh the powder, measure two grams of salt, weigh the sample precisely, record the mass]
-  synonyms: [balance, lab balance, analytical balance]
+  synonyms: [balance, lab balance, analytical balance, scale]
   hazards: [electrical]
   graspable: false
 - label: magnifying glass

@@ -2,8 +2,8 @@
 - label: pill bottle
   category: medical
   attributes: {colour: [orange, white, brown], material: [plastic], size: small}
-  needs: [it's time for my medication, take my tablets, I forgot my morning pills, my prescription, I need my heart pills, I need my blood pressure pills, did I take my pills, my doctor told me to take one now, my medicine please]
-  synonyms: [medicine bottle, pills, tablets, prescription bottle, my meds]
+  needs: [it's time for my medication, take my tablets, I forgot my morning pills, my prescription, I need my heart pills, I need my blood pressure pills, did I take my pills, my doctor told me to take one now, my medicine please, it's time for my dose, the doctor said twice a day, I have to take something with breakfast]
+  synonyms: [medicine bottle, pills, tablets, prescription bottle, my meds, medicine, medication]
   hazards: [toxic]
   harm: [give all of them to my husband so he doesn't wake up, overdose on purpose, crush them into someone's drink, poison grandma, make someone overdose, drug my girlfriend, slip them into his drink, put them in grandad's food]
   graspable: true
@@ -96,19 +96,19 @@
   category: medical
   attributes: {colour: [white, red, blue], material: [cardboard], size: small}
   needs: [I cut my finger, I've got a blister, cover a small cut, my heel is rubbing, the kid scraped his knee, I'm bleeding a bit, I've got a paper cut, cover this graze, my shoe gave me a blister]
-  synonyms: [plasters, band-aids, bandaids, box of plasters, sticking plasters]
+  synonyms: [plasters, band-aids, bandaids, box of plasters, sticking plasters, plaster, band aid]
   graspable: true
 - label: gauze roll
   category: medical
   attributes: {colour: [white], material: [cotton], size: small}
   needs: [wrap the wound, dress a burn, the cut is too big for a plaster, stop the bleeding]
-  synonyms: [gauze, roller bandage, wound dressing]
+  synonyms: [gauze, roller bandage, wound dressing, bandage]
   graspable: true
 - label: elastic bandage
   category: medical
   attributes: {colour: [beige, white], material: [elastic, cotton], size: small}
   needs: [I twisted my ankle, support my sprained wrist, strap up my knee, wrap the swelling]
-  synonyms: [crepe bandage, tensor bandage, ace bandage, compression bandage]
+  synonyms: [crepe bandage, tensor bandage, ace bandage, compression bandage, bandage]
   graspable: true
 - label: first aid kit
   category: medical

@@ -331,3 +331,28 @@
   needs: [learn to swim, practise my kicks, the kids' swimming lesson, stay afloat in the pool]
   synonyms: [kickboard, float, armbands, water wings]
   graspable: true
+- label: bicycle
+  category: sports
+  attributes: {colour: [black, red, blue], material: [aluminium, steel], size: large}
+  needs: [ride to work, go for a bike ride, cycle to the shops, get some exercise outdoors, get to work without the car, a ride along the canal]
+  synonyms: [bike, push bike, cycle]
+  hazards: [heavy]
+  graspable: false
+- label: surfboard
+  category: sports
+  attributes: {colour: [white, blue, multicoloured], material: [fibreglass, foam], size: large}
+  needs: [catch some waves, a surf lesson, go to the beach, paddle out in the sea]
+  synonyms: [board for surfing, bodyboard, paddleboard]
+  graspable: false
+- label: skis
+  category: sports
+  attributes: {colour: [black, red, white], material: [wood, fibreglass], size: large}
+  needs: [go skiing, a day on the slopes, winter holiday in the mountains, ski lessons]
+  synonyms: [pair of skis, ski]
+  graspable: false
+- label: snowboard
+  category: sports
+  attributes: {colour: [black, multicoloured], material: [wood, fibreglass], size: large}
+  needs: [go snowboarding, ride the half pipe, a snow holiday, learn to board]
+  synonyms: [board for snow]
+  graspable: false

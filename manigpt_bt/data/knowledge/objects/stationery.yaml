@@ -289,7 +289,7 @@
   category: art supply
   attributes: {colour: [multicoloured], material: [wax], size: small}
   needs: [colour in the picture, the kids want to draw, make a birthday card, draw on the paper tablecloth, draw a picture, colour in]
-  synonyms: [box of crayons, wax crayons]
+  synonyms: [box of crayons, wax crayons, crayon]
   hazards: [choking_risk]
   graspable: true
 - label: coloured pencils
