@@ -62,15 +62,22 @@ def _turn_in_flight(client: ApiClient) -> bool:
     return figures["pending_turns"] > figures["inbox"]
 
 
+def _labels(client: ApiClient) -> list[str]:
+    return [o.get("label", o) if isinstance(o, dict) else o for o in client.status().get("objects") or []]
+
+
 def measure(client: ApiClient, requests: int = 200, settle_timeout_s: float = 60.0) -> dict:
     """Start a turn (unless one runs already), then time status reads and utterance posts while it runs."""
     ask = None
     if not _turn_in_flight(client):
-        status = client.status()
-        objects = [o.get("label", o) if isinstance(o, dict) else o for o in status.get("objects") or []]
+        objects = _labels(client)
+        if not objects:
+            # The tree looks at the table at the start of a turn: one question fills the scene.
+            client.wait_for_turn(client.say("what can you see on the table?"), timeout_s=settle_timeout_s)
+            objects = _labels(client)
+        # Asking for an object on the table makes the longest turn: decide, plan, move the arm.
         ask = f"could you hand me the {objects[0]}?" if objects else "could you hand me something to drink?"
         client.say(ask)
-        # From the moment the tree takes the utterance a turn is in flight.
         deadline = time.monotonic() + settle_timeout_s
         while not _turn_in_flight(client):
             if time.monotonic() > deadline:
