@@ -27,7 +27,7 @@ CATEGORIES: tuple[str, ...] = ("direct", "ambiguous", "absent")
 PER_CATEGORY = 50
 #: Seed and size of the dataset generated when no ``--data`` folder is given.
 DEFAULT_DATA_SEED = 1234
-DEFAULT_DATA_SIZE = 6000
+DEFAULT_DATA_SIZE = 10000
 
 #: The paper's figures (intent accuracy, %); ``None`` where the paper gives no per-category number.
 PAPER_ROWS: dict[str, dict[str, float | None]] = {

@@ -56,3 +56,26 @@ def test_markdown_dash_for_missing_values():
 
     text = render_markdown_table([TableRow("x", {"direct": None, "overall": 12.345}, "paper")])
     assert text.splitlines()[-1] == "| x | — | — | — | 12.3 % |"
+
+
+@pytest.mark.slow
+def test_table_one_end_to_end_on_generated_data(tmp_path):
+    """Generate a dataset, export the paper preset, run both baselines and a model double."""
+    from evalkit import ScriptedPolicy
+
+    from manigpt_bt.evaluation.baselines import IngressBaseline, ReclipBaseline
+    from manigpt_bt.evaluation.paper_table import generate_dataset
+
+    generate_dataset(tmp_path / "data")
+    md = tmp_path / "results.md"
+    table = run_paper_table(data_dir=str(tmp_path / "data"), seed=0, results_md=md, results_png=tmp_path / "r.png",
+                            policies={"ReCLIP (ours)": ReclipBaseline(), "INGRESS (ours)": IngressBaseline(),
+                                      "always respond": ScriptedPolicy({})})
+    assert table.cases_per_category == {"direct": 50, "ambiguous": 50, "absent": 50}
+    reclip, ingress, respond = (r for r in table.rows if r.source == "measured")
+    for baseline in (reclip, ingress):
+        assert baseline.values["absent"] == 0.0  # they always grasp something
+        assert baseline.values["direct"] > 50.0
+        assert baseline.result.report.overall.hallucinated == 0
+    assert respond.values == {"direct": 0.0, "ambiguous": 0.0, "absent": 100.0, "overall": pytest.approx(33.3)}
+    assert "--data" in md.read_text()
