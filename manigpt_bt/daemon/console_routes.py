@@ -201,8 +201,20 @@ _PALETTE = [(48, 130, 245), (75, 180, 60), (60, 60, 230), (200, 130, 0), (180, 3
             (140, 140, 40), (100, 70, 200), (40, 160, 160), (230, 90, 120)]
 
 
-def _label_colour(label: str) -> tuple[int, int, int]:
-    return _PALETTE[zlib.crc32(label.encode()) % len(_PALETTE)]
+def _label_colours(labels: list[str]) -> dict[str, tuple[int, int, int]]:
+    """A colour per label: stable across frames (a hash), moved on to the next free one when two
+    labels of one frame would share it (up to the palette's size)."""
+    colours: dict[str, tuple[int, int, int]] = {}
+    used: set[int] = set()
+    for label in sorted(set(labels)):
+        index = zlib.crc32(label.encode()) % len(_PALETTE)
+        for step in range(len(_PALETTE)):
+            if (index + step) % len(_PALETTE) not in used:
+                index = (index + step) % len(_PALETTE)
+                break
+        used.add(index)
+        colours[label] = _PALETTE[index]
+    return colours
 
 
 def _box_of(detection: Any) -> tuple[str, float | None, tuple[int, int, int, int]] | None:
@@ -232,16 +244,14 @@ def render_png(rgb: np.ndarray, detections: Any) -> bytes:
     height, width = image.shape[:2]
     scale = max(0.4, min(width, height) / 960)
     thickness = max(2, round(3 * scale))
-    for detection in detections or ():
-        parsed = _box_of(detection)
-        if parsed is None:
-            continue
-        label, score, (x0, y0, x1, y1) = parsed
+    boxes = [b for b in map(_box_of, detections or ()) if b is not None]
+    colours = _label_colours([label for label, _, _ in boxes])
+    for label, score, (x0, y0, x1, y1) in boxes:
         x0, y0 = max(0, x0), max(0, y0)
         x1, y1 = min(width, x1) - 1, min(height, y1) - 1
         if x1 < x0 or y1 < y0:
             continue
-        colour = _label_colour(label)
+        colour = colours[label]
         cv2.rectangle(image, (x0, y0), (x1, y1), colour, thickness)
         text = label if score is None or score >= 0.995 else f"{label} {score:.2f}"
         (tw, th), baseline = cv2.getTextSize(text, cv2.FONT_HERSHEY_SIMPLEX, scale, 1)
@@ -414,6 +424,9 @@ def _camera(handler: Any, console: Console, query: dict[str, list[str]]) -> None
         raise ConsoleError(400, f"?live={live_values[0]!r}: expected 1 or 0")
     live = live_values[0] in ("1", "true")
     record = console.feed.live() if live else console.feed.perceived
+    if record is None and not console.feed.tapped:
+        raise ConsoleError(404, "this daemon keeps no perceived frames (it has no detector service); "
+                                "ask for a fresh capture with ?live=1")
     if record is None:
         raise ConsoleError(404, "the robot has not looked at the table yet; ask again after its first look, "
                                 "or ask for a fresh capture with ?live=1")
