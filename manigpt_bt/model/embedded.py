@@ -19,7 +19,15 @@ from manigpt_bt.dialogue import DONE, DialogueContext
 from manigpt_bt.errors import ModelError
 from manigpt_bt.model.encoder import shared_encoder
 from manigpt_bt.model.features import Embedder, featurize
-from manigpt_bt.model.modeling_manigpt import EOS, KIND_LABEL, KIND_QUERY, KIND_VOCAB, N_SPECIAL, ManiGptModel
+from manigpt_bt.model.modeling_manigpt import (
+    EOS,
+    KIND_LABEL,
+    KIND_QUERY,
+    KIND_VOCAB,
+    N_SPECIAL,
+    UNK,
+    ManiGptModel,
+)
 from manigpt_bt.model.policy import Decision
 from manigpt_bt.model.reply_text import detokenize
 
@@ -132,6 +140,7 @@ class EmbeddedPolicy:
         q_ids = batch.q_ids[0]
         for _ in range(m.config.max_reply_tokens):
             logits = m.reply_logits(batch, mem, mem_pad, h, torch.tensor([kinds]), torch.tensor([idxs]))[0, -1]
+            logits[UNK] = float("-inf")  # trained as "a word I cannot write", never said
             j = int(logits.argmax())
             if j == EOS:
                 break

@@ -192,7 +192,6 @@ class ManiGptModel(PreTrainedModel):
         vocab = self.out_vocab(y)
         vocab[..., PAD] = float("-inf")
         vocab[..., BOS] = float("-inf")
-        vocab[..., UNK] = float("-inf")
         lab = torch.einsum("btd,bnd->btn", y, self.copy_label(h[:, ls])) * scale
         lab = lab.masked_fill(~b.label_mask.unsqueeze(1), float("-inf"))
         qry = torch.einsum("btd,bld->btl", y, self.copy_query(h[:, qs])) * scale
@@ -217,6 +216,7 @@ class ManiGptModel(PreTrainedModel):
             logits = self.reply_logits(b, mem, mem_pad, h, targets.in_kind, targets.in_index)
             logp = logits.log_softmax(-1)
             gold_logp = logp.masked_fill(~targets.gold, float("-inf")).logsumexp(-1)  # marginal over ways to write it
+            gold_logp = gold_logp.masked_fill(targets.mask == 0, 0.0)  # padding steps have no gold: -inf × 0 is NaN
             l_reply = -(gold_logp * targets.mask).sum() / targets.mask.sum().clamp(min=1)
             out["loss_r"] = l_reply
             out["loss"] = out["loss_a"] + reply_weight * l_reply
