@@ -37,5 +37,4 @@ def load_policy(model_dir: str | Path | None = None, fallback_threshold: float |
         return EmbeddedPolicy.from_dir(path, fallback_threshold)
     from manigpt_bt.model.hf_causal import HFCausalPolicy
 
-    return HFCausalPolicy.from_dir(path, fallback_threshold=fallback_threshold) if fallback_threshold is not None \
-        else HFCausalPolicy.from_dir(path)
+    return HFCausalPolicy.from_dir(path, fallback_threshold=fallback_threshold)
