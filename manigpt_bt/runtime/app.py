@@ -47,13 +47,27 @@ _ACTION_KEY = "/decision/action"
 
 def _node_snapshot(node: py_trees.behaviour.Behaviour) -> dict:
     spec = getattr(node, "spec", None)
-    return {
+    out = {
         "name": node.name,
         "type": spec.id if spec is not None else type(node).__name__,
         "status": node.status.value,
         "feedback": node.feedback_message,
         "children": [_node_snapshot(c) for c in node.children],
     }
+    # For the web console's node details: a stable id (names repeat across subtrees), and a
+    # skill's parameters (declared defaults filled in) and blackboard ports (port, key after
+    # remapping, read or write).
+    out["id"] = str(node.id)
+    params = getattr(node, "params", None)
+    if isinstance(params, dict):
+        declared = getattr(spec, "params", None) or ()
+        out["params"] = {p.name: p.default for p in declared if not getattr(p, "required", True)} | params
+    keys = getattr(node, "keys", None)
+    if isinstance(keys, dict):
+        written = {*(getattr(spec, "writes", None) or ()), "reason"}
+        out["keys"] = [{"port": port, "key": key, "access": "write" if port in written else "read"}
+                       for port, key in keys.items()]
+    return out
 
 
 class Application:
