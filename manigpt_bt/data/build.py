@@ -55,6 +55,14 @@ def touches(d: Dialogue, hold: HoldOut) -> bool:
     return any(f" {lb} " in f" {text} " for lb in hold.objects)
 
 
+def seed_usage(seeds: list[Dialogue], kb: KnowledgeBase) -> dict[str, frozenset[str]]:
+    """Scenarios and object labels the seed dialogues use, in view or in their words."""
+    text = " ".join(f" {t.human.lower()} " for d in seeds for t in d.dialogue)
+    named = {lb for lb in kb.objects if f" {lb} " in text}
+    return {"keep_scenarios": frozenset(d.scenario for d in seeds),
+            "keep_objects": frozenset(o for d in seeds for o in d.objects) | named}
+
+
 def load_seeds(path: Path | None) -> list[Dialogue]:
     if path is None:
         return []
@@ -69,8 +77,8 @@ class DatasetBuilder:
     def __init__(self, kb: KnowledgeBase, cfg: GenerateConfig):
         self.kb, self.cfg = kb, cfg
         self.counts = cfg.counts()
-        self.hold = choose_hold_out(kb, HELD_OUT_CANDIDATES, cfg.hold_out, cfg.seed)
         self.seeds = load_seeds(cfg.seed_file)
+        self.hold = choose_hold_out(kb, HELD_OUT_CANDIDATES, cfg.hold_out, cfg.seed, **seed_usage(self.seeds, kb))
         self.train_seeds = [s for s in self.seeds if not touches(s, self.hold)]
         train = Writer(train_world(kb, self.hold), cfg.writer)
         in_held, in_train_places = test_world(kb, self.hold, cfg.hold_out)

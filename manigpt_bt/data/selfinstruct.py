@@ -24,7 +24,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from manigpt_bt.actions import parse_action
-from manigpt_bt.data.build import DEFAULT_SEED_FILE, GenerateConfig, load_seeds
+from manigpt_bt.data.build import DEFAULT_SEED_FILE, GenerateConfig, load_seeds, seed_usage
 from manigpt_bt.data.knowledge import KnowledgeBase
 from manigpt_bt.data.records import SITUATIONS, Dialogue, dialogue_from_json, make_instruction
 from manigpt_bt.data.splits import choose_hold_out, train_world
@@ -146,7 +146,8 @@ def run_self_instruct(model_dir: str | Path, kb: KnowledgeBase, out_dir: str | P
     if not seeds:
         raise UsageError("self-instruct needs seed dialogues to prompt with; give --seed-file")
     tok, model = load_model(Path(model_dir))
-    hold = choose_hold_out(kb, HELD_OUT_CANDIDATES, gen_cfg.hold_out, gen_cfg.seed)
+    hold = choose_hold_out(kb, HELD_OUT_CANDIDATES, gen_cfg.hold_out, gen_cfg.seed,
+                           **seed_usage(load_seeds(gen_cfg.seed_file), kb))
     writer = Writer(train_world(kb, hold), gen_cfg.writer)
     rng = random.Random(f"self-instruct:{cfg.seed}")
     torch.manual_seed(cfg.seed)

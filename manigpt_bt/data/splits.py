@@ -50,13 +50,26 @@ class HoldOut:
                 "templates": sorted(self.templates)}
 
 
-def choose_hold_out(kb: KnowledgeBase, template_ids: list[str], cfg: HoldOutConfig, seed: int) -> HoldOut:
-    """Pick held-out scenarios, objects and templates deterministically from ``seed``."""
+def _sample_avoiding(rng: random.Random, items: list[str], k: int, avoid: frozenset[str]) -> frozenset[str]:
+    """``k`` items, taken from outside ``avoid`` first (and from inside only if those run out)."""
+    free = [x for x in items if x not in avoid]
+    if len(free) >= k:
+        return frozenset(rng.sample(free, k))
+    return frozenset(free) | frozenset(rng.sample([x for x in items if x in avoid], k - len(free)))
+
+
+def choose_hold_out(kb: KnowledgeBase, template_ids: list[str], cfg: HoldOutConfig, seed: int,
+                    keep_scenarios: frozenset[str] = frozenset(), keep_objects: frozenset[str] = frozenset()) -> HoldOut:
+    """Pick held-out scenarios, objects and templates deterministically from ``seed``.
+
+    ``keep_*`` are spared when possible: the generator passes what the hand-written seed dialogues
+    use, so that the seeds can stay in training.
+    """
     cfg.check(kb)
     rng = random.Random(f"hold-out:{seed}")
-    scenarios = frozenset(rng.sample(sorted(kb.scenarios), cfg.scenarios))
+    scenarios = _sample_avoiding(rng, sorted(kb.scenarios), cfg.scenarios, keep_scenarios)
     labels = sorted(kb.objects)
-    objects = frozenset(rng.sample(labels, int(round(cfg.object_share * len(labels)))))
+    objects = _sample_avoiding(rng, labels, int(round(cfg.object_share * len(labels))), keep_objects)
     by_group: dict[str, list[str]] = {}
     for tid in template_ids:
         by_group.setdefault(tid.rsplit(".", 1)[0], []).append(tid)
