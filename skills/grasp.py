@@ -58,6 +58,8 @@ class GraspPlan:
     opening_m: float  # how far the gripper opens for the approach: the width plus a margin, at most the stroke
     base_T_object: Pose
     object_size_m: tuple[float, float, float]  # along the object's own axes, for the held-object collision box
+    allowed: tuple[str, ...] = ()  # obstacles the hand may touch at the grasp (the target; the table under thin ones)
+    contact_height_m: float = 0.0  # how much of the pads' length touches the object
 
 
 def _label_matches(a: str, b: str) -> bool:
@@ -161,7 +163,7 @@ class LocateTarget(Skill):
                         doc="how far before the grasp the approach starts, along the tool axis"),
                   Param("grasp_depth_m", float, default=0.03, min=0.0, max=0.1, unit="m",
                         doc="how far below the object's top the tool frame goes (top grasps)"),
-                  Param("table_clearance_m", float, default=0.003, min=0.0, max=0.05, unit="m",
+                  Param("table_clearance_m", float, default=0.002, min=0.0, max=0.05, unit="m",
                         doc="smallest gap between the fingertips and the table"),
                   Param("finger_clearance_m", float, default=0.0025, min=0.0, max=0.03, unit="m",
                         doc="free space wanted on each side of the object when the gripper is open"),
@@ -204,7 +206,7 @@ class ChooseGrasp(_GraspSkill):
             for plan in candidates:
                 self.motion.set_finger_opening(plan.opening_m)
                 try:
-                    with self.motion.allowing([label]):
+                    with self.motion.allowing(plan.allowed):
                         q_grasp = self.motion.solve_ik(plan.base_T_grasp).q
                     self.motion.solve_ik(plan.base_T_pregrasp, q_grasp)
                     return plan
@@ -223,8 +225,17 @@ class ChooseGrasp(_GraspSkill):
     def _top(self, det: Any, long_m: float, short_m: float, height_m: float, yaw: float) -> GraspPlan:
         center = np.asarray(det.position, dtype=float)
         top_z = center[2] + height_m / 2.0
-        lowest = self.motion.fingertip_depth_m() + self.params.get("table_clearance_m", 0.003)
+        fingertips = self.motion.fingertip_depth_m()
+        lowest = fingertips + self.params.get("table_clearance_m", 0.002)
         z = max(top_z - self.params.get("grasp_depth_m", 0.03), lowest)
+        # Pointing down, the fingertips are the lowest part of the hand: when they end within the
+        # table's padding (thin objects), touching that padding is allowed, nothing else is.
+        from manigpt_bt.motion.facade import TABLE
+
+        near_table = z - fingertips < self.motion.options.table_padding_m + 0.005
+        allowed = (det.label, TABLE) if near_table else (det.label,)
+        contact = min(top_z, z + self.motion.pad_length_m() - fingertips) - max(center[2] - height_m / 2.0,
+                                                                                  z - fingertips)
         # Close across the short side: the closing axis is perpendicular to the long side.
         closing = yaw + math.pi / 2
         # A parallel gripper is symmetric: of the two closing directions, take the one that
@@ -235,7 +246,7 @@ class ChooseGrasp(_GraspSkill):
         base_T_pregrasp = top_down_pose([center[0], center[1], z + self.params.get("pregrasp_distance_m", 0.10)],
                                         closing)
         return GraspPlan(det.label, "top", base_T_pregrasp, base_T_grasp, short_m, self._opening(short_m),
-                         _object_pose(det), (long_m, short_m, height_m))
+                         _object_pose(det), (long_m, short_m, height_m), allowed, contact)
 
     def _opening(self, width_m: float) -> float:
         return min(float(self.robot.gripper.max_width_m), width_m + 2 * self.params.get("preshape_margin_m", 0.015))
@@ -254,7 +265,8 @@ class ChooseGrasp(_GraspSkill):
         offset = base_T_grasp.rotation[:, 2] * self.params.get("pregrasp_distance_m", 0.10)
         base_T_pregrasp = side_pose(np.array([center[0], center[1], z]) - offset, approach)
         return GraspPlan(det.label, "side", base_T_pregrasp, base_T_grasp, across, self._opening(across),
-                         _object_pose(det), (long_m, short_m, height_m))
+                         _object_pose(det), (long_m, short_m, height_m), (det.label,),
+                         self.motion.finger_width_m())
 
 
 @register("move_to_pregrasp", doc="Open the gripper and move, around the obstacles, to the pre-grasp pose.",
@@ -306,7 +318,7 @@ class Approach(_GraspSkill):
             if recheck:
                 self._recheck(detector, plan, tolerance)
             try:
-                with self.motion.allowing([plan.label]):
+                with self.motion.allowing(plan.allowed):
                     trajectory = self.motion.plan_line(plan.base_T_grasp)
             except MotionError as exc:
                 raise GraspError(str(exc), reason=_plan_reason(exc, plan.label, "with a straight move")) from None
@@ -423,7 +435,11 @@ class Lift(_GraspSkill):
 @register("move_to_handover", doc="Carry the held object to the hand-over pose, around the obstacles.",
           params=[Param("pose", str, default="handover", doc="named robot pose where the person takes it"),
                   Param("velocity_scale", float, default=0.5, min=0.05, max=1.0,
-                        doc="fraction of the joint speed and acceleration limits while carrying")],
+                        doc="fraction of the joint speed and acceleration limits while carrying"),
+                  Param("delicate_velocity_scale", float, default=0.2, min=0.05, max=1.0,
+                        doc="the same for objects held by a narrow band of the pads (thin ones)"),
+                  Param("delicate_contact_m", float, default=0.02, min=0.0, max=0.1, unit="m",
+                        doc="a contact band lower than this counts as delicate")],
           reads=_PLAN)
 class MoveToHandover(_GraspSkill):
     def setup(self, **kwargs: Any) -> None:
@@ -435,6 +451,9 @@ class MoveToHandover(_GraspSkill):
         label = plan.label if plan is not None else "object"
         goal = self.robot.pose(self.params.get("pose", "handover"))
         scale = self.params.get("velocity_scale", 0.5)
+        if plan is not None and plan.contact_height_m < self.params.get("delicate_contact_m", 0.02):
+            # A narrow band of pad resists little torque: a spoon held by 13 mm slipped at 0.5 in simulation.
+            scale = self.params.get("delicate_velocity_scale", 0.2)
 
         def work(cancel: threading.Event) -> None:
             try:

@@ -151,9 +151,9 @@ class Motion:
         """:meth:`plan_to` with the start first (the signature ``perceive`` calls)."""
         return self.plan_to(q_goal, q_start)
 
-    def fingertip_depth_m(self) -> float:
-        """How far (m) the finger pads reach past the tool frame along its z axis, from the collision shapes."""
-        depth = 0.0
+    def _finger_extent(self) -> tuple[float, float, float]:
+        """(lowest z, highest z, width along tool y) of the finger shapes in the tool frame (m)."""
+        lo, hi, width = 0.0, 0.0, 0.0
         for geom in self.arm.collision_model.geometryObjects:
             if "finger" not in geom.name or geom.parentJoint != self.arm.tool_joint_id:
                 continue
@@ -162,8 +162,24 @@ class Motion:
                 continue
             tool_T_geom = self.arm.joint_T_tool.actInv(geom.placement)
             corners = np.array([[sx, sy, sz] for sx in (-1, 1) for sy in (-1, 1) for sz in (-1, 1)]) * half
-            depth = max(depth, float(np.max((tool_T_geom.rotation @ corners.T).T[:, 2] + tool_T_geom.translation[2])))
-        return depth
+            points = (tool_T_geom.rotation @ corners.T).T + tool_T_geom.translation
+            hi = max(hi, float(points[:, 2].max()))
+            lo = min(lo, float(points[:, 2].min()))
+            width = max(width, float(points[:, 1].max() - points[:, 1].min()))
+        return lo, hi, width
+
+    def fingertip_depth_m(self) -> float:
+        """How far (m) the finger pads reach past the tool frame along its z axis, from the collision shapes."""
+        return self._finger_extent()[1]
+
+    def pad_length_m(self) -> float:
+        """Length (m) of the finger pads along the tool z axis."""
+        lo, hi, _ = self._finger_extent()
+        return hi - lo
+
+    def finger_width_m(self) -> float:
+        """Width (m) of a finger pad across the tool y axis."""
+        return self._finger_extent()[2]
 
     def plan_to_pose(self, base_T_tool: Pose, q_start: np.ndarray | None = None) -> JointTrajectory:
         """IK then :meth:`plan_to`; raises IKError or PlanningError with the reason."""
