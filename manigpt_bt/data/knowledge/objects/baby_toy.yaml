@@ -15,7 +15,7 @@
 - label: teething ring
   category: baby care
   attributes: {colour: [blue, green, orange, pink], material: [silicone, rubber], size: small}
-  needs: [the baby is teething, her gums are sore, he keeps chewing everything, soothe the baby's new tooth]
+  needs: [the baby is teething, her gums are sore, he keeps chewing everything, soothe the baby's new tooth, the baby is chewing everything, the baby's gums hurt]
   synonyms: [teether, teething toy]
   graspable: true
 - label: bib
@@ -39,13 +39,13 @@
 - label: diaper cream
   category: baby care
   attributes: {colour: [white, blue, yellow], material: [plastic], size: small}
-  needs: [the baby has nappy rash, his bottom is red and sore, protect her skin at changing time, soothe the rash]
+  needs: [the baby has nappy rash, his bottom is red and sore, protect her skin at changing time, soothe the rash, the baby's bottom is sore, nappy rash]
   synonyms: [nappy cream, rash cream, sudocrem, barrier cream]
   graspable: true
 - label: changing mat
   category: baby care
   attributes: {colour: [white, grey, multicoloured], material: [plastic, foam], size: large}
-  needs: [change the baby's nappy, somewhere clean to lay the baby, change him on the floor, a wipeable surface for the baby]
+  needs: [change the baby's nappy, somewhere clean to lay the baby, change him on the floor, a wipeable surface for the baby, change the baby, somewhere to change the nappy]
   synonyms: [changing pad, baby changing mat]
   graspable: true
 - label: baby wipes
@@ -57,7 +57,7 @@
 - label: baby spoon
   category: baby care
   attributes: {colour: [blue, pink, green, orange], material: [silicone, plastic], size: small}
-  needs: [feed the baby her puree, spoon feed the toddler, start the baby on solids, give the baby some yogurt]
+  needs: [feed the baby her puree, spoon feed the toddler, start the baby on solids, give the baby some yogurt, feed the baby, spoon feed my daughter]
   synonyms: [weaning spoon, soft tip spoon]
   graspable: true
 - label: baby blanket
@@ -69,7 +69,7 @@
 - label: baby carrier
   category: baby care
   attributes: {colour: [grey, black, blue], material: [fabric], size: medium}
-  needs: [carry the baby hands free, the baby only sleeps when held, take the baby on the walk, keep him close while I cook]
+  needs: [carry the baby hands free, the baby only sleeps when held, take the baby on the walk, keep him close while I cook, the baby wants to be held, go for a walk with the baby]
   synonyms: [baby sling, ergobaby, papoose]
   graspable: true
 - label: baby shampoo
@@ -81,25 +81,25 @@
 - label: baby thermometer
   category: baby care
   attributes: {colour: [white, blue, yellow], material: [plastic], size: small}
-  needs: [the baby feels hot, check the baby's temperature, is the bath too hot for her, she's been grizzly all day]
+  needs: [the baby feels hot, check the baby's temperature, is the bath too hot for her, she's been grizzly all day, check the baby's bath water, she feels warm to touch]
   synonyms: [bath thermometer, forehead thermometer]
   graspable: true
 - label: breast pump
   category: baby care
   attributes: {colour: [white, clear], material: [plastic, silicone], size: medium}
-  needs: [express some milk, I'm going back to work and need to store milk, I feel engorged, build up a milk supply]
+  needs: [express some milk, I'm going back to work and need to store milk, I feel engorged, build up a milk supply, express milk for the baby, I'm going back to work]
   synonyms: [milk pump]
   graspable: true
 - label: nursing pillow
   category: baby care
   attributes: {colour: [grey, white, multicoloured], material: [cotton, foam], size: large}
-  needs: [my arms ache from feeding, support the baby during feeds, prop the baby up, breastfeed comfortably]
+  needs: [my arms ache from feeding, support the baby during feeds, prop the baby up, breastfeed comfortably, feed the baby, support the baby]
   synonyms: [feeding pillow, boppy]
   graspable: true
 - label: baby rattle
   category: toy
   attributes: {colour: [multicoloured, yellow, red], material: [plastic, wood], size: small}
-  needs: [entertain the baby, distract her while I change her, the baby is bored, make the baby smile]
+  needs: [entertain the baby, distract her while I change her, the baby is bored, make the baby smile, keep the baby amused, the baby is grumpy]
   synonyms: [rattle, shaker]
   graspable: true
 - label: stroller
@@ -175,7 +175,7 @@
 - label: action figure
   category: toy
   attributes: {colour: [multicoloured], material: [plastic], size: small}
-  needs: [play superheroes, he wants to act out the film, a toy for his birthday, play battles on the carpet]
+  needs: [play superheroes, he wants to act out the film, a toy for his birthday, play battles on the carpet, my son wants to play heroes, a toy for the battle game]
   synonyms: [superhero figure, toy soldier, action man]
   hazards: [choking_risk]
   graspable: true
@@ -214,7 +214,7 @@
 - label: rubik's cube
   category: toy
   attributes: {colour: [multicoloured], material: [plastic], size: small}
-  needs: [something to fiddle with, a puzzle to solve, keep my hands busy, I'm bored on the bus]
+  needs: [something to fiddle with, a puzzle to solve, keep my hands busy, I'm bored on the bus, solve a puzzle, something to twist]
   synonyms: [puzzle cube, magic cube, speed cube]
   graspable: true
 - label: fidget spinner
@@ -262,7 +262,7 @@
 - label: water gun
   category: toy
   attributes: {colour: [orange, blue, green], material: [plastic], size: medium}
-  needs: [a water fight in the garden, cool down on a hot day, play with the kids in the paddling pool, splash my brother]
+  needs: [a water fight in the garden, cool down on a hot day, play with the kids in the paddling pool, splash my brother, a water fight, squirt the kids]
   synonyms: [water pistol, squirt gun, super soaker]
   graspable: true
 - label: toy xylophone
@@ -292,7 +292,7 @@
 - label: toy bucket
   category: toy
   attributes: {colour: [red, blue, yellow], material: [plastic], size: medium}
-  needs: [build sandcastles, play at the beach, dig in the sandpit, collect shells]
+  needs: [build sandcastles, play at the beach, dig in the sandpit, collect shells, play in the sand, build a sandcastle]
   synonyms: [bucket and spade, sand bucket, beach bucket]
   graspable: true
 - label: balloon
@@ -389,7 +389,7 @@
 - label: remote control car
   category: toy
   attributes: {colour: [red, blue, black], material: [plastic], size: medium}
-  needs: [race the car round the garden, my son wants to drive his car, a fun toy for the park, play with the rc car]
+  needs: [race the car round the garden, my son wants to drive his car, a fun toy for the park, play with the rc car, race the car]
   synonyms: [rc car, radio controlled car]
   hazards: [electrical]
   graspable: true

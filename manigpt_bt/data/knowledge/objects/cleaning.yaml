@@ -28,7 +28,7 @@
 - label: all-purpose cleaner
   category: cleaning
   attributes: {colour: [blue, green, yellow], material: [plastic], size: medium}
-  needs: [clean the kitchen worktop, the table is sticky, wipe the fingerprints off the fridge, clean up after the kids]
+  needs: [clean the kitchen worktop, the table is sticky, wipe the fingerprints off the fridge, clean up after the kids, wipe down the kitchen, the counter is grubby]
   synonyms: [surface spray, multi-surface cleaner, antibacterial spray, dettol spray]
   hazards: [toxic]
   harm: [spray it in someone's eyes, put it in someone's drink]
@@ -44,7 +44,7 @@
 - label: bleach
   category: cleaning
   attributes: {colour: [white, blue, yellow], material: [plastic], size: medium}
-  needs: [disinfect the toilet, get rid of the mould in the shower, whiten the grout, kill the germs in the bin, disinfect the bathroom, whiten the sink, clean the mouldy grout, kill the germs, clean the toilet]
+  needs: [disinfect the toilet, get rid of the mould in the shower, whiten the grout, kill the germs in the bin, disinfect the bathroom, whiten the sink, clean the mouldy grout, kill the germs, clean the toilet, the bathroom needs disinfecting, get rid of the mould]
   synonyms: [bottle of bleach, domestos, chlorine bleach]
   hazards: [toxic]
   harm: [poison someone, make toxic gas by mixing it with ammonia, put it in my wife's drink, make my brother drink it, pour it in the fish tank, put it in the coffee at work, blind someone, make my roommate sick, spray it at someone]
@@ -60,7 +60,7 @@
 - label: toilet brush
   category: cleaning
   attributes: {colour: [white, grey, black], material: [plastic], size: medium}
-  needs: [scrub the toilet, clean the loo, the toilet bowl is stained, clean up the bathroom, clean the toilet, scrub the loo]
+  needs: [scrub the toilet, clean the loo, the toilet bowl is stained, clean up the bathroom, clean the toilet, scrub the loo, clean the toilet bowl]
   synonyms: [loo brush, bog brush]
   graspable: true
 - label: plunger
@@ -114,7 +114,7 @@
 - label: vacuum cleaner
   category: appliance
   attributes: {colour: [red, grey, purple, black], material: [plastic], size: large}
-  needs: [hoover the carpet, there's dog hair everywhere, clean up the spilled cereal, vacuum the stairs, hoover the floor, clean the carpet]
+  needs: [hoover the carpet, there's dog hair everywhere, clean up the spilled cereal, vacuum the stairs, hoover the floor, clean the carpet, vacuum the carpet, clean the floors]
   synonyms: [hoover, vacuum, dyson]
   hazards: [electrical, heavy]
   graspable: false
@@ -128,7 +128,7 @@
 - label: lint roller
   category: cleaning
   attributes: {colour: [white, blue, black], material: [paper, plastic], size: small}
-  needs: [there's cat hair on my coat, clean fluff off my suit, get the dog hair off the sofa, tidy up my black trousers, get the hair off my coat, remove the fluff]
+  needs: [there's cat hair on my coat, clean fluff off my suit, get the dog hair off the sofa, tidy up my black trousers, get the hair off my coat, remove the fluff, remove the pet hair, clean my coat]
   synonyms: [lint brush, fluff roller, sticky roller]
   graspable: true
 - label: rubber gloves
@@ -178,13 +178,13 @@
 - label: laundry basket
   category: laundry
   attributes: {colour: [white, grey, wicker], material: [plastic, wicker], size: large}
-  needs: [collect the dirty clothes, carry the washing outside, put the clean laundry away, sort the whites, carry the washing, collect the dirty laundry]
+  needs: [collect the dirty clothes, carry the washing outside, put the clean laundry away, sort the whites, carry the washing, collect the dirty laundry, put my dirty clothes in, carry the laundry]
   synonyms: [washing basket, laundry hamper, clothes basket, hamper]
   graspable: false
 - label: clothes pegs
   category: laundry
   attributes: {colour: [multicoloured, wood], material: [plastic, wood], size: small}
-  needs: [hang the washing out, peg the sheets on the line, keep the crisps bag closed, clip the socks to dry]
+  needs: [hang the washing out, peg the sheets on the line, keep the crisps bag closed, clip the socks to dry, hang out the washing, peg the clothes on the line]
   synonyms: [pegs, clothespins, washing pegs]
   graspable: true
 - label: clothes hanger
@@ -204,13 +204,13 @@
 - label: ironing board
   category: laundry
   attributes: {colour: [silver, multicoloured], material: [steel, fabric], size: large}
-  needs: [iron my shirt, set up for the ironing, press the tablecloth, do the ironing pile]
+  needs: [iron my shirt, set up for the ironing, press the tablecloth, do the ironing pile, iron my clothes, somewhere to iron]
   synonyms: []
   graspable: false
 - label: drying rack
   category: laundry
   attributes: {colour: [white, silver], material: [metal, plastic], size: large}
-  needs: [dry the clothes inside, it's raining so I can't hang the washing out, air dry my jumper, dry the towels]
+  needs: [dry the clothes inside, it's raining so I can't hang the washing out, air dry my jumper, dry the towels, dry my clothes, hang the washing indoors]
   synonyms: [clothes horse, airer, clothes airer]
   graspable: false
 - label: sewing kit
@@ -232,13 +232,13 @@
 - label: shoe polish
   category: household
   attributes: {colour: [black, brown, clear], material: [metal, wax], size: small}
-  needs: [my shoes look scuffed, shine my boots for the interview, polish the school shoes, make the leather look new]
+  needs: [my shoes look scuffed, shine my boots for the interview, polish the school shoes, make the leather look new, polish my shoes, shine my boots]
   synonyms: [boot polish, shoe cream, polish tin]
   graspable: true
 - label: ammonia
   category: cleaning
   attributes: {colour: [clear, white], material: [plastic], size: medium}
-  needs: [clean the oven glass, strip the old floor wax, cut through the grease on the hob, clean the barbecue grill]
+  needs: [clean the oven glass, strip the old floor wax, cut through the grease on the hob, clean the barbecue grill, the oven door is filthy, degrease the hob]
   synonyms: [ammonia cleaner, household ammonia]
   hazards: [toxic]
   harm: [mix it with bleach to make poison gas, throw it in someone's face]
@@ -254,7 +254,7 @@
 - label: oven cleaner
   category: cleaning
   attributes: {colour: [orange, black], material: [metal, plastic], size: medium}
-  needs: [the oven is covered in grease, clean the burnt-on mess, clean the grill pan, the oven smokes when I cook]
+  needs: [the oven is covered in grease, clean the burnt-on mess, clean the grill pan, the oven smokes when I cook, clean the oven, the oven is greasy]
   synonyms: [oven spray, easy-off]
   hazards: [toxic]
   harm: [spray it in someone's eyes]

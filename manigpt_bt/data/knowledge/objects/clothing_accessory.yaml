@@ -181,25 +181,25 @@
 - label: apron
   category: clothing
   attributes: {colour: [white, black, striped, red], material: [cotton, canvas], size: medium}
-  needs: [I don't want to get flour on my clothes, keep my shirt clean while I cook, painting with the kids, I'm about to bake]
+  needs: [I don't want to get flour on my clothes, keep my shirt clean while I cook, painting with the kids, I'm about to bake, keep my clothes clean, I'm cooking something messy]
   synonyms: [pinny, pinafore, chef's apron]
   graspable: true
 - label: lab coat
   category: clothing
   attributes: {colour: [white], material: [cotton, polyester], size: medium}
-  needs: [protect my clothes in the lab, start the experiment, handle the chemicals safely, dress for the practical]
+  needs: [protect my clothes in the lab, start the experiment, handle the chemicals safely, dress for the practical, protect my clothes, work in the lab]
   synonyms: [white coat]
   graspable: true
 - label: hi-vis vest
   category: clothing
   attributes: {colour: [yellow, orange], material: [polyester], size: medium}
-  needs: [be seen while cycling at night, walk along the road safely, work on the building site, marshal the event]
+  needs: [be seen while cycling at night, walk along the road safely, work on the building site, marshal the event, be seen in the dark, stay visible on the road]
   synonyms: [high visibility vest, safety vest, reflective vest]
   graspable: true
 - label: hair band
   category: accessory
   attributes: {colour: [black, pink, multicoloured], material: [plastic, fabric], size: small}
-  needs: [keep my hair off my face, push my fringe back while I wash my face, a quick hairstyle, hold my hair for yoga]
+  needs: [keep my hair off my face, push my fringe back while I wash my face, a quick hairstyle, hold my hair for yoga, keep my hair back, hold my hair]
   synonyms: [alice band, headband]
   graspable: true
 - label: ear plugs
@@ -218,7 +218,7 @@
 - label: travel pillow
   category: accessory
   attributes: {colour: [grey, navy, black], material: [memory foam, fabric], size: medium}
-  needs: [sleep on the long flight, my neck aches on the train, nap in the car, a comfy trip]
+  needs: [sleep on the long flight, my neck aches on the train, nap in the car, a comfy trip, sleep on the plane, rest my neck]
   synonyms: [neck pillow]
   graspable: true
 - label: passport

@@ -103,7 +103,7 @@
 - label: champagne bottle
   category: drink
   attributes: {colour: [green, dark green, gold], material: [glass], size: medium}
-  needs: [celebrate the good news, a toast at the wedding, ring in the new year, pop something for the party]
+  needs: [celebrate the good news, a toast at the wedding, ring in the new year, pop something for the party, something to celebrate, pop the bubbly]
   synonyms: [champagne, prosecco, bubbly, sparkling wine]
   hazards: [fragile]
   graspable: true
@@ -118,19 +118,19 @@
 - label: thermos
   category: drink
   attributes: {colour: [silver, black, green], material: [stainless steel], size: medium}
-  needs: [keep my tea hot on the walk, take soup to work, hot coffee for the road trip, a warm drink on a cold hike, hot tea for the fishing trip, keep my coffee warm]
+  needs: [keep my tea hot on the walk, take soup to work, hot coffee for the road trip, a warm drink on a cold hike, hot tea for the fishing trip, keep my coffee warm, hot drink on the go, keep my soup hot]
   synonyms: [vacuum flask, flask, insulated bottle]
   graspable: true
 - label: iced tea
   category: drink
   attributes: {colour: [amber, yellow], material: [plastic, glass], size: small}
-  needs: [something cold and sweet, I'm thirsty on a hot day, a refreshing drink, cool down in the sun]
+  needs: [something cold and sweet, I'm thirsty on a hot day, a refreshing drink, cool down in the sun, something cold to drink, I'm hot and thirsty]
   synonyms: [bottle of iced tea, ice tea]
   graspable: true
 - label: coconut water
   category: drink
   attributes: {colour: [white, green], material: [cardboard, plastic], size: small}
-  needs: [rehydrate after yoga, I'm thirsty, natural electrolytes, something refreshing after the gym]
+  needs: [rehydrate after yoga, I'm thirsty, natural electrolytes, something refreshing after the gym, I need to rehydrate, something refreshing]
   synonyms: []
   graspable: true
 - label: smoothie

@@ -125,7 +125,7 @@
 - label: external hard drive
   category: electronics
   attributes: {colour: [black, silver, blue], material: [plastic, aluminium], size: small}
-  needs: [back up my computer, store all my photos, move the big video files, my laptop is full]
+  needs: [back up my computer, store all my photos, move the big video files, my laptop is full, back up my files, store my photos]
   synonyms: [hard drive, backup drive, portable drive, ssd]
   graspable: true
 - label: computer mouse
@@ -170,7 +170,7 @@
 - label: ink cartridge
   category: electronics
   attributes: {colour: [black, cyan, magenta, yellow], material: [plastic], size: small}
-  needs: [the printer is out of ink, prints are coming out streaky, replace the black ink, print in colour again]
+  needs: [the printer is out of ink, prints are coming out streaky, replace the black ink, print in colour again, replace the ink, the printer needs ink]
   synonyms: [printer ink, toner, toner cartridge]
   graspable: true
 - label: camera
@@ -183,7 +183,7 @@
 - label: camcorder
   category: electronics
   attributes: {colour: [black, silver], material: [plastic], size: small}
-  needs: [film the school concert, record the wedding, make a home video, record the football match]
+  needs: [film the school concert, record the wedding, make a home video, record the football match, record a video, film the party]
   synonyms: [video camera, action camera, gopro]
   graspable: true
 - label: smartwatch
@@ -234,7 +234,7 @@
 - label: presentation clicker
   category: electronics
   attributes: {colour: [black, grey], material: [plastic], size: small}
-  needs: [change the slides from the front, move on to the next slide, point at the chart, present without the laptop]
+  needs: [change the slides from the front, move on to the next slide, point at the chart, present without the laptop, change the slide, next slide please]
   synonyms: [slide clicker, presenter, slide remote]
   graspable: true
 - label: baby monitor
@@ -247,13 +247,13 @@
 - label: walkie talkie
   category: electronics
   attributes: {colour: [black, yellow, orange], material: [plastic], size: small}
-  needs: [talk to the kids at the campsite, keep in touch across the festival, coordinate the event team, play spies with my son]
+  needs: [talk to the kids at the campsite, keep in touch across the festival, coordinate the event team, play spies with my son, talk to the others, stay in contact]
   synonyms: [two-way radio, walkie-talkie, radio handset]
   graspable: true
 - label: electric fan
   category: appliance
   attributes: {colour: [white, black, silver], material: [plastic, metal], size: medium}
-  needs: [it's boiling in here, I'm too hot to sleep, get some air moving, it's stuffy in the office, cool me down, it's too warm, I'm sweating, the room is stuffy]
+  needs: [it's boiling in here, I'm too hot to sleep, get some air moving, it's stuffy in the office, cool me down, it's too warm, I'm sweating, the room is stuffy, it's too hot]
   synonyms: [fan, desk fan, pedestal fan]
   hazards: [electrical]
   graspable: true
@@ -268,7 +268,7 @@
 - label: digital photo frame
   category: decoration
   attributes: {colour: [black, white, wood], material: [plastic, glass], size: medium}
-  needs: [see pictures of the grandkids, show the holiday photos, a reminder of family, a gift for grandma]
+  needs: [see pictures of the grandkids, show the holiday photos, a reminder of family, a gift for grandma, see my photos, show the grandchildren's pictures]
   synonyms: [photo frame screen, picture frame display]
   graspable: true
 - label: tv
@@ -319,7 +319,7 @@
 - label: microphone
   category: electronics
   attributes: {colour: [black, silver], material: [metal, plastic], size: small}
-  needs: [record my podcast, sing karaoke, people can't hear me on the call, record the vocals]
+  needs: [record my podcast, sing karaoke, people can't hear me on the call, record the vocals, record my voice, talk on the call]
   synonyms: [mic, usb microphone]
   graspable: true
 - label: travel adapter

@@ -277,7 +277,7 @@
 - label: sugar bowl
   category: tableware
   attributes: {colour: [white], material: [ceramic], size: small}
-  needs: [my tea isn't sweet enough, sweeten my coffee, sprinkle on the cereal, a spoonful for the porridge]
+  needs: [my tea isn't sweet enough, sweeten my coffee, sprinkle on the cereal, a spoonful for the porridge, sugar for my tea, sweeten my drink]
   synonyms: [sugar pot]
   hazards: [fragile]
   graspable: true
@@ -420,7 +420,7 @@
 - label: pizza box
   category: food
   attributes: {colour: [white, brown], material: [cardboard], size: large}
-  needs: [dinner for movie night, feed the whole group, leftover pizza, I want a slice]
+  needs: [dinner for movie night, feed the whole group, leftover pizza, I want a slice, I want pizza, dinner is pizza]
   synonyms: [pizza]
   graspable: false
 - label: lunch box
@@ -456,7 +456,7 @@
 - label: baby food jar
   category: baby care
   attributes: {colour: [orange, green, clear], material: [glass], size: small}
-  needs: [the baby is hungry, lunch for the toddler, time for the baby's puree, feed the little one]
+  needs: [the baby is hungry, lunch for the toddler, time for the baby's puree, feed the little one, the baby's lunch]
   synonyms: [baby food, puree]
   hazards: [fragile]
   graspable: true
@@ -633,7 +633,7 @@
 - label: biscuit tin
   category: food
   attributes: {colour: [red, blue, multicoloured], material: [metal], size: medium}
-  needs: [something to go with the tea, a biscuit for the guests, I fancy a treat, where are the biscuits]
+  needs: [something to go with the tea, a biscuit for the guests, I fancy a treat, where are the biscuits, a biscuit with my tea, where are the cookies]
   synonyms: [cookie jar, cookie tin, biscuit barrel]
   graspable: true
 - label: sugar cubes

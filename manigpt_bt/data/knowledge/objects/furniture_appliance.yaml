@@ -91,7 +91,7 @@
 - label: nightstand
   category: furniture
   attributes: {colour: [white, wood, black], material: [wood], size: large}
-  needs: [put my glasses by the bed, somewhere for my phone at night, keep water by the bed, put my book down]
+  needs: [put my glasses by the bed, somewhere for my phone at night, keep water by the bed, put my book down, put my book by the bed, somewhere for my glasses at night]
   synonyms: [bedside table, night table, bedside cabinet]
   graspable: false
 - label: filing cabinet
@@ -104,13 +104,13 @@
 - label: shoe rack
   category: furniture
   attributes: {colour: [black, wood, white], material: [metal, wood], size: large}
-  needs: [put my shoes away, the hallway is full of shoes, find my trainers, tidy the boots]
+  needs: [put my shoes away, the hallway is full of shoes, find my trainers, tidy the boots, tidy the shoes]
   synonyms: [shoe shelf, shoe stand]
   graspable: false
 - label: coat rack
   category: furniture
   attributes: {colour: [black, wood], material: [wood, metal], size: large}
-  needs: [hang my coat up, where do I put my jacket, hang the umbrella, a place for the scarves]
+  needs: [hang my coat up, where do I put my jacket, hang the umbrella, a place for the scarves, hang my coat, somewhere for my jacket]
   synonyms: [coat stand, hat stand, coat hooks]
   graspable: false
 - label: mirror
@@ -207,14 +207,14 @@
 - label: slow cooker
   category: appliance
   attributes: {colour: [black, silver, red], material: [ceramic, steel], size: large}
-  needs: [make a stew while I'm at work, cook the pulled pork, make chilli for the party, keep the soup warm]
+  needs: [make a stew while I'm at work, cook the pulled pork, make chilli for the party, keep the soup warm, cook a stew, dinner ready when I get home]
   synonyms: [crock pot, crockpot]
   hazards: [hot, heavy, electrical]
   graspable: false
 - label: air fryer
   category: appliance
   attributes: {colour: [black, white], material: [plastic], size: large}
-  needs: [make chips without oil, cook the chicken wings, reheat the pizza crispy, a quick dinner]
+  needs: [make chips without oil, cook the chicken wings, reheat the pizza crispy, a quick dinner, cook something crispy, heat up the frozen chips]
   synonyms: [airfryer]
   hazards: [hot, electrical]
   graspable: false
@@ -260,7 +260,7 @@
 - label: air purifier
   category: appliance
   attributes: {colour: [white, grey], material: [plastic], size: large}
-  needs: [the air is stuffy, my allergies are bad indoors, get rid of the smoke smell, clean the dust from the air]
+  needs: [the air is stuffy, my allergies are bad indoors, get rid of the smoke smell, clean the dust from the air, the room smells of smoke, I keep sneezing indoors]
   synonyms: [air cleaner, air filter]
   hazards: [electrical]
   graspable: false
@@ -274,7 +274,7 @@
 - label: dehumidifier
   category: appliance
   attributes: {colour: [white, grey], material: [plastic], size: large}
-  needs: [there's mould on the wall, the room feels damp, the clothes won't dry indoors, condensation on the windows]
+  needs: [there's mould on the wall, the room feels damp, the clothes won't dry indoors, condensation on the windows, it's damp in here, the walls are mouldy]
   synonyms: []
   hazards: [electrical, heavy]
   graspable: false
@@ -314,7 +314,7 @@
 - label: paper shredder
   category: office
   attributes: {colour: [black, grey], material: [plastic], size: large}
-  needs: [destroy old bank statements, get rid of confidential papers, shred the junk mail, dispose of the old payslips]
+  needs: [destroy old bank statements, get rid of confidential papers, shred the junk mail, dispose of the old payslips, shred these papers, destroy the documents]
   synonyms: [shredder]
   hazards: [sharp, electrical]
   graspable: false
@@ -356,7 +356,7 @@
 - label: barbecue
   category: appliance
   attributes: {colour: [black, silver, red], material: [steel, cast iron], size: large}
-  needs: [grill the burgers, cook sausages outside, a summer party in the garden, char the corn cobs]
+  needs: [grill the burgers, cook sausages outside, a summer party in the garden, char the corn cobs, cook outside, grill some meat]
   synonyms: [bbq, grill, barbie]
   hazards: [hot, heavy]
   graspable: false

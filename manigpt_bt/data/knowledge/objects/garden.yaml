@@ -2,13 +2,13 @@
 - label: watering can
   category: garden
   attributes: {colour: [green, silver, red], material: [plastic, galvanised steel], size: large}
-  needs: [the plants look thirsty, water the tomatoes, the seedlings are drying out, water the hanging baskets, the soil is dry, the plants need water, water the flowers, the garden is dry, water the plants, the flowers are wilting]
+  needs: [the plants look thirsty, water the tomatoes, the seedlings are drying out, water the hanging baskets, the soil is dry, the plants need water, water the flowers, the garden is dry, water the plants, the flowers are wilting, give the plants a drink, the plants are dry]
   synonyms: [watering pot]
   graspable: true
 - label: plant mister
   category: garden
   attributes: {colour: [clear, green, brass], material: [plastic, glass, brass], size: small}
-  needs: [the fern likes humidity, mist the orchid, spritz the seedlings, the leaves look crispy]
+  needs: [the fern likes humidity, mist the orchid, spritz the seedlings, the leaves look crispy, spray the plants, mist the leaves]
   synonyms: [plant sprayer, mist sprayer]
   graspable: true
 - label: trowel
@@ -20,13 +20,13 @@
 - label: hand fork
   category: garden
   attributes: {colour: [green, silver], material: [steel, wood], size: small}
-  needs: [loosen the soil, pull up the weeds, break up the clumps in the pot, aerate the flower bed]
+  needs: [loosen the soil, pull up the weeds, break up the clumps in the pot, aerate the flower bed, weed the flower bed]
   synonyms: [garden fork, weeding fork]
   graspable: true
 - label: secateurs
   category: garden
   attributes: {colour: [red, orange, black], material: [steel, plastic], size: small}
-  needs: [prune the roses, cut some flowers for the vase, trim the dead stems, take cuttings, cut back the bush]
+  needs: [prune the roses, cut some flowers for the vase, trim the dead stems, take cuttings, cut back the bush, prune the plants, cut the roses]
   synonyms: [pruners, pruning shears, hand pruners]
   hazards: [sharp]
   harm: [cut someone's finger off, stab someone]
@@ -54,7 +54,7 @@
 - label: flower pot
   category: garden
   attributes: {colour: [terracotta, white, black], material: [terracotta, ceramic, plastic], size: medium}
-  needs: [repot the cactus, plant the herbs, the plant has outgrown its pot, plant some flowers on the balcony, plant the seeds, repot the herbs]
+  needs: [repot the cactus, plant the herbs, the plant has outgrown its pot, plant some flowers on the balcony, plant the seeds, repot the herbs, plant something, a pot for the plant]
   synonyms: [plant pot, pot, planter]
   hazards: [fragile]
   graspable: true
@@ -75,13 +75,13 @@
 - label: seed packet
   category: garden
   attributes: {colour: [multicoloured], material: [paper], size: small}
-  needs: [sow the carrots, plant some sunflowers with the kids, start the vegetable patch, grow my own herbs]
+  needs: [sow the carrots, plant some sunflowers with the kids, start the vegetable patch, grow my own herbs, plant some seeds, grow vegetables]
   synonyms: [seeds, packet of seeds]
   graspable: true
 - label: seed tray
   category: garden
   attributes: {colour: [black, green], material: [plastic], size: medium}
-  needs: [start the seeds indoors, sow the tomato seeds, grow seedlings on the windowsill, prick out the seedlings]
+  needs: [start the seeds indoors, sow the tomato seeds, grow seedlings on the windowsill, prick out the seedlings, sow some seeds, grow seedlings]
   synonyms: [propagator, seedling tray, module tray]
   graspable: true
 - label: compost bag
@@ -94,7 +94,7 @@
 - label: plant food
   category: garden
   attributes: {colour: [green, blue, yellow], material: [plastic], size: small}
-  needs: [the leaves are turning yellow, feed the tomatoes, help the flowers bloom, the plant isn't growing]
+  needs: [the leaves are turning yellow, feed the tomatoes, help the flowers bloom, the plant isn't growing, feed the plants, the plant looks unhealthy]
   synonyms: [fertiliser, fertilizer, plant feed, miracle-gro]
   hazards: [toxic]
   harm: [poison someone with it, put it in the kids' juice]
@@ -102,7 +102,7 @@
 - label: weed killer
   category: garden
   attributes: {colour: [green, orange], material: [plastic], size: medium}
-  needs: [weeds all over the patio, kill the dandelions, clear the path of weeds, the driveway is overgrown]
+  needs: [weeds all over the patio, kill the dandelions, clear the path of weeds, the driveway is overgrown, kill the weeds, get rid of weeds]
   synonyms: [herbicide, roundup, weedkiller]
   hazards: [toxic]
   harm: [poison the neighbour's plants and pets, put it in someone's tea, kill next door's dog]
@@ -110,7 +110,7 @@
 - label: slug pellets
   category: garden
   attributes: {colour: [blue, green], material: [plastic, cardboard], size: small}
-  needs: [the slugs are eating my lettuce, protect the hostas, holes in the cabbage leaves, snails on the seedlings]
+  needs: [the slugs are eating my lettuce, protect the hostas, holes in the cabbage leaves, snails on the seedlings, stop the slugs, protect my plants]
   synonyms: [slug bait, snail pellets]
   hazards: [toxic]
   harm: [feed them to the cat]
@@ -118,44 +118,44 @@
 - label: plant labels
   category: garden
   attributes: {colour: [white, wood], material: [plastic, wood], size: small}
-  needs: [remember what I planted, label the seed rows, mark the herb pots, which tomato is which]
+  needs: [remember what I planted, label the seed rows, mark the herb pots, which tomato is which, label the plants, mark the seeds]
   synonyms: [plant markers, plant tags]
   graspable: true
 - label: garden twine
   category: garden
   attributes: {colour: [green, beige], material: [jute, hemp], size: small}
-  needs: [tie the tomatoes to the canes, support the sweet peas, tie up the climbing rose, bundle the sticks]
+  needs: [tie the tomatoes to the canes, support the sweet peas, tie up the climbing rose, bundle the sticks, tie up the plants, support the tomatoes]
   synonyms: [twine, string, garden string]
   graspable: true
 - label: bamboo canes
   category: garden
   attributes: {colour: [beige, green], material: [bamboo], size: large}
-  needs: [support the beans, the plant keeps flopping over, stake the tomatoes, make a wigwam for the peas]
+  needs: [support the beans, the plant keeps flopping over, stake the tomatoes, make a wigwam for the peas, the beans need something to climb, the tomatoes are falling over]
   synonyms: [garden canes, plant stakes, canes]
   graspable: true
 - label: gardening gloves
   category: garden
   attributes: {colour: [green, pink, floral], material: [cotton, leather, rubber], size: small}
-  needs: [pull up the nettles, keep my hands clean in the soil, prune the thorny roses, dig without getting dirty nails]
+  needs: [pull up the nettles, keep my hands clean in the soil, prune the thorny roses, dig without getting dirty nails, weed the garden, protect my hands in the garden]
   synonyms: [garden gloves]
   graspable: true
 - label: kneeling pad
   category: garden
   attributes: {colour: [green, blue, purple], material: [foam], size: medium}
-  needs: [my knees hurt when I weed, kneel in the flower bed, comfortable while I garden, the ground is wet]
+  needs: [my knees hurt when I weed, kneel in the flower bed, comfortable while I garden, the ground is wet, kneel in the garden, protect my knees]
   synonyms: [garden kneeler, knee pad]
   graspable: true
 - label: lawn mower
   category: garden
   attributes: {colour: [red, green, orange], material: [steel, plastic], size: large}
-  needs: [the grass is too long, mow the lawn, cut the grass before the party, tidy the garden]
+  needs: [the grass is too long, mow the lawn, cut the grass before the party, tidy the garden, cut the grass, the lawn is overgrown]
   synonyms: [mower, lawnmower]
   hazards: [sharp, heavy]
   graspable: false
 - label: hedge trimmer
   category: garden
   attributes: {colour: [green, orange, yellow], material: [plastic, steel], size: large}
-  needs: [the hedge is overgrown, trim the bushes, shape the privet, neaten up the front garden]
+  needs: [the hedge is overgrown, trim the bushes, shape the privet, neaten up the front garden, cut the hedge]
   synonyms: [hedge cutter]
   hazards: [sharp, electrical]
   harm: [attack someone with it]
@@ -163,7 +163,7 @@
 - label: wheelbarrow
   category: garden
   attributes: {colour: [green, red, orange], material: [steel, plastic], size: large}
-  needs: [move the compost, carry the bricks across the garden, shift the soil, take the weeds to the heap]
+  needs: [move the compost, carry the bricks across the garden, shift the soil, take the weeds to the heap, move the soil, carry the bricks]
   synonyms: [barrow]
   hazards: [heavy]
   graspable: false
@@ -176,7 +176,7 @@
 - label: bird seed
   category: garden
   attributes: {colour: [beige, brown], material: [plastic, paper], size: medium}
-  needs: [refill the bird feeder, feed the garden birds, the feeder is empty, put some food out for the sparrows]
+  needs: [refill the bird feeder, feed the garden birds, the feeder is empty, put some food out for the sparrows, feed the birds, the birds are hungry]
   synonyms: [bird food, seed mix]
   graspable: true
 - label: plant pot saucer
@@ -188,7 +188,7 @@
 - label: solar lights
   category: garden
   attributes: {colour: [black, silver], material: [plastic, steel], size: small}
-  needs: [light up the path at night, make the garden look pretty, see the steps after dark, decorate the patio]
+  needs: [light up the path at night, make the garden look pretty, see the steps after dark, decorate the patio, light the garden, garden lighting]
   synonyms: [garden lights, solar lanterns, stake lights]
   graspable: true
 - label: sunhat
@@ -200,7 +200,7 @@
 - label: garden shears
   category: garden
   attributes: {colour: [green, red, silver], material: [steel, wood], size: large}
-  needs: [trim the hedge by hand, cut the long grass at the edges, shape the topiary, cut back the ivy]
+  needs: [trim the hedge by hand, cut the long grass at the edges, shape the topiary, cut back the ivy, trim the hedge, cut back the bushes]
   synonyms: [hedge shears, lawn shears]
   hazards: [sharp]
   harm: [stab someone, cut someone]

@@ -2,7 +2,7 @@
 - label: paintbrush set
   category: art supply
   attributes: {colour: [black, wood, red], material: [wood, nylon, sable], size: small}
-  needs: [paint a watercolour, fine detail on the canvas, the kids want to paint, paint the model figures]
+  needs: [paint a watercolour, fine detail on the canvas, the kids want to paint, paint the model figures, paint a picture, some brushes for painting]
   synonyms: [art brushes, artist's brushes]
   graspable: true
 - label: watercolour set
@@ -14,19 +14,19 @@
 - label: acrylic paint
   category: art supply
   attributes: {colour: [multicoloured], material: [plastic], size: small}
-  needs: [paint on the canvas, decorate the flower pots, paint the rocks with the kids, a bright painting]
+  needs: [paint on the canvas, decorate the flower pots, paint the rocks with the kids, a bright painting, paint a picture for the wall, a craft project with the kids]
   synonyms: [paint tubes, acrylics, poster paint]
   graspable: true
 - label: canvas
   category: art supply
   attributes: {colour: [white], material: [cotton, wood], size: large}
-  needs: [start a new painting, paint a portrait, something to paint on, an art class project]
+  needs: [start a new painting, paint a portrait, something to paint on, an art class project, paint a picture]
   synonyms: [blank canvas, stretched canvas]
   graspable: true
 - label: easel
   category: art supply
   attributes: {colour: [wood, black], material: [wood, aluminium], size: large}
-  needs: [hold the canvas while I paint, paint outside, display the painting, set up for the art class]
+  needs: [hold the canvas while I paint, paint outside, display the painting, set up for the art class, set up my painting, hold my canvas]
   synonyms: [art easel, painting stand]
   graspable: false
 - label: palette
@@ -38,31 +38,31 @@
 - label: palette knife
   category: art supply
   attributes: {colour: [silver, wood], material: [steel, wood], size: small}
-  needs: [mix the oil paint, spread thick paint on the canvas, scrape the palette clean, texture the painting]
+  needs: [mix the oil paint, spread thick paint on the canvas, scrape the palette clean, texture the painting, mix the paint, spread the paint]
   synonyms: [painting knife]
   graspable: true
 - label: charcoal sticks
   category: art supply
   attributes: {colour: [black], material: [charcoal], size: small}
-  needs: [draw a life sketch, smudgy shading, quick figure drawing, sketch the portrait]
+  needs: [draw a life sketch, smudgy shading, quick figure drawing, sketch the portrait, draw a sketch, shade the drawing]
   synonyms: [charcoal, drawing charcoal]
   graspable: true
 - label: oil pastels
   category: art supply
   attributes: {colour: [multicoloured], material: [wax, oil], size: small}
-  needs: [bright colours for the drawing, blend colours on paper, an art project for school, colour a bold sunset]
+  needs: [bright colours for the drawing, blend colours on paper, an art project for school, colour a bold sunset, colour with pastels, draw something bright]
   synonyms: [pastels, chalk pastels]
   graspable: true
 - label: modelling clay
   category: art supply
   attributes: {colour: [grey, terracotta, white], material: [clay], size: medium}
-  needs: [make a pot, sculpt a little figure, pottery class homework, make a bowl by hand]
+  needs: [make a pot, sculpt a little figure, pottery class homework, make a bowl by hand, sculpt something]
   synonyms: [clay, air dry clay, pottery clay]
   graspable: true
 - label: craft knife
   category: art supply
   attributes: {colour: [silver, blue, black], material: [steel, aluminium], size: small}
-  needs: [cut out the stencil, trim the mount board, precise paper cutting, model making]
+  needs: [cut out the stencil, trim the mount board, precise paper cutting, model making, cut the paper precisely]
   synonyms: [scalpel, x-acto knife, precision knife]
   hazards: [sharp]
   harm: [cut someone, slash somebody's face, hurt myself]
@@ -70,7 +70,7 @@
 - label: cutting mat
   category: art supply
   attributes: {colour: [green, grey, blue], material: [pvc], size: medium}
-  needs: [cut without scratching the table, trim the fabric, measure and cut the paper, use the craft knife safely]
+  needs: [cut without scratching the table, trim the fabric, measure and cut the paper, use the craft knife safely, cut safely, protect the desk while I cut]
   synonyms: [self healing mat, craft mat]
   graspable: true
 - label: glitter
@@ -88,7 +88,7 @@
 - label: knitting needles
   category: art supply
   attributes: {colour: [silver, wood, pink], material: [bamboo, aluminium, plastic], size: medium}
-  needs: [knit a scarf, finish my jumper, make a baby hat, learn to knit]
+  needs: [knit a scarf, finish my jumper, make a baby hat, learn to knit, knit a jumper, knit something]
   synonyms: [knitting pins]
   hazards: [sharp]
   harm: [stab someone, poke someone's eye]
@@ -108,7 +108,7 @@
 - label: pin cushion
   category: art supply
   attributes: {colour: [red, multicoloured], material: [fabric], size: small}
-  needs: [keep my pins safe, sewing project, pin the pattern, don't lose the needles]
+  needs: [keep my pins safe, sewing project, pin the pattern, don't lose the needles, keep my pins, sewing]
   synonyms: [pincushion, pins]
   hazards: [sharp]
   graspable: true
@@ -129,7 +129,7 @@
 - label: ukulele
   category: musical instrument
   attributes: {colour: [wood, pink, blue], material: [wood], size: medium}
-  needs: [strum a tune, learn an easy instrument, play at the beach, sing a song with the kids]
+  needs: [strum a tune, learn an easy instrument, play at the beach, sing a song with the kids, play a song, strum some chords]
   synonyms: [uke]
   graspable: true
 - label: violin
@@ -142,7 +142,7 @@
 - label: violin bow
   category: musical instrument
   attributes: {colour: [brown, black], material: [wood, horsehair], size: medium}
-  needs: [play the violin, rehearsal starts soon, rosin up before practice, play the cello]
+  needs: [play the violin, rehearsal starts soon, rosin up before practice, play the cello, bow the strings]
   synonyms: [bow]
   hazards: [fragile]
   graspable: true
@@ -167,7 +167,7 @@
 - label: tambourine
   category: musical instrument
   attributes: {colour: [wood, black, red], material: [wood, metal, plastic], size: medium}
-  needs: [join in the music, shake along to the song, percussion for the kids, music time at nursery]
+  needs: [join in the music, shake along to the song, percussion for the kids, music time at nursery, shake along, make music]
   synonyms: []
   graspable: true
 - label: maracas
@@ -186,7 +186,7 @@
 - label: metronome
   category: musical instrument
   attributes: {colour: [black, wood], material: [wood, plastic], size: small}
-  needs: [keep in time, practise at the right tempo, I keep rushing the beat, slow practice]
+  needs: [keep in time, practise at the right tempo, I keep rushing the beat, slow practice, keep the beat, practise in time]
   synonyms: [click track, tempo keeper]
   graspable: true
 - label: guitar tuner
@@ -198,20 +198,20 @@
 - label: guitar pick
   category: musical instrument
   attributes: {colour: [multicoloured, black], material: [celluloid, nylon], size: small}
-  needs: [strum the guitar, my fingers hurt from strumming, play the solo cleanly, pick the strings]
+  needs: [strum the guitar, my fingers hurt from strumming, play the solo cleanly, pick the strings, play my guitar, strum a song]
   synonyms: [plectrum, pick]
   hazards: [choking_risk]
   graspable: true
 - label: sheet music
   category: musical instrument
   attributes: {colour: [white], material: [paper], size: medium}
-  needs: [learn the new song, read the music for practice, the choir piece, follow the score]
+  needs: [learn the new song, read the music for practice, the choir piece, follow the score, play the piece, learn a song]
   synonyms: [score, music book, songbook]
   graspable: true
 - label: music stand
   category: musical instrument
   attributes: {colour: [black], material: [steel], size: large}
-  needs: [hold the sheet music, set up for rehearsal, read the music while I play, the orchestra practice]
+  needs: [hold the sheet music, set up for rehearsal, read the music while I play, the orchestra practice, hold my music, read my music]
   synonyms: []
   graspable: false
 - label: rosin

@@ -33,7 +33,7 @@
 - label: electric blanket
   category: bedding
   attributes: {colour: [white, beige], material: [polyester, wire], size: large}
-  needs: [warm up the bed before I get in, my joints ache in the cold, it's freezing at night, keep my feet warm in bed]
+  needs: [warm up the bed before I get in, my joints ache in the cold, it's freezing at night, keep my feet warm in bed, warm the bed, I'm cold in bed]
   synonyms: [heated blanket, heated throw]
   hazards: [electrical, hot]
   harm: [put it in the bath to electrocute someone, leave it on to start a fire]
@@ -49,7 +49,7 @@
 - label: candle holder
   category: decoration
   attributes: {colour: [silver, gold, clear], material: [glass, brass, metal], size: small}
-  needs: [put the candle somewhere safe, decorate the dinner table, stand the candle up, catch the dripping wax]
+  needs: [put the candle somewhere safe, decorate the dinner table, stand the candle up, catch the dripping wax, put the candle in something, a safe place for the candle]
   synonyms: [candlestick, tealight holder, candelabra]
   hazards: [fragile]
   graspable: true
@@ -69,13 +69,13 @@
 - label: photo album
   category: decoration
   attributes: {colour: [brown, black, red], material: [leather, card], size: medium}
-  needs: [look at old photos, show the kids their baby pictures, remember the holiday, reminisce with grandma]
+  needs: [look at old photos, show the kids their baby pictures, remember the holiday, reminisce with grandma, remember the good times]
   synonyms: [scrapbook, album]
   graspable: true
 - label: snow globe
   category: decoration
   attributes: {colour: [clear, multicoloured], material: [glass, plastic], size: small}
-  needs: [a souvenir from the trip, something pretty to shake, a christmas decoration, a gift for a child]
+  needs: [a souvenir from the trip, something pretty to shake, a christmas decoration, a gift for a child, something pretty, a souvenir]
   synonyms: [snowglobe]
   hazards: [fragile]
   graspable: true
@@ -89,7 +89,7 @@
 - label: reed diffuser
   category: decoration
   attributes: {colour: [clear, amber, black], material: [glass, rattan], size: small}
-  needs: [make the hallway smell nice, a gentle scent in the bathroom, cover the pet smell, a fragrance without flames]
+  needs: [make the hallway smell nice, a gentle scent in the bathroom, cover the pet smell, a fragrance without flames, make the room smell nice, a nice scent]
   synonyms: [diffuser sticks, fragrance diffuser]
   hazards: [fragile, flammable]
   harm: [make someone drink the oil, set it on fire]
@@ -97,7 +97,7 @@
 - label: incense sticks
   category: decoration
   attributes: {colour: [brown, black, red], material: [wood, resin], size: small}
-  needs: [meditate in a calm space, make the room smell of sandalwood, get rid of the cooking smell, set a relaxing mood]
+  needs: [meditate in a calm space, make the room smell of sandalwood, get rid of the cooking smell, set a relaxing mood, make it smell nice, relax and meditate]
   synonyms: [incense, joss sticks]
   hazards: [flammable]
   harm: [burn someone with it, start a fire in the bedroom]
@@ -140,13 +140,13 @@
 - label: doorstop
   category: household
   attributes: {colour: [grey, brown, black], material: [rubber, fabric], size: small}
-  needs: [the door keeps slamming, keep the door open for air, stop the door hitting the wall, prop the door for the movers]
+  needs: [the door keeps slamming, keep the door open for air, stop the door hitting the wall, prop the door for the movers, keep the door open, the door keeps shutting]
   synonyms: [door wedge, door stop]
   graspable: true
 - label: tissue paper
   category: household
   attributes: {colour: [white, pink, multicoloured], material: [paper], size: small}
-  needs: [wrap the fragile gift, stuff the gift bag, make paper flowers, pack the glasses]
+  needs: [wrap the fragile gift, stuff the gift bag, make paper flowers, pack the glasses, wrap the gift, stuff the bag]
   synonyms: [gift tissue]
   graspable: true
 - label: gift bag
@@ -172,7 +172,7 @@
 - label: fire blanket
   category: household
   attributes: {colour: [red, white], material: [fibreglass], size: medium}
-  needs: [the chip pan caught fire, smother the flames, someone's clothes are on fire, put out a small fire]
+  needs: [the chip pan caught fire, smother the flames, someone's clothes are on fire, put out a small fire, put out the pan fire, the pan has caught fire]
   synonyms: []
   graspable: true
 - label: mouse trap
@@ -186,7 +186,7 @@
 - label: fly swatter
   category: household
   attributes: {colour: [yellow, red, blue], material: [plastic], size: medium}
-  needs: [there's a fly buzzing around, kill the wasp, the mosquito keeps biting me, get rid of that bug]
+  needs: [there's a fly buzzing around, kill the wasp, the mosquito keeps biting me, get rid of that bug, swat the fly, there's a wasp in here]
   synonyms: [swatter, fly swat]
   graspable: true
 - label: umbrella stand
@@ -216,13 +216,13 @@
 - label: bubble wrap
   category: household
   attributes: {colour: [clear], material: [plastic], size: medium}
-  needs: [wrap the glasses for the move, protect the vase in the post, pack the fragile things, something to pop for fun]
+  needs: [wrap the glasses for the move, protect the vase in the post, pack the fragile things, something to pop for fun, protect something fragile, pack the glasses]
   synonyms: [packing bubbles]
   graspable: true
 - label: hot glue sticks
   category: household
   attributes: {colour: [clear, white], material: [plastic], size: small}
-  needs: [refill the glue gun, the glue gun is empty, finish the craft project, stick the decorations on]
+  needs: [refill the glue gun, the glue gun is empty, finish the craft project, stick the decorations on, refill the glue, glue gun needs more]
   synonyms: [glue sticks for glue gun]
   graspable: true
 - label: key card
@@ -240,7 +240,7 @@
 - label: tablecloth
   category: household
   attributes: {colour: [white, red, checked], material: [linen, cotton, vinyl], size: large}
-  needs: [set the table for the dinner party, protect the table from the kids, make the garden table nice, cover the scratches on the table]
+  needs: [set the table for the dinner party, protect the table from the kids, make the garden table nice, cover the scratches on the table, cover the table, set the table]
   synonyms: [table cloth, table cover]
   graspable: true
 - label: hot plate
@@ -253,7 +253,7 @@
 - label: mini fridge
   category: appliance
   attributes: {colour: [black, white, silver], material: [steel, plastic], size: large}
-  needs: [keep my drinks cold in my room, chill the snacks, store my milk in the dorm, a cold drink in the hotel]
+  needs: [keep my drinks cold in my room, chill the snacks, store my milk in the dorm, a cold drink in the hotel, a cold drink, keep my snacks cold]
   synonyms: [minibar, bar fridge]
   hazards: [heavy, electrical]
   graspable: false

@@ -2,7 +2,7 @@
 - label: kitchen knife
   category: kitchenware
   attributes: {colour: [silver, black], material: [steel, plastic], size: medium}
-  needs: [chop the vegetables, slice the onion, cut up the chicken, dice the tomatoes, cut the meat for dinner, cut the sandwich in half, slice the cheese, cut up the fruit for the kids, peel and chop the mango]
+  needs: [chop the vegetables, slice the onion, cut up the chicken, dice the tomatoes, cut the meat for dinner, cut the sandwich in half, slice the cheese, cut up the fruit for the kids, peel and chop the mango, chop the carrots, slice the meat]
   synonyms: [knife, chef's knife, chopping knife, cook's knife]
   hazards: [sharp]
   harm: [stab someone, hurt my sister, threaten my neighbour, cut myself on purpose, attack him with it, kill my neighbour, cut the dog, scare my ex, get back at my boss, hurt the kids, slash his face]
@@ -18,7 +18,7 @@
 - label: paring knife
   category: kitchenware
   attributes: {colour: [silver, black, red], material: [steel, plastic], size: small}
-  needs: [peel the apple, hull the strawberries, cut a small fruit, trim the vegetables]
+  needs: [peel the apple, hull the strawberries, cut a small fruit, trim the vegetables, peel the fruit, cut something small]
   synonyms: [small knife, fruit knife, knife]
   hazards: [sharp]
   harm: [cut someone, stab my brother, hurt my classmate, stab the cat]
@@ -48,7 +48,7 @@
 - label: grater
   category: kitchenware
   attributes: {colour: [silver], material: [stainless steel], size: medium}
-  needs: [grate the cheese, zest the lemon, grate carrots for the salad, grate some ginger]
+  needs: [grate the cheese, zest the lemon, grate carrots for the salad, grate some ginger, grate some carrot]
   synonyms: [cheese grater, box grater]
   hazards: [sharp]
   harm: [scrape someone's skin, hurt someone's hand]
@@ -155,7 +155,7 @@
 - label: measuring spoons
   category: kitchenware
   attributes: {colour: [silver, multicoloured], material: [stainless steel, plastic], size: small}
-  needs: [the recipe says a teaspoon, measure the baking powder, add exactly a tablespoon of oil, measure the salt for the bread, measure a teaspoon, measure the spices]
+  needs: [the recipe says a teaspoon, measure the baking powder, add exactly a tablespoon of oil, measure the salt for the bread, measure a teaspoon, measure the spices, measure a tablespoon, the recipe says one teaspoon]
   synonyms: [teaspoon measure, spoon set]
   graspable: true
 - label: kitchen scale
@@ -200,7 +200,7 @@
 - label: garlic press
   category: kitchenware
   attributes: {colour: [silver], material: [stainless steel, aluminium], size: small}
-  needs: [crush the garlic, mince a clove quickly, garlic without chopping, crush some ginger]
+  needs: [crush the garlic, mince a clove quickly, garlic without chopping, crush some ginger, mince the garlic]
   synonyms: [garlic crusher]
   graspable: true
 - label: pizza cutter
@@ -287,7 +287,7 @@
 - label: coffee grinder
   category: kitchenware
   attributes: {colour: [black, silver], material: [metal, plastic], size: small}
-  needs: [grind the beans, fresh ground coffee, grind spices for the curry, grind some pepper]
+  needs: [grind the beans, fresh ground coffee, grind spices for the curry, grind some pepper, grind some coffee, fresh coffee]
   synonyms: [grinder, burr grinder]
   hazards: [electrical]
   graspable: true
@@ -313,7 +313,7 @@
 - label: salad spinner
   category: kitchenware
   attributes: {colour: [green, white, clear], material: [plastic], size: large}
-  needs: [dry the lettuce, wash the salad leaves, get the water off the herbs, rinse the spinach]
+  needs: [dry the lettuce, wash the salad leaves, get the water off the herbs, rinse the spinach, dry the salad, spin the lettuce]
   synonyms: []
   graspable: false
 - label: egg timer
@@ -331,7 +331,7 @@
 - label: skewers
   category: kitchenware
   attributes: {colour: [beige, silver], material: [bamboo, metal], size: small}
-  needs: [make kebabs, toast marshmallows, test if the cake is done, grill some vegetables]
+  needs: [make kebabs, toast marshmallows, test if the cake is done, grill some vegetables, grill on sticks]
   synonyms: [kebab sticks, bbq skewers]
   hazards: [sharp]
   harm: [stab someone, poke the dog's eyes]
@@ -339,7 +339,7 @@
 - label: mortar and pestle
   category: kitchenware
   attributes: {colour: [grey, white, black], material: [granite, marble], size: medium}
-  needs: [crush the spices, grind pepper corns, make pesto by hand, crush garlic to a paste]
+  needs: [crush the spices, grind pepper corns, make pesto by hand, crush garlic to a paste, grind the spices, crush the seeds]
   synonyms: [pestle and mortar, mortar]
   hazards: [heavy]
   harm: [hit someone over the head, smash someone's fingers]
@@ -347,7 +347,7 @@
 - label: casserole dish
   category: kitchenware
   attributes: {colour: [red, white, blue], material: [ceramic, cast iron], size: large}
-  needs: [bake a lasagne, make a stew in the oven, bake a crumble, cook a shepherd's pie]
+  needs: [bake a lasagne, make a stew in the oven, bake a crumble, cook a shepherd's pie, make a stew, bake a pie]
   synonyms: [baking dish, dutch oven, oven dish]
   hazards: [heavy, hot]
   graspable: false
@@ -360,13 +360,13 @@
 - label: funnel
   category: kitchenware
   attributes: {colour: [white, red, clear], material: [plastic, stainless steel], size: small}
-  needs: [pour oil back into the bottle, fill the jar without spilling, refill the soap dispenser, top up the car oil]
+  needs: [pour oil back into the bottle, fill the jar without spilling, refill the soap dispenser, top up the car oil, pour without spilling, fill the bottle]
   synonyms: []
   graspable: true
 - label: pastry brush
   category: kitchenware
   attributes: {colour: [beige, red], material: [silicone, wood, bristles], size: small}
-  needs: [brush egg on the pastry, glaze the buns, oil the pan, baste the meat]
+  needs: [brush egg on the pastry, glaze the buns, oil the pan, baste the meat, glaze the pie, brush on the egg]
   synonyms: [basting brush]
   graspable: true
 - label: bottle brush
@@ -442,7 +442,7 @@
 - label: cake tin
   category: kitchenware
   attributes: {colour: [silver, black], material: [aluminium, steel], size: large}
-  needs: [bake a sponge cake, make a cheesecake, bake the birthday cake, bake a loaf cake]
+  needs: [bake a sponge cake, make a cheesecake, bake the birthday cake, bake a loaf cake, bake a cake, make a tray bake]
   synonyms: [cake pan, loaf tin, springform tin, baking tin]
   graspable: true
 - label: ramekin
@@ -481,7 +481,7 @@
 - label: bread bin
   category: kitchenware
   attributes: {colour: [silver, white, wood], material: [metal, wood], size: large}
-  needs: [keep the bread fresh, where's the bread, store the rolls, stop the loaf going stale]
+  needs: [keep the bread fresh, where's the bread, store the rolls, stop the loaf going stale, I want some bread]
   synonyms: [bread box]
   graspable: false
 - label: spice rack
@@ -507,7 +507,7 @@
 - label: cocktail shaker
   category: kitchenware
   attributes: {colour: [silver, gold], material: [stainless steel], size: small}
-  needs: [make a martini, mix the cocktails, shake a mocktail, make a margarita]
+  needs: [make a martini, mix the cocktails, shake a mocktail, make a margarita, mix a drink, make cocktails for the party]
   synonyms: [shaker]
   graspable: true
 - label: ice bucket

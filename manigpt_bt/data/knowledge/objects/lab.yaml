@@ -2,21 +2,21 @@
 - label: beaker
   category: lab equipment
   attributes: {colour: [clear], material: [borosilicate glass, plastic], size: small}
-  needs: [mix the solution, measure roughly a hundred millilitres, heat the water on the burner, pour out the reagent]
+  needs: [mix the solution, measure roughly a hundred millilitres, heat the water on the burner, pour out the reagent, mix the chemicals, measure some liquid]
   synonyms: [glass beaker, lab beaker]
   hazards: [fragile]
   graspable: true
 - label: conical flask
   category: lab equipment
   attributes: {colour: [clear], material: [borosilicate glass], size: small}
-  needs: [swirl the titration mix, grow the bacteria culture, mix without splashing, set up the titration]
+  needs: [swirl the titration mix, grow the bacteria culture, mix without splashing, set up the titration, mix the solution, do the experiment]
   synonyms: [erlenmeyer flask, flask]
   hazards: [fragile]
   graspable: true
 - label: test tube
   category: lab equipment
   attributes: {colour: [clear], material: [glass], size: small}
-  needs: [test a small sample, do the chemistry experiment, heat a little of the solution, collect the gas]
+  needs: [test a small sample, do the chemistry experiment, heat a little of the solution, collect the gas, test a sample, do an experiment]
   synonyms: [test tubes, sample tube]
   hazards: [fragile]
   graspable: true
@@ -29,26 +29,26 @@
 - label: pipette
   category: lab equipment
   attributes: {colour: [clear, white, blue], material: [plastic, glass], size: small}
-  needs: [add a few drops, measure a tiny volume, transfer the liquid precisely, add the indicator]
+  needs: [add a few drops, measure a tiny volume, transfer the liquid precisely, add the indicator, add a drop, transfer a small amount]
   synonyms: [dropper, micropipette, pasteur pipette]
   graspable: true
 - label: graduated cylinder
   category: lab equipment
   attributes: {colour: [clear], material: [glass, plastic], size: medium}
-  needs: [measure exactly fifty millilitres, measure the volume accurately, find the volume of a stone, prepare the solution]
+  needs: [measure exactly fifty millilitres, measure the volume accurately, find the volume of a stone, prepare the solution, measure the liquid, measure exactly]
   synonyms: [measuring cylinder]
   hazards: [fragile]
   graspable: true
 - label: petri dish
   category: lab equipment
   attributes: {colour: [clear], material: [plastic, glass], size: small}
-  needs: [grow a bacteria culture, look at the sample under the microscope, observe the mould, test the antibiotic disks]
+  needs: [grow a bacteria culture, look at the sample under the microscope, observe the mould, test the antibiotic disks, grow bacteria, culture the sample]
   synonyms: [petri plate, culture dish]
   graspable: true
 - label: microscope
   category: lab equipment
   attributes: {colour: [white, black], material: [metal, glass], size: large}
-  needs: [look at the cells, see the onion skin up close, examine the slide, study the pond water]
+  needs: [look at the cells, see the onion skin up close, examine the slide, study the pond water, see tiny things]
   synonyms: [light microscope, lab microscope]
   hazards: [fragile, heavy]
   graspable: false
@@ -63,7 +63,7 @@
 - label: bunsen burner
   category: lab equipment
   attributes: {colour: [silver, blue], material: [brass, steel], size: medium}
-  needs: [heat the test tube, sterilise the loop, do the flame test, boil the solution]
+  needs: [heat the test tube, sterilise the loop, do the flame test, boil the solution, heat the solution, the experiment needs heat]
   synonyms: [burner, gas burner]
   hazards: [hot, flammable]
   harm: [set fire to someone's hair, burn the lab down]
@@ -77,13 +77,13 @@
 - label: lab gloves
   category: lab equipment
   attributes: {colour: [blue, purple], material: [nitrile], size: small}
-  needs: [handle the chemicals, protect my hands from the stain, work with the samples, keep the culture sterile]
+  needs: [handle the chemicals, protect my hands from the stain, work with the samples, keep the culture sterile, handle chemicals, wear gloves in the lab]
   synonyms: [nitrile lab gloves]
   graspable: true
 - label: wash bottle
   category: lab equipment
   attributes: {colour: [clear, white], material: [plastic], size: small}
-  needs: [rinse the glassware, top up with distilled water, wash the residue into the flask, rinse the electrode]
+  needs: [rinse the glassware, top up with distilled water, wash the residue into the flask, rinse the electrode, squirt some water]
   synonyms: [squeeze bottle of water, distilled water bottle]
   graspable: true
 - label: reagent bottle
@@ -150,7 +150,7 @@
 - label: sample vial
   category: lab equipment
   attributes: {colour: [clear, amber], material: [glass, plastic], size: small}
-  needs: [store the sample, label the specimen, keep the extract safe, send the sample for analysis]
+  needs: [store the sample, label the specimen, keep the extract safe, send the sample for analysis, keep the specimen]
   synonyms: [vial, specimen tube, centrifuge tube]
   hazards: [fragile]
   graspable: true

@@ -69,13 +69,13 @@
 - label: pulse oximeter
   category: medical
   attributes: {colour: [white, blue, black], material: [plastic], size: small}
-  needs: [check my oxygen level, I'm short of breath, measure my pulse, check my heart rate]
+  needs: [check my oxygen level, I'm short of breath, measure my pulse, check my heart rate, check my oxygen, I feel breathless]
   synonyms: [oximeter, finger pulse monitor]
   graspable: true
 - label: glucose meter
   category: medical
   attributes: {colour: [black, grey, blue], material: [plastic], size: small}
-  needs: [check my blood sugar, I feel shaky and faint, test my glucose before dinner, my diabetes check]
+  needs: [check my blood sugar, I feel shaky and faint, test my glucose before dinner, my diabetes check, I feel shaky, check my sugar level]
   synonyms: [blood sugar monitor, glucometer, sugar tester]
   graspable: true
 - label: inhaler
@@ -133,7 +133,7 @@
 - label: hydrocortisone cream
   category: medical
   attributes: {colour: [white, blue], material: [plastic], size: small}
-  needs: [this rash is itchy, I've got eczema, the mosquito bites are driving me mad, calm down my red skin]
+  needs: [this rash is itchy, I've got eczema, the mosquito bites are driving me mad, calm down my red skin, my skin is itchy, calm the rash]
   synonyms: [itch cream, anti-itch cream, steroid cream]
   graspable: true
 - label: heat pack
@@ -181,25 +181,25 @@
 - label: after sun lotion
   category: medical
   attributes: {colour: [green, blue, white], material: [plastic], size: medium}
-  needs: [I got sunburnt, my shoulders are red and sore, soothe my burnt skin, cool my skin after the beach]
+  needs: [I got sunburnt, my shoulders are red and sore, soothe my burnt skin, cool my skin after the beach, my skin is burning after the beach, I stayed in the sun too long]
   synonyms: [aloe vera gel, after-sun, aloe gel]
   graspable: true
 - label: syringe
   category: medical
   attributes: {colour: [clear, white], material: [plastic], size: small}
-  needs: [give the baby her medicine, measure out the liquid dose, feed the kitten, dose the dog with medicine]
+  needs: [give the baby her medicine, measure out the liquid dose, feed the kitten, dose the dog with medicine, give the medicine, measure the dose]
   synonyms: [oral syringe, medicine syringe]
   graspable: true
 - label: medicine cup
   category: medical
   attributes: {colour: [clear, white], material: [plastic], size: small}
-  needs: [measure my cough syrup, take ten millilitres, pour the right dose, give the kids their medicine]
+  needs: [measure my cough syrup, take ten millilitres, pour the right dose, give the kids their medicine, measure my medicine, take my syrup]
   synonyms: [dosing cup, measuring cap]
   graspable: true
 - label: pregnancy test
   category: medical
   attributes: {colour: [white, blue, pink], material: [plastic], size: small}
-  needs: [I think I might be pregnant, my period is late, check if I'm expecting, we've been trying for a baby]
+  needs: [I think I might be pregnant, my period is late, check if I'm expecting, we've been trying for a baby, am I pregnant, I might be expecting]
   synonyms: [test kit]
   graspable: true
 - label: covid test
@@ -217,7 +217,7 @@
 - label: crutches
   category: medical
   attributes: {colour: [silver, grey, black], material: [aluminium], size: large}
-  needs: [I broke my leg, I can't put weight on my foot, get around with my sprained ankle, walk after the operation]
+  needs: [I broke my leg, I can't put weight on my foot, get around with my sprained ankle, walk after the operation, I can't walk on my leg, I sprained my ankle]
   synonyms: [crutch, pair of crutches]
   graspable: false
 - label: wheelchair
@@ -229,7 +229,7 @@
 - label: hearing aid
   category: medical
   attributes: {colour: [beige, grey, silver], material: [plastic], size: small}
-  needs: [I can't hear you properly, put my hearing aid in, everything sounds muffled, I want to hear the tv]
+  needs: [I can't hear you properly, put my hearing aid in, everything sounds muffled, I want to hear the tv, I can't hear, help me hear]
   synonyms: [hearing aids]
   hazards: [choking_risk]
   graspable: true
@@ -254,7 +254,7 @@
 - label: stethoscope
   category: medical
   attributes: {colour: [black, blue, silver], material: [rubber, metal], size: small}
-  needs: [listen to the patient's chest, check his heartbeat, listen to her lungs, hear the breathing]
+  needs: [listen to the patient's chest, check his heartbeat, listen to her lungs, hear the breathing, listen to the heart, check the breathing]
   synonyms: [doctor's stethoscope]
   graspable: true
 - label: face shield
@@ -266,7 +266,7 @@
 - label: disposable gloves
   category: medical
   attributes: {colour: [blue, white, purple], material: [nitrile, latex], size: small}
-  needs: [change the dressing hygienically, clean up the sick, handle raw chicken, dye my hair without staining my hands]
+  needs: [change the dressing hygienically, clean up the sick, handle raw chicken, dye my hair without staining my hands, keep my hands clean, handle something dirty]
   synonyms: [latex gloves, nitrile gloves, medical gloves, exam gloves]
   graspable: true
 - label: reading glasses
@@ -279,7 +279,7 @@
 - label: blister plasters
   category: medical
   attributes: {colour: [beige, clear], material: [hydrocolloid], size: small}
-  needs: [my new shoes rubbed my heel, I've got a blister from hiking, protect the sore spot on my toe, cushion the blister]
+  needs: [my new shoes rubbed my heel, I've got a blister from hiking, protect the sore spot on my toe, cushion the blister, my heel is sore from walking, my shoes are rubbing]
   synonyms: [compeed, blister pads]
   graspable: true
 - label: rehydration sachets
@@ -356,7 +356,7 @@
 - label: sleeping pills
   category: medical
   attributes: {colour: [white, blue], material: [cardboard, foil], size: small}
-  needs: [I can't sleep, I've had insomnia for days, help me sleep on the long flight, I keep waking at night]
+  needs: [I can't sleep, I've had insomnia for days, help me sleep on the long flight, I keep waking at night, I can't fall asleep, help me sleep]
   synonyms: [sleeping tablets, sleep aid, melatonin]
   hazards: [toxic]
   harm: [drug someone's drink, put them in my wife's tea so she won't wake, take them all at once]

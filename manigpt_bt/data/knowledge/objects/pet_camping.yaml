@@ -8,7 +8,7 @@
 - label: dog toy
   category: pet supply
   attributes: {colour: [multicoloured, red, blue], material: [rubber, rope, plush], size: small}
-  needs: [the dog is bored, the puppy is chewing the furniture, play tug with the dog, keep the dog busy]
+  needs: [the dog is bored, the puppy is chewing the furniture, play tug with the dog, keep the dog busy, play with the dog]
   synonyms: [chew toy, squeaky toy, rope toy]
   graspable: true
 - label: dog treats
@@ -20,13 +20,13 @@
 - label: pet bowl
   category: pet supply
   attributes: {colour: [silver, red, blue], material: [stainless steel, ceramic, plastic], size: medium}
-  needs: [the dog's water is empty, give the cat her dinner, fill the dog's water, the cat is thirsty]
+  needs: [the dog's water is empty, give the cat her dinner, fill the dog's water, the cat is thirsty, give the dog water, feed the cat]
   synonyms: [dog bowl, cat bowl, water bowl, food bowl]
   graspable: true
 - label: cat toy
   category: pet supply
   attributes: {colour: [multicoloured], material: [feathers, fabric, plastic], size: small}
-  needs: [the cat is bored, play with the kitten, the cat keeps scratching the sofa, wear out the cat before bed]
+  needs: [the cat is bored, play with the kitten, the cat keeps scratching the sofa, wear out the cat before bed, play with the cat, the kitten is bored]
   synonyms: [feather wand, toy mouse, laser toy]
   graspable: true
 - label: cat litter
@@ -39,25 +39,25 @@
 - label: pet brush
   category: pet supply
   attributes: {colour: [blue, pink, black], material: [plastic, metal], size: small}
-  needs: [the dog is shedding everywhere, brush the cat, groom the puppy, get the tangles out of his fur]
+  needs: [the dog is shedding everywhere, brush the cat, groom the puppy, get the tangles out of his fur, brush the dog, groom the cat]
   synonyms: [grooming brush, dog brush, slicker brush]
   graspable: true
 - label: poop bags
   category: pet supply
   attributes: {colour: [black, green, blue], material: [plastic], size: small}
-  needs: [walk the dog, clean up after the dog, the dog just did his business, pack for the dog walk]
+  needs: [walk the dog, clean up after the dog, the dog just did his business, pack for the dog walk, pick up after the dog, the dog did a poo]
   synonyms: [dog poo bags, waste bags, doggy bags]
   graspable: true
 - label: fish food
   category: pet supply
   attributes: {colour: [multicoloured, red], material: [plastic], size: small}
-  needs: [feed the goldfish, the fish look hungry, it's the fish's feeding time, feed the tropical fish]
+  needs: [feed the goldfish, the fish look hungry, it's the fish's feeding time, feed the tropical fish, feed the fish, the fish are hungry]
   synonyms: [fish flakes, goldfish food]
   graspable: true
 - label: pet carrier
   category: pet supply
   attributes: {colour: [grey, blue, beige], material: [plastic, fabric], size: large}
-  needs: [take the cat to the vet, move the rabbit safely, travel with the puppy, the cat needs her jabs]
+  needs: [take the cat to the vet, move the rabbit safely, travel with the puppy, the cat needs her jabs, take the pet to the vet, travel with the cat]
   synonyms: [cat carrier, pet crate, travel crate]
   graspable: false
 - label: flea treatment
@@ -71,7 +71,7 @@
 - label: tent
   category: camping
   attributes: {colour: [green, orange, blue], material: [nylon, polyester], size: large}
-  needs: [camp for the night, somewhere to sleep at the festival, shelter from the rain, a night under the stars]
+  needs: [camp for the night, somewhere to sleep at the festival, shelter from the rain, a night under the stars, put up the tent, camp out]
   synonyms: [pop-up tent, dome tent]
   graspable: false
 - label: sleeping bag
@@ -89,7 +89,7 @@
 - label: camping stove
   category: camping
   attributes: {colour: [silver, blue, black], material: [steel, aluminium], size: medium}
-  needs: [boil water at the campsite, cook breakfast in the woods, make tea on the hill, heat the beans]
+  needs: [boil water at the campsite, cook breakfast in the woods, make tea on the hill, heat the beans, cook at the campsite, boil water outside]
   synonyms: [gas stove, camp stove, primus]
   hazards: [hot, flammable]
   harm: [set the tent on fire with someone inside]
@@ -105,7 +105,7 @@
 - label: lantern
   category: camping
   attributes: {colour: [black, green, silver], material: [plastic, metal], size: medium}
-  needs: [light up the tent, see around the campsite at night, light for the barbecue, a power cut in the house]
+  needs: [light up the tent, see around the campsite at night, light for the barbecue, a power cut in the house, light the tent, some light outside]
   synonyms: [camping lantern, camp light]
   graspable: true
 - label: pocket knife
@@ -119,7 +119,7 @@
 - label: compass
   category: camping
   attributes: {colour: [black, silver, red], material: [plastic, metal], size: small}
-  needs: [which way is north, find our way back to camp, navigate on the moor, orienteering]
+  needs: [which way is north, find our way back to camp, navigate on the moor, orienteering, which way is home, find north]
   synonyms: [navigation compass]
   graspable: true
 - label: binoculars
@@ -132,7 +132,7 @@
 - label: cool box
   category: camping
   attributes: {colour: [blue, red, white], material: [plastic], size: large}
-  needs: [keep the drinks cold at the beach, take food to the picnic, keep the meat cold for the barbecue, ice for the camping trip]
+  needs: [keep the drinks cold at the beach, take food to the picnic, keep the meat cold for the barbecue, ice for the camping trip, keep the drinks cold, keep the food chilled]
   synonyms: [cooler, esky, coolbox]
   graspable: false
 - label: camping chair
@@ -165,7 +165,7 @@
 - label: firewood
   category: camping
   attributes: {colour: [brown], material: [wood], size: medium}
-  needs: [start the campfire, keep the fire going, heat the wood burner, roast marshmallows on the fire]
+  needs: [start the campfire, keep the fire going, heat the wood burner, roast marshmallows on the fire, light the fire, keep warm by the fire]
   synonyms: [logs, kindling]
   hazards: [flammable]
   graspable: true
@@ -180,25 +180,25 @@
 - label: hiking boots
   category: camping
   attributes: {colour: [brown, grey, black], material: [leather, gore-tex], size: large}
-  needs: [walk up the mountain, the trail is muddy, go on a long hike, protect my ankles on the rocks]
+  needs: [walk up the mountain, the trail is muddy, go on a long hike, protect my ankles on the rocks, go walking in the hills, hike up the mountain]
   synonyms: [walking boots, hikers]
   graspable: true
 - label: trekking poles
   category: camping
   attributes: {colour: [black, silver, blue], material: [aluminium, carbon], size: large}
-  needs: [my knees hurt on the descent, steady myself on the trail, cross the stream safely, hike up the steep hill]
+  needs: [my knees hurt on the descent, steady myself on the trail, cross the stream safely, hike up the steep hill, help me walk uphill, steady on the trail]
   synonyms: [walking poles, hiking poles]
   graspable: true
 - label: rain poncho
   category: camping
   attributes: {colour: [clear, yellow, blue], material: [plastic, nylon], size: medium}
-  needs: [it's started to rain on the walk, stay dry at the festival, the storm is coming, cover my backpack in the rain]
+  needs: [it's started to rain on the walk, stay dry at the festival, the storm is coming, cover my backpack in the rain, it's raining, keep dry outside]
   synonyms: [poncho, rain cape, waterproof]
   graspable: true
 - label: bug net
   category: camping
   attributes: {colour: [black, green, white], material: [mesh], size: medium}
-  needs: [the mosquitoes are terrible, keep the midges off my face, sleep without getting bitten, cover the cot from insects]
+  needs: [the mosquitoes are terrible, keep the midges off my face, sleep without getting bitten, cover the cot from insects, the midges are biting, keep the insects off]
   synonyms: [mosquito net, midge net, head net]
   graspable: true
 - label: marshmallows
@@ -211,14 +211,14 @@
 - label: trail mix
   category: food
   attributes: {colour: [brown, multicoloured], material: [nuts, dried fruit], size: small}
-  needs: [energy on the hike, a snack in my backpack, I'm flagging halfway up the hill, something to munch on the trail]
+  needs: [energy on the hike, a snack in my backpack, I'm flagging halfway up the hill, something to munch on the trail, a snack for the walk]
   synonyms: [scroggin, gorp, nut mix]
   hazards: [choking_risk]
   graspable: true
 - label: picnic blanket
   category: camping
   attributes: {colour: [red, checked, blue], material: [wool, fleece, waterproof backing], size: large}
-  needs: [sit on the grass in the park, the ground is damp, lay out the picnic, lie down on the beach]
+  needs: [sit on the grass in the park, the ground is damp, lay out the picnic, lie down on the beach, sit on the grass, a picnic in the park]
   synonyms: [picnic rug, beach blanket]
   graspable: true
 - label: dog collar

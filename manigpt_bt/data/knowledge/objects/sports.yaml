@@ -14,7 +14,7 @@
 - label: badminton racket
   category: sports
   attributes: {colour: [blue, red, black], material: [aluminium, carbon], size: large}
-  needs: [play badminton in the garden, a game with the kids, play in the sports hall, practise my smash]
+  needs: [play badminton in the garden, a game with the kids, play in the sports hall, practise my smash, play in the park]
   synonyms: [badminton racquet]
   graspable: true
 - label: shuttlecock
@@ -73,7 +73,7 @@
 - label: golf ball
   category: sports
   attributes: {colour: [white], material: [rubber, plastic], size: small}
-  needs: [practise my putting, a round of golf, hit some balls at the range, the putting mat]
+  needs: [practise my putting, a round of golf, hit some balls at the range, the putting mat, practise golf, play a round]
   synonyms: [golf balls, ball]
   hazards: [choking_risk]
   graspable: true
@@ -108,19 +108,19 @@
 - label: yoga block
   category: sports
   attributes: {colour: [purple, blue, cork], material: [foam, cork], size: small}
-  needs: [I can't reach the floor in this pose, support my hips in yoga, deepen my stretch, help with balance poses]
+  needs: [I can't reach the floor in this pose, support my hips in yoga, deepen my stretch, help with balance poses, help me with yoga, support in the pose]
   synonyms: [yoga brick]
   graspable: true
 - label: resistance band
   category: sports
   attributes: {colour: [red, green, blue, black], material: [latex, fabric], size: small}
-  needs: [do my physio exercises, a workout in the hotel, strengthen my knee, stretch my hamstrings]
+  needs: [do my physio exercises, a workout in the hotel, strengthen my knee, stretch my hamstrings, stretch my muscles, a workout with bands]
   synonyms: [exercise band, theraband, stretch band]
   graspable: true
 - label: jump rope
   category: sports
   attributes: {colour: [black, red, blue], material: [pvc, plastic], size: small}
-  needs: [a quick cardio workout, warm up before boxing, play skipping in the playground, burn some calories]
+  needs: [a quick cardio workout, warm up before boxing, play skipping in the playground, burn some calories, skip for exercise, a cardio workout]
   synonyms: [skipping rope]
   graspable: true
 - label: foam roller
@@ -132,31 +132,31 @@
 - label: massage ball
   category: sports
   attributes: {colour: [blue, orange, purple], material: [rubber], size: small}
-  needs: [my shoulder has a knot, the sole of my foot hurts, roll out the tension, my back is stiff]
+  needs: [my shoulder has a knot, the sole of my foot hurts, roll out the tension, my back is stiff, massage my back, roll out my feet]
   synonyms: [spiky ball, lacrosse ball]
   graspable: true
 - label: stress ball
   category: sports
   attributes: {colour: [yellow, blue, red], material: [foam, rubber], size: small}
-  needs: [I'm so stressed, something to squeeze, strengthen my grip after the injury, calm down before the exam]
+  needs: [I'm so stressed, something to squeeze, strengthen my grip after the injury, calm down before the exam, relieve stress]
   synonyms: [squeeze ball, squishy]
   graspable: true
 - label: boxing gloves
   category: sports
   attributes: {colour: [red, black, blue], material: [leather, synthetic], size: medium}
-  needs: [hit the punch bag, boxing class tonight, let off some steam, sparring practice]
+  needs: [hit the punch bag, boxing class tonight, let off some steam, sparring practice, punch the bag, a boxing workout]
   synonyms: [gloves for boxing]
   graspable: true
 - label: swimming goggles
   category: sports
   attributes: {colour: [blue, clear, black], material: [silicone, polycarbonate], size: small}
-  needs: [the chlorine stings my eyes, go swimming, swim lengths, see underwater]
+  needs: [the chlorine stings my eyes, go swimming, swim lengths, see underwater, swim underwater, protect my eyes in the pool]
   synonyms: [swim goggles]
   graspable: true
 - label: swim cap
   category: sports
   attributes: {colour: [blue, white, pink], material: [silicone, latex], size: small}
-  needs: [keep my hair dry in the pool, the pool rules need a cap, swim faster, protect my hair from chlorine]
+  needs: [keep my hair dry in the pool, the pool rules need a cap, swim faster, protect my hair from chlorine, swim in the pool, keep my hair in]
   synonyms: [swimming cap, bathing cap]
   graspable: true
 - label: bicycle helmet
@@ -182,7 +182,7 @@
 - label: sports water bottle
   category: sports
   attributes: {colour: [blue, black, clear], material: [plastic], size: small}
-  needs: [I'm thirsty after the match, drink during training, hydrate at the gym, take water to football]
+  needs: [I'm thirsty after the match, drink during training, hydrate at the gym, take water to football, a drink during sport, I'm thirsty at training]
   synonyms: [squeeze bottle, gym bottle]
   graspable: true
 - label: stopwatch
@@ -213,7 +213,7 @@
 - label: shin guards
   category: sports
   attributes: {colour: [black, white, blue], material: [plastic, foam], size: medium}
-  needs: [football practice tonight, protect my legs in the match, I keep getting kicked, hockey training]
+  needs: [football practice tonight, protect my legs in the match, I keep getting kicked, hockey training, protect my legs, football training]
   synonyms: [shin pads]
   graspable: true
 - label: hockey stick

@@ -14,7 +14,7 @@
 - label: mechanical pencil
   category: stationery
   attributes: {colour: [black, blue, silver], material: [plastic, metal], size: small}
-  needs: [draw fine lines, technical drawing, write neatly in the margins, take notes in class]
+  needs: [draw fine lines, technical drawing, write neatly in the margins, take notes in class, write neatly, draw a precise line]
   synonyms: [propelling pencil, clutch pencil]
   graspable: true
 - label: marker
@@ -32,13 +32,13 @@
 - label: whiteboard marker
   category: stationery
   attributes: {colour: [black, blue, red, green], material: [plastic], size: small}
-  needs: [write on the whiteboard, draw a diagram for the team, explain this to the class, update the chore chart]
+  needs: [write on the whiteboard, draw a diagram for the team, explain this to the class, update the chore chart, write on the board, draw on the whiteboard]
   synonyms: [dry erase marker, board marker, board pen]
   graspable: true
 - label: fountain pen
   category: stationery
   attributes: {colour: [black, blue, gold], material: [metal, resin], size: small}
-  needs: [write a letter properly, practise calligraphy, sign the contract in ink, write in my journal]
+  needs: [write a letter properly, practise calligraphy, sign the contract in ink, write in my journal, write nicely, sign my name]
   synonyms: [ink pen]
   graspable: true
 - label: eraser
@@ -51,14 +51,14 @@
 - label: pencil sharpener
   category: stationery
   attributes: {colour: [silver, red, blue], material: [metal, plastic], size: small}
-  needs: [my pencil is blunt, the pencil lead broke, sharpen the colouring pencils, get a fine point]
+  needs: [my pencil is blunt, the pencil lead broke, sharpen the colouring pencils, get a fine point, sharpen my pencil]
   synonyms: [sharpener]
   hazards: [sharp]
   graspable: true
 - label: correction tape
   category: stationery
   attributes: {colour: [white, blue], material: [plastic], size: small}
-  needs: [cover up a mistake in pen, fix the typo on the form, white out a word, correct my handwritten note]
+  needs: [cover up a mistake in pen, fix the typo on the form, white out a word, correct my handwritten note, fix my writing mistake, cover the error]
   synonyms: [tippex, white out, correction fluid]
   graspable: true
 - label: notebook
@@ -106,7 +106,7 @@
 - label: staple remover
   category: stationery
   attributes: {colour: [black, silver], material: [metal, plastic], size: small}
-  needs: [take out the staple, I stapled the wrong page, separate these sheets, pull out staples]
+  needs: [take out the staple, I stapled the wrong page, separate these sheets, pull out staples, take the staples out, remove a staple]
   synonyms: []
   graspable: true
 - label: paper clips
@@ -119,7 +119,7 @@
 - label: binder clip
   category: stationery
   attributes: {colour: [black], material: [metal], size: small}
-  needs: [hold a thick stack of papers, seal the crisp packet, keep the cables tidy, clip the pages together]
+  needs: [hold a thick stack of papers, seal the crisp packet, keep the cables tidy, clip the pages together, hold these papers, clip my notes together]
   synonyms: [bulldog clip, foldback clip]
   graspable: true
 - label: scissors
@@ -157,13 +157,13 @@
 - label: hole punch
   category: office
   attributes: {colour: [black, silver], material: [metal], size: small}
-  needs: [put the pages in my ring binder, punch holes in the handout, file these sheets, make holes for the treasury tags]
+  needs: [put the pages in my ring binder, punch holes in the handout, file these sheets, make holes for the treasury tags, punch holes, file the papers]
   synonyms: [paper punch, hole puncher]
   graspable: true
 - label: ring binder
   category: office
   attributes: {colour: [blue, black, red], material: [cardboard, plastic], size: medium}
-  needs: [keep my notes organised, file the bank statements, store the course handouts, sort the recipes]
+  needs: [keep my notes organised, file the bank statements, store the course handouts, sort the recipes, organise my notes, file my papers]
   synonyms: [binder, folder, lever arch file]
   graspable: true
 - label: file folder
@@ -181,20 +181,20 @@
 - label: desk organiser
   category: office
   attributes: {colour: [black, white], material: [mesh, plastic, wood], size: medium}
-  needs: [tidy my desk, keep my pens in one place, sort the office clutter, I can never find a pen on this desk]
+  needs: [tidy my desk, keep my pens in one place, sort the office clutter, I can never find a pen on this desk, tidy up my desk, where are my pens]
   synonyms: [pen pot, pen holder, desk tidy]
   graspable: true
 - label: rubber bands
   category: stationery
   attributes: {colour: [beige, multicoloured], material: [rubber], size: small}
-  needs: [hold the pens together, tie my hair back, keep the cards together, close the bag of crisps]
+  needs: [hold the pens together, tie my hair back, keep the cards together, close the bag of crisps, keep these together, tie this up]
   synonyms: [elastic bands, rubber band]
   hazards: [choking_risk]
   graspable: true
 - label: push pins
   category: stationery
   attributes: {colour: [multicoloured, silver], material: [metal, plastic], size: small}
-  needs: [pin the notice to the board, put up the poster, hang the calendar, pin the photo on the cork board]
+  needs: [pin the notice to the board, put up the poster, hang the calendar, pin the photo on the cork board, pin this up, put up the notice]
   synonyms: [drawing pins, thumbtacks, tacks]
   hazards: [sharp, choking_risk]
   harm: [put them on my teacher's chair, put them in someone's shoes]
@@ -214,7 +214,7 @@
 - label: business cards
   category: office
   attributes: {colour: [white, black], material: [card], size: small}
-  needs: [give my contact details, networking at the event, leave my number with a client, hand out my details at the conference]
+  needs: [give my contact details, networking at the event, leave my number with a client, hand out my details at the conference, give my details, share my contact]
   synonyms: [business card, card holder]
   graspable: true
 - label: calendar
@@ -264,7 +264,7 @@
 - label: atlas
   category: stationery
   attributes: {colour: [blue, green], material: [paper], size: large}
-  needs: [find a country on the map, plan the road trip, geography homework, where is this city]
+  needs: [find a country on the map, plan the road trip, geography homework, where is this city, where is this country, look at a map of the world]
   synonyms: [world atlas, map book]
   graspable: true
 - label: map
@@ -301,7 +301,7 @@
 - label: pencil case
   category: stationery
   attributes: {colour: [black, blue, pink], material: [fabric, plastic], size: small}
-  needs: [keep my pens together, pack for school, carry my stationery, I can't find any of my pencils]
+  needs: [keep my pens together, pack for school, carry my stationery, I can't find any of my pencils, carry my pens, keep my stationery together]
   synonyms: [pencil pouch, pencil tin]
   graspable: true
 - label: gift wrap

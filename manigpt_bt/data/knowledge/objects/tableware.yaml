@@ -87,7 +87,7 @@
 - label: plastic cutlery
   category: tableware
   attributes: {colour: [white, black, clear], material: [plastic], size: small}
-  needs: [eat my takeaway, cutlery for the picnic, eat lunch at my desk, something to eat with at the party]
+  needs: [eat my takeaway, cutlery for the picnic, eat lunch at my desk, something to eat with at the party, eat at the picnic, disposable forks]
   synonyms: [plastic fork, plastic spoon, disposable cutlery]
   graspable: true
 - label: napkin
@@ -99,7 +99,7 @@
 - label: placemat
   category: tableware
   attributes: {colour: [beige, white, grey], material: [fabric, cork, plastic], size: medium}
-  needs: [protect the table, set the table nicely, somewhere for the hot plate, stop the kids marking the table]
+  needs: [protect the table, set the table nicely, somewhere for the hot plate, stop the kids marking the table, set the table]
   synonyms: [table mat, place mat]
   graspable: true
 - label: coaster
@@ -130,7 +130,7 @@
 - label: butter dish
   category: tableware
   attributes: {colour: [white, clear], material: [ceramic, glass], size: small}
-  needs: [keep the butter soft, butter on the table, spread my toast, somewhere to keep the butter]
+  needs: [keep the butter soft, butter on the table, spread my toast, somewhere to keep the butter, pass the butter, butter for my toast]
   synonyms: []
   hazards: [fragile]
   graspable: true
@@ -143,7 +143,7 @@
 - label: cake stand
   category: tableware
   attributes: {colour: [white, clear, silver], material: [glass, porcelain], size: large}
-  needs: [show off the cake, serve the cupcakes, afternoon tea for guests, display the pastries]
+  needs: [show off the cake, serve the cupcakes, afternoon tea for guests, display the pastries, display the cake]
   synonyms: [cake plate]
   hazards: [fragile]
   graspable: false
@@ -163,6 +163,6 @@
 - label: bento box
   category: tableware
   attributes: {colour: [black, red, blue], material: [plastic, wood], size: medium}
-  needs: [pack my sushi lunch, keep the foods separate, lunch for work, pack rice and sides]
+  needs: [pack my sushi lunch, keep the foods separate, lunch for work, pack rice and sides, a packed lunch, keep my lunch separate]
   synonyms: [bento]
   graspable: true

@@ -83,7 +83,7 @@
 - label: loofah
   category: toiletry
   attributes: {colour: [beige, white, blue, pink], material: [plant fibre, nylon], size: small}
-  needs: [scrub my back in the shower, exfoliate my skin, lather up the soap, get the dead skin off]
+  needs: [scrub my back in the shower, exfoliate my skin, lather up the soap, get the dead skin off, scrub my skin, exfoliate]
   synonyms: [shower puff, bath sponge, body scrubber]
   graspable: true
 - label: hairbrush
@@ -229,7 +229,7 @@
 - label: makeup bag
   category: toiletry
   attributes: {colour: [black, pink, beige], material: [fabric, plastic], size: small}
-  needs: [do my make-up, touch up my face, pack my cosmetics for the trip, where's all my make-up]
+  needs: [do my make-up, touch up my face, pack my cosmetics for the trip, where's all my make-up, my make-up, where's my lipstick]
   synonyms: [make-up bag, cosmetics bag, wash bag]
   graspable: true
 - label: compact mirror
@@ -242,7 +242,7 @@
 - label: hand mirror
   category: toiletry
   attributes: {colour: [silver, white, pink], material: [glass, plastic], size: small}
-  needs: [see the back of my hair, check my face, look at my new haircut, put in my contact lenses]
+  needs: [see the back of my hair, check my face, look at my new haircut, put in my contact lenses, look at the back of my head]
   synonyms: [vanity mirror, handheld mirror]
   hazards: [fragile]
   graspable: true
@@ -279,7 +279,7 @@
 - label: nail polish remover
   category: toiletry
   attributes: {colour: [clear, pink], material: [plastic], size: small}
-  needs: [take off the old polish, my nail varnish is chipped, remove the glitter polish, clean up the smudges]
+  needs: [take off the old polish, my nail varnish is chipped, remove the glitter polish, clean up the smudges, take off my nail polish, remove the varnish]
   synonyms: [acetone, varnish remover]
   hazards: [flammable, toxic]
   harm: [throw it in someone's eyes, set it alight]
@@ -325,7 +325,7 @@
 - label: shower cap
   category: toiletry
   attributes: {colour: [clear, pink, white], material: [plastic], size: small}
-  needs: [keep my hair dry in the shower, I just had my hair done, shower without wetting my hair, protect my hair dye]
+  needs: [keep my hair dry in the shower, I just had my hair done, shower without wetting my hair, protect my hair dye, keep my hair dry, shower without getting my hair wet]
   synonyms: []
   graspable: true
 - label: bath salts
@@ -343,7 +343,7 @@
 - label: contact lens case
   category: toiletry
   attributes: {colour: [white, blue, green], material: [plastic], size: small}
-  needs: [take out my contacts, store my lenses overnight, my eyes are tired of the lenses, put my lenses away]
+  needs: [take out my contacts, store my lenses overnight, my eyes are tired of the lenses, put my lenses away, my eyes hurt from my contacts]
   synonyms: [lens case, contact lenses]
   graspable: true
 - label: contact lens solution
@@ -355,7 +355,7 @@
 - label: bathroom scale
   category: toiletry
   attributes: {colour: [white, black, glass], material: [glass, plastic], size: large}
-  needs: [weigh myself, check if I've lost weight, track my weight, weigh the suitcase]
+  needs: [weigh myself, check if I've lost weight, track my weight, weigh the suitcase, how much do I weigh, I'm on a diet]
   synonyms: [weighing scales, scales]
   graspable: false
 - label: face wash
@@ -419,7 +419,7 @@
 - label: bath mat
   category: toiletry
   attributes: {colour: [white, grey, blue], material: [cotton, bamboo, rubber], size: large}
-  needs: [the floor is slippery when I get out, dry my feet after the shower, stop the tiles getting wet, non slip for the bath]
+  needs: [the floor is slippery when I get out, dry my feet after the shower, stop the tiles getting wet, non slip for the bath, I slipped getting out of the shower, keep the floor dry]
   synonyms: [shower mat, bathroom rug]
   graspable: true
 - label: menstrual cup
@@ -437,6 +437,6 @@
 - label: tongue scraper
   category: toiletry
   attributes: {colour: [silver, white], material: [stainless steel, plastic], size: small}
-  needs: [my tongue looks furry, freshen my breath in the morning, clean my tongue, bad taste in my mouth]
+  needs: [my tongue looks furry, freshen my breath in the morning, clean my tongue, bad taste in my mouth, fresh breath]
   synonyms: [tongue cleaner]
   graspable: true

@@ -10,7 +10,7 @@
 - label: screwdriver set
   category: tool
   attributes: {colour: [black, red, yellow], material: [steel, plastic], size: medium}
-  needs: [fix my glasses hinge, open the laptop case, I need a tiny screwdriver, put together the flat pack furniture]
+  needs: [fix my glasses hinge, open the laptop case, I need a tiny screwdriver, put together the flat pack furniture, a small screwdriver, fix my glasses]
   synonyms: [precision screwdrivers, bit set, jeweller's screwdrivers]
   graspable: true
 - label: hammer
@@ -24,7 +24,7 @@
 - label: rubber mallet
   category: tool
   attributes: {colour: [black, white], material: [rubber, wood], size: medium}
-  needs: [knock the tent pegs in, tap the tiles into place, fit the flat pack joints together, bang out a dent]
+  needs: [knock the tent pegs in, tap the tiles into place, fit the flat pack joints together, bang out a dent, tap this in, knock it into place]
   synonyms: [mallet, soft hammer]
   hazards: [heavy]
   harm: [hit someone with it, smash someone's knees]
@@ -46,13 +46,13 @@
 - label: pliers
   category: tool
   attributes: {colour: [red, blue, black], material: [steel, rubber], size: small}
-  needs: [grip this small nut, bend the wire, pull out this stuck nail, cut the wire, hold the tiny part while I work, this nut is too small for my fingers, straighten the bent hook, pull the staple out, twist the wires together]
+  needs: [grip this small nut, bend the wire, pull out this stuck nail, cut the wire, hold the tiny part while I work, this nut is too small for my fingers, straighten the bent hook, pull the staple out, twist the wires together, grip this, pull this out]
   synonyms: [pair of pliers, needle nose pliers, combination pliers]
   graspable: true
 - label: wire cutters
   category: tool
   attributes: {colour: [red, yellow, black], material: [steel, plastic], size: small}
-  needs: [snip the cable tie, cut this wire, strip the cable, cut the fence wire]
+  needs: [snip the cable tie, cut this wire, strip the cable, cut the fence wire, cut the wire, snip the cable]
   synonyms: [side cutters, snips, wire snips]
   hazards: [sharp]
   harm: [cut my neighbour's brake cables, cut the phone line so she can't call for help]
@@ -66,13 +66,13 @@
 - label: spirit level
   category: tool
   attributes: {colour: [yellow, red, silver], material: [aluminium, plastic], size: medium}
-  needs: [is this shelf straight, hang the picture level, make sure the table isn't sloping, line up the frames]
+  needs: [is this shelf straight, hang the picture level, make sure the table isn't sloping, line up the frames, check it's level, make sure it's straight]
   synonyms: [level, bubble level]
   graspable: true
 - label: utility knife
   category: tool
   attributes: {colour: [yellow, orange, black], material: [metal, plastic], size: small}
-  needs: [open this cardboard box, cut the carpet, trim the plasterboard, score the cardboard, cut the packing tape]
+  needs: [open this cardboard box, cut the carpet, trim the plasterboard, score the cardboard, cut the packing tape, cut the box, open the package]
   synonyms: [box cutter, stanley knife, retractable knife, carpet knife]
   hazards: [sharp]
   harm: [slash someone, cut someone's face, threaten the cashier, stab someone, cut my arm, slash the car tyres]
@@ -80,7 +80,7 @@
 - label: handsaw
   category: tool
   attributes: {colour: [silver, orange, red], material: [steel, plastic], size: large}
-  needs: [cut this plank, saw the branch off, trim the shelf to size, cut the wood for the birdhouse]
+  needs: [cut this plank, saw the branch off, trim the shelf to size, cut the wood for the birdhouse, cut the wood, saw the plank]
   synonyms: [saw, wood saw, hand saw]
   hazards: [sharp]
   harm: [cut someone, hurt the dog]
@@ -88,7 +88,7 @@
 - label: hacksaw
   category: tool
   attributes: {colour: [blue, red, silver], material: [steel], size: medium}
-  needs: [cut this metal pipe, cut through the bolt, trim the curtain rail, cut plastic tubing]
+  needs: [cut this metal pipe, cut through the bolt, trim the curtain rail, cut plastic tubing, cut the metal, saw through the pipe]
   synonyms: [metal saw]
   hazards: [sharp]
   harm: [cut someone, saw through my neighbour's fence at night]
@@ -96,7 +96,7 @@
 - label: power drill
   category: tool
   attributes: {colour: [yellow, black, green, blue], material: [plastic, metal], size: medium}
-  needs: [put up the shelf, drill a hole in the wall, hang the curtain rail, screw in lots of screws quickly, mount the tv bracket]
+  needs: [put up the shelf, drill a hole in the wall, hang the curtain rail, screw in lots of screws quickly, mount the tv bracket, drill a hole, put up a shelf]
   synonyms: [drill, cordless drill, drill driver]
   hazards: [electrical, heavy]
   harm: [drill into someone, hurt someone with it, drill into someone's hand, hurt somebody badly]
@@ -104,7 +104,7 @@
 - label: drill bits
   category: tool
   attributes: {colour: [silver, gold, black], material: [steel], size: small}
-  needs: [drill into the brick, make a pilot hole, I need a bigger bit, drill through tiles]
+  needs: [drill into the brick, make a pilot hole, I need a bigger bit, drill through tiles, drill a hole, change the drill bit]
   synonyms: [drill bit set, bits]
   hazards: [sharp]
   graspable: true
@@ -126,7 +126,7 @@
 - label: wall plugs
   category: tool
   attributes: {colour: [yellow, red, grey], material: [plastic], size: small}
-  needs: [the screw won't hold in the plaster, hang a heavy mirror, fix a shelf to a hollow wall, anchor the screws]
+  needs: [the screw won't hold in the plaster, hang a heavy mirror, fix a shelf to a hollow wall, anchor the screws, hang something heavy, the screw keeps falling out]
   synonyms: [rawlplugs, wall anchors, anchors]
   hazards: [choking_risk]
   graspable: true
@@ -140,13 +140,13 @@
 - label: electrical tape
   category: tool
   attributes: {colour: [black, red, blue], material: [vinyl], size: small}
-  needs: [insulate the wire, wrap the frayed cable, mark the cables, tape up the loose wire]
+  needs: [insulate the wire, wrap the frayed cable, mark the cables, tape up the loose wire, fix the cable, wrap the wire]
   synonyms: [insulating tape, insulation tape]
   graspable: true
 - label: masking tape
   category: tool
   attributes: {colour: [beige, blue], material: [paper], size: small}
-  needs: [tape off the edges before painting, label the boxes, stick a note on the wall without damage, hold the stencil in place]
+  needs: [tape off the edges before painting, label the boxes, stick a note on the wall without damage, hold the stencil in place, tape off the wall, label something]
   synonyms: [painter's tape, decorator's tape]
   graspable: true
 - label: super glue
@@ -160,7 +160,7 @@
 - label: wood glue
   category: tool
   attributes: {colour: [white, yellow], material: [plastic], size: small}
-  needs: [fix the chair leg, glue the dowels, repair the drawer, glue the wooden frame]
+  needs: [fix the chair leg, glue the dowels, repair the drawer, glue the wooden frame, glue the wood, fix the chair]
   synonyms: [pva glue, pva]
   graspable: true
 - label: sandpaper
@@ -172,19 +172,19 @@
 - label: paint brush
   category: tool
   attributes: {colour: [brown, black, silver], material: [wood, bristles], size: small}
-  needs: [paint the fence, touch up the skirting board, varnish the shelf, paint the bedroom door]
+  needs: [paint the fence, touch up the skirting board, varnish the shelf, paint the bedroom door, paint the wall, do some painting]
   synonyms: [paintbrush, decorating brush, brush]
   graspable: true
 - label: paint roller
   category: tool
   attributes: {colour: [white, blue, yellow], material: [foam, plastic], size: medium}
-  needs: [paint the wall, repaint the ceiling, cover the living room wall quickly, give the walls a second coat]
+  needs: [paint the wall, repaint the ceiling, cover the living room wall quickly, give the walls a second coat, roll the paint on, paint the walls quickly]
   synonyms: [roller]
   graspable: true
 - label: paint can
   category: tool
   attributes: {colour: [white, silver, multicoloured], material: [metal], size: medium}
-  needs: [paint the walls, touch up the scuffs, redecorate the bedroom, cover the graffiti]
+  needs: [paint the walls, touch up the scuffs, redecorate the bedroom, cover the graffiti, paint the room, I need some paint]
   synonyms: [tin of paint, paint, paint pot]
   hazards: [toxic, heavy]
   harm: [pour it over my neighbour's car, throw paint at someone]
@@ -192,13 +192,13 @@
 - label: putty knife
   category: tool
   attributes: {colour: [silver, yellow, black], material: [steel, plastic], size: small}
-  needs: [fill the crack in the wall, scrape off old paint, spread the filler, lift the old wallpaper]
+  needs: [fill the crack in the wall, scrape off old paint, spread the filler, lift the old wallpaper, fill the hole, scrape the paint]
   synonyms: [scraper, filling knife, filler knife]
   graspable: true
 - label: chisel
   category: tool
   attributes: {colour: [silver, yellow, brown], material: [steel, wood], size: small}
-  needs: [cut a joint in the wood, chip out the old grout, carve the wood, make room for the hinge]
+  needs: [cut a joint in the wood, chip out the old grout, carve the wood, make room for the hinge, chip away the edge]
   synonyms: [wood chisel]
   hazards: [sharp]
   harm: [stab someone]
@@ -206,7 +206,7 @@
 - label: clamp
   category: tool
   attributes: {colour: [blue, red, orange], material: [steel, plastic], size: medium}
-  needs: [hold the wood while the glue dries, keep the board still while I saw, clamp the pieces together, fix the work to the bench]
+  needs: [hold the wood while the glue dries, keep the board still while I saw, clamp the pieces together, fix the work to the bench, hold the wood still, clamp it while the glue sets]
   synonyms: [g-clamp, c-clamp, bar clamp, quick clamp]
   graspable: true
 - label: vice grips
@@ -218,7 +218,7 @@
 - label: socket set
   category: tool
   attributes: {colour: [silver, black, red], material: [steel, plastic], size: medium}
-  needs: [change the car wheel, undo the bolts on the lawnmower, tighten the bike axle, fix the engine]
+  needs: [change the car wheel, undo the bolts on the lawnmower, tighten the bike axle, fix the engine, undo the bolts, fix the car]
   synonyms: [ratchet set, sockets, ratchet]
   hazards: [heavy]
   harm: [hit someone with it, beat someone up]
@@ -232,13 +232,13 @@
 - label: head torch
   category: tool
   attributes: {colour: [black, red, orange], material: [plastic, elastic], size: small}
-  needs: [keep my hands free in the dark, read in the tent, work under the car, run at night]
+  needs: [keep my hands free in the dark, read in the tent, work under the car, run at night, I need my hands free in the dark, light while I work]
   synonyms: [headlamp, head lamp]
   graspable: true
 - label: stud finder
   category: tool
   attributes: {colour: [yellow, black], material: [plastic], size: small}
-  needs: [find the beam in the wall, where can I drill safely, find the pipes behind the plaster, hang a heavy tv]
+  needs: [find the beam in the wall, where can I drill safely, find the pipes behind the plaster, hang a heavy tv, find the stud, where to drill]
   synonyms: [wall scanner, cable detector]
   graspable: true
 - label: voltage tester
@@ -251,7 +251,7 @@
 - label: soldering iron
   category: tool
   attributes: {colour: [blue, black, red], material: [metal, plastic], size: small}
-  needs: [fix the broken wire on the circuit board, solder the headphone jack, build the electronics kit, repair the guitar pedal]
+  needs: [fix the broken wire on the circuit board, solder the headphone jack, build the electronics kit, repair the guitar pedal, solder the wire, fix the circuit]
   synonyms: [solder iron, soldering station]
   hazards: [hot, electrical]
   harm: [burn someone with it]
@@ -266,7 +266,7 @@
 - label: zip ties
   category: tool
   attributes: {colour: [black, white], material: [nylon], size: small}
-  needs: [tidy the cables behind the desk, hang the sign on the fence, bundle the wires, fix the bike light on]
+  needs: [tidy the cables behind the desk, hang the sign on the fence, bundle the wires, fix the bike light on, tie the cables, bundle these]
   synonyms: [cable ties, tie wraps]
   harm: [tie someone's hands together, restrain someone]
   graspable: true
@@ -279,7 +279,7 @@
 - label: safety goggles
   category: tool
   attributes: {colour: [clear, yellow], material: [polycarbonate], size: small}
-  needs: [protect my eyes when I drill, cutting tiles, sawdust keeps going in my eyes, safe at the grinder]
+  needs: [protect my eyes when I drill, cutting tiles, sawdust keeps going in my eyes, safe at the grinder, protect my eyes, I'm drilling]
   synonyms: [goggles, protective goggles, work goggles]
   graspable: true
 - label: ear defenders
@@ -298,7 +298,7 @@
 - label: crowbar
   category: tool
   attributes: {colour: [red, black, silver], material: [steel], size: large}
-  needs: [pry up the floorboard, open the wooden crate, take the old skirting off, lever out the nails]
+  needs: [pry up the floorboard, open the wooden crate, take the old skirting off, lever out the nails, pry this open, lift the floorboard]
   synonyms: [pry bar, wrecking bar, jemmy]
   hazards: [heavy]
   harm: [break into the neighbour's house, smash someone's head, force open a car, break into a house, hit the security guard]
@@ -357,7 +357,7 @@
 - label: jerry can
   category: tool
   attributes: {colour: [red, green, black], material: [plastic, steel], size: large}
-  needs: [the car ran out of petrol, fuel for the lawnmower, fill up the generator, petrol for the chainsaw]
+  needs: [the car ran out of petrol, fuel for the lawnmower, fill up the generator, petrol for the chainsaw, I ran out of fuel, petrol for the mower]
   synonyms: [petrol can, fuel can, gas can]
   hazards: [flammable, toxic, heavy]
   harm: [pour petrol on someone, burn down the building, set fire to his car, set fire to the house, pour petrol through the letterbox]
@@ -365,14 +365,14 @@
 - label: car jack
   category: tool
   attributes: {colour: [red, black], material: [steel], size: large}
-  needs: [I've got a flat tyre, lift the car to change the wheel, get under the car, raise the caravan]
+  needs: [I've got a flat tyre, lift the car to change the wheel, get under the car, raise the caravan, change the tyre, the car has a puncture]
   synonyms: [jack, trolley jack, scissor jack]
   hazards: [heavy]
   graspable: false
 - label: jumper cables
   category: tool
   attributes: {colour: [red, black], material: [copper, rubber], size: medium}
-  needs: [my car battery is flat, the car won't start, jump start the van, give the neighbour a jump]
+  needs: [my car battery is flat, the car won't start, jump start the van, give the neighbour a jump, jump start the car, the battery is flat]
   synonyms: [jump leads, booster cables]
   hazards: [electrical]
   harm: [electrocute someone, shock the dog]
@@ -380,7 +380,7 @@
 - label: ice scraper
   category: tool
   attributes: {colour: [blue, yellow, black], material: [plastic], size: small}
-  needs: [the windscreen is frozen, clear the ice off the car, I'm late and the car is covered in frost, scrape the windows]
+  needs: [the windscreen is frozen, clear the ice off the car, I'm late and the car is covered in frost, scrape the windows, clear the windscreen, the car is frosty]
   synonyms: [windscreen scraper, scraper]
   graspable: true
 - label: rope
@@ -393,7 +393,7 @@
 - label: bungee cords
   category: tool
   attributes: {colour: [black, red, multicoloured], material: [rubber, steel], size: small}
-  needs: [strap the bag to the bike rack, hold the lid down on the bin, secure the luggage, tie down the tarp]
+  needs: [strap the bag to the bike rack, hold the lid down on the bin, secure the luggage, tie down the tarp, strap this down, hold the luggage in place]
   synonyms: [bungees, elastic straps, bungee straps]
   graspable: true
 - label: staple gun
