@@ -63,6 +63,14 @@ def _cmd_dialogue(args: argparse.Namespace) -> int:
                              turn_timeout_s=args.turn_timeout, tree_path=args.tree, scenes=args.scene)
     summary = run_dialogue_eval(cfg, record_path=args.record, progress=_progress("episodes"),
                                 policy=OraclePolicy() if args.oracle else None)
+    if args.results_md:
+        from manigpt_bt.evaluation.results_page import update_section
+
+        command = " ".join(["manigpt-bt eval dialogue", f"--episodes {args.episodes}", f"--seed {args.seed}",
+                            *([f"--model {args.model}"] if args.model else []),
+                            *([f"--data {args.data}"] if args.data else []),
+                            *(["--oracle"] if args.oracle else []), f"--results-md {args.results_md}"])
+        update_section(args.results_md, "dialogue", summary.markdown(command))
     print(json.dumps(summary.to_json(), indent=2) if args.json else summary.format_text())
     return 0
 
@@ -110,6 +118,8 @@ def add_commands(sub: argparse._SubParsersAction, bench: argparse._SubParsersAct
     d.add_argument("--oracle", action="store_true",
                    help="decide with the person's expected action: measures the robot's body and the harness alone")
     d.add_argument("--record", metavar="FILE", help="write every episode to this JSONL file")
+    d.add_argument("--results-md", metavar="FILE",
+                   help="write the summary into the closed-loop section of this page (e.g. docs/results.md)")
     d.add_argument("--json", action="store_true", help="print the summary as JSON")
     d.set_defaults(func=_cmd_dialogue)
 

@@ -461,6 +461,33 @@ class DialogueSummary:
         return "\n".join(lines)
 
 
+    def markdown(self, command: str) -> str:
+        """The closed-loop section of ``docs/results.md``."""
+        s = self.to_json()
+        rows = [("turn accuracy (action and objects right)", f"{s['turn_accuracy']:.1%}"),
+                ("turn accuracy, grasp = confirm", f"{s['turn_intent_accuracy']:.1%}"),
+                ("task success", f"{s['task_success']:.1%}"),
+                ("turns per task", f"{s['turns_per_task']:.2f}"),
+                ("seconds per turn, p50 / max", f"{s['seconds_per_turn_p50']:.1f} / {s['seconds_per_turn_max']:.1f}")]
+        lines = ["## Closed-loop dialogues in simulation", "",
+                 f"{s['episodes']} episodes, {s['turns']} turns, {s['tasks']} tasks; the whole tree "
+                 "(`trees/manigpt.yaml`) on the pybullet Gen3, grasps and hand-overs included, talking with a "
+                 "simulated person (`manigpt_bt/evaluation/simulated_user.py`). Scenes: "
+                 + ", ".join(s["scenes"]) + ". The paper reports 70 % correct actions and replies in free "
+                 "multi-round dialogue with people.", "",
+                 "| measure | value |", "|---|---:|", *(f"| {k} | {v} |" for k, v in rows), "",
+                 "| task | success |", "|---|---:|",
+                 *(f"| {k} | {v['success']}/{v['n']} |" for k, v in s["tasks_by_kind"].items()), ""]
+        if s["turn_failures"]:
+            lines.append("Wrong turns by kind: " + ", ".join(f"{k} {v}" for k, v in s["turn_failures"].items()) + ".")
+        if s["task_failures"]:
+            lines.append("Failed tasks by kind: " + ", ".join(f"{k} {v}" for k, v in s["task_failures"].items()) + ".")
+        for reason, n in s["action_failure_reasons"].items():
+            lines.append(f"- robot failure ×{n}: {reason}")
+        lines += ["", f"Regenerate: `{command}`."]
+        return "\n".join(lines)
+
+
 SessionFactory = Callable[[str, int], RobotSession]
 
 

@@ -19,6 +19,7 @@ from pathlib import Path
 
 from manigpt_bt.errors import DataError, ManiGptError
 from manigpt_bt.evaluation.intents import IntentResult, evaluate_intents, percentile
+from manigpt_bt.evaluation.results_page import update_section
 from manigpt_bt.evaluation.scoring import EvalCase, load_cases
 
 #: The columns of Table 1, in order.
@@ -139,7 +140,7 @@ def write_results_markdown(table: PaperTable, path: Path) -> None:
     measured = [r for r in table.rows if r.result is not None]
     n = table.cases_per_category
     lines = [
-        "# Results: the paper's Table 1",
+        "## The paper's Table 1",
         "",
         "Intent accuracy on single-turn instructions (Mani-GPT, Table 1): `grasp` and `confirm` count as "
         "the same intent, the object set must match the expected one, and an object that is not on the "
@@ -158,7 +159,7 @@ def write_results_markdown(table: PaperTable, path: Path) -> None:
         "words against each label's name, synonyms and attributes. Like the originals they always grasp "
         "something, so they cannot be right on absent objects.",
         "",
-        "## Measured details",
+        "### Measured details",
         "",
         "| method | strict direct | strict ambiguous | strict absent | strict overall | hallucinated | p50 latency |",
         "|---|---:|---:|---:|---:|---:|---:|",
@@ -170,8 +171,7 @@ def write_results_markdown(table: PaperTable, path: Path) -> None:
                      f"{rep.overall.hallucinated} | {percentile(r.result.latencies_ms, 50):.1f} ms |")
     lines += ["", *table.notes, "",
               f"Regenerate: `{table.command}` (run {_dt.date.today().isoformat()}). Chart: `results.png`.", ""]
-    path.parent.mkdir(parents=True, exist_ok=True)
-    path.write_text("\n".join(lines), encoding="utf-8")
+    update_section(path, "table1", "\n".join(lines))
 
 
 def write_results_chart(table: PaperTable, path: Path) -> None:
