@@ -288,7 +288,7 @@
     trash bags, air freshener, microfiber cloth,
     car charger, luggage tag, travel adapter, chewing gum, mints, baby car seat, raincoat, hip flask, emergency blanket, fuse, multimeter]
 - name: picnic
-  description: a picnic in the park
+  description: a park, at a picnic
   objects: [sandwich, apple, banana, grapes, strawberries, watermelon, cheese, crackers, chips, cookies, juice box, water bottle, soda can, iced tea,
     lemonade, thermos, paper plate, plastic cup, plastic cutlery, napkin, wet wipes, blanket, cool box, lunch box, lunch bag, food container,
     bread knife, cutting board, sunscreen, sunglasses, sunhat, insect repellent, frisbee, kite, football, tennis ball, bubble wand, book, phone,
@@ -339,7 +339,7 @@
     cocktail shaker, ice bucket, ice cube tray, olives, pickles, hip flask, darts, dartboard, snooker cue, toothpicks, napkin holder, e-cigarette, chewing gum,
     jar, chili pepper]
 - name: beach
-  description: a beach
+  description: a sunny spot on a beach
   objects: [sunscreen, after sun lotion, sunglasses, sunhat, cap, flip-flops, bath towel, picnic blanket, umbrella, water bottle, cool box,
     juice box, soda can, iced tea, coconut water, watermelon, sandwich, chips, ice cream, toy bucket, kite, frisbee, football, tennis ball,
     water gun, swimming goggles, book, magazine, e-reader, phone, bluetooth speaker, camera, binoculars, wet wipes, trash bags, camping chair,
@@ -379,7 +379,7 @@
     hand sanitizer, lotion, lip balm, hairbrush, comb, flowers, vase, greeting card, puzzle, playing cards, knitting needles, yarn,
     biscuit tin, tea bags, mug, thermometer, blood pressure monitor, bed, armchair, nightstand, lamp, hot water bottle]
 - name: balcony
-  description: a flat's balcony
+  description: a flat, out on the balcony
   objects: [potted plant, herb pot, flower pot, cactus, watering can, plant mister, trowel, seed packet, hanging basket, camping chair,
     cushion, blanket, mug, coffee cup, wine glass, beer bottle, water bottle, book, phone, sunglasses, sunhat, sunscreen, ashtray,
     cigarettes, lighter, candle, fairy lights, solar lights, bird feeder, bird seed, clothes pegs, drying rack, umbrella, bench]
