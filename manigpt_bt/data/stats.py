@@ -72,9 +72,9 @@ def novelty(train: list[Dialogue], test: list[Dialogue]) -> dict:
     tri = [g for t, _ in test_turns for g in ngrams(tokens(t.human), 3)]
     n = max(1, len(test_turns))
     return {
-        "test_turns_unseen_text": round(sum(" ".join(tokens(t.human)) not in train_text for t, _ in test_turns) / n, 4),
-        "test_turns_unseen_frame": round(sum(frame(t.human, d.objects) not in train_frames for t, d in test_turns) / n, 4),
-        "test_trigrams_unseen": round(sum(g not in train_tri for g in tri) / max(1, len(tri)), 4),
+        "turns_unseen_text": round(sum(" ".join(tokens(t.human)) not in train_text for t, _ in test_turns) / n, 4),
+        "turns_unseen_frame": round(sum(frame(t.human, d.objects) not in train_frames for t, d in test_turns) / n, 4),
+        "trigrams_unseen": round(sum(g not in train_tri for g in tri) / max(1, len(tri)), 4),
     }
 
 

@@ -81,6 +81,6 @@ def test_stats_count_what_is_there(data_dir):
     assert 0 < train["distinct_2"] < train["distinct_3"] <= 1
     novelty = stats["novelty"]
     # The test split uses held-out templates, places and objects, so much of its phrasing is new.
-    assert novelty["test_turns_unseen_frame"] > stats["validation_novelty"]["test_turns_unseen_frame"]
+    assert novelty["turns_unseen_frame"] > stats["validation_novelty"]["turns_unseen_frame"]
     table = format_stats(stats)
     assert "| distinct_2 |" in table and "| test vs train | share |" in table
