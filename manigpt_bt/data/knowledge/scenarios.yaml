@@ -160,7 +160,7 @@
     walking cane, crutches, wheelchair, sling, bedpan, hospital bed, clipboard, pen, blanket, pillow, slippers, bathrobe, wet wipes,
     walking frame, nebulizer, insulin pen, sharps bin, compression socks, knee brace, wrist brace, rehydration sachets, sleeping pills, nicotine patches]
 - name: pharmacy counter
-  description: a pharmacy counter
+  description: a pharmacy, behind the counter
   objects: [pill bottle, painkillers, cough syrup, throat lozenges, allergy tablets, antacid, vitamins, thermometer, baby thermometer,
     blood pressure monitor, pulse oximeter, glucose meter, inhaler, epipen, bandage box, gauze roll, elastic bandage, first aid kit,
     antiseptic cream, antiseptic wipes, hydrocortisone cream, heat pack, ice pack, hot water bottle, eye drops, nasal spray, insect repellent,
@@ -247,7 +247,7 @@
     printer, wall clock, computer mouse, calculator, umbrella,
     bookmark, index cards, postage stamps, dvd, laptop stand, stylus, memory card]
 - name: reception desk
-  description: a reception desk
+  description: a lobby, behind the reception desk
   objects: [pen, notepad, sticky notes, clipboard, stapler, paper clips, envelope, stamp, business cards, calendar, planner, cordless phone, phone,
     laptop, computer mouse, keyboard, monitor, printer, id card, key card, keys, hand sanitizer, tissue box, water bottle, mug, candy, flowers, vase,
     potted plant, umbrella, umbrella stand, map, magazine, newspaper, calculator, label maker, tape dispenser, scissors, service bell, desk,
