@@ -155,3 +155,27 @@ def test_a_target_removed_during_the_approach_fails_with_its_reason(kitchen):
     assert not outcome.ok
     assert outcome.failed_node in ("approach", "close_gripper")
     assert "salt shaker" in outcome.reason and "gone" in outcome.reason
+
+
+def test_halting_a_motion_skill_stops_the_arm(kitchen):
+    from manigpt_bt.skills.grasp import MoveHome
+
+    backend, services = kitchen
+    goal = services.robot.pose("handover")
+    skill = MoveHome("go to hand-over", services=services, pose="handover")
+    skill.setup()
+    # Expected trace: RUNNING while the arm moves; the halt (INVALID) cancels the motion.
+    for _ in range(2000):
+        skill.tick_once()
+        assert skill.status == Status.RUNNING
+        if skill._handle is not None and backend.sim_time_s > 0.5:
+            break
+        import time
+
+        time.sleep(0.005)
+    handle = skill._handle
+    skill.stop(Status.INVALID)
+    assert handle.wait(5.0) and handle.error in ("cancelled", "stopped")
+    backend.advance(1.0)
+    assert np.max(np.abs(backend.joint_velocities())) < 0.05
+    assert np.max(np.abs(backend.joint_positions() - goal)) > 0.1  # it did not carry on to the goal

@@ -1,0 +1,52 @@
+import numpy as np
+import pinocchio as pin
+import pytest
+
+from manigpt_bt.errors import PlanningError
+from manigpt_bt.motion.facade import Motion, obstacle_from
+from manigpt_bt.perception.detection import Detection
+
+
+@pytest.fixture(scope="module")
+def motion(robot):
+    return Motion(robot)
+
+
+def test_plan_line_keeps_the_tool_on_the_straight_line_within_the_speed_limit(motion, robot):
+    home = robot.pose("home")
+    base_T_start = motion.forward_kinematics(home)
+    base_T_goal = pin.SE3(base_T_start.rotation, base_T_start.translation + np.array([0.0, 0.0, -0.15]))
+    trajectory = motion.plan_line(base_T_goal, home)
+    points = np.array([motion.forward_kinematics(q).translation for q in trajectory.positions])
+    offsets = points - base_T_start.translation
+    assert np.max(np.linalg.norm(offsets[:, :2], axis=1)) < 2e-3  # no sideways drift
+    assert points[-1] == pytest.approx(base_T_goal.translation, abs=1e-3)
+    speeds = np.linalg.norm(np.diff(points, axis=0), axis=1) / np.diff(trajectory.times)
+    assert speeds.max() <= motion.options.cartesian.max_speed_m_s * 1.05
+    assert np.all(np.abs(trajectory.velocities) <= robot.max_velocity_rad_s + 1e-9)
+
+
+def test_plan_line_into_the_table_says_so(motion, robot):
+    home = robot.pose("home")
+    base_T_start = motion.forward_kinematics(home)
+    base_T_goal = pin.SE3(base_T_start.rotation, np.array([*base_T_start.translation[:2], -0.05]))
+    with pytest.raises(PlanningError, match="hits the table"):
+        motion.plan_line(base_T_goal, home)
+
+
+def test_plan_to_pose_reaches_the_pose(motion, robot):
+    home = robot.pose("home")
+    target = motion.forward_kinematics(robot.pose("handover"))
+    trajectory = motion.plan_to_pose(target, home)
+    assert np.allclose(trajectory.positions[0], home)
+    reached = motion.forward_kinematics(trajectory.positions[-1])
+    assert np.linalg.norm(reached.translation - target.translation) < 1e-3
+
+
+def test_detections_become_oriented_boxes():
+    det = Detection(label="book", score=1.0, bbox=(0, 0, 1, 1), mask=None, position=np.array([0.5, 0.1, 0.02]),
+                    extent=np.array([0.2, 0.2, 0.04]), yaw_rad=np.pi / 4,
+                    oriented_extent=np.array([0.24, 0.16, 0.04]))
+    ob = obstacle_from(det)
+    assert ob.name == "book" and ob.kind == "box" and ob.size_m == pytest.approx((0.24, 0.16, 0.04))
+    assert ob.base_T_obstacle.rotation[:, 0] == pytest.approx([np.sqrt(0.5), np.sqrt(0.5), 0.0])
