@@ -127,6 +127,7 @@ class Daemon:
         self._started_at = 0.0
         self._health_cache: tuple[float, bool, Any] = (0.0, True, None)
         self._health_lock = threading.Lock()
+        self._status_cache: tuple[Any, dict] = (None, {})
 
     # -- start ----------------------------------------------------------------------------
     def start(self) -> None:
@@ -211,7 +212,12 @@ class Daemon:
 
     def status(self) -> dict:
         """``GET /v1/status``: the last tree snapshot plus the daemon's own figures."""
-        body = jsonable(dict(self.tick_loop.snapshot()))
+        snapshot = self.tick_loop.snapshot()
+        cached_for, converted = self._status_cache
+        if cached_for is not snapshot:  # converted once per snapshot (10 Hz), not once per request
+            converted = jsonable(dict(snapshot))
+            self._status_cache = (snapshot, converted)
+        body = dict(converted)
         body["daemon"] = {
             "pid": os.getpid(),
             "url": self.url,
