@@ -119,3 +119,10 @@ def test_a_busy_port_is_a_clear_error(make_daemon, tmp_path):
     daemon, _, _ = make_daemon(state_dir=tmp_path / "a")
     with pytest.raises(DaemonError, match="cannot listen on"):
         make_daemon(state_dir=tmp_path / "b", listen=ListenAddress("127.0.0.1", daemon.server.bound.port))
+
+
+def test_an_unusable_state_dir_is_a_clear_error(make_daemon, tmp_path):
+    blocker = tmp_path / "a-file"
+    blocker.write_text("not a directory")
+    with pytest.raises(DaemonError, match="cannot use the state directory"):
+        make_daemon(state_dir=blocker / "state")
