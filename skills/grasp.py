@@ -163,7 +163,7 @@ class LocateTarget(Skill):
                         doc="how far before the grasp the approach starts, along the tool axis"),
                   Param("grasp_depth_m", float, default=0.03, min=0.0, max=0.1, unit="m",
                         doc="how far below the object's top the tool frame goes (top grasps)"),
-                  Param("table_clearance_m", float, default=0.002, min=0.0, max=0.05, unit="m",
+                  Param("table_clearance_m", float, default=0.003, min=0.0, max=0.05, unit="m",
                         doc="smallest gap between the fingertips and the table"),
                   Param("finger_clearance_m", float, default=0.0025, min=0.0, max=0.03, unit="m",
                         doc="free space wanted on each side of the object when the gripper is open"),
@@ -226,7 +226,7 @@ class ChooseGrasp(_GraspSkill):
         center = np.asarray(det.position, dtype=float)
         top_z = center[2] + height_m / 2.0
         fingertips = self.motion.fingertip_depth_m()
-        lowest = fingertips + self.params.get("table_clearance_m", 0.002)
+        lowest = fingertips + self.params.get("table_clearance_m", 0.003)
         z = max(top_z - self.params.get("grasp_depth_m", 0.03), lowest)
         # Pointing down, the fingertips are the lowest part of the hand: when they end within the
         # table's padding (thin objects), touching that padding is allowed, nothing else is.
