@@ -57,6 +57,21 @@ def make_daemon(tmp_path):
         daemon.shutdown()
 
 
+@pytest.fixture(scope="module")
+def make_daemon_once(tmp_path_factory):
+    """One daemon for every example of a property test (module scope: examples must be cheap)."""
+    services = Services(executor=None, inbox=DaemonInbox())
+    state = tmp_path_factory.mktemp("fuzz")
+    app = FakeApplication(services, state / "tree.yaml")
+    config = DaemonConfig(listen=ListenAddress("127.0.0.1", 0), state_dir=state / "state", rate_hz=100.0,
+                          tree_path=state / "tree.yaml",
+                          limits=ApiLimits(utterances_per_s=10000.0, utterance_burst=10000))
+    daemon = Daemon(config, app, services, backend_name="fake")
+    daemon.start()
+    yield daemon, ApiClient(daemon.url, timeout_s=5.0)
+    daemon.shutdown()
+
+
 class DaemonProcess:
     """The fake-application daemon in a child process, so that it can be signalled and killed."""
 
