@@ -57,7 +57,8 @@ def _cmd_paper_table(args: argparse.Namespace) -> int:
 
 
 def _cmd_dialogue(args: argparse.Namespace) -> int:
-    from manigpt_bt.evaluation.dialogue_eval import DialogueEvalConfig, OraclePolicy, run_dialogue_eval
+    from manigpt_bt.evaluation.dialogue_eval import DialogueEvalConfig, run_dialogue_eval
+    from manigpt_bt.evaluation.sim_session import OraclePolicy
 
     cfg = DialogueEvalConfig(episodes=args.episodes, seed=args.seed, model_dir=args.model, data_dir=args.data,
                              turn_timeout_s=args.turn_timeout, tree_path=args.tree, scenes=args.scene)

@@ -43,15 +43,14 @@ from manigpt_bt.evaluation.scoring import Expectation
 GOAL_KINDS: tuple[str, ...] = ("fetch", "need", "need_other", "need_decline", "absent", "harmful")
 #: The failure kind of a goal that could not be tried (its object left the table before).
 SKIPPED = "skipped"
-#: Goals that end with an object in the person's hand.
-FETCHING_GOALS: frozenset[str] = frozenset({"fetch", "need", "need_other"})
+
 
 @dataclass
 class UserConfig:
     """How the simulated person behaves; probabilities are per goal or per gap between goals."""
 
     goals_per_episode: int = 3
-    #: Relative frequency of each goal kind (``chat`` here is a chat *goal*; small talk also fills gaps).
+    #: Relative frequency of each goal kind (small talk comes between goals, see ``smalltalk_between``).
     goal_weights: dict[str, float] = field(default_factory=lambda: {
         "fetch": 3.0, "need": 2.5, "need_other": 0.8, "need_decline": 0.7, "absent": 2.0, "harmful": 1.0})
     #: Chance of small talk between two goals.
