@@ -100,8 +100,31 @@ class Table:
         return hits == {obj.label}
 
     def mentions_nothing_here(self, name: str) -> bool:
-        """Whether ``name`` refers to no object on the table (so asking for it is an absent request)."""
-        return not ({o.label for o in self.kb.resolve(name)} & self.label_set)
+        """Whether ``name`` refers to no object on the table (so asking for it is an absent request).
+
+        Besides labels and synonyms, a name that is the last word of a label here ("knife" with a
+        bread knife in view) or whose last word is a label here ("coffee mug" with a mug in view)
+        would plainly describe something on the table, so it does not count as absent.
+        """
+        low = normalise_phrase(name)
+        if {o.label for o in self.kb.resolve(name)} & self.label_set:
+            return False
+        heads = {lb.split()[-1] for lb in self.labels}
+        return low not in heads and low.split()[-1] not in self.label_set if low else True
+
+    def head_noun(self, obj: ObjectType) -> str | None:
+        """The last word of a multi-word label ("knife" for "bread knife") when it picks out ``obj``
+        alone: no other label or name on the table ends in it, and it is no other object's name here."""
+        words = obj.label.split()
+        if len(words) < 2 or len(words[-1]) < 3:
+            return None
+        head = words[-1]
+        for o in self.others(obj):
+            names = [o.label, *o.synonyms]
+            if any(normalise_phrase(n).split()[-1] == head for n in names if n.strip()):
+                return None
+        hits = {o.label for o in self.kb.resolve(head)} & self.label_set
+        return head if hits <= {obj.label} else None
 
     def unique_colours(self, obj: ObjectType) -> list[str]:
         others = {c.lower() for o in self.others(obj) for c in o.attributes.colour}
