@@ -33,6 +33,7 @@ import pinocchio as pin
 from py_trees.common import Status
 
 from manigpt_bt.errors import GraspError, IKError, MotionError, PlanningError, RobotError, TreeError
+from manigpt_bt.motion.facade import TABLE
 from manigpt_bt.motion.pose import Pose, side_pose, top_down_pose
 from manigpt_bt.motion.trajectory import JointTrajectory
 from manigpt_bt.tree.registry import Param, register
@@ -230,8 +231,6 @@ class ChooseGrasp(_GraspSkill):
         z = max(top_z - self.params.get("grasp_depth_m", 0.03), lowest)
         # Pointing down, the fingertips are the lowest part of the hand: when they end within the
         # table's padding (thin objects), touching that padding is allowed, nothing else is.
-        from manigpt_bt.motion.facade import TABLE
-
         near_table = z - fingertips < self.motion.options.table_padding_m + 0.005
         allowed = (det.label, TABLE) if near_table else (det.label,)
         contact = min(top_z, z + self.motion.pad_length_m() - fingertips) - max(center[2] - height_m / 2.0,
@@ -421,8 +420,6 @@ class Lift(_GraspSkill):
             base_T_tool = self.motion.forward_kinematics(q)
             base_T_lifted = pin.SE3(base_T_tool.rotation, base_T_tool.translation + np.array([0.0, 0.0, height]))
             try:
-                from manigpt_bt.motion.facade import TABLE
-
                 with self.motion.allowing([TABLE]):
                     trajectory = self.motion.plan_line(base_T_lifted, q)
             except MotionError as exc:

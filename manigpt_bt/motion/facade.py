@@ -201,7 +201,7 @@ class Motion:
             for k in range(1, n + 1):
                 base_T_k = base_T_start * pin.exp6(delta * (k / n))
                 try:
-                    q_next = self._track(base_T_k, q)
+                    q_next = self.ik.refine(base_T_k, q)
                 except IKError as exc:
                     raise IKError(f"the straight line to the target leaves the arm's workspace at step {k}/{n}: {exc}",
                                   reason="I cannot move my hand straight to it") from None
@@ -224,16 +224,6 @@ class Motion:
                                                      self.robot.max_acceleration_rad_s2,
                                                      velocity_scale=scale * trajectory.duration_s / min_duration)
             return trajectory
-
-    def _track(self, base_T_tool: Pose, q_near: np.ndarray) -> np.ndarray:
-        # One descent from the previous point only: a restart could jump to another IK branch.
-        q, pos_err, rot_err, _ = self.ik._descend(base_T_tool, q_near)
-        opts = self.ik.options
-        if pos_err > opts.position_tolerance_m or rot_err > opts.orientation_tolerance_rad:
-            raise IKError(f"no solution near the previous point (residual {pos_err * 1e3:.1f} mm, "
-                          f"{np.degrees(rot_err):.1f} deg)")
-        return q
-
 
 def obstacle_from(obj: Any) -> Obstacle:
     """An obstacle box from a SceneObject (pose + extent) or a Detection (position, yaw, oriented extent)."""

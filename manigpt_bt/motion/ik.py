@@ -113,6 +113,17 @@ class IKSolver:
             f"the pose is probably outside the arm's workspace or its joint limits",
             reason="I cannot reach that position")
 
+    def refine(self, base_T_tool: Pose, q_near: np.ndarray) -> np.ndarray:
+        """One descent from ``q_near`` only, no restarts (tracking a path: a restart could jump branch).
+
+        Raises :class:`IKError` when it does not converge within the tolerances.
+        """
+        q, pos_err, rot_err, _ = self._descend(base_T_tool, np.clip(np.asarray(q_near, float), self._lower, self._upper))
+        if pos_err > self.options.position_tolerance_m or rot_err > self.options.orientation_tolerance_rad:
+            raise IKError(f"no solution near the previous point (residual {pos_err * 1e3:.1f} mm, "
+                          f"{np.degrees(rot_err):.1f} deg)", reason="I cannot move my hand that way")
+        return q
+
     def _check_reach(self, base_T_tool: Pose) -> None:
         # A cheap necessary condition that turns hopeless requests into a clear message at once.
         reach = self.arm.reach_m()
