@@ -36,7 +36,7 @@ class GripperConfig:
     """A parallel gripper: two finger joints, each at half the opening width (m).
 
     ``force_n`` is the grip force, ``speed_m_s`` the closing speed of the opening; the pads'
-    friction and soft-contact stiffness (N/m) and damping (N·s/m) are the simulator's. Along the
+    friction, torsional (spinning) friction and soft-contact stiffness (N/m) and damping (N·s/m) are the simulator's. Along the
     approach axis the tool frame lies ``tool_past_palm_m`` past the palm and the pad tips
     ``pad_tip_past_tool_m`` past the tool frame (for choosing grasp heights).
     """
@@ -46,8 +46,9 @@ class GripperConfig:
     speed_m_s: float = 0.15
     force_n: float = 100.0
     pad_friction: float = 1.2
-    pad_stiffness_n_m: float = 30000.0
-    pad_damping_n_s_m: float = 600.0
+    pad_spinning_friction: float = 0.03
+    pad_stiffness_n_m: float = 100000.0
+    pad_damping_n_s_m: float = 2000.0
     tool_past_palm_m: float = 0.035
     pad_tip_past_tool_m: float = 0.0175
 

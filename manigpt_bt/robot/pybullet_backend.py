@@ -15,6 +15,8 @@ configured force and the object stays between them as long as friction carries i
 from __future__ import annotations
 
 import math
+import os
+import sys
 import threading
 import time
 from dataclasses import dataclass
@@ -111,6 +113,8 @@ class PyBulletBackend:
         self._gripper: _GripperCommand | None = None
         self._error: str | None = None
         self.gui = gui
+        if gui and sys.platform.startswith("linux") and not (os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY")):
+            raise RobotError("--gui needs a display (DISPLAY is not set); run without --gui for a headless simulator")
         self._client = pb.connect(pb.GUI if gui else pb.DIRECT)
         if self._client < 0:
             raise RobotError("pybullet could not connect (a GUI needs a display, and only one per process)")
@@ -154,7 +158,8 @@ class PyBulletBackend:
         self._tool_link = links[robot.tool_frame]
         for finger in self._fingers:
             pb.changeDynamics(self._robot, finger, lateralFriction=robot.gripper.pad_friction,
-                              spinningFriction=0.003, contactStiffness=robot.gripper.pad_stiffness_n_m,
+                              spinningFriction=robot.gripper.pad_spinning_friction,
+                              contactStiffness=robot.gripper.pad_stiffness_n_m,
                               contactDamping=robot.gripper.pad_damping_n_s_m, physicsClientId=c)
         # The robot starts at rest in the start pose with the gripper fully open.
         open_q = robot.gripper.max_width_m / 2.0

@@ -30,9 +30,12 @@ gripper:
   speed_m_s: 0.15                 # 2F-85: 0.020 to 0.150 m/s
   force_n: 100.0                  # 2F-85: 20 to 235 N; a moderate household setting
   pad_friction: 1.2
-  # Soft contact for the pads (rubber): without it pybullet squeezes thin objects out of a grasp.
-  pad_stiffness_n_m: 30000.0
-  pad_damping_n_s_m: 600.0
+  # Torsional friction of the pads' contact patch: without it a held box spins out of the grasp.
+  pad_spinning_friction: 0.03
+  # Rubber pads as a stiff soft contact (1 mm at 100 N): rigid pads squeeze thin objects out of a
+  # grasp in pybullet, and much softer ones let 10 mm objects wedge between them and pop out.
+  pad_stiffness_n_m: 100000.0
+  pad_damping_n_s_m: 2000.0
   # Finger geometry for grasp planning, along the approach axis: the tool frame is this far past
   # the palm (the gripper base's face), and the pad tips this far past the tool frame.
   tool_past_palm_m: 0.035
