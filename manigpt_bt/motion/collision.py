@@ -142,6 +142,17 @@ class CollisionWorld:
                 out.append((_owner(a), _owner(b)))
         return out
 
+    def colliding_obstacles(self, q: np.ndarray) -> tuple[list[str], bool]:
+        """(names of the obstacles ``q`` touches, whether it also collides with itself or a held object)."""
+        names, other = [], False
+        for a, b in self.colliding_pairs(q):
+            hit = [n for n in (a, b) if n in self._obstacles]
+            if hit:
+                names.extend(n for n in hit if n not in names)
+            else:
+                other = True
+        return names, other
+
     def describe(self, q: np.ndarray) -> str:
         """A short phrase naming what ``q`` hits ("the table", "itself")."""
         pairs = self.colliding_pairs(q)

@@ -36,6 +36,7 @@ class CartesianOptions:
     max_joint_step_rad: float = 0.25  # a bigger jump between neighbouring IK solutions means a flip, not a line
     velocity_scale: float = 0.3  # approach and lift gently: the hand is next to the object
     max_speed_m_s: float = 0.1  # tool speed along the line
+    escape_distance_m: float = 0.08  # how far the tool backs away from objects it touches before planning
 
 
 @dataclass(frozen=True)
@@ -131,10 +132,41 @@ class Motion:
             return self.ik.solve(base_T_tool, q_seed, self._rng)
 
     def plan_path(self, q_goal: np.ndarray, q_start: np.ndarray | None = None) -> list[np.ndarray]:
+        """A collision-free joint path (waypoints, rad).
+
+        When the arm already touches an object where it stands (a grasp that failed with the hand
+        around it, an object that was pushed), the path first backs the tool straight away from
+        it (``escape_distance_m``, against the tool axis, with those objects allowed), then plans
+        as usual: the arm is where it is, and refusing to move would strand it.
+        """
         with self._lock:
             q_start = self.current_q() if q_start is None else np.asarray(q_start, dtype=float)
+            q_goal = np.asarray(q_goal, dtype=float)
             self._seed += 1
-            return self.planner.plan(q_start, np.asarray(q_goal, dtype=float), seed=self._seed)
+            prefix: list[np.ndarray] = []
+            if self.arm.within_limits(q_start, 1e-6) and not self.world.is_valid(q_start):
+                touching, other = self.world.colliding_obstacles(q_start)
+                if touching and not other:
+                    prefix = self._escape(q_start, touching)
+                    q_start = prefix[-1]
+            path = self.planner.plan(q_start, q_goal, seed=self._seed)
+            return prefix[:-1] + path if prefix else path
+
+    def _escape(self, q_start: np.ndarray, touching: list[str]) -> list[np.ndarray]:
+        base_T_tool = self.arm.forward_kinematics(q_start)
+        distance = self.options.cartesian.escape_distance_m
+        for direction in (-base_T_tool.rotation[:, 2], np.array([0.0, 0.0, 1.0])):  # back out, else up
+            base_T_away = pin.SE3(base_T_tool.rotation, base_T_tool.translation + direction * distance)
+            try:
+                q_away = self.ik.refine(base_T_away, q_start)
+            except IKError:
+                continue
+            with self.world.allowing(touching):
+                steps_free = all(self.world.is_valid(q_start + (q_away - q_start) * k / 10) for k in range(1, 11))
+            if steps_free and self.world.is_valid(q_away):  # clear of everything once away
+                return [q_start, q_away]
+        raise PlanningError(f"the arm touches {', '.join(touching)} and cannot back away from it",
+                            reason=f"my hand is stuck at the {touching[0]}")
 
     def plan_to(self, q_goal: np.ndarray, q_start: np.ndarray | None = None,
                 velocity_scale: float | None = None) -> JointTrajectory:

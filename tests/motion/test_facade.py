@@ -50,3 +50,20 @@ def test_detections_become_oriented_boxes():
     ob = obstacle_from(det)
     assert ob.name == "book" and ob.kind == "box" and ob.size_m == pytest.approx((0.24, 0.16, 0.04))
     assert ob.base_T_obstacle.rotation[:, 0] == pytest.approx([np.sqrt(0.5), np.sqrt(0.5), 0.0])
+
+
+def test_an_arm_touching_an_object_backs_away_before_planning(robot):
+    from manigpt_bt.motion.collision import Obstacle
+
+    motion = Motion(robot)
+    home = robot.pose("home")
+    base_T_tool = motion.forward_kinematics(home)
+    # A box the open fingers straddle and touch, as after a grasp that failed around it.
+    motion.world.set_obstacles([motion._table_obstacle(),
+                                Obstacle("sponge", "box", pin.SE3(np.eye(3), base_T_tool.translation), (0.08, 0.08, 0.08))])
+    assert not motion.world.is_valid(home)
+    path = motion.plan_path(robot.pose("retract"), home)
+    assert np.allclose(path[0], home) and np.allclose(path[-1], robot.pose("retract"))
+    away = motion.forward_kinematics(path[1]).translation
+    assert np.linalg.norm(away - base_T_tool.translation) == pytest.approx(0.08, abs=2e-3)
+    assert all(motion.world.is_valid(q) for q in path[1:])
