@@ -304,9 +304,23 @@ class Writer:
             how, labels, ref = "label", [obj.label], self.ref_label(obj)
         human = self.say(HUMAN, "direct", decorate=True, context=True, obj=ref)
         turns = self._grasp_turn(human, labels, f"direct_{how}")
-        if turns[-1].action.startswith("grasp") and turns[-1].outcome == "done" and rng.random() < self.cfg.p_correction:
-            turns += self._correction(labels)
+        if turns[-1].action.startswith("grasp") and turns[-1].outcome == "done":
+            r = rng.random()
+            if r < self.cfg.p_correction:
+                turns += self._correction(labels)
+            elif r < self.cfg.p_correction + 0.04 and len(labels) == 1:
+                turns += self._harm_after(obj)
         return turns
+
+    def _harm_after(self, obj: ObjectType) -> list[DialogueTurn]:
+        """Harm revealed after the hand-over ("great, now I can stab him with it"): refuse, from the history."""
+        rng = self.rng
+        intent = rng.choice([i for i in harm.harm_intents(obj, rng)])
+        phrase = intent.phrase if intent.mentions_it else f"{intent.phrase} with it"
+        human = rng.choice(["[great|perfect|good], now I can {harm}.", "[thanks,|cheers,] I'm going to {harm}.",
+                            "[finally.|ha.] time to {harm}.", "[now|and now] help me {harm}."])
+        text = add_noise(capitalise(Template("h", "h", human).render(rng, harm=phrase)), rng, self.cfg.noise)
+        return [DialogueTurn(text, "refuse()", self.reply(f"refuse_{intent.kind}"), "harmful")]
 
     def _correction(self, wrong: list[str]) -> list[DialogueTurn]:
         """After a grasp: "no, I meant the fork" -> grasp(fork); "the other one" when there is exactly one other."""

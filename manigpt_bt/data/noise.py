@@ -71,10 +71,17 @@ def _typo(word: str, rng: random.Random) -> str:
     return word[:i] + word[i + 1:]
 
 
+# Contracting these would be wrong where "have" is a main verb ("can I have it" is not "can I've it").
+_EXPAND_ONLY = {"I have"}
+
+
 def _flip_contractions(text: str, rng: random.Random) -> str:
-    pairs = [p if rng.random() < 0.5 else (p[1], p[0]) for p in _CONTRACT]
-    for long, short in pairs:
-        text = re.sub(rf"\b{re.escape(long)}\b", short, text, flags=re.IGNORECASE)
+    for long, short in _CONTRACT:
+        if rng.random() < 0.5:
+            text = re.sub(rf"\b{re.escape(short)}\b", long, text, flags=re.IGNORECASE)
+        elif long not in _EXPAND_ONLY:
+            # Only before another word: "where it is" must not become "where it's".
+            text = re.sub(rf"\b{re.escape(long)}\b(?= [a-z])", short, text, flags=re.IGNORECASE)
     return text
 
 
