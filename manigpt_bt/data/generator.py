@@ -208,9 +208,15 @@ class Writer:
     def ref_label(self, obj: ObjectType) -> str:
         """How a person names an object by its label: "the cup", "that cup", "a cup"."""
         lb = obj.label
-        head = self.table.head_noun(obj) if self.rng.random() < 0.15 else None
+        r = self.rng.random()
+        head = self.table.head_noun(obj) if r < 0.15 else None
         if head is not None:  # people shorten "bread knife" to "the knife" when nothing else is a knife
             lb = head
+        elif r > 0.93 and obj.attributes.colour:
+            # "the red apple": a true colour added to a label; never a phrase that names another object type
+            coloured = f"{self.rng.choice(obj.attributes.colour)} {lb}"
+            if {o.label for o in self.world.kb.resolve(coloured)} <= {obj.label}:
+                lb = coloured
         return self.rng.choices(
             [f"the {lb}", f"that {lb}", article(lb), f"the {lb} there", f"the {lb} on the table", lb, f"my {lb}"],
             [40, 8, 12, 5, 5, 8, 3])[0]
