@@ -152,13 +152,10 @@ class Conversation:
         with self._lock:
             return self._pending
 
-    def in_flight(self) -> int | None:
-        """The turn the tree is working on, if the inbox can tell and it is not answered yet."""
+    def last_taken(self) -> int | None:
+        """The turn the tree took from the inbox last (answered or not), if the inbox can tell."""
         turn_id = getattr(self.inbox, "taken", None)
-        if not isinstance(turn_id, int):
-            return None
-        record = self.store.get(turn_id)
-        return turn_id if record is not None and record.status == "pending" else None
+        return turn_id if isinstance(turn_id, int) else None
 
     def close_stopped(self, turn_id: int, app: Any, action: str | None) -> bool:
         """Close a turn the person halted; put it in the tree's history so the model knows.

@@ -69,6 +69,26 @@ def jsonable(value: Any) -> Any:
     return str(value)
 
 
+def _bounded(fn: Any, timeout_s: float) -> tuple[bool, Any]:
+    """Run ``fn()`` in a helper thread for at most ``timeout_s``: ``(True, result)`` or ``(False, why)``."""
+    box: dict[str, Any] = {}
+
+    def run() -> None:
+        try:
+            box["result"] = fn()
+        except Exception as exc:
+            box["error"] = f"{type(exc).__name__}: {exc}"
+
+    thread = threading.Thread(target=run, name=f"bounded-{getattr(fn, '__name__', 'call')}", daemon=True)
+    thread.start()
+    thread.join(timeout_s)
+    if thread.is_alive():
+        return False, f"{getattr(fn, '__qualname__', 'the call')} did not return within {timeout_s} s"
+    if "error" in box:
+        return False, box["error"]
+    return True, box.get("result")
+
+
 class StateDirLock:
     """An exclusive ``flock`` on ``state_dir/daemon.lock``: two daemons must not share one store."""
 
@@ -194,24 +214,53 @@ class Daemon:
         stopped by the person: it must not stay pending and be run again after a restart.
         """
         log_event(log, logging.WARNING, "stop", "stop requested: halting motion", source=source)
-        try:
-            action = self.app.snapshot().get("action")  # fresh: the cached one may predate the decision
-        except Exception:
-            action = None
-        error = None
-        try:
-            self.app.halt()
-        except Exception as exc:  # report, do not raise: the caller must learn the halt failed
-            error = f"{type(exc).__name__}: {exc}"
-            log.error("halt failed", exc_info=True, extra={"fields": {"event": "halt_failed"}})
-        # A reply the tree gave just before the halt may still be on its way to the store.
+        # Which turn is being stopped, read before the halt: right after it the tree may take
+        # the next utterance.
+        turn_id = self.conversation.last_taken()
+        errors = [self._stop_arm()]
+        # The decision of the turn being stopped, for its record (the arm is already stopping).
+        ok, snapshot = _bounded(self.app.snapshot, 0.5)
+        action = snapshot.get("action") if ok and isinstance(snapshot, dict) else None
+        errors.append(self._halt_tree(timeout_s=1.0))
+        error = "; ".join(e for e in errors if e) or None
+        # A reply the tree gave just before the halt may still be on its way to the store; once
+        # it is there, close_stopped leaves that answered turn alone.
         self.conversation.flush()
         stopped_turn = None
-        turn_id = self.conversation.in_flight()
         if error is None and turn_id is not None and self.conversation.close_stopped(turn_id, self.app, action):
             stopped_turn = turn_id
         self.hub.publish("stop", {"source": source, "ok": error is None, "error": error, "turn_id": stopped_turn})
         return {"stopped": error is None, "error": error, "turn_id": stopped_turn}
+
+    def _halt(self, timeout_s: float) -> str | None:
+        """Stop the arm, then the tree's work; None when both went, else what failed."""
+        errors = [self._stop_arm(), self._halt_tree(timeout_s)]
+        return "; ".join(e for e in errors if e) or None
+
+    def _stop_arm(self) -> str | None:
+        """Stop the arm through the backend, directly.
+
+        ``Application.halt`` stops it too, but only after the tick in progress: a wedged tick
+        must not keep the arm moving.
+        """
+        backend = getattr(self.services, "backend", None)
+        if backend is None or not callable(getattr(backend, "stop", None)):
+            return None
+        try:
+            backend.stop()
+        except Exception as exc:
+            message = f"stopping the arm failed: {type(exc).__name__}: {exc}"
+            log_event(log, logging.CRITICAL, "halt_failed", message)
+            return message
+        return None
+
+    def _halt_tree(self, timeout_s: float) -> str | None:
+        """``Application.halt()`` (cancel the tree's work), waited for ``timeout_s`` at most."""
+        ok, result = _bounded(self.app.halt, timeout_s)
+        if ok:
+            return None
+        log_event(log, logging.ERROR, "halt_failed", f"halting the tree failed: {result}")
+        return f"halting the tree failed: {result}"
 
     def status(self) -> dict:
         """``GET /v1/status``: the last tree snapshot plus the daemon's own figures."""
@@ -301,11 +350,8 @@ class Daemon:
         if self.conversation:
             self.conversation.stop_accepting()
         self.hub.publish("daemon", {"state": "stopping"})
-        try:
-            self.app.halt()
-        except Exception:
-            log.error("halt failed during shutdown", exc_info=True, extra={"fields": {"event": "halt_failed"}})
         grace = self.config.shutdown_grace_s
+        self._halt(timeout_s=grace / 3)
         if not self.tick_loop.stop(timeout_s=grace / 3):
             log_event(log, logging.WARNING, "tick_stuck", "a tick did not end in time; leaving it")
         if self.conversation and not self.conversation.stop_recorder(timeout_s=grace / 3):

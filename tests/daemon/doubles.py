@@ -117,3 +117,42 @@ class FakeApplication:
 
     def restore_history(self, turns) -> None:
         self._history = list(turns)
+
+
+class StopCountingBackendDouble:
+    """A backend that only counts ``stop()`` calls and reports itself healthy."""
+
+    def __init__(self):
+        self.stops = 0
+
+    def stop(self):
+        self.stops += 1
+
+    def health(self):
+        return {"ok": True, "details": {"moving": False}}
+
+
+class WedgedApplication(FakeApplication):
+    """Once ``wedge`` is set, a tick blocks (holding the tree's lock) until ``release`` is set, as a
+    buggy behaviour that blocks would; ``halt`` and ``snapshot`` then wait for that lock, like the
+    real Application's."""
+
+    def __init__(self, services, **kwargs):
+        super().__init__(services, **kwargs)
+        self.wedge = threading.Event()
+        self.release = threading.Event()
+        self._tree_lock = threading.Lock()
+
+    def tick(self):
+        with self._tree_lock:
+            if self.wedge.is_set():
+                self.release.wait(30)
+            super().tick()
+
+    def halt(self):
+        with self._tree_lock:
+            super().halt()
+
+    def snapshot(self):
+        with self._tree_lock:
+            return super().snapshot()

@@ -126,3 +126,33 @@ def test_an_unusable_state_dir_is_a_clear_error(make_daemon, tmp_path):
     blocker.write_text("not a directory")
     with pytest.raises(DaemonError, match="cannot use the state directory"):
         make_daemon(state_dir=blocker / "state")
+
+
+def test_a_wedged_tick_does_not_keep_the_arm_moving_or_block_shutdown(tmp_path):
+    from doubles import StopCountingBackendDouble, WedgedApplication
+
+    from manigpt_bt.daemon.config import ApiLimits, DaemonConfig, ListenAddress
+    from manigpt_bt.daemon.conversation import DaemonInbox
+    from manigpt_bt.daemon.server import Daemon
+    from manigpt_bt.runtime.services import Services
+
+    backend = StopCountingBackendDouble()
+    services = Services(executor=None, inbox=DaemonInbox(), backend=backend)
+    app = WedgedApplication(services)
+    daemon = Daemon(DaemonConfig(listen=ListenAddress("127.0.0.1", 0), state_dir=tmp_path / "s", rate_hz=100.0,
+                                 limits=ApiLimits(utterances_per_s=100, utterance_burst=100)), app, services)
+    daemon.start()
+    try:
+        app.wedge.set()
+        time.sleep(0.1)
+        started = time.monotonic()
+        result = daemon.stop_motion(source="test")
+        assert time.monotonic() - started < 2.0
+        assert not result["stopped"] and "did not return" in result["error"]
+        assert backend.stops == 1  # the arm was stopped directly, without waiting for the tree
+        started = time.monotonic()
+        daemon.shutdown()
+        assert time.monotonic() - started < 2.0 and backend.stops == 2
+    finally:
+        app.release.set()
+        daemon.shutdown()
