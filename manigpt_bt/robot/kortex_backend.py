@@ -58,6 +58,7 @@ class KortexConfig:
     gripper_timeout_s: float = 5.0
     gripper_poll_s: float = 0.05
     gripper_settled_m: float = 0.0005  # fingers that moved less than this between polls have stopped
+    gripper_start_s: float = 0.5  # fingers that have not moved by then are held where they are
     grasp_margin_m: float = 0.004  # stopped this much wider than asked: something is between the pads
 
     @classmethod
@@ -424,7 +425,8 @@ class KortexBackend:
         before = self._measured_width()
         self._call("move the gripper", self._base.SendGripperCommand, command)
         closing = width_m < before
-        deadline = time.monotonic() + self.config.gripper_timeout_s
+        started = time.monotonic()
+        deadline = started + self.config.gripper_timeout_s
         last = before
         moved = False
         while True:
@@ -436,6 +438,8 @@ class KortexBackend:
             moved = moved or step > self.config.gripper_settled_m
             if moved and step <= self.config.gripper_settled_m:
                 break  # stopped short of the target: on an object, or at the end of the stroke
+            if not moved and time.monotonic() - started > self.config.gripper_start_s:
+                break  # never moved: already closed on an object (or already there)
             if time.monotonic() > deadline:
                 raise RobotError(f"the gripper did not settle within {self.config.gripper_timeout_s} s")
             last = width

@@ -261,3 +261,14 @@ def test_no_camera_is_a_perception_error():
     with backend:
         with pytest.raises(PerceptionError, match="--camera realsense"):
             backend.capture()
+
+
+def test_closing_on_an_object_already_held_returns_at_once():
+    arm = FakeGen3Double(ROBOT.pose("home"))
+    with make_kortex(arm) as backend:
+        arm.gripper = 1.0 - 0.03 / ROBOT.gripper.max_width_m  # fingers already on a 3 cm object
+        arm.object_width_m = 0.03
+        started = time.monotonic()
+        state = backend.close_gripper()
+    assert time.monotonic() - started < 2.0
+    assert state.grasped and state.width_m == pytest.approx(0.03, abs=0.002)
