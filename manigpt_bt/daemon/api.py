@@ -117,16 +117,20 @@ class ApiServer(ThreadingHTTPServer):
             self._slots.release()
 
 
+def percentile_ms(ordered_s: list[float], p: float) -> float:
+    """Nearest-rank percentile of sorted durations (s), in ms: the smallest sample with at least
+    ``p`` % of the samples at or below it."""
+    index = min(len(ordered_s) - 1, max(0, math.ceil(p / 100 * len(ordered_s)) - 1))
+    return round(ordered_s[index] * 1e3, 3)
+
+
 def handling_figures(samples_s: collections.deque[float]) -> dict:
     """p50/p95/max (ms) of the server-side handling times kept by :class:`ApiServer`."""
     ordered = sorted(samples_s)
     if not ordered:
         return {"requests": 0}
-
-    def pct(p: float) -> float:
-        return round(ordered[min(len(ordered) - 1, math.ceil(p / 100 * len(ordered)) - 1)] * 1e3, 3)
-
-    return {"requests": len(ordered), "p50_ms": pct(50), "p95_ms": pct(95), "max_ms": round(ordered[-1] * 1e3, 3)}
+    return {"requests": len(ordered), "p50_ms": percentile_ms(ordered, 50), "p95_ms": percentile_ms(ordered, 95),
+            "max_ms": percentile_ms(ordered, 100)}
 
 
 class ApiHandler(BaseHTTPRequestHandler):

@@ -18,6 +18,7 @@ import time
 from dataclasses import asdict, dataclass
 from pathlib import Path
 
+from manigpt_bt.daemon.api import percentile_ms
 from manigpt_bt.daemon.client import ApiClient
 from manigpt_bt.errors import DaemonError
 
@@ -38,13 +39,7 @@ class LatencyFigures:
     @classmethod
     def of(cls, samples_s: list[float]) -> LatencyFigures:
         ordered = sorted(samples_s)
-
-        def pct(p: float) -> float:
-            # Nearest-rank percentile: the smallest sample with at least p % of samples at or below it.
-            index = max(0, min(len(ordered) - 1, int(-(-p * len(ordered) // 100)) - 1))
-            return round(ordered[index] * 1e3, 3)
-
-        return cls(len(ordered), pct(50), pct(95), pct(99), round(ordered[-1] * 1e3, 3))
+        return cls(len(ordered), *(percentile_ms(ordered, p) for p in (50, 95, 99, 100)))
 
 
 def _timed(fn, n: int) -> list[float]:
