@@ -66,7 +66,8 @@ def test_utterance_to_grasp_and_reply_then_sigterm_during_a_motion(sim_daemon):
     labels = [o["label"] for o in client.status()["objects"]]
     assert labels, "perceive found nothing on the table"
     turn_id = client.say(f"could you please hand me the {labels[0]}?")
-    wait_until(lambda: moving(client), 30)  # the arm moves for the grasp
+    # The arm moves for the grasp (not only to the observation pose before the decision).
+    wait_until(lambda: (client.status()["action"] or "").startswith("grasp(") and moving(client), 40)
     assert client.status()["action"] == f"grasp({labels[0]})"
     sent = time.monotonic()
     proc.send_signal(signal.SIGTERM)
