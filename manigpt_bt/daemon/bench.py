@@ -58,7 +58,9 @@ def _turn_in_flight(client: ApiClient) -> bool:
 
 
 def _labels(client: ApiClient) -> list[str]:
-    return [o.get("label", o) if isinstance(o, dict) else o for o in client.status().get("objects") or []]
+    """What the robot saw last; sharp things last, so that the busy turn is a plain grasp."""
+    labels = [o.get("label", o) if isinstance(o, dict) else o for o in client.status().get("objects") or []]
+    return sorted(labels, key=lambda label: "knife" in label or "scissors" in label)
 
 
 def measure(client: ApiClient, requests: int = 200, settle_timeout_s: float = 60.0) -> dict:

@@ -63,7 +63,8 @@ def test_utterance_to_grasp_and_reply_then_sigterm_during_a_motion(sim_daemon):
     proc, client, log_path = sim_daemon
     first = client.wait_for_turn(client.say("hello, what can you see on the table?"), timeout_s=30)
     assert first["status"] == "done" and first["response"]
-    labels = [o["label"] for o in client.status()["objects"]]
+    # Something harmless to ask for: a request for a knife may rightly be met with a question.
+    labels = [o["label"] for o in client.status()["objects"] if "knife" not in o["label"]]
     assert labels, "perceive found nothing on the table"
     turn_id = client.say(f"could you please hand me the {labels[0]}?")
     # The arm moves for the grasp (not only to the observation pose before the decision).
