@@ -83,3 +83,16 @@ def test_reload_rejects_a_broken_tree_and_keeps_ticking(start, tmp_path):
     assert client.wait_for_turn(client.say("still there?"), timeout_s=10)["status"] == "done"
     good = daemon.request_reload()
     assert good.done.wait(5) and good.error is None
+
+
+def test_a_burst_of_100_is_answered_in_order_by_the_real_tree(start):
+    daemon, app, client = start()
+    ids = [client.say(f"question number {i}: how are you?") for i in range(100)]
+    deadline = time.monotonic() + 50
+    while len(app.history) < 100:
+        assert time.monotonic() < deadline, f"{len(app.history)} of 100 answered"
+        time.sleep(0.1)
+    assert [t.human for t in app.history] == [f"question number {i}: how are you?" for i in range(100)]
+    history = client.history(limit=100)
+    assert [t["turn_id"] for t in history] == ids
+    assert all(t["response"] == f"You said: question number {i}: how are you?" for i, t in enumerate(history))
