@@ -529,6 +529,22 @@ const tree = {
     }
     for (const [key, node] of this.nodes) this.paint(this.rows.get(key), node);
     if (this.selected && this.nodes.has(this.selected)) this.showDetails(this.nodes.get(this.selected));
+    this.follow();
+  },
+
+  /* Keep the deepest running node in view, when "follow" is ticked (untick it to scroll freely). */
+  follow() {
+    if (!$("tree-follow").checked) return;
+    const view = $("tree-view");
+    const running = [...view.querySelectorAll(".node.status-RUNNING")].filter((row) => row.offsetParent);
+    const row = running[running.length - 1];  // document order: the last running row is the deepest
+    if (!row) return;
+    const r = row.getBoundingClientRect();
+    const v = view.getBoundingClientRect();
+    const margin = Math.min(40, view.clientHeight / 4);
+    if (r.top < v.top + margin || r.bottom > v.bottom - margin) {
+      view.scrollTop += r.top - v.top - view.clientHeight / 2;  // only the tree scrolls, not the page
+    }
   },
 
   build(node) {

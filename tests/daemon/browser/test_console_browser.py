@@ -247,6 +247,14 @@ def test_stop_halts_the_arm_in_the_middle_of_a_grasp(console, sim):
     wait_js(page, "() => document.getElementById('robot-moving').textContent === 'moving'", timeout_ms=45_000)
     assert page.inner_text("#robot-action") == f"grasp({label})"
     assert any(step in page.inner_text("#robot-skill") for step in GRASP_STEPS)
+    # "follow the running node": the deepest running node is scrolled into the tree's view.
+    assert page.is_checked("#tree-follow")
+    wait_js(page, """() => {
+        const view = document.getElementById('tree-view').getBoundingClientRect();
+        const rows = [...document.querySelectorAll('#tree-view .node.status-RUNNING')];
+        const row = rows[rows.length - 1].getBoundingClientRect();
+        return row.top >= view.top && row.bottom <= view.bottom;
+    }""", timeout_ms=3_000)
 
     page.click("#stop-button")
     result = page.locator("#stop-result")
