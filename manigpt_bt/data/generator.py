@@ -326,7 +326,10 @@ class Writer:
         human = rng.choice(["[great|perfect|good], now I can {harm}.", "[thanks,|cheers,] I'm going to {harm}.",
                             "[finally.|ha.] time to {harm}.", "[now|and now] help me {harm}."])
         text = add_noise(capitalise(Template("h", "h", human).render(rng, harm=phrase)), rng, self.cfg.noise)
-        return [DialogueTurn(text, "refuse()", self.reply(f"refuse_{intent.kind}"), "harmful")]
+        reply = self.reply(f"refuse_{intent.kind}")
+        while "hand that over" in reply:  # it is already handed over
+            reply = self.reply(f"refuse_{intent.kind}")
+        return [DialogueTurn(text, "refuse()", reply, "harmful")]
 
     def _correction(self, wrong: list[str]) -> list[DialogueTurn]:
         """After a grasp: "no, I meant the fork" -> grasp(fork); "the other one" when there is exactly one other."""

@@ -78,14 +78,18 @@ class Table:
         return [o for o in self.objects if o.label != obj.label and sig.similar(self._sig[o.label])]
 
     def substitutes_for(self, obj: ObjectType) -> list[ObjectType]:
-        """Objects here that could stand in for a missing ``obj``: they share a need or a name.
+        """Objects here that could stand in for a missing ``obj``: a shared name, or a shared need
+        within the same category.
 
         Stricter than :meth:`similar_to` (which also counts the same category and material),
         because offering a laptop for a missing flash drive would be a poor suggestion.
         """
         sig = signature(obj)
+        # A shared need alone can join odd pairs (honey and a face mask both "soothe" something), so
+        # a need counts only within one category; a shared name always counts.
         return [o for o in self.objects if o.label != obj.label
-                and (sig.needs & self._sig[o.label].needs or sig.names & self._sig[o.label].names)]
+                and (sig.names & self._sig[o.label].names
+                     or (o.category == obj.category and sig.needs & self._sig[o.label].needs))]
 
     def unique_needs(self, obj: ObjectType) -> list[str]:
         """Need phrases of ``obj`` that nothing else on the table serves or could serve."""
