@@ -22,6 +22,7 @@ const ROBOT_PERIOD_MS = 500;
 const DETECTIONS_PERIOD_MS = 1000;
 const LIVE_PERIOD_MS = 2500;       // the daemon captures at most every 2 s anyway
 const EVENTS_RETRY_MS = 2000;
+const HISTORY_PAGE = 100;          // turns per history request
 const TOKEN_KEY = "manigpt-bt.token";
 
 const $ = (id) => document.getElementById(id);
@@ -116,24 +117,39 @@ const api = {
   },
 };
 
-/* A loop that runs `fn` every `periodMs` (waiting for the previous run) until the page closes. */
+/* A loop that runs `fn` every `periodMs` (waiting for the previous run) until the page closes.
+ * `.now()` runs it at once, or right after the run in flight: never two at a time. */
 function every(periodMs, fn) {
   let timer = null;
+  let busy = false;
+  let again = false;
   const run = async () => {
+    clearTimeout(timer);
+    timer = null;
+    if (busy) {
+      again = true;
+      return;
+    }
+    busy = true;
     try {
-      await fn();
+      if (!document.hidden) await fn();  // a tab in the background does not poll the robot
     } catch (err) {
       reportError(err);
+    } finally {
+      busy = false;
     }
-    timer = setTimeout(run, periodMs);
-  };
-  run();
-  return {
-    now() {
-      clearTimeout(timer);
+    if (again) {
+      again = false;
       run();
-    },
+    } else {
+      timer = setTimeout(run, periodMs);
+    }
   };
+  document.addEventListener("visibilitychange", () => {
+    if (!document.hidden) run();
+  });
+  run();
+  return {now: run};
 }
 
 /* ------------------------------------------------------------------ connection, banner, errors */
@@ -229,13 +245,34 @@ const chat = {
   turns: new Map(),      // turn_id -> {id, text, status, replies: [...], node}
   answeredOffer: null,   // turn id of the offer the person already answered with a button
 
-  async load() {
-    const data = await api.request("GET", "/v1/history?limit=100");
-    for (const turn of data.turns || []) {
+  /* The finished turns: the newest HISTORY_PAGE, or the page before turn `before`. */
+  async load(before) {
+    const query = before ? `&before=${before}` : "";
+    const data = await api.request("GET", `/v1/history?limit=${HISTORY_PAGE}${query}`);
+    const turns = data.turns || [];
+    for (const turn of turns) {
       this.upsert(turn.turn_id, {text: turn.text, status: turn.status, at: turn.received_at});
       if (turn.status === "done") this.addReply(turn.turn_id, turn);
     }
-    this.scroll();
+    const oldest = turns.length ? turns[0].turn_id : null;
+    this.showEarlierButton(turns.length === HISTORY_PAGE && oldest > 1 ? oldest : null);
+    if (!before) this.scroll();
+  },
+
+  showEarlierButton(before) {
+    for (const old of document.querySelectorAll(".earlier")) old.remove();
+    if (!before) return;
+    const button = el("button", {type: "button", class: "earlier-button", text: "show earlier turns"});
+    button.addEventListener("click", async () => {
+      button.disabled = true;
+      try {
+        await this.load(before);
+      } catch (err) {
+        button.disabled = false;
+        showMessage($("chat-error"), "Could not load earlier turns: " + err.message);
+      }
+    });
+    $("chat-log").prepend(el("li", {class: "earlier"}, button));
   },
 
   upsert(id, fields) {
@@ -253,7 +290,7 @@ const chat = {
 
   insertInOrder(turn) {
     const log = $("chat-log");
-    const later = [...log.children].find((li) => Number(li.dataset.turn) > turn.id);
+    const later = [...log.querySelectorAll(".turn")].find((li) => Number(li.dataset.turn) > turn.id);
     log.insertBefore(turn.node, later || null);
   },
 
@@ -400,6 +437,7 @@ const chat = {
 const events = {
   lastId: null,
   controller: null,
+  dropped: false,
 
   async run() {
     for (;;) {
@@ -419,6 +457,11 @@ const events = {
     this.controller = new AbortController();
     const response = await api.request("GET", "/v1/events", {raw: true, headers, signal: this.controller.signal});
     connection.set("up", "connected");
+    if (this.dropped) {
+      // What happened while the stream was down (a daemon restart, say) is in the history.
+      chat.load().catch(reportError);
+    }
+    this.dropped = true;  // from here on, an end of the stream is a drop
     const reader = response.body.getReader();
     const decoder = new TextDecoder();
     let buffer = "";
@@ -470,7 +513,9 @@ const events = {
       if (!known || turn.text === null) chat.fetchTurn(event.turn_id);
       polls.status.now();
     } else if (type === "reply") {
+      const known = chat.turns.has(event.turn_id);
       chat.addReply(event.turn_id, event);
+      if (!known || chat.turns.get(event.turn_id).text === null) chat.fetchTurn(event.turn_id);
       chat.scroll();
       polls.status.now();
     } else if (type === "stop") {

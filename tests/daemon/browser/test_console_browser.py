@@ -302,8 +302,8 @@ def test_bad_input_reads_as_a_message_and_html_stays_text(console, sim):
 
 # -- a daemon with a token ----------------------------------------------------------------
 @pytest.fixture
-def token_daemon(tmp_path):
-    """The FakeApplication daemon in this process, with a token and two utterances per burst."""
+def fake_daemon(tmp_path):
+    """``fake_daemon(token=None, burst=1000)``: the FakeApplication daemon in this process."""
     from doubles import FakeApplication
 
     from manigpt_bt.daemon.config import ApiLimits, DaemonConfig, ListenAddress
@@ -311,18 +311,33 @@ def token_daemon(tmp_path):
     from manigpt_bt.daemon.server import Daemon
     from manigpt_bt.runtime.services import Services
 
-    token_file = tmp_path / "token"
-    token_file.write_text(TOKEN)
-    os.chmod(token_file, 0o600)
-    services = Services(executor=None, inbox=DaemonInbox())
-    app = FakeApplication(services, tmp_path / "tree.yaml")
-    daemon = Daemon(DaemonConfig(listen=ListenAddress("127.0.0.1", 0), state_dir=tmp_path / "state",
-                                 tree_path=tmp_path / "tree.yaml", token_file=token_file, rate_hz=50.0,
-                                 limits=ApiLimits(utterances_per_s=0.05, utterance_burst=2)),
-                    app, services, backend_name="fake")
-    daemon.start()
-    yield daemon
-    daemon.shutdown()
+    started = []
+
+    def start(token: str | None = None, burst: int = 1000):
+        token_file = None
+        if token:
+            token_file = tmp_path / "token"
+            token_file.write_text(token)
+            os.chmod(token_file, 0o600)
+        services = Services(executor=None, inbox=DaemonInbox())
+        app = FakeApplication(services, tmp_path / "tree.yaml")
+        daemon = Daemon(DaemonConfig(listen=ListenAddress("127.0.0.1", 0), state_dir=tmp_path / f"state{len(started)}",
+                                     tree_path=tmp_path / "tree.yaml", token_file=token_file, rate_hz=100.0,
+                                     limits=ApiLimits(utterances_per_s=burst / 40, utterance_burst=burst)),
+                        app, services, backend_name="fake")
+        daemon.start()
+        started.append(daemon)
+        return daemon
+
+    yield start
+    for daemon in started:
+        daemon.shutdown()
+
+
+@pytest.fixture
+def token_daemon(fake_daemon):
+    """With a token, and two utterances per burst."""
+    return fake_daemon(token=TOKEN, burst=2)
 
 
 def test_the_page_asks_for_the_token_and_sends_it_everywhere(browser, token_daemon):
@@ -374,6 +389,28 @@ def test_the_wrong_saved_token_is_asked_for_again(browser, token_daemon):
         page.locator("#token-dialog[open]").wait_for()
         assert page.evaluate("sessionStorage.getItem('manigpt-bt.token')") is None
         wait_until(lambda: page.locator("#token-dialog[open]").count() == 1, 5)
+        tab.no_trace_shown()
+    finally:
+        tab.close()
+
+
+def test_earlier_turns_are_a_click_away(browser, fake_daemon):
+    from manigpt_bt.daemon.client import ApiClient
+
+    daemon = fake_daemon()
+    client = ApiClient(daemon.url, timeout_s=10)
+    ids = [client.say(f"turn number {i}") for i in range(1, 106)]
+    client.wait_for_turn(ids[-1], timeout_s=20)
+    tab = Console(browser, daemon.url)
+    page = tab.page
+    try:
+        wait_js(page, "() => document.querySelectorAll('#chat-log .turn').length === 100")
+        assert "turn number 6" in page.locator("#chat-log .turn").first.inner_text()
+        page.click(".earlier-button")
+        wait_js(page, "() => document.querySelectorAll('#chat-log .turn').length === 105")
+        turns = page.locator("#chat-log .turn .bubble.human .text").all_inner_texts()
+        assert turns == [f"turn number {i}" for i in range(1, 106)]  # in order, each once
+        assert page.locator(".earlier-button").count() == 0
         tab.no_trace_shown()
     finally:
         tab.close()
