@@ -143,7 +143,11 @@ def generate_dataset(kb: KnowledgeBase, cfg: GenerateConfig, out_dir: str | Path
     by_split: dict[str, list[Dialogue]] = {s: [] for s in SPLITS}
     for split, d in stream:
         by_split[split].append(d)
-    written = {s: write_dialogues(out / f"{s}.jsonl", ds) for s, ds in by_split.items()}
-    manifest = builder.manifest(written)
-    (out / "manifest.json").write_text(json.dumps(manifest, indent=2) + "\n", encoding="utf-8")
+    manifest = builder.manifest({s: len(ds) for s, ds in by_split.items()})
+    try:
+        for split, ds in by_split.items():
+            write_dialogues(out / f"{split}.jsonl", ds)
+        (out / "manifest.json").write_text(json.dumps(manifest, indent=2) + "\n", encoding="utf-8")
+    except OSError as exc:
+        raise UsageError(f"cannot write into {out}: {exc.strerror or exc}") from None
     return manifest

@@ -71,6 +71,13 @@ def test_broken_seed_file_is_reported_with_its_line(kb_dir, tmp_path, capsys):
     assert status == 2 and "seed.jsonl:1" in err and "missing field 'scenario'" in err
 
 
+def test_output_that_is_a_file(kb_dir, tmp_path, capsys):
+    (tmp_path / "taken").write_text("x")
+    status, _, err = run(["data", "generate", "--n", "30", "--out", str(tmp_path / "taken"), "--knowledge", str(kb_dir),
+                          "--quiet", "--no-seeds"], capsys)
+    assert status == 2 and "cannot create output folder" in err
+
+
 def test_missing_data_folder(tmp_path, capsys):
     status, _, err = run(["data", "stats", str(tmp_path / "nope")], capsys)
     assert status == 2 and "data folder not found" in err
