@@ -53,6 +53,7 @@ class FakeApplication:
         self.heard: list[tuple[object, str]] = []  # (turn_id, text) in the order the tree took them
         self.halts = 0
         self.reloads: list[Path] = []
+        self.rejected_reloads = 0
         self.ticks = 0
         self._current: tuple[object, str, Action, float, float] | None = None
         self._lock = threading.Lock()
@@ -106,11 +107,15 @@ class FakeApplication:
             "tree": {"name": "fake_root", "status": "RUNNING" if current else "SUCCESS", "children": []},
             "action": str(current[2]) if current else None,
             "objects": list(self.policy.labels),
+            "tree_path": str(self.tree_path),
+            "reloads": len(self.reloads),
+            "rejected_reloads": self.rejected_reloads,
         }
 
     def reload(self, tree_path) -> None:
         path = Path(tree_path)
         if not path.exists() or "invalid" in path.read_text():
+            self.rejected_reloads += 1
             raise TreeError(f"{path}: not a valid tree", where=f"{path}:1:1")
         self.reloads.append(path)
         self.tree_path = path

@@ -95,10 +95,10 @@ def test_sighup_reloads_a_valid_tree_and_keeps_the_running_one_otherwise(daemon_
     proc = daemon_process(None, "--tree", str(tree))
     tree.write_text("invalid tree\n")
     proc.proc.send_signal(signal.SIGHUP)
-    time.sleep(0.5)
+    wait_until(lambda: proc.client.status()["rejected_reloads"] == 1)
     tree.write_text("root: better\n")
     proc.proc.send_signal(signal.SIGHUP)
-    time.sleep(0.5)
+    wait_until(lambda: proc.client.status()["reloads"] == 1)
     assert proc.client.wait_for_turn(proc.client.say("still talking?"), timeout_s=5)["status"] == "done"
     proc.proc.send_signal(signal.SIGTERM)
     assert proc.proc.wait(5) == 0
