@@ -247,9 +247,14 @@ def test_connection_limit_answers_503_without_a_thread(make_daemon):
     daemon, app, client = make_daemon(limits=ApiLimits(max_connections=2, utterances_per_s=100, utterance_burst=100))
     host, port = "127.0.0.1", daemon.server.bound.port
     held = [socket.create_connection((host, port), timeout=5) for _ in range(2)]
-    time.sleep(0.2)  # let the server give both their threads
     try:
-        status, body = raw_request(daemon.url, b"GET /v1/status HTTP/1.1\r\nHost: x\r\n\r\n")
+        # Until the server has accepted both held connections a request may still get a slot.
+        deadline = time.monotonic() + 10
+        while True:
+            status, body = raw_request(daemon.url, b"GET /v1/status HTTP/1.1\r\nHost: x\r\n\r\n")
+            if status == 503 or time.monotonic() > deadline:
+                break
+            time.sleep(0.05)
         assert status == 503 and "too many connections" in body["error"]
     finally:
         for sock in held:
