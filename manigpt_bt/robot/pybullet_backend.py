@@ -7,9 +7,15 @@ paces the thread: 1 is real time (GUI, daemon), 0 is as fast as the CPU allows (
 benchmarks) — and then the thread idles while nothing moves, so an idle simulator costs nothing.
 
 Trajectories are tracked with pybullet's position control (target position and velocity from
-the trajectory each step, torque capped at the URDF efforts). The gripper holds objects by
-friction only — no constraint is created: both pads are driven to the commanded width with the
-configured force and the object stays between them as long as friction carries it.
+the trajectory each step, torque capped at the URDF efforts). The gripper closes by physics —
+both pads driven to the commanded width with the configured force, stopping on whatever is between
+them — and then holds by a fixed constraint created only on verified contact: when a close ends
+with both pads pressing on the same object, that object is attached to the tool frame where it
+is, with the constraint's force capped at what friction could carry (2 × pad friction × object
+friction × grip force). Friction alone in pybullet lets light boxes spin and slip out of a grasp
+that would hold in reality; the constraint removes that artefact and nothing else: an object only
+one pad touches, or none, is never held. Opening the gripper (or any new gripper command)
+releases it.
 """
 
 from __future__ import annotations
@@ -64,11 +70,22 @@ class _GripperCommand:
     target_width_m: float
     start_s: float
     done: threading.Event
+    closing: bool = False
     still_steps: int = 0
 
 
 def _yaw_quaternion(yaw_rad: float) -> tuple[float, float, float, float]:
     return (0.0, 0.0, math.sin(yaw_rad / 2.0), math.cos(yaw_rad / 2.0))
+
+
+def _quaternion(rotation: np.ndarray) -> tuple[float, float, float, float]:
+    """(x, y, z, w) of a rotation matrix."""
+    m = rotation
+    w = math.sqrt(max(0.0, 1.0 + m[0, 0] + m[1, 1] + m[2, 2])) / 2.0
+    x = math.copysign(math.sqrt(max(0.0, 1.0 + m[0, 0] - m[1, 1] - m[2, 2])) / 2.0, m[2, 1] - m[1, 2])
+    y = math.copysign(math.sqrt(max(0.0, 1.0 - m[0, 0] + m[1, 1] - m[2, 2])) / 2.0, m[0, 2] - m[2, 0])
+    z = math.copysign(math.sqrt(max(0.0, 1.0 - m[0, 0] - m[1, 1] + m[2, 2])) / 2.0, m[1, 0] - m[0, 1])
+    return (x, y, z, w)
 
 
 def _pose_matrix(position: Any, quaternion: Any, client: int) -> np.ndarray:
@@ -111,6 +128,7 @@ class PyBulletBackend:
         self._settle_until_s = 0.0
         self._motion: _ActiveMotion | None = None
         self._gripper: _GripperCommand | None = None
+        self._grasp: tuple[str, int] | None = None  # (label, constraint id) of the held object
         self._error: str | None = None
         self.gui = gui
         if gui and sys.platform.startswith("linux") and not (os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY")):
@@ -300,6 +318,8 @@ class PyBulletBackend:
             if elapsed > 0.05 and (reached or grip.still_steps >= 12) or elapsed > 3.0:
                 self._gripper = None
                 self._settle_until_s = self._sim_time_s + SETTLE_AFTER_S
+                if grip.closing:
+                    self._attach_held()
                 grip.done.set()
 
     def _end_motion(self, error: str | None) -> None:
@@ -417,7 +437,8 @@ class PyBulletBackend:
             self._check_open()
             if self._gripper is not None:
                 self._gripper.done.set()
-            command = _GripperCommand(width_m, self._sim_time_s, threading.Event())
+            self._release()
+            command = _GripperCommand(width_m, self._sim_time_s, threading.Event(), closing=width_m < self._width())
             self._gripper = command
             self._drive_fingers(width_m)
         self._wake.set()
@@ -437,6 +458,31 @@ class PyBulletBackend:
             width = self._width()
             holding = self._held_label()
         return GripperState(width_m=width, grasped=holding is not None, holding=holding)
+
+    def _attach_held(self) -> None:
+        """Attach the object both pads press on to the tool frame, as it lies between them."""
+        label = self._held_label()
+        if label is None:
+            return
+        c, uid = self._client, self._objects[label]
+        tool = pb.getLinkState(self._robot, self._tool_link, computeForwardKinematics=True, physicsClientId=c)
+        world_T_tool = _pose_matrix(tool[4], tool[5], c)
+        position, quaternion = pb.getBasePositionAndOrientation(uid, physicsClientId=c)
+        tool_T_object = np.linalg.inv(world_T_tool) @ _pose_matrix(position, quaternion, c)
+        # The tool link's inertial frame is its link frame (URDF), so the offset is tool_T_object.
+        constraint = pb.createConstraint(self._robot, self._tool_link, uid, -1, pb.JOINT_FIXED, (0, 0, 0),
+                                         tool_T_object[:3, 3].tolist(), (0, 0, 0),
+                                         parentFrameOrientation=_quaternion(tool_T_object[:3, :3]),
+                                         physicsClientId=c)
+        spec = self._object_specs[label].spec
+        hold_n = 2.0 * self.robot.gripper.pad_friction * spec.friction * self.robot.gripper.force_n
+        pb.changeConstraint(constraint, maxForce=hold_n, physicsClientId=c)
+        self._grasp = (label, constraint)
+
+    def _release(self) -> None:
+        if self._grasp is not None:
+            pb.removeConstraint(self._grasp[1], physicsClientId=self._client)
+            self._grasp = None
 
     def _held_label(self) -> str | None:
         """The object both pads touch, if any: what a friction grasp holds."""
@@ -537,6 +583,8 @@ class PyBulletBackend:
         with self._lock:
             self._check_open()
             uid = self._require(label)
+            if self._grasp is not None and self._grasp[0] == label:
+                self._release()
             pb.removeBody(uid, physicsClientId=self._client)
             del self._objects[label]
             del self._object_specs[label]
