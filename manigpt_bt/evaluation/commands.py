@@ -61,7 +61,8 @@ def _cmd_dialogue(args: argparse.Namespace) -> int:
     from manigpt_bt.evaluation.sim_session import OraclePolicy
 
     cfg = DialogueEvalConfig(episodes=args.episodes, seed=args.seed, model_dir=args.model, data_dir=args.data,
-                             turn_timeout_s=args.turn_timeout, tree_path=args.tree, scenes=args.scene)
+                             turn_timeout_s=args.turn_timeout, tree_path=args.tree, scenes=args.scene,
+                             first=args.first, real_time_factor=args.real_time_factor)
     summary = run_dialogue_eval(cfg, record_path=args.record, progress=_progress("episodes"),
                                 policy=OraclePolicy() if args.oracle else None)
     if args.results_md:
@@ -109,6 +110,10 @@ def add_commands(sub: argparse._SubParsersAction, bench: argparse._SubParsersAct
     d = ev.add_parser("dialogue", help="closed-loop dialogues with a simulated user, the whole tree in pybullet")
     d.add_argument("--episodes", type=int, default=20, help="number of dialogues (default 20)")
     d.add_argument("--seed", type=int, default=0, help="seed of the simulated users and scenes")
+    d.add_argument("--first", type=int, default=0, metavar="K",
+                   help="start at episode K of this seed (episode K is the same in any run: replays one)")
+    d.add_argument("--real-time-factor", type=float, default=0.0, metavar="F",
+                   help="simulation speed: 0 as fast as possible (default), 1 real time")
     d.add_argument("--model", metavar="DIR", help="model folder (default: the shipped model)")
     d.add_argument("--data", metavar="DIR", help="dataset folder whose manifest names the held-out scenarios")
     d.add_argument("--tree", default=None, metavar="YAML", help="tree file (default trees/manigpt.yaml)")

@@ -54,6 +54,9 @@ class DialogueEvalConfig:
 
     episodes: int = 20
     seed: int = 0
+    #: Index of the first episode: episode ``k`` of a seed is the same whatever the run length,
+    #: so ``first=k, episodes=1`` replays one episode of a longer run.
+    first: int = 0
     model_dir: str | None = None
     data_dir: str | None = None  # a dataset folder: its manifest names the held-out scenarios and templates
     turn_timeout_s: float = 60.0
@@ -73,6 +76,10 @@ class DialogueEvalConfig:
             raise UsageError(f"--episodes must be at least 1, got {self.episodes}")
         if self.turn_timeout_s <= 0:
             raise UsageError(f"--turn-timeout must be > 0 s, got {self.turn_timeout_s}")
+        if self.first < 0:
+            raise UsageError(f"--first must be >= 0, got {self.first}")
+        if self.real_time_factor < 0:
+            raise UsageError(f"--real-time-factor must be >= 0, got {self.real_time_factor}")
 
 
 # --------------------------------------------------------------------------- episodes
@@ -359,7 +366,7 @@ def run_dialogue_eval(cfg: DialogueEvalConfig, record_path: str | Path | None = 
             raise UsageError(f"cannot write episodes to {record_path}: {exc.strerror}") from None
     episodes: list[Episode] = []
     try:
-        for k in range(cfg.episodes):
+        for k in range(cfg.first, cfg.first + cfg.episodes):
             rng = random.Random(f"dialogue:{cfg.seed}:{k}")
             scene = rng.choice(scenes)
             scene_seed = rng.randrange(2**31)
@@ -377,7 +384,7 @@ def run_dialogue_eval(cfg: DialogueEvalConfig, record_path: str | Path | None = 
                 out.write(json.dumps(episode.to_json(), ensure_ascii=False) + "\n")
                 out.flush()
             if progress is not None:
-                progress(k + 1, cfg.episodes)
+                progress(k + 1 - cfg.first, cfg.episodes)
     finally:
         if out is not None:
             out.close()
