@@ -209,7 +209,7 @@ class Writer:
         """How a person names an object by its label: "the cup", "that cup", "a cup"."""
         lb = obj.label
         r = self.rng.random()
-        head = self.table.head_noun(obj) if r < 0.15 else None
+        head = (self.table.content_noun(obj) or self.table.head_noun(obj)) if r < 0.15 else None
         if head is not None:  # people shorten "bread knife" to "the knife" when nothing else is a knife
             lb = head
         elif r > 0.93 and obj.attributes.colour:

@@ -8,6 +8,7 @@ serve it.
 
 from __future__ import annotations
 
+import re
 from dataclasses import dataclass, field
 from functools import cached_property
 
@@ -25,6 +26,15 @@ MATERIAL_WORDS: dict[str, str] = {
     "felt": "felt", "foam": "foam", "denim": "denim", "linen": "linen", "velvet": "velvet", "tin": "tin",
     "clay": "clay", "terracotta": "terracotta", "nylon": "nylon", "polyester": "polyester", "wax": "wax",
 }
+
+
+_CONTAINERS = frozenset({"carton", "jar", "bottle", "tub", "tin", "packet", "sachet", "tube", "bag", "pot", "jug", "flask"})
+# First words of container labels that are not what the container holds.
+_NOT_CONTENTS = frozenset({
+    "baby", "spray", "hot", "pill", "tote", "trash", "lunch", "tool", "flower", "plant", "paper", "plastic", "glass",
+    "cotton", "mason", "storage", "gift", "bin", "carrier", "freezer", "sandwich", "shopping", "travel", "squeeze",
+    "cool", "ice", "wash", "toilet", "medicine", "drinks", "bean", "stock", "muffin", "cake", "test", "dry", "gym",
+    "egg", "zip", "makeup", "changing", "mess", "dropper", "hip"})
 
 
 @dataclass(frozen=True)
@@ -115,6 +125,26 @@ class Table:
             return False
         heads = {lb.split()[-1] for lb in self.labels}
         return low not in heads and low.split()[-1] not in self.label_set if low else True
+
+    def content_noun(self, obj: ObjectType) -> str | None:
+        """What a container holds, as people name it: "the milk" for a milk carton, "the jam" for a jam jar.
+
+        Only for two-word labels ending in a container word whose first word the object's own needs
+        or synonyms mention (so a baby bottle does not become "the baby"), and only when that word
+        names nothing else on the table.
+        """
+        words = obj.label.split()
+        if len(words) != 2 or words[1] not in _CONTAINERS or words[0] in _NOT_CONTENTS or words[0].endswith("ing"):
+            return None
+        content = words[0]
+        text = " ".join([*obj.needs, *obj.synonyms]).lower()
+        if not re.search(rf"\b{re.escape(content)}\b", text):
+            return None
+        for o in self.others(obj):
+            if any(re.search(rf"\b{re.escape(content)}\b", n.lower()) for n in [o.label, *o.synonyms]):
+                return None
+        hits = {o.label for o in self.kb.resolve(content)} & self.label_set
+        return content if hits <= {obj.label} else None
 
     def head_noun(self, obj: ObjectType) -> str | None:
         """The last word of a multi-word label ("knife" for "bread knife") when it picks out ``obj``

@@ -35,3 +35,19 @@ def test_head_nouns_and_absent_names(kb):
     assert t.mentions_nothing_here("towel")
     assert t.refers_only_to("mug", kb.objects["coffee mug"])
     assert table(kb, "pen", "notebook", "book").head_noun(kb.objects["pen"]) is None  # one word
+
+
+def test_containers_are_named_by_what_they_hold(tmp_path):
+    from data_kb import OBJECTS, SCENARIOS, _obj, write_kb
+
+    from manigpt_bt.data.knowledge import load_knowledge
+
+    extra = [_obj("milk carton", "drink", ["white"], ["cardboard"], "medium",
+                  ["something to put in my cereal", "my coffee needs milk", "a glass of milk", "make a milkshake"]),
+             _obj("baby bottle", "baby care", ["clear"], ["plastic"], "small",
+                  ["feed the baby", "the baby is hungry", "warm some milk for the baby", "night feed"])]
+    kb = load_knowledge(write_kb(tmp_path, [*OBJECTS, *extra], SCENARIOS))
+    # "the milk" means the carton even beside a baby bottle: only names on the table compete
+    assert table(kb, "milk carton", "baby bottle", "apple").content_noun(kb.objects["milk carton"]) == "milk"
+    assert table(kb, "baby bottle", "apple").content_noun(kb.objects["baby bottle"]) is None  # not "the baby"
+    assert table(kb, "milk carton", "pen").head_noun(kb.objects["milk carton"]) == "carton"
