@@ -339,3 +339,14 @@ def test_labels_of_one_frame_get_different_colours():
     labels = [f"object {i}" for i in range(len(console_routes._PALETTE))]
     colours = console_routes._label_colours(labels)
     assert len(set(colours.values())) == len(labels)
+
+
+def test_the_console_files_install_with_the_package():
+    # setuptools only ships package data of packages; the console folder must be one.
+    from setuptools import find_packages
+
+    repo = console_routes.__file__.rsplit("/manigpt_bt/", 1)[0]
+    assert "manigpt_bt.daemon.console" in find_packages(repo, include=["manigpt_bt", "manigpt_bt.*"])
+    console = console_routes.Console(core=None)
+    for name, _ in console_routes.STATIC_FILES.values():
+        assert len(console.static(name)) > 500

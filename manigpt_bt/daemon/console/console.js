@@ -870,7 +870,7 @@ async function pollStatus() {
     if (err.status === 0) connection.set("down", "daemon unreachable — retrying");
     return;
   }
-  if ($("connection").dataset.state === "down") connection.set("up", "connected");
+  if (["down", "auth"].includes($("connection").dataset.state)) connection.set("up", "connected");
   showDaemonInfo(snapshot.daemon);
   tree.update(snapshot);
 }
