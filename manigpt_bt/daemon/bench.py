@@ -113,9 +113,10 @@ class DaemonUnderTest:
         deadline = time.monotonic() + start_timeout_s
         while not info.exists():
             if self.proc.poll() is not None or time.monotonic() > deadline:
-                self.close()
+                self._log.flush()
                 tail = (state / "daemon.log").read_text(errors="replace")[-1500:]
-                raise DaemonError(f"the daemon under test did not start:\n{tail}")
+                self.close()
+                raise DaemonError(f"the daemon under test did not start:\n{tail.strip()}")
             time.sleep(0.05)
         self.url = json.loads(info.read_text())["url"]
 

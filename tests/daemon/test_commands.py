@@ -101,3 +101,9 @@ def test_interactive_chat_shows_replies_and_runs_client_commands(make_daemon):
             proc.kill()
     assert [text for _, text in app.heard] == ["the cup, please", "/stop is just words"]
     assert app.halts == 1
+
+
+def test_bench_reports_why_its_daemon_did_not_start(tmp_path, capsys):
+    assert main(["bench", "api", "--model", str(tmp_path / "no-model")]) == 1
+    err = capsys.readouterr().err
+    assert "did not start" in err and "no model at" in err and "Traceback" not in err
