@@ -118,13 +118,15 @@ class Table:
 
         Besides labels and synonyms, a name that is the last word of a label here ("knife" with a
         bread knife in view) or whose last word is a label here ("coffee mug" with a mug in view)
-        would plainly describe something on the table, so it does not count as absent.
+        would plainly describe something on the table, so it does not count as absent; nor does what a
+        container here holds ("milk" with a milk carton in view).
         """
         low = normalise_phrase(name)
         if {o.label for o in self.kb.resolve(name)} & self.label_set:
             return False
         heads = {lb.split()[-1] for lb in self.labels}
-        return low not in heads and low.split()[-1] not in self.label_set if low else True
+        contents = {lb.split()[0] for lb in self.labels if len(lb.split()) == 2 and lb.split()[1] in _CONTAINERS}
+        return low not in heads | contents and low.split()[-1] not in self.label_set if low else True
 
     def content_noun(self, obj: ObjectType) -> str | None:
         """What a container holds, as people name it: "the milk" for a milk carton, "the jam" for a jam jar.

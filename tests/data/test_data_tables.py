@@ -51,3 +51,4 @@ def test_containers_are_named_by_what_they_hold(tmp_path):
     assert table(kb, "milk carton", "baby bottle", "apple").content_noun(kb.objects["milk carton"]) == "milk"
     assert table(kb, "baby bottle", "apple").content_noun(kb.objects["baby bottle"]) is None  # not "the baby"
     assert table(kb, "milk carton", "pen").head_noun(kb.objects["milk carton"]) == "carton"
+    assert not table(kb, "milk carton", "pen").mentions_nothing_here("milk")  # never an "absent" milk
