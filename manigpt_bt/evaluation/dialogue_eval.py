@@ -29,6 +29,7 @@ from pathlib import Path
 from typing import Any
 
 from manigpt_bt.errors import DataError, ManiGptError, UsageError
+from manigpt_bt.evaluation.provenance import training_data_dir
 from manigpt_bt.evaluation.scoring import Expectation, Prediction, intent_correct, strict_correct
 from manigpt_bt.evaluation.sim_session import OraclePolicy, RobotSession, SimSession
 from manigpt_bt.evaluation.simulated_user import (
@@ -235,6 +236,8 @@ class DialogueSummary:
     episodes: list[Episode]
     scenes: list[str]
     held_out_templates: int
+    #: The dataset whose held-out scenarios and phrasings the person used (``None``: none).
+    data_dir: str | None = None
 
     def _turns(self) -> list[TurnRecord]:
         return [t for e in self.episodes for t in e.turns]
@@ -277,6 +280,7 @@ class DialogueSummary:
             "floors": {k: {"floor": v, "met": (turn_acc if k == "turn_accuracy" else task) >= v
                            and len(self.episodes) >= FLOOR_EPISODES} for k, v in FLOORS.items()},
             "scenes": self.scenes, "held_out_templates_available": self.held_out_templates,
+            "data": self.data_dir,
         }
 
     def format_text(self) -> str:
@@ -317,8 +321,11 @@ class DialogueSummary:
                  f"{s['episodes']} episodes, {s['turns']} turns, {s['tasks']} tasks; the whole tree "
                  "(`trees/manigpt.yaml`) on the pybullet Gen3, grasps and hand-overs included, talking with a "
                  "simulated person (`manigpt_bt/evaluation/simulated_user.py`). Scenes: "
-                 + ", ".join(s["scenes"]) + ". The paper reports 70 % correct actions and replies in free "
-                 "multi-round dialogue with people.", "",
+                 + ", ".join(s["scenes"]) + ". "
+                 + (f"The person's phrasings prefer the {s['held_out_templates_available']} templates that "
+                    f"`{s['data']}` holds out of training. " if s["data"] else "")
+                 + "The paper reports 70 % correct actions and replies in free multi-round dialogue with people.",
+                 "",
                  "| measure | value |", "|---|---:|", *(f"| {k} | {v} |" for k, v in rows), "",
                  "| task | success |", "|---|---:|",
                  *(f"| {k} | {v['success']}/{v['n']} |" for k, v in s["tasks_by_kind"].items()), ""]
@@ -346,7 +353,11 @@ def run_dialogue_eval(cfg: DialogueEvalConfig, record_path: str | Path | None = 
     from manigpt_bt.data.knowledge import load_knowledge
 
     cfg.check()
-    manifest = read_manifest(cfg.data_dir)
+    data_dir = cfg.data_dir
+    if data_dir is None and policy is None:  # the model: its own training data's held-out world
+        trained_on = training_data_dir(cfg.model_dir)
+        data_dir = str(trained_on) if trained_on is not None else None
+    manifest = read_manifest(data_dir)
     held_out = frozenset(manifest.get("held_out_templates", []))
     scenes = cfg.scenes or (choose_scenes(manifest) if session_factory is None else ["kitchen"])
     kb = kb or load_knowledge()
@@ -388,7 +399,7 @@ def run_dialogue_eval(cfg: DialogueEvalConfig, record_path: str | Path | None = 
     finally:
         if out is not None:
             out.close()
-    return DialogueSummary(episodes, list(scenes), len(held_out))
+    return DialogueSummary(episodes, list(scenes), len(held_out), data_dir)
 
 
 # --------------------------------------------------------------------------- replay

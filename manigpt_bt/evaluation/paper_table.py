@@ -3,8 +3,8 @@
 Protocol (Mani-GPT, Section V): 50 directly specified, 50 ambiguously described and 50
 not-existing single-turn instructions, scored by intent accuracy (grasp ≡ confirm, the object
 set must match; an absent object must get ``respond``). Here the 150 cases come from the
-held-out test split of a generated dataset, exported by the data package with its ``paper``
-preset; ReCLIP, INGRESS and the model are run on the same file and set beside the paper's own
+held-out test split of the dataset the model was trained on (named in its ``train_config.json``;
+else one generated with a fixed seed), exported by the data package with its ``paper`` preset; ReCLIP, INGRESS and the model are run on the same file and set beside the paper's own
 figures. The results go to ``docs/results.md`` and a bar chart ``docs/results.png``.
 """
 
@@ -19,6 +19,7 @@ from pathlib import Path
 
 from manigpt_bt.errors import DataError, ManiGptError
 from manigpt_bt.evaluation.intents import IntentResult, evaluate_intents, percentile
+from manigpt_bt.evaluation.provenance import training_data_dir
 from manigpt_bt.evaluation.results_page import update_section
 from manigpt_bt.evaluation.scoring import EvalCase, load_cases
 
@@ -217,12 +218,15 @@ def run_paper_table(data_dir: str | None = None, model_dir: str | None = None, s
     with contextlib.ExitStack() as stack:
         if cases_file is None:
             tmp = Path(stack.enter_context(tempfile.TemporaryDirectory(prefix="manigpt-table1-")))
-            if data_dir is None:
+            trained_on = training_data_dir(model_dir) if data_dir is None else None
+            if data_dir is not None:
+                source, shown = Path(data_dir), data_dir
+            elif trained_on is not None:  # the model's own held-out test split
+                source, shown = trained_on, f"{trained_on} (the model's training data)"
+            else:
                 generate_dataset(tmp / "data")
                 source = tmp / "data"
                 shown = f"generated, seed {DEFAULT_DATA_SEED}, n {DEFAULT_DATA_SIZE}"
-            else:
-                source, shown = Path(data_dir), data_dir
             cases_file = tmp / "table1.jsonl"
             export_paper_cases(source, cases_file, seed)
         else:
