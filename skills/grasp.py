@@ -431,9 +431,9 @@ class Lift(_GraspSkill):
 
 @register("move_to_handover", doc="Carry the held object to the hand-over pose, around the obstacles.",
           params=[Param("pose", str, default="handover", doc="named robot pose where the person takes it"),
-                  Param("velocity_scale", float, default=0.5, min=0.05, max=1.0,
+                  Param("velocity_scale", float, default=0.3, min=0.05, max=1.0,
                         doc="fraction of the joint speed and acceleration limits while carrying"),
-                  Param("delicate_velocity_scale", float, default=0.2, min=0.05, max=1.0,
+                  Param("delicate_velocity_scale", float, default=0.15, min=0.05, max=1.0,
                         doc="the same for objects held by a narrow band of the pads (thin ones)"),
                   Param("delicate_contact_m", float, default=0.02, min=0.0, max=0.1, unit="m",
                         doc="a contact band lower than this counts as delicate")],
@@ -447,10 +447,10 @@ class MoveToHandover(_GraspSkill):
         plan: GraspPlan | None = self.read("plan")
         label = plan.label if plan is not None else "object"
         goal = self.robot.pose(self.params.get("pose", "handover"))
-        scale = self.params.get("velocity_scale", 0.5)
+        scale = self.params.get("velocity_scale", 0.3)
         if plan is not None and plan.contact_height_m < self.params.get("delicate_contact_m", 0.02):
             # A narrow band of pad resists little torque: a spoon held by 13 mm slipped at 0.5 in simulation.
-            scale = self.params.get("delicate_velocity_scale", 0.2)
+            scale = self.params.get("delicate_velocity_scale", 0.15)
 
         def work(cancel: threading.Event) -> None:
             try:
@@ -520,3 +520,38 @@ class MoveHome(_GraspSkill):
             self._execute(trajectory, cancel, "going back")
 
         return work
+
+
+@register("recover", doc="After a failed grasp: let go, back away and go home; stays FAILURE, the first reason stands.",
+          params=[Param("pose", str, default="home", doc="named robot pose to return to")])
+class Recover(_GraspSkill):
+    """Best effort: open the gripper (drop what slipped into it), forget held objects, plan home.
+
+    It returns FAILURE without writing a reason, so ``/outcome/reason`` keeps what went wrong
+    first; a recovery that cannot move is logged, not reported (the person needs the first cause).
+    """
+
+    def setup(self, **kwargs: Any) -> None:
+        super().setup(**kwargs)
+        self.robot.pose(self.params.get("pose", "home"))
+
+    def begin(self) -> Callable[[threading.Event], Any]:
+        goal = self.robot.pose(self.params.get("pose", "home"))
+
+        def work(cancel: threading.Event) -> str:
+            try:
+                self.backend.open_gripper()
+                self.motion.detach_all()
+                self.motion.set_finger_opening(float(self.robot.gripper.max_width_m))
+                self._execute(self.motion.plan_to(goal), cancel, "going back")
+            except (MotionError, RobotError) as exc:
+                return str(exc)
+            return ""
+
+        return work
+
+    def finish(self, result: str) -> Status:
+        self.feedback_message = f"recovery incomplete: {result}" if result else "back home after the failure"
+        if result:
+            self.logger.warning(f"{self.name}: {result}")
+        return Status.FAILURE

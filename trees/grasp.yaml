@@ -2,8 +2,9 @@
 #
 # locate → choose a grasp → pre-grasp (planned) → straight approach → close → lift → check →
 # carry to the hand-over pose → check again → let go when taken → home.
-# Each step fails with a reason the reply can say ("the cup is too wide for my gripper");
-# memory: true so a running step (the arm moving) is resumed, not restarted, on the next tick.
+# Each step fails with a reason the reply can say ("the cup is too wide for my gripper"). When one
+# fails, "recover" lets go and takes the arm home, and still fails, so that reason stands.
+# memory: true everywhere: a running step (the arm moving) is resumed, not restarted, next tick.
 blackboard:
   provided:
     - /decision/target   # decide writes the first object of grasp(x)
@@ -12,16 +13,23 @@ root:
   name: Grasp
   memory: true
   sequence:
-    - behaviour: locate_target
-    - behaviour: choose_grasp
-    - behaviour: move_to_pregrasp
-    - behaviour: approach
-    - behaviour: close_gripper
-    - behaviour: lift
-    - behaviour: verify_grasp
-      name: holding it?
-    - behaviour: move_to_handover
-    - behaviour: verify_grasp
-      name: still holding it?
-    - behaviour: release_on_take
-    - behaviour: move_home
+    - name: Fetch or recover
+      memory: true
+      selector:
+        - name: Fetch
+          memory: true
+          sequence:
+            - behaviour: locate_target
+            - behaviour: choose_grasp
+            - behaviour: move_to_pregrasp
+            - behaviour: approach
+            - behaviour: close_gripper
+            - behaviour: lift
+            - behaviour: verify_grasp
+              name: holding it?
+            - behaviour: move_to_handover
+            - behaviour: verify_grasp
+              name: still holding it?
+            - behaviour: release_on_take
+            - behaviour: move_home
+        - behaviour: recover

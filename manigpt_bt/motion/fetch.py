@@ -70,10 +70,15 @@ def fetch(services: Any, label: str, *, timeout_s: float = 300.0, tick_period_s:
     sim0 = float(getattr(backend, "sim_time_s", 0.0))
     start = time.perf_counter()
     ticks = 0
+    failed = ""
     try:
         while True:
             tree.tick()
             ticks += 1
+            if not failed:
+                # The first leaf seen failing is the cause; the recovery that follows fails too.
+                failed = next((n.name for n in root.iterate() if n.status == Status.FAILURE and not n.children
+                               and n.name != "recover"), "")
             if on_tick is not None:
                 on_tick(tree, ticks)
             if root.status != Status.RUNNING:
@@ -85,10 +90,10 @@ def fetch(services: Any, label: str, *, timeout_s: float = 300.0, tick_period_s:
             time.sleep(tick_period_s)
     finally:
         tree.shutdown()
-    failed = ""
     reason = ""
     if root.status != Status.SUCCESS:
         reason = client.get(REASON_KEY) or "the grasp failed"
-        failed = next((n.name for n in root.iterate() if n.status == Status.FAILURE and not n.children), "")
+    else:
+        failed = ""
     return FetchOutcome(label, root.status == Status.SUCCESS, reason, time.perf_counter() - start,
                         float(getattr(backend, "sim_time_s", 0.0)) - sim0, ticks, failed)
