@@ -111,10 +111,10 @@ tape paint soap wrap putty clay dough sand soil compost fertiliser fertilizer bl
 spray syrup ointment gauze floss mouthwash perfume cologne hairspray moisturiser moisturizer granola
 muesli oats quinoa lettuce garlic ginger parsley basil thyme rosemary mint cinnamon paprika
 chalk glitter paper cling thread ribbon wire rope salad hummus houmous pesto salsa ice kale corn
-candy celery bacon ammonia asparagus spaghetti noodles
+candy celery bacon ammonia asparagus spaghetti noodles powder cocoa
 """.split())
 # Words spelt with a vowel that sound like a consonant ("a usb cable"), and the reverse ("an hour").
-_A_BEFORE = ("usb", "uni", "use", "usu", "uku", "ute", "one", "euro", "ufo")
+_A_BEFORE = ("usb", "uni", "use", "usu", "uku", "ute", "uti", "ura", "uri", "one", "euro", "ufo")
 _AN_BEFORE = ("hour", "honest", "heir", "herb", "mp3", "mri", "led ", "x-ray", "sd ")
 
 

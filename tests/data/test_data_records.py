@@ -64,6 +64,7 @@ def test_file_errors_give_file_and_line(tmp_path):
 @pytest.mark.parametrize("label, expected", [
     ("apple", "an apple"), ("cup", "a cup"), ("scissors", "scissors"), ("glass", "a glass"),
     ("usb cable", "a usb cable"), ("olive oil", "some olive oil"), ("thermos", "a thermos"),
+    ("utility knife", "a utility knife"), ("umbrella", "an umbrella"),
 ])
 def test_articles(label, expected):
     assert article(label) == expected
