@@ -388,6 +388,9 @@ def handle(handler: Any, method: str, path: str, query: dict[str, list[str]]) ->
         return False
     server = handler.server
     console = getattr(server, "console", None) or attach(server)
+    if handler.headers.get("Transfer-Encoding") or handler.headers.get("Content-Length", "0").strip() != "0":
+        # No console route reads a body; left unread, it would be taken for the next request.
+        handler.close_connection = True
     try:
         if method != "GET":
             raise ConsoleError(405, f"{method} is not allowed on {path}; use GET", {"Allow": "GET"})

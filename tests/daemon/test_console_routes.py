@@ -154,6 +154,20 @@ def test_the_page_and_its_files_are_served_with_a_strict_content_policy(console_
         assert "http://" not in text and "https://" not in text, path
 
 
+def test_one_kept_alive_connection_serves_the_page_files_and_data(console_daemon):
+    _, _, _, url = console_daemon()
+    parts = urlsplit(url)
+    conn = http.client.HTTPConnection(parts.hostname, parts.port, timeout=10)
+    try:
+        for path in ("/", "/console/console.css", "/v1/robot", "/v1/camera.png", "/console/console.js", "/v1/status"):
+            conn.request("GET", path)
+            response = conn.getresponse()
+            response.read()
+            assert response.status in (200, 404) and response.getheader("Connection") != "close", path
+    finally:
+        conn.close()
+
+
 @pytest.mark.parametrize("path", ["/console/nope.js", "/console/../manigpt_bt/daemon/api.py", "/console/%2e%2e/api.py",
                                   "/console/console.js/x", "/console", "/console.js", "/etc/passwd"])
 def test_no_other_path_reaches_the_file_system(console_daemon, path):
@@ -168,6 +182,7 @@ def test_other_methods_are_405_with_allow(console_daemon, path):
     _, _, _, url = console_daemon()
     status, headers, body = fetch(url, path, method="POST", body=b"{}", headers={"Content-Type": "application/json"})
     assert status == 405 and headers["allow"] == "GET"
+    assert headers["connection"] == "close"  # the body was not read: it must not become the next request
     assert error_of(body) == f"POST is not allowed on {path}; use GET"
 
 

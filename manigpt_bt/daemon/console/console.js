@@ -710,7 +710,7 @@ const camera = {
     const frame = data.frame;
     if (!frame) {
       $("camera-placeholder").textContent = data.perceived_frames === false
-        ? "This robot's looks cannot be shown; tick “live view” for fresh captures."
+        ? "This daemon keeps no camera frames (it has no detector service); tick “live view” for fresh captures."
         : "The robot has not looked at the table yet.";
       $("camera-caption").textContent = "";
       return;
