@@ -57,8 +57,9 @@ def add_commands(sub, bench) -> None:
     gen.set_defaults(func=run_generate)
 
     exp = dsub.add_parser("export-eval", help="write one split's turns in the intent-benchmark format (eval-format.md)")
-    exp.add_argument("split", choices=["train", "validation", "test", "seed"], help="which split to export")
-    exp.add_argument("--data", type=Path, required=True, help="folder written by 'data generate'")
+    exp.add_argument("split", help="train, validation or test (inside --data), or a dialogue .jsonl file "
+                                    "such as data/seed/seed.jsonl")
+    exp.add_argument("--data", type=Path, default=None, help="folder written by 'data generate'")
     exp.add_argument("--out", type=Path, required=True, help="output JSONL file")
     exp.add_argument("--preset", choices=["all", "paper"], default="all",
                      help="all: every turn; paper: 50 direct, 50 ambiguous, 50 absent single-turn cases")
