@@ -10,6 +10,7 @@ a browser needs:
     GET /v1/camera.png             the robot's latest wrist-camera view with the detections drawn
     GET /v1/detections             what the robot saw last, as JSON (no masks)
     GET /v1/robot                  joint positions, gripper, the skill running now, backend health
+    GET /v1/blackboard?key=K...    a short, bounded preview of the current value of each key K
 
 The camera image is the frame the robot last *perceived*: :class:`CameraFeed` wraps the
 detector's ``detect`` so that every frame the tree looks at is kept with the detections made
@@ -24,7 +25,9 @@ with a token configured, everything but the page and its static files needs the 
 
 from __future__ import annotations
 
+import dataclasses
 import logging
+import math
 import threading
 import time
 import zlib
@@ -45,7 +48,7 @@ STATIC_FILES: dict[str, tuple[str, str]] = {
     "/console/console.js": ("console.js", "text/javascript; charset=utf-8"),
 }
 #: The console's data routes (token rules as the API's).
-DATA_ROUTES = ("/v1/camera.png", "/v1/detections", "/v1/robot")
+DATA_ROUTES = ("/v1/camera.png", "/v1/detections", "/v1/robot", "/v1/blackboard")
 
 #: The page may load only its own files and talk only to this daemon.
 CONTENT_SECURITY_POLICY = ("default-src 'none'; script-src 'self'; style-src 'self'; img-src 'self' blob: data:; "
@@ -53,7 +56,13 @@ CONTENT_SECURITY_POLICY = ("default-src 'none'; script-src 'self'; style-src 'se
 #: Fresh captures of the simulator's camera stall its physics for ~0.5 s each: at most this often (s).
 LIVE_MIN_INTERVAL_S = 2.0
 #: Query parameters each data route accepts; anything else is a 400 (a typo would otherwise be silent).
-_QUERY_PARAMS = {"/v1/camera.png": {"live"}, "/v1/detections": set(), "/v1/robot": set()}
+_QUERY_PARAMS = {"/v1/camera.png": {"live"}, "/v1/detections": set(), "/v1/robot": set(), "/v1/blackboard": {"key"}}
+#: Bounds of ``GET /v1/blackboard``: keys per request, characters per key, and the preview's size.
+MAX_KEYS = 64
+MAX_KEY_CHARS = 256
+PREVIEW_ITEMS = 20  # list items and mapping entries shown; the rest are counted
+PREVIEW_CHARS = 300  # characters of a string or repr shown
+PREVIEW_DEPTH = 4  # nesting shown; deeper values are abbreviated
 
 
 class ConsoleError(Exception):
@@ -330,6 +339,92 @@ def robot_state(core: Any) -> dict:
     return body
 
 
+# -- the blackboard ------------------------------------------------------------------------
+def _clip(text: str) -> str:
+    return text if len(text) <= PREVIEW_CHARS else text[:PREVIEW_CHARS] + f"… ({len(text)} characters)"
+
+
+def preview(value: Any, depth: int = 0) -> Any:
+    """A JSON-ready, bounded picture of a blackboard value, for people (not for parsing).
+
+    Strings and reprs are clipped, lists and mappings show their first :data:`PREVIEW_ITEMS`
+    and count the rest, arrays larger than 16 values show their shape, a value with
+    ``to_dict()`` (a Detection) shows that (no mask), a class with its own ``__str__`` (an
+    Action) shows that, other dataclasses their fields; nesting stops at :data:`PREVIEW_DEPTH`.
+    """
+    if value is None or isinstance(value, bool | int):
+        return value
+    if isinstance(value, float):
+        return round(value, 6) if math.isfinite(value) else str(value)
+    if isinstance(value, str):
+        return _clip(value)
+    if isinstance(value, np.generic):
+        return preview(value.item(), depth)
+    if isinstance(value, np.ndarray):
+        if value.size > 16:
+            return f"array of shape {tuple(value.shape)}, {value.dtype}"
+        return preview(value.tolist(), depth)
+    if depth >= PREVIEW_DEPTH:
+        return _clip(repr(value))
+    to_dict = getattr(value, "to_dict", None)
+    if callable(to_dict):
+        try:
+            return preview(to_dict(), depth)
+        except Exception:  # a broken to_dict: fall back to the repr below
+            pass
+    if type(value).__str__ is not object.__str__ and not isinstance(value, dict | list | tuple | set | frozenset):
+        return _clip(str(value))
+    if isinstance(value, dict):
+        items = list(value.items())
+        out = {str(k): preview(v, depth + 1) for k, v in items[:PREVIEW_ITEMS]}
+        if len(items) > PREVIEW_ITEMS:
+            out["…"] = f"{len(items) - PREVIEW_ITEMS} more"
+        return out
+    if isinstance(value, list | tuple | set | frozenset):
+        items = list(value)
+        out = [preview(v, depth + 1) for v in items[:PREVIEW_ITEMS]]
+        if len(items) > PREVIEW_ITEMS:
+            out.append(f"… {len(items) - PREVIEW_ITEMS} more")
+        return out
+    if dataclasses.is_dataclass(value) and not isinstance(value, type):
+        return {f.name: preview(getattr(value, f.name, None), depth + 1) for f in dataclasses.fields(value)}
+    return _clip(repr(value))
+
+
+def blackboard_values(keys: list[str], storage: Any = None) -> list[dict]:
+    """``[{"key", "set", "value"}]`` for each key, read from py_trees' blackboard (or ``storage``).
+
+    The tree writes while this reads; a value that cannot be read this instant says so.
+    """
+    if storage is None:
+        import py_trees
+
+        storage = py_trees.blackboard.Blackboard.storage
+    out = []
+    for key in keys:
+        entry: dict[str, Any] = {"key": key, "set": key in storage}
+        if entry["set"]:
+            try:
+                entry["value"] = preview(storage[key])
+            except Exception as exc:  # changed under us (a mapping resized while read), or gone
+                entry["value"] = f"(could not read it just now: {_describe(exc)})"
+        out.append(entry)
+    return out
+
+
+def _blackboard_keys(query: dict[str, list[str]]) -> list[str]:
+    keys = query.get("key") or []
+    if not keys:
+        raise ConsoleError(400, "name the keys to read: /v1/blackboard?key=/scene/objects&key=/decision/action")
+    if len(keys) > MAX_KEYS:
+        raise ConsoleError(400, f"{len(keys)} keys asked for; at most {MAX_KEYS} per request")
+    for key in keys:
+        if not key.startswith("/") or len(key) > MAX_KEY_CHARS:
+            raise ConsoleError(400, f"key {key[:40]!r}: expected a blackboard key like /scene/objects "
+                                    f"(starting with '/', at most {MAX_KEY_CHARS} characters)")
+    return list(dict.fromkeys(keys))  # each once, in the order asked
+
+
 def _finite(value: Any) -> float | None:
     value = float(value)
     return round(value, 5) if np.isfinite(value) else None
@@ -414,6 +509,8 @@ def handle(handler: Any, method: str, path: str, query: dict[str, list[str]]) ->
             _camera(handler, console, query)
         elif path == "/v1/detections":
             _detections(handler, console)
+        elif path == "/v1/blackboard":
+            handler._send_json(200, {"values": blackboard_values(_blackboard_keys(query))})
         else:
             handler._send_json(200, robot_state(console.core))
     except ConsoleError as exc:

@@ -365,3 +365,64 @@ def test_the_console_files_install_with_the_package():
     console = console_routes.Console(core=None)
     for name, _ in console_routes.STATIC_FILES.values():
         assert len(console.static(name)) > 500
+
+
+# -- blackboard values ---------------------------------------------------------------------
+def test_blackboard_values_are_bounded_previews(console_daemon):
+    import py_trees
+
+    from manigpt_bt.actions import Action
+    from manigpt_bt.dialogue import Turn
+
+    _, _, _, url = console_daemon()
+    storage = py_trees.blackboard.Blackboard.storage
+    storage["/scene/objects"] = [detection("mug", (1, 2, 3, 4))]
+    storage["/decision/action"] = Action("grasp", ("mug",))
+    storage["/dialogue/history"] = [Turn("hi", "respond()", "hello")] * 25
+    storage["/grasp/trajectory"] = np.zeros((400, 7))
+    storage["/reply/text"] = "x" * 1000
+    keys = ["/scene/objects", "/decision/action", "/dialogue/history", "/grasp/trajectory", "/reply/text", "/nothing/here"]
+    status, _, body = fetch(url, "/v1/blackboard?" + "&".join(f"key={k}" for k in keys + ["/decision/action"]))
+    values = {v["key"]: v for v in json.loads(body)["values"]}
+    assert status == 200 and list(values) == keys  # in the order asked, each once
+    objects = values["/scene/objects"]["value"]
+    assert objects[0]["label"] == "mug" and objects[0]["bbox_px"] == [1, 2, 3, 4] and "mask" not in objects[0]
+    assert values["/decision/action"]["value"] == "grasp(mug)"
+    history = values["/dialogue/history"]["value"]
+    assert len(history) == 21 and history[-1] == "… 5 more"
+    assert history[0] == {"human": "hi", "action": "respond()", "ai": "hello", "outcome": "done"}
+    assert values["/grasp/trajectory"]["value"] == "array of shape (400, 7), float64"
+    assert values["/reply/text"]["value"].endswith("… (1000 characters)")
+    assert len(values["/reply/text"]["value"]) < 350
+    assert values["/nothing/here"] == {"key": "/nothing/here", "set": False}
+
+
+def test_a_value_that_cannot_be_read_says_so():
+    class Unreadable:
+        def __repr__(self):
+            raise RuntimeError("dictionary changed size during iteration")
+
+    class BrokenToDict:
+        def to_dict(self):
+            raise ValueError("no")
+
+        def __repr__(self):
+            return "BrokenToDict()"
+
+    values = console_routes.blackboard_values(["/a", "/b", "/c"], {"/a": Unreadable(), "/b": BrokenToDict(),
+                                                                   "/c": {"deep": [[[["x"]]]]}})
+    assert values[0]["value"] == "(could not read it just now: RuntimeError: dictionary changed size during iteration)"
+    assert values[1]["value"] == "BrokenToDict()"
+    assert values[2]["value"] == {"deep": [[["['x']"]]]}  # nesting abbreviated past PREVIEW_DEPTH
+
+
+@pytest.mark.parametrize(("query", "message"), [
+    ("", "name the keys to read: /v1/blackboard?key=/scene/objects&key=/decision/action"),
+    ("?key=scene", "key 'scene': expected a blackboard key like /scene/objects (starting with '/', at most 256 characters)"),
+    ("?" + "&".join(f"key=/k{i}" for i in range(65)), "65 keys asked for; at most 64 per request"),
+    ("?keys=/a", "unknown query parameter(s) 'keys' on /v1/blackboard; allowed: ?key="),
+])
+def test_bad_blackboard_queries_are_400(console_daemon, query, message):
+    _, _, _, url = console_daemon()
+    status, _, body = fetch(url, "/v1/blackboard" + query)
+    assert status == 400 and error_of(body) == message

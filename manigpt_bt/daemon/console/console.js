@@ -10,6 +10,7 @@
  *   tree    GET /v1/status twice a second (the events do not carry node statuses)
  *   camera  GET /v1/detections once a second; GET /v1/camera.png when the frame changed
  *   robot   GET /v1/robot twice a second; POST /v1/stop
+ *   node    GET /v1/blackboard?key=... once a second, for the selected node's keys
  *
  * Text from the daemon (utterances, replies, labels) is only ever set as textContent, never as
  * HTML. Every failure ends up as one line in the page, never as a stack trace.
@@ -20,6 +21,7 @@ const MAX_UTTERANCE_BYTES = 4096;  // the daemon's limit (ApiLimits.max_utteranc
 const STATUS_PERIOD_MS = 500;
 const ROBOT_PERIOD_MS = 500;
 const DETECTIONS_PERIOD_MS = 1000;
+const VALUES_PERIOD_MS = 1000;     // blackboard values of the selected node
 const LIVE_PERIOD_MS = 2500;       // the daemon captures at most every 2 s anyway
 const EVENTS_RETRY_MS = 2000;
 const HISTORY_PAGE = 100;          // turns per history request
@@ -616,6 +618,7 @@ const tree = {
     }
     const select = () => {
       this.selected = node._key;
+      if (polls.values) polls.values.now();
       for (const other of document.querySelectorAll("#tree-view .node[aria-selected=true]")) {
         other.setAttribute("aria-selected", "false");
       }
@@ -668,10 +671,41 @@ const tree = {
     const keys = Array.isArray(node.keys) ? node.keys : [];
     parts.push(el("h4", {text: "blackboard keys"}));
     parts.push(keys.length
-      ? el("table", {class: "kv keys"}, ...keys.map((k) =>
-          el("tr", {}, el("th", {scope: "row", text: k.key}), el("td", {text: `${k.access} (port ${k.port})`}))))
+      ? el("table", {class: "kv keys"},
+          el("tr", {}, el("th", {scope: "col", text: "key"}), el("th", {scope: "col", text: "access"}),
+             el("th", {scope: "col", text: "value now"})),
+          ...keys.map((k) => el("tr", {},
+            el("th", {scope: "row", text: k.key}), el("td", {text: `${k.access} (port ${k.port})`}),
+            el("td", {class: "value", "data-key": k.key, text: this.values.get(k.key) ?? "…"}))))
       : el("p", {class: "subtle", text: "none"}));
     box.replaceChildren(...parts);
+  },
+
+  values: new Map(),  // blackboard key -> its value as last shown
+
+  /* The current values of the selected node's blackboard keys, into its details. */
+  async refreshValues() {
+    const node = this.selected && this.nodes.get(this.selected);
+    const keys = node && Array.isArray(node.keys) ? [...new Set(node.keys.map((k) => k.key))] : [];
+    if (!keys.length) return;
+    const query = keys.map((k) => "key=" + encodeURIComponent(k)).join("&");
+    let data;
+    try {
+      data = await api.request("GET", "/v1/blackboard?" + query);
+    } catch (err) {
+      for (const cell of document.querySelectorAll("#node-details td.value")) cell.textContent = "(" + err.message + ")";
+      return;
+    }
+    for (const entry of data.values || []) {
+      const text = entry.set ? (typeof entry.value === "string" ? entry.value : JSON.stringify(entry.value)) : "(not set)";
+      this.values.set(entry.key, text);
+      for (const cell of document.querySelectorAll("#node-details td.value")) {
+        if (cell.dataset.key === entry.key && cell.textContent !== text) {
+          cell.textContent = text;
+          cell.title = text;
+        }
+      }
+    }
   },
 };
 
@@ -898,6 +932,7 @@ async function start() {
   polls.status = every(STATUS_PERIOD_MS, pollStatus);
   polls.robot = every(ROBOT_PERIOD_MS, () => robot.poll());
   polls.detections = every(DETECTIONS_PERIOD_MS, () => camera.poll());
+  polls.values = every(VALUES_PERIOD_MS, () => tree.refreshValues());
   // The stream first, then the history: a reply between the two is then seen, not lost
   // (replies that are in both are shown once).
   events.run();

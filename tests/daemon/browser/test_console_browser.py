@@ -191,6 +191,11 @@ def test_the_page_draws_the_tree_the_camera_with_boxes_and_the_robot(console, si
     keys = details.locator("table.keys").inner_text()
     assert "/scene/objects" in keys and "write" in keys
     assert f"saw {len(labels)}" in details.locator(".details-feedback").inner_text()
+    # ... and what is in those keys now, refreshed while the node stays selected.
+    value = details.locator("td.value[data-key='/scene/objects']")
+    wait_js(page, "(label) => document.querySelector(\"td.value[data-key='/scene/objects']\").textContent"
+                  ".includes(label)", labels[0])
+    assert '"bbox_px"' in value.inner_text() and "mask" not in value.inner_text()
     page.screenshot(path=str(sim.state_dir.parent / "console.png"))
     console.no_trace_shown()
 
