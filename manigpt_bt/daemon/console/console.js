@@ -697,7 +697,9 @@ const tree = {
       return;
     }
     for (const entry of data.values || []) {
-      const text = entry.set ? (typeof entry.value === "string" ? entry.value : JSON.stringify(entry.value)) : "(not set)";
+      const value = entry.value;
+      const text = !entry.set ? "(not set)"
+        : typeof value === "string" && value !== "" ? value : JSON.stringify(value);  // "" shows as ""
       this.values.set(entry.key, text);
       for (const cell of document.querySelectorAll("#node-details td.value")) {
         if (cell.dataset.key === entry.key && cell.textContent !== text) {
