@@ -1,4 +1,4 @@
-"""Slow: the friction gripper lifts and holds every graspable catalogue object (top-down grasps).
+"""Slow: the gripper lifts and holds every graspable catalogue object (top-down grasps).
 
 Run: pytest tests/robot/test_grasp_holds.py -m slow -s  (prints the success rate)
 """
@@ -50,6 +50,7 @@ def test_every_graspable_object_is_lifted_and_held(make_sim, robot):
         # Pads 25 mm below the top, but the pad tips never lower than 3 mm above the table.
         z = max(top - 0.025, gripper.pad_tip_past_tool_m + 0.003)
         grasp = np.array([centre[0], centre[1], z])
+        q_above = q_grasp = None
         for wrist_yaw in (yaw, yaw + math.pi):
             try:
                 q_above = ik.solve(top_down_across(grasp + [0, 0, 0.15], wrist_yaw), robot.pose("home"))
@@ -58,7 +59,7 @@ def test_every_graspable_object_is_lifted_and_held(make_sim, robot):
             except AssertionError:
                 continue
         sim.open_gripper()
-        ok = move(q_above) is None and move(q_grasp, 0.2) is None
+        ok = q_grasp is not None and move(q_above) is None and move(q_grasp, 0.2) is None
         state = sim.close_gripper()
         ok = ok and state.holding == label and move(q_above, 0.3) is None
         sim.advance(2.0)
@@ -68,5 +69,5 @@ def test_every_graspable_object_is_lifted_and_held(make_sim, robot):
         sim.remove_object(label)
         move(robot.pose("home"))
     rate = len(held) / (len(held) + len(failed))
-    print(f"\nfriction grasps held {len(held)}/{len(held) + len(failed)} = {rate:.3f}; failed: {failed}")
+    print(f"\ngrasps held {len(held)}/{len(held) + len(failed)} = {rate:.3f}; failed: {failed}")
     assert rate >= 0.9, failed

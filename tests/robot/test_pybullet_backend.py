@@ -1,4 +1,4 @@
-"""PyBulletBackend: non-blocking tracking within limits, refusals, cancel, friction grasps, camera,
+"""PyBulletBackend: non-blocking tracking within limits, refusals, cancel, grasps, camera,
 and every catalogue object resting on the table."""
 
 from __future__ import annotations
@@ -87,7 +87,7 @@ def test_new_trajectory_preempts_and_stop_ends(make_sim, robot):
     assert second.done() and second.error == "stopped"
 
 
-def test_friction_grasp_lifts_and_releases_a_can(make_sim, robot, scene_file):
+def test_grasp_lifts_and_releases_a_can(make_sim, robot, scene_file):
     path = scene_file("scenes:\n  test:\n    description: a test table\n    objects:\n"
                       "      - {label: soda can, xy_m: [0.45, 0.05], yaw_rad: 0.0}\n")
     sim = make_sim("test", scenes_file=path)
