@@ -419,3 +419,22 @@ def test_earlier_turns_are_a_click_away(browser, fake_daemon):
         tab.no_trace_shown()
     finally:
         tab.close()
+
+
+def test_on_a_narrow_screen_stop_stays_in_view(browser, fake_daemon):
+    daemon = fake_daemon()
+    tab = Console(browser, daemon.url)
+    page = tab.page
+    try:
+        page.set_viewport_size({"width": 700, "height": 800})
+        for scroll_y in (0, 10_000):
+            page.evaluate("(y) => window.scrollTo(0, y)", scroll_y)
+            box = page.locator("#stop-button").bounding_box()
+            assert box is not None and 0 <= box["y"] and box["y"] + box["height"] <= 800, (scroll_y, box)
+            assert box["height"] < 80
+        page.click("#stop-button")
+        page.locator("#stop-result", has_text="Stopped").wait_for()
+        assert daemon.app.halts == 1
+        tab.no_trace_shown()
+    finally:
+        tab.close()
