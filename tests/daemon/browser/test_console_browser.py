@@ -243,7 +243,8 @@ def test_an_offer_is_answered_with_the_buttons(console, sim):
 
 def test_stop_halts_the_arm_in_the_middle_of_a_grasp(console, sim):
     page = console.page
-    label = sim.detections[0]["label"]
+    labels = [d["label"] for d in sim.detections]
+    label = next((x for x in ("apple", "orange", "mug") if x in labels), labels[0])  # easy to grasp
     wait_js(page, "() => document.querySelectorAll('#tree-view .node').length > 30")
     console.send(f"could you please hand me the {label}?")
     # The grasp subtree runs and the arm moves: the page shows both.
