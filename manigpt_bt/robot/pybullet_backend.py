@@ -54,6 +54,8 @@ GOAL_TOLERANCE_RAD = 0.01
 PATH_TOLERANCE_RAD = 0.25
 #: Time allowed after a trajectory's end to reach the goal tolerance (s).
 GOAL_TIMEOUT_S = 1.0
+#: A held object this far (m) from where it was grasped has slipped out of the fingers.
+SLIP_DISTANCE_M = 0.02
 #: Simulated time the thread keeps stepping after the last command, so objects come to rest (s).
 SETTLE_AFTER_S = 0.5
 
@@ -128,7 +130,7 @@ class PyBulletBackend:
         self._settle_until_s = 0.0
         self._motion: _ActiveMotion | None = None
         self._gripper: _GripperCommand | None = None
-        self._grasp: tuple[str, int] | None = None  # (label, constraint id) of the held object
+        self._grasp: tuple[str, int, np.ndarray] | None = None  # (label, constraint id, tool_T_object) held
         self._error: str | None = None
         self.gui = gui
         if gui and sys.platform.startswith("linux") and not (os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY")):
@@ -308,6 +310,8 @@ class PyBulletBackend:
                                                  targetPositions=q_ref.tolist(), targetVelocities=v_ref.tolist(),
                                                  forces=self._arm_effort, positionGains=[0.3] * len(self._arm),
                                                  velocityGains=[1.0] * len(self._arm), physicsClientId=self._client)
+        if self._grasp is not None:
+            self._check_slip()
         grip = self._gripper
         if grip is not None:
             velocities = [pb.getJointState(self._robot, f, physicsClientId=self._client)[1] for f in self._fingers]
@@ -456,7 +460,9 @@ class PyBulletBackend:
         with self._lock:
             self._check_open()
             width = self._width()
-            holding = self._held_label()
+            # A constraint exists only while the fingers stay closed on a contact-verified object;
+            # pybullet's contact points flicker under it, so it, not this step's contacts, says what is held.
+            holding = self._grasp[0] if self._grasp is not None else self._held_label()
         return GripperState(width_m=width, grasped=holding is not None, holding=holding)
 
     def _attach_held(self) -> None:
@@ -477,7 +483,17 @@ class PyBulletBackend:
         spec = self._object_specs[label].spec
         hold_n = 2.0 * self.robot.gripper.pad_friction * spec.friction * self.robot.gripper.force_n
         pb.changeConstraint(constraint, maxForce=hold_n, physicsClientId=c)
-        self._grasp = (label, constraint)
+        self._grasp = (label, constraint, tool_T_object)
+
+    def _check_slip(self) -> None:
+        """Let go of a held object that a force above the constraint's cap dragged out of the fingers."""
+        label, _, tool_T_object = self._grasp
+        c = self._client
+        tool = pb.getLinkState(self._robot, self._tool_link, computeForwardKinematics=True, physicsClientId=c)
+        position, _ = pb.getBasePositionAndOrientation(self._objects[label], physicsClientId=c)
+        expected = _pose_matrix(tool[4], tool[5], c) @ tool_T_object
+        if np.linalg.norm(np.asarray(position) - expected[:3, 3]) > SLIP_DISTANCE_M:
+            self._release()
 
     def _release(self) -> None:
         if self._grasp is not None:
