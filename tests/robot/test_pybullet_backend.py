@@ -3,12 +3,16 @@ and every catalogue object resting on the table."""
 
 from __future__ import annotations
 
+import dataclasses
+
 import numpy as np
 import pytest
 
 from manigpt_bt.errors import ConfigError, RobotError
 from manigpt_bt.motion.trajectory import JointTrajectory
 from manigpt_bt.robot.backend import CameraFrame, RobotBackend, joint_interpolation
+from manigpt_bt.robot.config import load_robot_config
+from manigpt_bt.robot.pybullet_backend import PyBulletBackend
 from manigpt_bt.robot.scenes import load_catalogue
 
 from .ik_for_tests import TestArmIK, top_down
@@ -116,6 +120,29 @@ def test_grasp_lifts_and_releases_a_can(make_sim, robot, scene_file):
     assert not released.grasped and released.width_m > 0.08
     sim.advance(1.0)
     np.testing.assert_allclose(sim.object_pose("soda can")[:3, 3], can + [0.0, -0.1, 0.0], atol=0.01)
+
+
+def test_a_grip_too_weak_for_the_weight_lets_the_object_slip(make_sim, robot, scene_file):
+    weak = load_robot_config()
+    # 1 N of grip holds at most 2 × 1.2 × 0.5 × 1 N = 1.2 N of a 3.6 N can.
+    object.__setattr__(weak, "gripper", dataclasses.replace(weak.gripper, force_n=1.0))
+    path = scene_file("scenes:\n  test:\n    description: a test table\n    objects:\n"
+                      "      - {label: soda can, xy_m: [0.45, 0.05], yaw_rad: 0.0}\n")
+    sim = PyBulletBackend(weak, "test", scenes_file=path, real_time_factor=0.0)
+    try:
+        ik = TestArmIK(weak)
+        can = sim.object_pose("soda can")[:3, 3]
+        grasp_at = np.array([can[0], can[1], 2 * can[2] - 0.025])
+        q_above = ik.solve(top_down(grasp_at + [0, 0, 0.15]), weak.pose("home"))
+        for q, speed in ((q_above, 0.5), (ik.solve(top_down(grasp_at), q_above), 0.2)):
+            sim.execute(joint_interpolation(sim.joint_positions(), q, weak, speed_fraction=speed)).wait(60.0)
+        assert sim.close_gripper().holding == "soda can"  # both pads touch it
+        sim.execute(joint_interpolation(sim.joint_positions(), q_above, weak, speed_fraction=0.3)).wait(60.0)
+        sim.advance(1.0)
+        assert sim.gripper_state().holding is None  # it slipped out
+        assert sim.object_pose("soda can")[2, 3] < can[2] + 0.05
+    finally:
+        sim.close()
 
 
 def test_closing_on_nothing_reports_no_grasp(make_sim):
