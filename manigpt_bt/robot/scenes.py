@@ -10,6 +10,7 @@ robot's workspace, with no two footprints closer than the workspace gap.
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -300,7 +301,9 @@ def place_scene(scene: SceneSpec, catalogue: Catalogue, robot: RobotConfig, seed
 
 
 def _place_free(free: list[SceneEntry], fixed: list[PlacedObject], catalogue: Catalogue, robot: RobotConfig,
-                rng: np.random.Generator, attempts: int, on_table) -> list[PlacedObject] | None:
+                rng: np.random.Generator, attempts: int,
+                on_table: Callable[[PlacedObject], bool]) -> list[PlacedObject] | None:
+    """One random layout of ``free`` around the ``fixed`` objects, or None when one does not fit."""
     ws = robot.workspace
     half_gap = ws.min_gap_m / 2.0
     placed = list(fixed)
