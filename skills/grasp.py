@@ -188,6 +188,11 @@ class ChooseGrasp(_GraspSkill):
                              reason=f"the {label} is too wide for my gripper")
         strategy = self.params.get("strategy", "auto")
         candidates = [self._top(detection, long_m, short_m, height_m, yaw)]
+        if long_m - short_m < 0.01:
+            # Round (or square) footprint: every closing direction fits, so try more of them
+            # when a neighbour blocks the first.
+            candidates += [self._top(detection, long_m, short_m, height_m, yaw + math.radians(a))
+                           for a in (30, 60, 90, 120, 150)]
         side = self._side(detection, long_m, short_m, height_m, yaw, max_width - 2 * clearance)
         if strategy == "side":
             candidates = [side] if side else []
@@ -419,8 +424,11 @@ class Lift(_GraspSkill):
             q = self.motion.current_q()
             base_T_tool = self.motion.forward_kinematics(q)
             base_T_lifted = pin.SE3(base_T_tool.rotation, base_T_tool.translation + np.array([0.0, 0.0, height]))
+            # Straight up moves away from whatever the held object already touches (the table, a
+            # neighbour within the padding): those contacts are allowed, new ones are not.
+            allowed = [TABLE, *self.motion.touching(q)]
             try:
-                with self.motion.allowing([TABLE]):
+                with self.motion.allowing(allowed):
                     trajectory = self.motion.plan_line(base_T_lifted, q)
             except MotionError as exc:
                 raise GraspError(str(exc), reason=f"I cannot lift the {plan.label}") from None

@@ -109,6 +109,11 @@ class Motion:
         with self._lock:
             self.world.set_finger_opening(width_m)
 
+    def touching(self, q: np.ndarray) -> list[str]:
+        """The obstacles configuration ``q`` (rad) is in contact with (with their padding)."""
+        with self._lock:
+            return self.world.colliding_obstacles(q)[0]
+
     @contextlib.contextmanager
     def allowing(self, labels: Iterable[str]) -> Iterator[None]:
         """Contacts with ``labels`` are allowed inside the block (the hand closing around the target)."""
