@@ -144,20 +144,20 @@ def _kortex_services(args: argparse.Namespace):
 
 
 def _exit_without_waiting_for_workers(status: int) -> None:
-    """Exit now if a worker thread (a model call, a planner) is still busy after shutdown.
+    """Leave the process now: the daemon has shut down and everything is on disk.
 
-    Python waits for non-daemon threads at exit, and a decision in flight can take seconds: the
-    store is closed and the arm halted by now, so nothing is lost by not waiting.
+    Python's own exit would still wait for worker threads (a decision in flight takes
+    seconds) and tear down torch and the simulator module by module — measured: 8 s after a
+    21 ms shutdown with the sim backend and the model loaded. SIGTERM promises 2 s.
     """
     busy = [t.name for t in threading.enumerate() if t is not threading.current_thread() and not t.daemon
             and t.is_alive()]
-    if busy:
-        log.info("exiting without waiting for worker threads", extra={"fields": {"event": "exit", "busy": busy}})
-        for handler in logging.getLogger().handlers:
-            handler.flush()
-        sys.stdout.flush()
-        sys.stderr.flush()
-        os._exit(status)
+    log.info("exiting", extra={"fields": {"event": "exit", "status": status, "busy_threads": busy}})
+    for handler in logging.getLogger().handlers:
+        handler.flush()
+    sys.stdout.flush()
+    sys.stderr.flush()
+    os._exit(status)
 
 
 # -- chat ---------------------------------------------------------------------------------

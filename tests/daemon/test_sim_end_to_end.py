@@ -10,13 +10,16 @@ import signal
 import subprocess
 import sys
 import time
+from pathlib import Path
 
 import pytest
 
 from manigpt_bt import PROJECT_ROOT
 from manigpt_bt.daemon.client import ApiClient
 
-MODEL = PROJECT_ROOT / "models" / "manigpt-embedded" / "config.json"
+#: The shipped model, or another model directory named by MANIGPT_E2E_MODEL_DIR (a fresh checkpoint).
+MODEL_DIR = Path(os.environ.get("MANIGPT_E2E_MODEL_DIR", PROJECT_ROOT / "models" / "manigpt-embedded"))
+MODEL = MODEL_DIR / "config.json"
 GRASP_TREE = PROJECT_ROOT / "trees" / "grasp.yaml"
 
 pytestmark = [
@@ -40,7 +43,7 @@ def sim_daemon(tmp_path):
     state = tmp_path / "state"
     log = open(tmp_path / "daemon.log", "wb")  # noqa: SIM115 - closed below
     proc = subprocess.Popen([sys.executable, "-m", "manigpt_bt.cli", "daemon", "--backend", "sim", "--scene",
-                             "kitchen", "--listen", "127.0.0.1:0", "--state-dir", str(state)],
+                             "kitchen", "--listen", "127.0.0.1:0", "--state-dir", str(state), "--model", str(MODEL_DIR)],
                             stdout=log, stderr=subprocess.STDOUT, env=dict(os.environ, PYTHONUNBUFFERED="1"))
     try:
         info = state / "daemon.json"
