@@ -215,8 +215,13 @@ def read_manifest(data_dir: str | None) -> dict:
         raise DataError(f"unreadable manifest {path}: {exc}") from None
 
 
-def choose_scenes(manifest: dict, requested: list[str] | None = None) -> list[str]:
-    """Simulator scenes to draw from: ``requested``, else the held-out scenarios it has, else all."""
+def choose_scenes(manifest: dict, requested: list[str] | None = None) -> tuple[list[str], list[str]]:
+    """``(held-out scenes, other scenes)`` of the simulator to draw episodes from.
+
+    ``requested`` scenes count as held out. Otherwise the manifest's held-out scenarios that the
+    simulator has are the first list and the simulator's other scenes the second (too few
+    scenarios are held out for every episode to be set in one).
+    """
     from manigpt_bt.robot.scenes import load_scenes
 
     available = sorted(load_scenes())
@@ -224,9 +229,9 @@ def choose_scenes(manifest: dict, requested: list[str] | None = None) -> list[st
         unknown = [s for s in requested if s not in available]
         if unknown:
             raise UsageError(f"unknown scene(s) {', '.join(unknown)}; scenes: {', '.join(available)}")
-        return list(requested)
+        return list(requested), []
     held_out = [s for s in manifest.get("held_out_scenarios", []) if s in available]
-    return held_out or available
+    return held_out, [s for s in available if s not in held_out]
 
 
 @dataclass
@@ -238,12 +243,23 @@ class DialogueSummary:
     held_out_templates: int
     #: The dataset whose held-out scenarios and phrasings the person used (``None``: none).
     data_dir: str | None = None
+    #: Scenes held out of the model's training (even episodes are set in them).
+    held_out_scenes: list[str] = field(default_factory=list)
 
     def _turns(self) -> list[TurnRecord]:
         return [t for e in self.episodes for t in e.turns]
 
     def _goals(self) -> list[GoalRecord]:
         return [g for e in self.episodes for g in e.goals if g.failure != SKIPPED]
+
+    def _split(self, held_out: bool) -> dict:
+        """Turn accuracy and task success of the episodes set (or not) in a held-out scene."""
+        chosen = [e for e in self.episodes if (e.scene in self.held_out_scenes) == held_out]
+        turns = [t for e in chosen for t in e.turns]
+        goals = [g for e in chosen for g in e.goals if g.failure != SKIPPED]
+        return {"episodes": len(chosen),
+                "turn_accuracy": round(sum(t.strict for t in turns) / len(turns), 4) if turns else None,
+                "task_success": round(sum(g.success for g in goals) / len(goals), 4) if goals else None}
 
     def to_json(self) -> dict:
         turns, goals = self._turns(), self._goals()
@@ -280,7 +296,8 @@ class DialogueSummary:
             "floors": {k: {"floor": v, "met": (turn_acc if k == "turn_accuracy" else task) >= v
                            and len(self.episodes) >= FLOOR_EPISODES} for k, v in FLOORS.items()},
             "scenes": self.scenes, "held_out_templates_available": self.held_out_templates,
-            "data": self.data_dir,
+            "data": self.data_dir, "held_out_scenes": self.held_out_scenes,
+            "held_out_scene_episodes": self._split(True), "other_scene_episodes": self._split(False),
         }
 
     def format_text(self) -> str:
@@ -295,6 +312,12 @@ class DialogueSummary:
         ]
         for k, v in s["tasks_by_kind"].items():
             lines.append(f"  task {k:<13} {v['success']}/{v['n']}")
+        if self.held_out_scenes:
+            for name, key in (("held-out scenes", "held_out_scene_episodes"), ("other scenes", "other_scene_episodes")):
+                v = s[key]
+                if v["turn_accuracy"] is not None and v["task_success"] is not None:
+                    lines.append(f"  {name}: {v['episodes']} episodes, turn accuracy {v['turn_accuracy']:.1%}, "
+                                 f"task success {v['task_success']:.1%}")
         if s["turn_failures"]:
             lines.append("wrong turns by kind:  " + ", ".join(f"{k} {v}" for k, v in s["turn_failures"].items()))
         if s["task_failures"]:
@@ -317,11 +340,18 @@ class DialogueSummary:
                 ("task success", f"{s['task_success']:.1%}"),
                 ("turns per task", f"{s['turns_per_task']:.2f}"),
                 ("seconds per turn, p50 / max", f"{s['seconds_per_turn_p50']:.1f} / {s['seconds_per_turn_max']:.1f}")]
+        for name, key in (("held-out scenes", "held_out_scene_episodes"), ("other scenes", "other_scene_episodes")):
+            v = s[key]
+            if s["held_out_scenes"] and v["turn_accuracy"] is not None and v["task_success"] is not None:
+                rows.append((f"{name} ({v['episodes']} episodes): turn accuracy / task success",
+                             f"{v['turn_accuracy']:.1%} / {v['task_success']:.1%}"))
         lines = ["## Closed-loop dialogues in simulation", "",
                  f"{s['episodes']} episodes, {s['turns']} turns, {s['tasks']} tasks; the whole tree "
                  "(`trees/manigpt.yaml`) on the pybullet Gen3, grasps and hand-overs included, talking with a "
                  "simulated person (`manigpt_bt/evaluation/simulated_user.py`). Scenes: "
                  + ", ".join(s["scenes"]) + ". "
+                 + (f"Held out of training: {', '.join(s['held_out_scenes'])} (every other episode). "
+                    if s["held_out_scenes"] else "")
                  + (f"The person's phrasings prefer the {s['held_out_templates_available']} templates that "
                     f"`{s['data']}` holds out of training. " if s["data"] else "")
                  + "The paper reports 70 % correct actions and replies in free multi-round dialogue with people.",
@@ -359,7 +389,11 @@ def run_dialogue_eval(cfg: DialogueEvalConfig, record_path: str | Path | None = 
         data_dir = str(trained_on) if trained_on is not None else None
     manifest = read_manifest(data_dir)
     held_out = frozenset(manifest.get("held_out_templates", []))
-    scenes = cfg.scenes or (choose_scenes(manifest) if session_factory is None else ["kitchen"])
+    if session_factory is None:
+        held_scenes, other_scenes = choose_scenes(manifest, cfg.scenes)
+    else:
+        held_scenes, other_scenes = list(cfg.scenes or ["kitchen"]), []
+    scenes = held_scenes + other_scenes
     kb = kb or load_knowledge()
     if policy is None:
         from manigpt_bt.evaluation.commands import load_model_policy
@@ -379,7 +413,9 @@ def run_dialogue_eval(cfg: DialogueEvalConfig, record_path: str | Path | None = 
     try:
         for k in range(cfg.first, cfg.first + cfg.episodes):
             rng = random.Random(f"dialogue:{cfg.seed}:{k}")
-            scene = rng.choice(scenes)
+            # even episodes in a held-out scene (when there is one), odd ones anywhere else
+            pool = held_scenes if (k % 2 == 0 and held_scenes) or not other_scenes else other_scenes
+            scene = rng.choice(pool)
             scene_seed = rng.randrange(2**31)
             session = session_factory(scene, scene_seed)
             try:
@@ -399,7 +435,7 @@ def run_dialogue_eval(cfg: DialogueEvalConfig, record_path: str | Path | None = 
     finally:
         if out is not None:
             out.close()
-    return DialogueSummary(episodes, list(scenes), len(held_out), data_dir)
+    return DialogueSummary(episodes, scenes, len(held_out), data_dir, held_scenes if other_scenes else [])
 
 
 # --------------------------------------------------------------------------- replay

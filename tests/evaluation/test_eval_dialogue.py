@@ -158,3 +158,13 @@ def test_replay_prints_a_transcript(tiny_kb, tmp_path, capsys):
     with pytest.raises(UsageError, match="there is no episode 5"):
         load_episode(record, 5)
     assert cli.main(["eval", "replay", str(record), "--episode", "7"]) == 2
+
+
+def test_summary_markdown_and_scene_split(tiny_kb):
+    summary, _ = run(OraclePolicy(), tiny_kb, episodes=2)
+    summary.held_out_scenes = ["kitchen"]
+    s = summary.to_json()
+    assert s["held_out_scene_episodes"]["episodes"] == 2 and s["other_scene_episodes"]["episodes"] == 0
+    text = summary.markdown("manigpt-bt eval dialogue --episodes 2")
+    assert "| task success | 100.0% |" in text and "held-out scenes (2 episodes)" in text
+    assert "other scenes" not in text
