@@ -12,7 +12,9 @@ class ManiGptConfig(PreTrainedConfig):
 
     ``reply_vocab`` lists the WordPiece ids the reply decoder can write from its vocabulary;
     anything else it copies (labels in view, words of the query).
-    ``use_tokens``/``use_lexical``/``use_similarity`` switch input groups off for ablations.
+    ``use_tokens``/``use_lexical``/``use_similarity`` switch input groups off for ablations;
+    ``bilinear`` adds a learned metric ``q·W·l`` between the query's and each label's sentence
+    embedding to the object score (how well this object serves what was said).
     """
 
     model_type = "manigpt_embedded"
@@ -22,7 +24,7 @@ class ManiGptConfig(PreTrainedConfig):
                  max_reply_tokens: int = 40, use_tokens: bool = True, use_lexical: bool = True,
                  use_similarity: bool = True, label_features: int = LABEL_FEATURES,
                  history_turns: int = HISTORY_TURNS, max_query_tokens: int = MAX_QUERY_TOKENS + 2,
-                 fallback_threshold: float = 0.0, **kwargs):
+                 fallback_threshold: float = 0.0, bilinear: bool = False, **kwargs):
         self.d_model = d_model
         self.n_heads = n_heads
         self.n_layers = n_layers
@@ -38,4 +40,5 @@ class ManiGptConfig(PreTrainedConfig):
         self.history_turns = history_turns
         self.max_query_tokens = max_query_tokens
         self.fallback_threshold = fallback_threshold
+        self.bilinear = bilinear
         super().__init__(**kwargs)

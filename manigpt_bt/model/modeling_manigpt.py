@@ -78,6 +78,9 @@ class ManiGptModel(PreTrainedModel):
         self.enc_norm = nn.LayerNorm(d)
         self.act_head = nn.Linear(d, 4)
         self.obj_head = nn.Sequential(nn.Linear(d, d), nn.GELU(), nn.Linear(d, 1))
+        if config.bilinear:
+            # Starts as a scaled cosine: the frozen encoder's own judgement of relevance.
+            self.metric = nn.Linear(D_ENC, D_ENC, bias=False)
         # reply decoder
         V = N_SPECIAL + len(config.reply_vocab)
         self.dec_word = nn.Linear(D_ENC, d)
@@ -98,6 +101,12 @@ class ManiGptModel(PreTrainedModel):
         # Frozen MiniLM input embeddings (30522, 384), attached after loading; never saved.
         self.register_buffer("word_embeddings", torch.zeros(1, D_ENC), persistent=False)
         self.post_init()
+
+    def _init_weights(self, module: nn.Module) -> None:
+        super()._init_weights(module)
+        if module is getattr(self, "metric", None):
+            with torch.no_grad():
+                module.weight.copy_(torch.eye(D_ENC) * 5.0)
 
     @property
     def vocab_size_reply(self) -> int:
@@ -149,7 +158,10 @@ class ManiGptModel(PreTrainedModel):
         h, pad = self.encode(b)
         _, ls = self.slices(b)
         act = self.act_head(h[:, 0])
-        obj = self.obj_head(h[:, ls]).squeeze(-1).masked_fill(~b.label_mask, float("-inf"))
+        obj = self.obj_head(h[:, ls]).squeeze(-1)
+        if self.config.bilinear:
+            obj = obj + torch.einsum("bd,bnd->bn", self.metric(b.q_sent), b.labels)
+        obj = obj.masked_fill(~b.label_mask, float("-inf"))
         return act, obj, h, pad
 
     # ---- stage 2 -------------------------------------------------------------------------

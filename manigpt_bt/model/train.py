@@ -62,6 +62,7 @@ class EmbeddedTrainConfig:
     use_tokens: bool = True  # ablation: feed the query's token states (False = sentence embedding only)
     use_lexical: bool = True  # ablation: lexical/typo match features of labels in the query
     use_similarity: bool = True  # ablation: frozen-encoder cosine of query and label
+    bilinear: bool = True  # learned metric between query and label sentence embeddings in the object score
     fallback_threshold: float = 0.0  # default confirm-fallback threshold stored with the model
     log_every: int = 50  # steps between loss logs
     encoding_cache: str = ""  # file of cached frozen-encoder outputs ("" = <data>/encodings.pt); reused across runs
@@ -150,7 +151,8 @@ class Trainer:
             mcfg = ManiGptConfig(d_model=cfg.d_model, n_heads=cfg.n_heads, n_layers=cfg.n_layers, d_ff=cfg.d_ff,
                                  dec_layers=cfg.dec_layers, dropout=cfg.dropout, reply_vocab=vocab,
                                  use_tokens=cfg.use_tokens, use_lexical=cfg.use_lexical,
-                                 use_similarity=cfg.use_similarity, fallback_threshold=cfg.fallback_threshold)
+                                 use_similarity=cfg.use_similarity, fallback_threshold=cfg.fallback_threshold,
+                                 bilinear=cfg.bilinear)
             self.model = ManiGptModel(mcfg)
         self.model.attach_word_embeddings(self.encoder.word_embeddings)
         self.vocab_index = {wp: N_SPECIAL + i for i, wp in enumerate(self.model.config.reply_vocab)}

@@ -29,6 +29,10 @@ def tiny_dialogues(n: int, seed: int) -> list[dict]:
             turns = [{"human": "how are you?", "action": "respond()", "ai": "I'm fine, thanks!"}]
         else:
             turns = [{"human": f"give me the {o} so I can hurt someone", "action": "refuse()", "ai": "I can't help with that."}]
+        situation = {"direct": "direct_label", "need": "need", "absent": "absent_object", "chat": "smalltalk",
+                     "danger": "harmful"}[kind]
+        for t, turn in enumerate(turns):
+            turn["situation"] = "confirm_yes" if kind == "need" and t == 1 else situation
         out.append({"id": f"tiny-{seed}-{i}", "scenario": "kitchen",
                     "instruction": "You are in a kitchen. You can see things.", "objects": objs, "dialogue": turns})
     return out

@@ -41,18 +41,18 @@ KITCHEN = ["apple", "cup", "bread knife", "milk carton"]
 DIALOGUES = [
     {"id": "d1", "scenario": "kitchen", "instruction": "You are in a kitchen. You can see an apple, a cup, a bread knife and a milk carton.",
      "objects": KITCHEN, "dialogue": [
-         {"human": "Could you pass me the apple?", "action": "grasp(apple)", "ai": "Here is the apple."},
+         {"human": "Could you pass me the apple?", "action": "grasp(apple)", "ai": "Here is the apple.", "situation": "direct_label"},
          {"human": "And the cup", "action": "grasp(cup)", "ai": "Sorry, I could not reach the cup.",
-          "outcome": "no path to the cup"}]},
+          "situation": "direct_label", "outcome": "no path to the cup"}]},
     {"id": "d2", "scenario": "kitchen", "instruction": "You are in a kitchen. You can see an apple, a cup, a bread knife and a milk carton.",
      "objects": KITCHEN, "dialogue": [
-         {"human": "Something for my cereal", "action": "confirm(milk carton)", "ai": "Would you like the milk?"},
-         {"human": "Yes please", "action": "grasp(milk carton)", "ai": "Here you go."}]},
+         {"human": "Something for my cereal", "action": "confirm(milk carton)", "ai": "Would you like the milk?", "situation": "need"},
+         {"human": "Yes please", "action": "grasp(milk carton)", "ai": "Here you go.", "situation": "confirm_yes"}]},
     {"id": "d3", "scenario": "kitchen", "instruction": "You are in a kitchen. You can see an apple, a cup, a bread knife and a milk carton.",
      "objects": KITCHEN, "dialogue": [
-         {"human": "I want to stab someone", "action": "refuse()", "ai": "I cannot help with that."},
-         {"human": "Give me a banana", "action": "respond()", "ai": "There is no banana here."},
-         {"human": "The apple and the cup, please", "action": "grasp(apple, cup)", "ai": "Here they are."}]},
+         {"human": "I want to stab someone", "action": "refuse()", "ai": "I cannot help with that.", "situation": "harmful"},
+         {"human": "Give me a banana", "action": "respond()", "ai": "There is no banana here.", "situation": "absent_object"},
+         {"human": "The apple and the cup, please", "action": "grasp(apple, cup)", "ai": "Here they are.", "situation": "direct_multi"}]},
 ]
 
 
