@@ -212,7 +212,7 @@ class ChooseGrasp(_GraspSkill):
             for plan in candidates:
                 self.motion.set_finger_opening(plan.opening_m)
                 try:
-                    with self.motion.allowing(plan.allowed):
+                    with self.motion.allowing(plan.allowed), self.motion.close_to_objects():
                         q_grasp = self.motion.solve_ik(plan.base_T_grasp).q
                     self.motion.solve_ik(plan.base_T_pregrasp, q_grasp)
                     return plan
@@ -322,7 +322,7 @@ class Approach(_GraspSkill):
             if recheck:
                 self._recheck(detector, plan, tolerance)
             try:
-                with self.motion.allowing(plan.allowed):
+                with self.motion.allowing(plan.allowed), self.motion.close_to_objects():
                     trajectory = self.motion.plan_line(plan.base_T_grasp)
             except MotionError as exc:
                 raise GraspError(str(exc), reason=_plan_reason(exc, plan.label, "with a straight move")) from None
@@ -428,7 +428,7 @@ class Lift(_GraspSkill):
             # neighbour within the padding): those contacts are allowed, new ones are not.
             allowed = [TABLE, *self.motion.touching(q)]
             try:
-                with self.motion.allowing(allowed):
+                with self.motion.allowing(allowed), self.motion.close_to_objects():
                     trajectory = self.motion.plan_line(base_T_lifted, q)
             except MotionError as exc:
                 raise GraspError(str(exc), reason=f"I cannot lift the {plan.label}") from None

@@ -61,6 +61,7 @@ class CollisionWorld:
         self._obstacles: dict[str, Obstacle] = {}
         self._attached: dict[str, tuple[Pose, tuple[float, float, float]]] = {}
         self._allowed: set[str] = set()
+        self._padding_override: float | None = None
         self._skip_self = self._find_skipped_self_pairs(seed)
         self._q_pin = arm.to_pinocchio(np.zeros(arm.dof))
         self._rebuild()
@@ -116,6 +117,22 @@ class CollisionWorld:
             yield
         finally:
             self._allowed = previous
+            self._rebuild()
+
+    @contextlib.contextmanager
+    def padded(self, padding_m: float) -> Iterator[None]:
+        """Within the block, objects (not obstacles with their own padding, like the table) are padded by ``padding_m``.
+
+        The default padding covers the planner's coarse edge checks; a straight approach checked
+        every centimetre, or a single grasp pose, needs only a small margin.
+        """
+        previous = self._padding_override
+        self._padding_override = padding_m
+        self._rebuild()
+        try:
+            yield
+        finally:
+            self._padding_override = previous
             self._rebuild()
 
     # -- checks ------------------------------------------------------------------------------
@@ -205,7 +222,7 @@ class CollisionWorld:
     def _rebuild(self) -> None:
         gm = pin.GeometryModel()
         robot_ids = [gm.addGeometryObject(g.copy()) for g in self._robot_geoms]
-        pad = self.options.obstacle_padding_m
+        pad = self.options.obstacle_padding_m if self._padding_override is None else self._padding_override
         obstacle_ids = []
         for ob in self._obstacles.values():
             if ob.name in self._allowed:

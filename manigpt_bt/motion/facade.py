@@ -48,6 +48,7 @@ class MotionOptions:
     collision: CollisionOptions = field(default_factory=CollisionOptions)
     cartesian: CartesianOptions = field(default_factory=CartesianOptions)
     velocity_scale: float = 1.0
+    contact_padding_m: float = 0.003  # objects' margin at the grasp itself: checked finely, no planner gaps to cover
     table_padding_m: float = 0.002  # the hand works close to the table top; objects get the larger default
 
 
@@ -108,6 +109,12 @@ class Motion:
         """Tell the collision world how far the gripper is open (m)."""
         with self._lock:
             self.world.set_finger_opening(width_m)
+
+    @contextlib.contextmanager
+    def close_to_objects(self) -> Iterator[None]:
+        """Within the block, objects carry only ``options.contact_padding_m`` (grasp poses, straight approaches)."""
+        with self._lock, self.world.padded(self.options.contact_padding_m):
+            yield
 
     def touching(self, q: np.ndarray) -> list[str]:
         """The obstacles configuration ``q`` (rad) is in contact with (with their padding)."""
