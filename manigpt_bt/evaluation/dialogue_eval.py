@@ -354,7 +354,8 @@ class DialogueSummary:
                     if s["held_out_scenes"] else "")
                  + (f"The person's phrasings prefer the {s['held_out_templates_available']} templates that "
                     f"`{s['data']}` holds out of training. " if s["data"] else "")
-                 + "The paper reports 70 % correct actions and replies in free multi-round dialogue with people.",
+                 + "The paper reports 70 % correct actions and replies in free multi-round dialogue with people; "
+                 "here the replies are recorded but not scored (turn accuracy judges the action and its objects).",
                  "",
                  "| measure | value |", "|---|---:|", *(f"| {k} | {v} |" for k, v in rows), "",
                  "| task | success |", "|---|---:|",
