@@ -1,11 +1,14 @@
 # The shipped default model: frozen all-MiniLM-L6-v2 + a small trained head and reply decoder.
-# Train with: manigpt-bt train --config configs/embedded.yaml
+#   manigpt-bt data generate --n 20000 --seed 0 --out runs/data
+#   manigpt-bt train --config configs/embedded.yaml
+# then copy config.json and model.safetensors from runs/manigpt-embedded to models/manigpt-embedded.
 family: embedded
-data: runs/data            # from: manigpt-bt data generate --n 20000 --seed 0 --out runs/data
-extra_train: [data/seed/seed.jsonl]
+data: runs/data
+extra_train: []            # the generator already mixes the seed dialogues (data/seed/) into train.jsonl
 out: runs/manigpt-embedded
-epochs: 3
-batch_size: 64
+epochs: 5
+batch_size: 128
 lr: 0.001
 reply_weight: 0.5
-time_budget_min: 55
+bilinear: true
+time_budget_min: 32        # the run stops (and saves) after this many minutes of training
