@@ -215,6 +215,7 @@ def run_paper_table(data_dir: str | None = None, model_dir: str | None = None, s
     ``cases_file`` skips the export (an eval-format file of the three categories); ``policies``
     (name -> Policy) replaces ReCLIP, INGRESS and the model, for tests.
     """
+    caveat = ""
     with contextlib.ExitStack() as stack:
         if cases_file is None:
             tmp = Path(stack.enter_context(tempfile.TemporaryDirectory(prefix="manigpt-table1-")))
@@ -227,6 +228,9 @@ def run_paper_table(data_dir: str | None = None, model_dir: str | None = None, s
                 generate_dataset(tmp / "data")
                 source = tmp / "data"
                 shown = f"generated, seed {DEFAULT_DATA_SEED}, n {DEFAULT_DATA_SIZE}"
+                caveat = ("Caveat: the model names no training data on disk (train_config.json), so a dataset "
+                          "was generated; its test split is held out of that dataset's training split, not "
+                          "necessarily of this model's. Pass --data with the model's training data.")
             cases_file = tmp / "table1.jsonl"
             export_paper_cases(source, cases_file, seed)
         else:
@@ -249,6 +253,8 @@ def run_paper_table(data_dir: str | None = None, model_dir: str | None = None, s
         + (f" --model {model_dir}" if model_dir else "") + f" --seed {seed}"
     table = PaperTable(rows, {c: sum(x.category == c for x in cases) for c in CATEGORIES}, shown, seed,
                        model_dir, command)
+    if caveat:
+        table.notes.append(caveat)
     short = [c for c, k in table.cases_per_category.items() if k < PER_CATEGORY]
     if short:
         table.notes.append(f"Note: fewer than {PER_CATEGORY} cases in {', '.join(short)}.")
