@@ -63,9 +63,14 @@ def _context(skill: Skill) -> DialogueContext:
 
 
 @register("wait_for_utterance", doc="Wait for the person to say something; RUNNING until an utterance arrives.",
-          writes={"query": "/dialogue/query", "turn_id": "/dialogue/turn_id"})
+          writes={"query": "/dialogue/query", "turn_id": "/dialogue/turn_id",
+                  "action": "/decision/action", "confidence": "/decision/confidence"})
 class WaitForUtterance(Skill):
-    """Take the next non-blank utterance from ``services.inbox``."""
+    """Take the next non-blank utterance from ``services.inbox``.
+
+    A new utterance starts a new turn: the last turn's decision is cleared, so a turn whose
+    look or decision fails is never recorded with the previous turn's action.
+    """
 
     def setup(self, **kwargs: Any) -> None:
         self.inbox = _service(self, "inbox")
@@ -76,6 +81,8 @@ class WaitForUtterance(Skill):
             if text and text.strip():
                 self.write("query", text.strip())
                 self.write("turn_id", turn_id)
+                self.write("action", None)
+                self.write("confidence", 0.0)
                 self.feedback_message = f"heard: {text.strip()!r}"
                 return Status.SUCCESS
         self.feedback_message = "waiting for the person"
