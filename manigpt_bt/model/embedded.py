@@ -138,25 +138,43 @@ class EmbeddedPolicy:
         kinds, idxs = [KIND_VOCAB], [1]  # BOS
         pieces: list[str] = []
         q_ids = batch.q_ids[0]
+        n_lab = batch.labels.shape[1]
+        vocab_wp = m.vocab_ids.tolist()
+        same_word: dict[int, list[int]] = {}
+        for j, wp in enumerate(vocab_wp[N_SPECIAL:], start=N_SPECIAL):
+            same_word.setdefault(wp, []).append(j)
+        for pos, wp in enumerate(q_ids.tolist()):
+            if batch.q_mask[0, pos]:
+                same_word.setdefault(wp, []).append(V + n_lab + pos)
+        last_wp: int | None = None
         for _ in range(m.config.max_reply_tokens):
             logits = m.reply_logits(batch, mem, mem_pad, h, torch.tensor([kinds]), torch.tensor([idxs]))[0, -1]
             logits[UNK] = float("-inf")  # trained as "a word I cannot write", never said
+            if last_wp is not None:
+                # Greedy decoding of a small model can stutter ("salt salt"): never write the
+                # same word twice in a row, whether from the vocabulary or copied.
+                logits[same_word[last_wp]] = float("-inf")
             j = int(logits.argmax())
             if j == EOS:
                 break
             if j < V:
                 kinds.append(KIND_VOCAB)
                 idxs.append(j)
-                pieces.append(self.tokenizer.convert_ids_to_tokens(int(m.vocab_ids[j])))
-            elif j < V + batch.labels.shape[1]:
+                last_wp = vocab_wp[j]
+                pieces.append(self.tokenizer.convert_ids_to_tokens(last_wp))
+            elif j < V + n_lab:
                 kinds.append(KIND_LABEL)
                 idxs.append(j - V)
+                last_wp = None
                 pieces.append(feats.labels[j - V])
             else:
-                pos = min(j - V - batch.labels.shape[1], L - 1)
+                pos = min(j - V - n_lab, L - 1)
                 kinds.append(KIND_QUERY)
                 idxs.append(pos)
-                pieces.append(self.tokenizer.convert_ids_to_tokens(int(q_ids[pos])))
+                last_wp = int(q_ids[pos])
+                pieces.append(self.tokenizer.convert_ids_to_tokens(last_wp))
+            if last_wp is not None and last_wp not in same_word:
+                last_wp = None
         return detokenize(pieces) or "Okay."
 
 
