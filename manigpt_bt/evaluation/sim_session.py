@@ -117,37 +117,10 @@ class SimSession:
 
 
 def _sim_services(scene: str, seed: int, policy: Any, real_time_factor: float):
-    """The runtime's sim services, with this run's policy (loaded once for all episodes).
-
-    ``build_services(backend="sim", …)`` is used when it takes the policy and the simulation
-    speed; otherwise the same factories are put together here, so that an episode neither
-    reloads the model nor waits for the simulator in real time.
-    """
-    import inspect
-
+    """The runtime's sim services with this run's policy (loaded once for all episodes)."""
     from manigpt_bt.runtime.app import build_services
 
-    params = inspect.signature(build_services).parameters
-    if {"policy", "real_time_factor"} <= set(params):
-        return build_services(backend="sim", scene=scene, seed=seed, policy=policy,
-                              real_time_factor=real_time_factor)
-    from manigpt_bt.motion.facade import Motion
-    from manigpt_bt.perception.sim_detector import SimDetector
-    from manigpt_bt.robot.config import load_robot_config
-    from manigpt_bt.robot.pybullet_backend import PyBulletBackend
-    from manigpt_bt.runtime.services import Services
-
-    robot = load_robot_config()
-    sim = PyBulletBackend(robot, scene, seed=seed, real_time_factor=real_time_factor)
-    sim.__enter__()
-    try:
-        services = Services(backend=sim, policy=policy, detector=SimDetector(sim), robot=robot,
-                            motion=Motion(robot, sim), scene=sim.scene_description)
-    except BaseException:
-        sim.__exit__(None, None, None)
-        raise
-    services.settings.update({"backend": "sim", "scene": scene, "seed": seed})
-    return services
+    return build_services(backend="sim", scene=scene, seed=seed, policy=policy, real_time_factor=real_time_factor)
 
 
 class OraclePolicy:

@@ -227,7 +227,8 @@ def _unregister(root: py_trees.behaviour.Behaviour) -> None:
 
 
 def build_services(backend: str = "sim", scene: str = "kitchen", seed: int = 0, model_dir: str | None = None,
-                   robot_path: str | None = None, gui: bool = False) -> Services:
+                   robot_path: str | None = None, gui: bool = False, policy: Any = None,
+                   real_time_factor: float = 1.0) -> Services:
     """Services for a real run: the robot backend (entered), detector, motion and the model.
 
     The factories are imported here, not at module level, so loading and validating trees never
@@ -242,8 +243,10 @@ def build_services(backend: str = "sim", scene: str = "kitchen", seed: int = 0, 
     from manigpt_bt.robot.pybullet_backend import PyBulletBackend
 
     robot = load_robot_config(robot_path)
-    policy = load_policy(model_dir)  # before the simulator starts: a missing model fails fast
-    sim = PyBulletBackend(robot, scene, seed=seed, gui=gui)
+    if policy is None:  # a caller running many episodes passes one policy, loaded once
+        policy = load_policy(model_dir)  # before the simulator starts: a missing model fails fast
+    # real_time_factor 0 runs the simulation as fast as possible (evaluation, benchmarks).
+    sim = PyBulletBackend(robot, scene, seed=seed, gui=gui, real_time_factor=real_time_factor)
     sim.__enter__()
     try:
         services = Services(backend=sim, policy=policy, detector=SimDetector(sim), robot=robot,
