@@ -20,7 +20,7 @@ from py_trees.common import Status
 
 from manigpt_bt.actions import ACTION_NAMES, Action
 from manigpt_bt.dialogue import DONE, DialogueContext, Turn
-from manigpt_bt.errors import ModelError, TreeError
+from manigpt_bt.errors import ModelError
 from manigpt_bt.tree.registry import Param, register
 from manigpt_bt.tree.skill import Skill, SlowSkill
 
@@ -38,12 +38,6 @@ _CONTEXT_READS = {
     "history": "/dialogue/history",
     "query": "/dialogue/query",
 }
-
-
-def _service(skill: Skill, name: str) -> Any:
-    if skill.services is None:
-        raise TreeError(f"behaviour {skill.name!r} needs the runtime's services (none were given to the tree)")
-    return skill.services.require(name, repr(skill.name))
 
 
 def _labels(objects: Any) -> list[str]:
@@ -73,7 +67,7 @@ class WaitForUtterance(Skill):
     """
 
     def setup(self, **kwargs: Any) -> None:
-        self.inbox = _service(self, "inbox")
+        self.inbox = self.service("inbox")
 
     def update(self) -> Status:
         while (item := self.inbox.get_nowait()) is not None:
@@ -101,7 +95,7 @@ class Decide(SlowSkill):
     """
 
     def setup(self, **kwargs: Any) -> None:
-        self.policy = _service(self, "policy")
+        self.policy = self.service("policy")
 
     def begin(self) -> Callable[[threading.Event], Any]:
         self.write("action", None)
@@ -175,7 +169,7 @@ class GenerateReply(SlowSkill):
     """
 
     def setup(self, **kwargs: Any) -> None:
-        self.policy = _service(self, "policy")
+        self.policy = self.service("policy")
 
     def begin(self) -> Callable[[threading.Event], Any]:
         ctx = _context(self)
@@ -217,7 +211,7 @@ class Say(Skill):
     """Emit ``{"type": "say", "turn_id", "text"}`` through ``services.outbox``."""
 
     def setup(self, **kwargs: Any) -> None:
-        self.outbox = _service(self, "outbox")
+        self.outbox = self.service("outbox")
 
     def update(self) -> Status:
         text = self.read("text", "") or ""
@@ -242,7 +236,7 @@ class RecordTurn(Skill):
     """
 
     def setup(self, **kwargs: Any) -> None:
-        self.outbox = _service(self, "outbox")
+        self.outbox = self.service("outbox")
 
     def update(self) -> Status:
         action = self.read("action")

@@ -88,12 +88,8 @@ class _GraspSkill(SlowSkill):
     """Shared set-up: the backend, the robot settings and the motion facade."""
 
     def setup(self, **kwargs: Any) -> None:
-        if self.services is None:
-            raise TreeError(f"behaviour {self.name!r} needs the runtime's services (none were given to the tree)")
-        self.backend = self.services.require("backend", repr(self.name))
-        self.robot = self.services.robot or getattr(self.backend, "robot", None)
-        if self.robot is None:
-            raise TreeError(f"behaviour {self.name!r} needs the robot settings (services.robot)")
+        self.backend = self.service("backend")
+        self.robot = self.robot_settings()
         if self.services.motion is None:
             from manigpt_bt.motion.facade import Motion
 

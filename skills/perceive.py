@@ -18,7 +18,7 @@ from typing import Any
 
 from py_trees.common import Status
 
-from manigpt_bt.errors import PerceptionError, RobotError, TreeError
+from manigpt_bt.errors import PerceptionError, RobotError
 from manigpt_bt.robot.backend import MotionHandle, joint_interpolation
 from manigpt_bt.tree.registry import Param, register
 from manigpt_bt.tree.skill import SlowSkill
@@ -37,12 +37,8 @@ class Perceive(SlowSkill):
     """Observation pose → capture → detect → ``/scene/objects`` (list[Detection]), ``/scene/description``."""
 
     def setup(self, **kwargs: Any) -> None:
-        if self.services is None:
-            raise TreeError(f"behaviour {self.name!r} needs the runtime's services (none were given to the tree)")
-        self.backend = self.services.require("backend", repr(self.name))
-        self.robot = self.services.robot or getattr(self.backend, "robot", None)
-        if self.robot is None:
-            raise TreeError(f"behaviour {self.name!r} needs the robot settings (services.robot)")
+        self.backend = self.service("backend")
+        self.robot = self.robot_settings()
         self.detector = self.services.detector
         if self.detector is None:
             # A simulator frame carries segmentation: the simulated detector is the natural default.

@@ -21,7 +21,7 @@ from typing import Any, ClassVar
 import py_trees
 from py_trees.common import Access, Status
 
-from manigpt_bt.errors import ManiGptError
+from manigpt_bt.errors import ManiGptError, TreeError
 
 #: Where every skill puts the person-readable reason of its FAILURE, for the reply generator.
 REASON_KEY = "/outcome/reason"
@@ -56,6 +56,19 @@ class Skill(py_trees.behaviour.Behaviour):
         for key in written:
             self.bb.register_key(key=key, access=Access.WRITE)
         self.last_error: str = ""
+
+    def service(self, name: str) -> Any:
+        """The runtime service ``name``; a :class:`TreeError` saying so when this run lacks it."""
+        if self.services is None:
+            raise TreeError(f"behaviour {self.name!r} needs the runtime's services (none were given to the tree)")
+        return self.services.require(name, repr(self.name))
+
+    def robot_settings(self) -> Any:
+        """The robot's settings: ``services.robot``, else the backend's own."""
+        robot = getattr(self.services, "robot", None) or getattr(self.service("backend"), "robot", None)
+        if robot is None:
+            raise TreeError(f"behaviour {self.name!r} needs the robot settings (services.robot)")
+        return robot
 
     # Blackboard access by port name, so remapping stays invisible to skill code.
     def read(self, port: str, default: Any = None) -> Any:
