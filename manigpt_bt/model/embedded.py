@@ -31,6 +31,8 @@ from manigpt_bt.model.modeling_manigpt import (
 from manigpt_bt.model.policy import Decision
 from manigpt_bt.model.reply_text import detokenize
 
+#: Words that cannot end a reply cut short at a repeated object.
+_DANGLING = frozenset({"a", "an", "some", "the", ",", "and", "or"})
 MAX_OBJECTS = 4  # a hand-over of more than four things at once is not a request we act on
 
 
@@ -147,9 +149,22 @@ class EmbeddedPolicy:
             if batch.q_mask[0, pos]:
                 same_word.setdefault(wp, []).append(V + n_lab + pos)
         last_wp: int | None = None
+        used_labels: set[int] = set()
+        keys: list[tuple[str, int]] = []  # what was written, step by step: ("W", WordPiece) or ("L", label)
+        seen_trigrams: dict[tuple, set[tuple[str, int]]] = {}
         for _ in range(m.config.max_reply_tokens):
             logits = m.reply_logits(batch, mem, mem_pad, h, torch.tensor([kinds]), torch.tensor([idxs]))[0, -1]
             logits[UNK] = float("-inf")  # trained as "a word I cannot write", never said
+            if len(used_labels) == N and int(logits.argmax()) - V in used_labels:
+                # Every object is named and the reply wants one more: the list is complete, end it.
+                while pieces and pieces[-1] in _DANGLING:
+                    pieces.pop()
+                pieces.append(".")
+                break
+            for i in used_labels:  # a reply names each object once ("a knife, a knife, …" is a stutter)
+                logits[V + i] = float("-inf")
+            for key in seen_trigrams.get(tuple(keys[-2:]), ()):  # no word triple said twice
+                logits[same_word.get(key[1], []) if key[0] == "W" else [V + key[1]]] = float("-inf")
             if last_wp is not None:
                 # Greedy decoding of a small model can stutter ("salt salt"): never write the
                 # same word twice in a row, whether from the vocabulary or copied.
@@ -165,6 +180,7 @@ class EmbeddedPolicy:
             elif j < V + n_lab:
                 kinds.append(KIND_LABEL)
                 idxs.append(j - V)
+                used_labels.add(j - V)
                 last_wp = None
                 pieces.append(feats.labels[j - V])
             else:
@@ -173,6 +189,10 @@ class EmbeddedPolicy:
                 idxs.append(pos)
                 last_wp = int(q_ids[pos])
                 pieces.append(self.tokenizer.convert_ids_to_tokens(last_wp))
+            key = ("L", idxs[-1]) if kinds[-1] == KIND_LABEL else ("W", last_wp)
+            if len(keys) >= 2:
+                seen_trigrams.setdefault(tuple(keys[-2:]), set()).add(key)
+            keys.append(key)
             if last_wp is not None and last_wp not in same_word:
                 last_wp = None
         return detokenize(pieces) or "Okay."
