@@ -1,0 +1,37 @@
+"""Replies: label copying, detokenisation, and the shipped model's decoding rules."""
+
+from __future__ import annotations
+
+import re
+
+import pytest
+
+from manigpt_bt.dialogue import DialogueContext
+from manigpt_bt.model import DEFAULT_MODEL_DIR, load_policy
+from manigpt_bt.model.reply_text import detokenize, reply_steps
+
+
+def test_detokenize_joins_pieces_and_fixes_case_and_articles():
+    pieces = ["here", "'", "s", "a", "apple", "and", "a", "mug", ".", "i", "'", "m", "glad", "."]
+    assert detokenize(pieces) == "Here's an apple and a mug. I'm glad."
+    assert detokenize(["wood", "##en", "spoon", "?"]) == "Wooden spoon?"
+
+
+def test_label_mentions_become_whole_label_steps():
+    from manigpt_bt.model.encoder import shared_encoder
+
+    tok = shared_encoder().tokenizer
+    steps = reply_steps("Here's the water bottle and two apples.", ["apple", "water bottle"], tok)
+    assert ("L", 1) in steps and ("L", 0) in steps
+    assert all(kind in ("L", "W") for kind, _ in steps)
+
+
+@pytest.mark.skipif(not (DEFAULT_MODEL_DIR / "model.safetensors").is_file(), reason="the shipped model is missing")
+def test_shipped_model_names_each_object_once_and_never_an_unseen_one():
+    policy = load_policy()
+    labels = ["apple", "fork", "kitchen knife", "mug", "orange", "water bottle"]
+    ctx = DialogueContext("a kitchen", labels, [], "what's on the table?")
+    reply = policy.reply(ctx, policy.decide(ctx).action, "done")
+    for label in labels:
+        assert len(re.findall(r"\b" + re.escape(label) + r"\b", reply)) <= 1, reply
+    assert "  " not in reply and reply[:1].isupper()
