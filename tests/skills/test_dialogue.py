@@ -26,13 +26,6 @@ from manigpt_bt.errors import ModelError, TreeError
 from manigpt_bt.runtime.services import Services
 
 
-@pytest.fixture(autouse=True)
-def fresh_blackboard():
-    py_trees.blackboard.Blackboard.clear()
-    yield
-    py_trees.blackboard.Blackboard.clear()
-
-
 class InlineExecutorDouble(concurrent.futures.Executor):
     """Runs work at submit: a SlowSkill then finishes on its next tick."""
 

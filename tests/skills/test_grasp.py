@@ -12,21 +12,8 @@ from manigpt_bt.motion.facade import Motion
 from manigpt_bt.motion.fetch import fetch
 from manigpt_bt.perception.detection import Detection
 from manigpt_bt.perception.sim_detector import SimDetector
-from manigpt_bt.robot.config import load_robot_config
 from manigpt_bt.robot.pybullet_backend import PyBulletBackend
 from manigpt_bt.runtime.services import Services
-
-
-@pytest.fixture(autouse=True)
-def fresh_blackboard():
-    py_trees.blackboard.Blackboard.clear()
-    yield
-    py_trees.blackboard.Blackboard.clear()
-
-
-@pytest.fixture(scope="module")
-def robot():
-    return load_robot_config()
 
 
 def writer(**values):

@@ -12,21 +12,8 @@ from py_trees.common import Access, Status
 
 from manigpt_bt.errors import TreeError
 from manigpt_bt.robot.backend import joint_interpolation
-from manigpt_bt.robot.config import load_robot_config
 from manigpt_bt.robot.pybullet_backend import PyBulletBackend
 from manigpt_bt.runtime.services import Services
-
-
-@pytest.fixture(autouse=True)
-def fresh_blackboard():
-    py_trees.blackboard.Blackboard.clear()
-    yield
-    py_trees.blackboard.Blackboard.clear()
-
-
-@pytest.fixture(scope="module")
-def robot():
-    return load_robot_config()
 
 
 @pytest.fixture
