@@ -15,6 +15,9 @@ class ManiGptConfig(PreTrainedConfig):
     ``use_tokens``/``use_lexical``/``use_similarity`` switch input groups off for ablations;
     ``bilinear`` adds a learned metric ``q·W·l`` between the query's and each label's sentence
     embedding to the object score (how well this object serves what was said).
+    ``global_features`` > 0 means the model reads the knowledge index (shipped beside the
+    weights): ``label_features`` then includes its per-label columns, and the action token
+    gets ``global_features`` per-turn ones.
     """
 
     model_type = "manigpt_embedded"
@@ -24,7 +27,7 @@ class ManiGptConfig(PreTrainedConfig):
                  max_reply_tokens: int = 40, use_tokens: bool = True, use_lexical: bool = True,
                  use_similarity: bool = True, label_features: int = LABEL_FEATURES,
                  history_turns: int = HISTORY_TURNS, max_query_tokens: int = MAX_QUERY_TOKENS + 2,
-                 fallback_threshold: float = 0.0, bilinear: bool = False, **kwargs):
+                 fallback_threshold: float = 0.0, bilinear: bool = False, global_features: int = 0, **kwargs):
         self.d_model = d_model
         self.n_heads = n_heads
         self.n_layers = n_layers
@@ -41,4 +44,5 @@ class ManiGptConfig(PreTrainedConfig):
         self.max_query_tokens = max_query_tokens
         self.fallback_threshold = fallback_threshold
         self.bilinear = bilinear
+        self.global_features = global_features
         super().__init__(**kwargs)

@@ -18,7 +18,8 @@ from manigpt_bt.actions import ACTION_NAMES, OBJECT_ACTIONS, Action
 from manigpt_bt.dialogue import DONE, DialogueContext
 from manigpt_bt.errors import ModelError
 from manigpt_bt.model.encoder import shared_encoder
-from manigpt_bt.model.features import Embedder, featurize
+from manigpt_bt.model.features import Embedder, annotate, featurize
+from manigpt_bt.model.knowledge_index import INDEX_FILE, KnowledgeIndex
 from manigpt_bt.model.modeling_manigpt import (
     EOS,
     KIND_LABEL,
@@ -70,14 +71,19 @@ class EmbeddedPolicy:
     objects (ask before acting, KnowNo-style). ``refuse`` is never overridden.
     """
 
-    def __init__(self, model: ManiGptModel, fallback_threshold: float | None = None, threads: int = 1):
+    def __init__(self, model: ManiGptModel, fallback_threshold: float | None = None, threads: int = 1,
+                 knowledge: KnowledgeIndex | None = None):
         # One intra-op thread: the head's matrices are small, and on a two-core robot computer
         # shared with the tick loop and the planner, more threads spin-wait instead of working.
         torch.set_num_threads(threads)
         self.model = model.eval()
         self.encoder = shared_encoder()
         self.model.attach_word_embeddings(self.encoder.word_embeddings)
-        self.embedder = Embedder(self.encoder)
+        if model.config.global_features and knowledge is None:
+            raise ModelError("this model reads the knowledge index, and none was given "
+                             f"(it ships beside the weights as {INDEX_FILE})")
+        self.knowledge = knowledge
+        self.embedder = Embedder(self.encoder, knowledge=knowledge)
         self.tokenizer = self.encoder.tokenizer
         self.fallback_threshold = (model.config.fallback_threshold if fallback_threshold is None
                                    else fallback_threshold)
@@ -94,11 +100,14 @@ class EmbeddedPolicy:
             model = ManiGptModel.from_pretrained(str(path), local_files_only=True)
         except (OSError, ValueError) as exc:
             raise ModelError(f"cannot load the model at {path}: {exc}") from None
-        return cls(model, fallback_threshold)
+        knowledge = KnowledgeIndex.load(path) if model.config.global_features else None
+        return cls(model, fallback_threshold, knowledge=knowledge)
 
     @torch.inference_mode()
     def _stage1(self, ctx: DialogueContext):
         feats = featurize(ctx)
+        if self.knowledge is not None:
+            annotate(feats, self.knowledge)
         batch = self.embedder.collate([feats])
         act, obj, h, pad = self.model.decide_logits(batch)
         return feats, batch, act[0], obj[0], h, pad

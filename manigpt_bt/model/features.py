@@ -10,9 +10,11 @@ carry the dialogue state (a "yes" after ``confirm(x)`` means ``x``).
 from __future__ import annotations
 
 import difflib
+import random
 import re
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import numpy as np
 import torch
@@ -21,6 +23,9 @@ from manigpt_bt.actions import ACTION_NAMES, parse_action
 from manigpt_bt.dialogue import DONE, DialogueContext
 from manigpt_bt.errors import DataError
 from manigpt_bt.model.prompt import clean_utterance
+
+if TYPE_CHECKING:
+    from manigpt_bt.model.knowledge_index import KnowledgeIndex
 
 HISTORY_TURNS = 4  # turns of history the head sees, most recent first
 MAX_QUERY_TOKENS = 48
@@ -90,6 +95,22 @@ class Features:
     hist_action: list[int]  # action index, most recent first
     hist_failed: list[float]
     label_feats: np.ndarray  # (N, LABEL_FEATURES) without the cosine column filled
+    # Filled by :func:`annotate` when the model uses the knowledge index:
+    owners: list[int] = field(default_factory=list)  # knowledge-base entry of each label, -1 unknown
+    kb_feats: np.ndarray | None = None  # (N, KB_LABEL_FEATURES), string columns only
+    named_absent: float = 0.0  # the query names an object type that is not in view
+
+
+def annotate(f: Features, index: KnowledgeIndex, rng: random.Random | None = None) -> Features:
+    """Add the knowledge-base string features to ``f``; ``rng`` (training) forgets random labels."""
+    from manigpt_bt.model.knowledge_index import forget_some
+
+    owners = [index.owner_of(label) for label in f.labels]
+    if rng is not None:
+        owners = forget_some(owners, rng)
+    f.owners = owners
+    f.kb_feats, f.named_absent = index.string_features(f.query, f.labels, owners)
+    return f
 
 
 def featurize(ctx: DialogueContext) -> Features:
@@ -144,13 +165,15 @@ class Batch:
     hist_action: torch.Tensor
     hist_failed: torch.Tensor
     hist_mask: torch.Tensor
+    global_feats: torch.Tensor | None = None  # (B, GLOBAL_FEATURES) when the knowledge index is used
 
 
 class Embedder:
     """Sentence/token encodings by text, cached; the one path to the encoder for features."""
 
-    def __init__(self, encoder, cache_size: int = 50_000):
+    def __init__(self, encoder, cache_size: int = 50_000, knowledge: KnowledgeIndex | None = None):
         self.encoder = encoder
+        self.knowledge = knowledge
         self.cache: dict[str, tuple[torch.Tensor, torch.Tensor, torch.Tensor]] = {}
         self.cache_size = cache_size
 
@@ -196,7 +219,8 @@ class Embedder:
     def sentence(self, text: str) -> torch.Tensor:
         return self.cache[text][0].float()
 
-    def collate(self, items: list[Features]) -> Batch:
+    def collate(self, items: list[Features], drop_best_p: float = 0.0, rng: random.Random | None = None) -> Batch:
+        """Pad ``items`` into a batch; ``drop_best_p`` is the knowledge-index training noise."""
         needed = []
         for f in items:
             needed += [f.query, f.scene, *f.labels, *f.hist_human, *f.hist_ai]
@@ -213,7 +237,9 @@ class Embedder:
         scene = torch.zeros(B, D)
         labels = torch.zeros(B, N, D)
         label_mask = torch.zeros(B, N, dtype=torch.bool)
-        label_feats = torch.zeros(B, N, LABEL_FEATURES)
+        kb = self.knowledge
+        n_feats = LABEL_FEATURES + (kb_label_features() if kb is not None else 0)
+        label_feats = torch.zeros(B, N, n_feats)
         hist_human = torch.zeros(B, K, D)
         hist_ai = torch.zeros(B, K, D)
         hist_action = torch.zeros(B, K, dtype=torch.long)
@@ -233,12 +259,43 @@ class Embedder:
                 label_mask[b, :nl] = True
                 lf = torch.from_numpy(f.label_feats)
                 lf[:, 0] = labels[b, :nl] @ q_sent[b]  # frozen-encoder cosine similarity
-                label_feats[b, :nl] = lf
+                label_feats[b, :nl, :LABEL_FEATURES] = lf
             for k in range(len(f.hist_human)):
                 hist_human[b, k] = self.sentence(f.hist_human[k])
                 hist_ai[b, k] = self.sentence(f.hist_ai[k])
                 hist_action[b, k] = f.hist_action[k]
                 hist_failed[b, k] = f.hist_failed[k]
                 hist_mask[b, k] = True
+        global_feats = None
+        if kb is not None:
+            global_feats = self._knowledge_columns(items, q_sent, label_feats, drop_best_p, rng)
         return Batch(q_tokens, q_mask, q_ids, q_sent, scene, labels, label_mask, label_feats,
-                     hist_human, hist_ai, hist_action, hist_failed, hist_mask)
+                     hist_human, hist_ai, hist_action, hist_failed, hist_mask, global_feats)
+
+    def _knowledge_columns(self, items: list[Features], q_sent: torch.Tensor, label_feats: torch.Tensor,
+                           drop_best_p: float, rng: random.Random | None) -> torch.Tensor:
+        """Fill the knowledge columns of ``label_feats`` in place; return the per-turn ones."""
+        kb = self.knowledge
+        for f in items:
+            if f.kb_feats is None:
+                annotate(f, kb)
+        rng = rng or random
+        drop = [drop_best_p > 0 and rng.random() < drop_best_p for _ in items]
+        per_label, glob = kb.embedding_features(q_sent, [f.owners for f in items], drop)
+        c = LABEL_FEATURES
+        for b, f in enumerate(items):
+            nl = len(f.labels)
+            if not nl:
+                continue
+            cols = torch.from_numpy(f.kb_feats).clone()
+            cols[:, 0] = torch.tensor([1.0 if o >= 0 else 0.0 for o in f.owners])
+            cols[:, 1:4] = per_label[b]
+            label_feats[b, :nl, c:] = cols
+            glob[b, 2] = f.named_absent
+        return glob
+
+
+def kb_label_features() -> int:
+    from manigpt_bt.model.knowledge_index import KB_LABEL_FEATURES
+
+    return KB_LABEL_FEATURES

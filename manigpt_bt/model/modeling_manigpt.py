@@ -74,6 +74,8 @@ class ManiGptModel(PreTrainedModel):
         self.tok_pos = nn.Embedding(config.max_query_tokens, d)
         self.type_emb = nn.Embedding(8, d)
         self.act_token = nn.Parameter(torch.zeros(d))
+        if config.global_features:
+            self.in_global = nn.Linear(config.global_features, d)
         self.encoder = nn.TransformerEncoder(_layer(config), config.n_layers, enable_nested_tensor=False)
         self.enc_norm = nn.LayerNorm(d)
         self.act_head = nn.Linear(d, 4)
@@ -125,6 +127,8 @@ class ManiGptModel(PreTrainedModel):
         dev = b.q_sent.device
         t = self.type_emb.weight
         act = (self.act_token + t[0]).expand(B, 1, -1)
+        if cfg.global_features:
+            act = act + self.in_global(b.global_feats).unsqueeze(1)
         scene = (self.in_scene(b.scene) + t[1]).unsqueeze(1)
         query = (self.in_query(b.q_sent) + t[2]).unsqueeze(1)
         pos = self.turn_pos.weight[:K]

@@ -26,7 +26,8 @@ from manigpt_bt.errors import ConfigError, DataError
 from manigpt_bt.model.configuration_manigpt import ManiGptConfig
 from manigpt_bt.model.encoder import shared_encoder
 from manigpt_bt.model.examples import Example, read_examples
-from manigpt_bt.model.features import Embedder, featurize
+from manigpt_bt.model.features import LABEL_FEATURES, Embedder, annotate, featurize
+from manigpt_bt.model.knowledge_index import GLOBAL_FEATURES, KB_LABEL_FEATURES, KnowledgeIndex
 from manigpt_bt.model.modeling_manigpt import N_SPECIAL, ManiGptModel
 from manigpt_bt.model.reply_text import build_reply_vocab, make_targets, reply_steps
 
@@ -63,6 +64,8 @@ class EmbeddedTrainConfig:
     use_lexical: bool = True  # ablation: lexical/typo match features of labels in the query
     use_similarity: bool = True  # ablation: frozen-encoder cosine of query and label
     bilinear: bool = True  # learned metric between query and label sentence embeddings in the object score
+    use_knowledge: bool = True  # read the knowledge base's needs, names and attributes (index shipped with the model)
+    drop_best_need: float = 0.5  # share of training turns whose closest need phrase is hidden (unseen phrasings)
     fallback_threshold: float = 0.0  # default confirm-fallback threshold stored with the model
     log_every: int = 50  # steps between loss logs
     encoding_cache: str = ""  # file of cached frozen-encoder outputs ("" = <data>/encodings.pt); reused across runs
@@ -141,6 +144,19 @@ class Trainer:
             self.embedder.add(sorted(missing), progress=True)
             self.embedder.save(cache)
         log.info("encoded %d new texts in %.0f s", len(missing), time.time() - t0)
+        self.knowledge = None
+        if cfg.use_knowledge:
+            t0 = time.time()
+            self.knowledge = KnowledgeIndex.build(self.encoder)
+            self.embedder.knowledge = self.knowledge
+            noise = random.Random(cfg.seed + 1)
+            for f in self.train_feats:
+                annotate(f, self.knowledge, noise)
+            for f in self.val_feats:
+                annotate(f, self.knowledge)
+            log.info("knowledge index: %d objects, %d need phrases, built in %.0f s", self.knowledge.n_objects,
+                     len(self.knowledge.need_owner), time.time() - t0)
+        self.noise = random.Random(cfg.seed + 2)
         self.train_steps = [reply_steps(ex.reply, list(ex.ctx.objects), self.tok) for ex in self.train]
 
         if resume and (self.out / "checkpoint" / "config.json").is_file():
@@ -152,7 +168,9 @@ class Trainer:
                                  dec_layers=cfg.dec_layers, dropout=cfg.dropout, reply_vocab=vocab,
                                  use_tokens=cfg.use_tokens, use_lexical=cfg.use_lexical,
                                  use_similarity=cfg.use_similarity, fallback_threshold=cfg.fallback_threshold,
-                                 bilinear=cfg.bilinear)
+                                 bilinear=cfg.bilinear,
+                                 label_features=LABEL_FEATURES + (KB_LABEL_FEATURES if cfg.use_knowledge else 0),
+                                 global_features=GLOBAL_FEATURES if cfg.use_knowledge else 0)
             self.model = ManiGptModel(mcfg)
         self.model.attach_word_embeddings(self.encoder.word_embeddings)
         self.vocab_index = {wp: N_SPECIAL + i for i, wp in enumerate(self.model.config.reply_vocab)}
@@ -161,7 +179,8 @@ class Trainer:
 
     def batch(self, idx: list[int]):
         exs = [self.train[i] for i in idx]
-        b = self.embedder.collate([self.train_feats[i] for i in idx])
+        b = self.embedder.collate([self.train_feats[i] for i in idx], drop_best_p=self.cfg.drop_best_need,
+                                  rng=self.noise)
         gold = [_targets_of(ex) for ex in exs]
         N = b.labels.shape[1]
         gold_action = torch.tensor([g[0] for g in gold])
@@ -250,10 +269,15 @@ class Trainer:
             if stopped_early:
                 log.info("time budget of %.0f min reached", cfg.time_budget_min)
                 break
-        self.model.save_pretrained(str(self.out))
+        self._save(self.out)
         (self.out / "train_log.json").write_text(json.dumps(
             {"history": history, "train_examples": len(self.train), "minutes": (time.time() - t_start) / 60}, indent=2))
         return self.out
+
+    def _save(self, folder: Path) -> None:
+        self.model.save_pretrained(str(folder))
+        if self.knowledge is not None:
+            self.knowledge.save(folder)
 
     def _loss_args(self, idx: list[int]):
         b, ga, go, tg, oc, fl = self.batch(idx)
@@ -261,7 +285,7 @@ class Trainer:
 
     def _checkpoint(self, opt, sched, step: int, epoch: int) -> None:
         ck = self.out / "checkpoint"
-        self.model.save_pretrained(str(ck))
+        self._save(ck)
         torch.save({"optimizer": opt.state_dict(), "scheduler": sched.state_dict(), "step": step, "epoch": epoch},
                    ck / "training_state.pt")
 

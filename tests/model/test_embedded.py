@@ -62,6 +62,20 @@ def test_nothing_in_view_allows_only_respond_or_refuse():
     assert action.name in ("respond", "refuse") and 0 < p <= 1
 
 
+def test_model_ships_its_knowledge_index(tiny_model):
+    assert (tiny_model / "knowledge_index.safetensors").is_file()
+    assert (tiny_model / "knowledge_index.json").is_file()
+
+
+def test_a_model_without_its_knowledge_index_is_a_clear_error(tiny_model, tmp_path):
+    import shutil
+
+    for f in ("config.json", "model.safetensors"):
+        shutil.copy(tiny_model / f, tmp_path / f)
+    with pytest.raises(ModelError, match="knowledge index"):
+        load_policy(tmp_path)
+
+
 def test_missing_model_dir_is_a_clear_error(tmp_path):
     with pytest.raises(ModelError, match="no model at"):
         load_policy(tmp_path / "nope")
