@@ -18,6 +18,29 @@ def load_model_policy(model_dir: str | None):
     return load_policy(model_dir)
 
 
+def read_label_list(path: str) -> set[str]:
+    """Object labels from a dataset manifest (its ``held_out_objects``) or a text file, one per line."""
+    from pathlib import Path
+
+    from manigpt_bt.errors import DataError
+
+    file = Path(path)
+    if file.is_dir():
+        file = file / "manifest.json"
+    try:
+        text = file.read_text()
+    except OSError as exc:
+        raise DataError(f"cannot read the object list {file}: {exc}") from None
+    if file.suffix == ".json":
+        try:
+            labels = json.loads(text)["held_out_objects"]
+        except (json.JSONDecodeError, KeyError, TypeError) as exc:
+            raise DataError(f"{file}: expected a dataset manifest with 'held_out_objects' ({exc})") from None
+    else:
+        labels = [line.strip() for line in text.splitlines() if line.strip() and not line.startswith("#")]
+    return {str(label).lower() for label in labels}
+
+
 def _progress(label: str):
     if not sys.stderr.isatty():
         return None
@@ -40,6 +63,12 @@ def _cmd_intents(args: argparse.Namespace) -> int:
     else:
         policy = load_model_policy(args.model)
         name = f"Mani-GPT ({args.model or 'default model'})"
+        if args.forget_objects:
+            labels = read_label_list(args.forget_objects)
+            if not hasattr(policy, "forget"):
+                raise ModelError("--forget-objects needs a model with a knowledge index (the embedded family)")
+            policy.forget(labels)
+            name += f", knowing nothing of {len(labels)} objects"
     result = evaluate_intents(policy, cases, name=name, progress=_progress(name))
     if args.out:
         write_predictions(args.out, result.predictions)
@@ -95,6 +124,10 @@ def add_commands(sub: argparse._SubParsersAction, bench: argparse._SubParsersAct
     who.add_argument("--model", metavar="DIR", help="model folder (default: the shipped model)")
     who.add_argument("--baseline", choices=["reclip", "ingress"], help="score a baseline instead of the model")
     q.add_argument("--out", metavar="PRED.jsonl", help="write predictions here, one JSON object per line")
+    q.add_argument("--forget-objects", metavar="MANIFEST|FILE",
+                   help="the model's knowledge index forgets these objects first: a dataset folder or manifest "
+                        "(its held-out objects) or a file of labels, one per line; measures the model on objects "
+                        "it knows nothing about")
     q.add_argument("--json", action="store_true", help="print the scores as JSON")
     q.set_defaults(func=_cmd_intents)
 

@@ -103,6 +103,18 @@ class EmbeddedPolicy:
         knowledge = KnowledgeIndex.load(path) if model.config.global_features else None
         return cls(model, fallback_threshold, knowledge=knowledge)
 
+    def forget(self, labels: set[str]) -> int:
+        """Drop ``labels`` from the knowledge index (to measure objects the model knows nothing of).
+
+        Returns how many object types the index still knows.
+        """
+        if self.knowledge is None:
+            raise ModelError("this model has no knowledge index to forget objects from")
+        with self._lock:
+            self.knowledge = self.knowledge.without({label.lower() for label in labels})
+            self.embedder.knowledge = self.knowledge
+        return self.knowledge.n_objects
+
     @torch.inference_mode()
     def _stage1(self, ctx: DialogueContext):
         feats = featurize(ctx)

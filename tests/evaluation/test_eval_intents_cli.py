@@ -78,3 +78,37 @@ def test_percentile():
     assert percentile([], 50) == 0.0
     assert percentile([3.0, 1.0, 2.0], 50) == 2.0
     assert percentile([0.0, 10.0], 95) == pytest.approx(9.5)
+
+
+class ForgetfulScripted(ScriptedPolicy):
+    """A scripted test double that records which objects it was told to forget."""
+
+    forgotten: set[str] = set()
+
+    def forget(self, labels: set[str]) -> int:
+        self.forgotten = set(labels)
+        return 0
+
+
+def test_forget_objects_from_a_manifest_or_a_label_file(tmp_path, monkeypatch, capsys):
+    policy = ForgetfulScripted(SCRIPT)
+    monkeypatch.setattr(commands, "load_model_policy", lambda model_dir: policy)
+    path = write_jsonl(tmp_path / "cases.jsonl", CASES)
+    data = tmp_path / "data"
+    data.mkdir()
+    (data / "manifest.json").write_text(json.dumps({"held_out_objects": ["Apple", "toaster"]}))
+    assert cli.main(["eval", "intents", str(path), "--forget-objects", str(data)]) == 0
+    assert policy.forgotten == {"apple", "toaster"}
+    assert "knowing nothing of 2 objects" in capsys.readouterr().out
+    labels = tmp_path / "labels.txt"
+    labels.write_text("# objects\nmilk carton\n\n")
+    assert cli.main(["eval", "intents", str(path), "--forget-objects", str(labels)]) == 0
+    assert policy.forgotten == {"milk carton"}
+
+
+def test_forget_objects_needs_a_model_that_can_forget(tmp_path, scripted, capsys):
+    path = write_jsonl(tmp_path / "cases.jsonl", CASES)
+    labels = tmp_path / "labels.txt"
+    labels.write_text("apple\n")
+    assert cli.main(["eval", "intents", str(path), "--forget-objects", str(labels)]) != 0
+    assert "knowledge index" in capsys.readouterr().err

@@ -76,6 +76,15 @@ def test_a_model_without_its_knowledge_index_is_a_clear_error(tiny_model, tmp_pa
         load_policy(tmp_path)
 
 
+def test_forget_drops_objects_from_the_knowledge_index(tiny_model):
+    forgetful = load_policy(tiny_model)
+    assert forgetful.knowledge.owner_of("apple") >= 0
+    left = forgetful.forget({"Apple"})
+    assert forgetful.knowledge.owner_of("apple") == -1 and left == forgetful.knowledge.n_objects
+    d = forgetful.decide(DialogueContext("a kitchen", VIEW, [], "could you pass me the apple?"))
+    assert d.action.name in ACTION_NAMES and set(d.action.objects) <= set(VIEW)
+
+
 def test_missing_model_dir_is_a_clear_error(tmp_path):
     with pytest.raises(ModelError, match="no model at"):
         load_policy(tmp_path / "nope")
