@@ -167,16 +167,22 @@ class Motion:
     def _escape(self, q_start: np.ndarray, touching: list[str]) -> list[np.ndarray]:
         base_T_tool = self.arm.forward_kinematics(q_start)
         distance = self.options.cartesian.escape_distance_m
-        for direction in (-base_T_tool.rotation[:, 2], np.array([0.0, 0.0, 1.0])):  # back out, else up
-            base_T_away = pin.SE3(base_T_tool.rotation, base_T_tool.translation + direction * distance)
-            try:
-                q_away = self.ik.refine(base_T_away, q_start)
-            except IKError:
-                continue
-            with self.world.allowing(touching):
-                steps_free = all(self.world.is_valid(q_start + (q_away - q_start) * k / 10) for k in range(1, 11))
-            if steps_free and self.world.is_valid(q_away):  # clear of everything once away
-                return [q_start, q_away]
+        back, up = -base_T_tool.rotation[:, 2], np.array([0.0, 0.0, 1.0])
+        diagonal = (back + up) / max(float(np.linalg.norm(back + up)), 1e-9)
+        # Back out along the tool, else straight up, else both; farther each round: an object that
+        # was pushed against the fingers can still be within the padding after the first distance.
+        for scale in (1.0, 2.0, 3.0):
+            for direction in (back, up, diagonal):
+                base_T_away = pin.SE3(base_T_tool.rotation, base_T_tool.translation + direction * distance * scale)
+                try:
+                    q_away = self.ik.refine(base_T_away, q_start)
+                except IKError:
+                    continue
+                with self.world.allowing(touching):
+                    steps_free = all(self.world.is_valid(q_start + (q_away - q_start) * k / 10)
+                                     for k in range(1, 11))
+                if steps_free and self.world.is_valid(q_away):  # clear of everything once away
+                    return [q_start, q_away]
         raise PlanningError(f"the arm touches {', '.join(touching)} and cannot back away from it",
                             reason=f"my hand is stuck at the {touching[0]}")
 
