@@ -219,8 +219,8 @@ class Embedder:
     def sentence(self, text: str) -> torch.Tensor:
         return self.cache[text][0].float()
 
-    def collate(self, items: list[Features], drop_best_p: float = 0.0, rng: random.Random | None = None) -> Batch:
-        """Pad ``items`` into a batch; ``drop_best_p`` is the knowledge-index training noise."""
+    def collate(self, items: list[Features], hide_closest_needs: int = 0) -> Batch:
+        """Pad ``items`` into a batch; ``hide_closest_needs`` is the knowledge-index training noise."""
         needed = []
         for f in items:
             needed += [f.query, f.scene, *f.labels, *f.hist_human, *f.hist_ai]
@@ -268,20 +268,18 @@ class Embedder:
                 hist_mask[b, k] = True
         global_feats = None
         if kb is not None:
-            global_feats = self._knowledge_columns(items, q_sent, label_feats, drop_best_p, rng)
+            global_feats = self._knowledge_columns(items, q_sent, label_feats, hide_closest_needs)
         return Batch(q_tokens, q_mask, q_ids, q_sent, scene, labels, label_mask, label_feats,
                      hist_human, hist_ai, hist_action, hist_failed, hist_mask, global_feats)
 
     def _knowledge_columns(self, items: list[Features], q_sent: torch.Tensor, label_feats: torch.Tensor,
-                           drop_best_p: float, rng: random.Random | None) -> torch.Tensor:
+                           hide_closest_needs: int) -> torch.Tensor:
         """Fill the knowledge columns of ``label_feats`` in place; return the per-turn ones."""
         kb = self.knowledge
         for f in items:
             if f.kb_feats is None:
                 annotate(f, kb)
-        rng = rng or random
-        drop = [drop_best_p > 0 and rng.random() < drop_best_p for _ in items]
-        per_label, glob = kb.embedding_features(q_sent, [f.owners for f in items], drop)
+        per_label, glob = kb.embedding_features(q_sent, [f.owners for f in items], hide_closest_needs)
         c = LABEL_FEATURES
         for b, f in enumerate(items):
             nl = len(f.labels)

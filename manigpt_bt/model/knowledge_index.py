@@ -31,12 +31,16 @@ from manigpt_bt.data.tables import MATERIAL_WORDS
 from manigpt_bt.errors import ModelError
 from manigpt_bt.model.features import lexical_features, words
 
-#: Per-label columns: known, best need cosine, mean need cosine, best name cosine,
-#: a synonym said exactly, share of a synonym's words said, colour said, material said, size said.
+#: Per-label columns: known; softmax over the labels in view of the best need cosine; gap of the
+#: best need cosine to the best label's; the same gap for the best name cosine; another name of
+#: the object said exactly; share of its words said; colour said; material said; size said.
 KB_LABEL_FEATURES = 9
-#: Per-turn columns: best need cosine of a visible object, of an object not in view;
-#: an object not in view named exactly; best name cosine of an object not in view, of a visible one.
+#: Per-turn columns: best need cosine of a visible object; how much better an object not in view
+#: serves the request; an object not in view named exactly; how much better an object not in view
+#: matches by name; best name cosine of a visible object.
 GLOBAL_FEATURES = 5
+#: Softmax temperature of the need column: cosines of different objects differ by a few hundredths.
+NEED_TEMPERATURE = 0.05
 
 INDEX_FILE = "knowledge_index.safetensors"
 META_FILE = "knowledge_index.json"
@@ -165,7 +169,9 @@ class KnowledgeIndex:
             if owner < 0:
                 continue
             e = self.entries[owner]
-            for syn in e.synonyms:
+            for syn in [e.label, *e.synonyms]:
+                if normalise_phrase(syn) == normalise_phrase(labels[r]):
+                    continue  # the visible label itself has its own lexical columns
                 exact, overlap, _, fuzzy = lexical_features(syn, query)
                 out[r, 4] = max(out[r, 4], exact, fuzzy if len(words(syn)) == 1 else 0.0)
                 out[r, 5] = max(out[r, 5], overlap)
@@ -183,40 +189,46 @@ class KnowledgeIndex:
                 break
         return out, named_absent
 
-    def embedding_features(self, q_sent: torch.Tensor, owners: list[list[int]], drop_best: list[bool]
+    def embedding_features(self, q_sent: torch.Tensor, owners: list[list[int]], hide_closest: int = 0
                            ) -> tuple[list[torch.Tensor], torch.Tensor]:
         """Cosine columns (1..3 per label) and global columns 0, 1, 3, 4, for a batch.
 
-        ``q_sent`` (B, 384); ``owners[b]`` the entry of each label (-1 unknown); ``drop_best[b]``
-        hides the one need phrase closest to the query (training: the phrase the request was
-        made from is usually in the index, a stranger's phrasing is not).
+        ``q_sent`` (B, 384); ``owners[b]`` the entry of each label (-1 unknown). ``hide_closest``
+        (training) hides the need phrases closest to each request: the request was generated
+        from one of them, while a stranger's phrasing is in no knowledge base.
+
+        The per-label columns are relative to the other labels in view (a softmax over them,
+        and the gap to the best): which visible object serves the request best survives new
+        phrasings, while the absolute cosine of a hand-written request is lower than that of a
+        generated one, and some object out of view always matches it a little better.
         """
         B = q_sent.shape[0]
         n_obj = self.n_objects
         need_sim = q_sent @ self.need_emb.T  # (B, P)
-        if any(drop_best):
-            rows = torch.tensor([b for b in range(B) if drop_best[b]])
-            need_sim[rows, need_sim[rows].argmax(-1)] = -1.0
+        if hide_closest > 0:
+            k = min(hide_closest, need_sim.shape[1])
+            need_sim.scatter_(1, need_sim.topk(k, dim=-1).indices, -1.0)
         idx = self.need_owner.unsqueeze(0).expand(B, -1)
         need_max = torch.full((B, n_obj), -1.0).scatter_reduce(1, idx, need_sim, "amax", include_self=True)
-        need_mean = torch.zeros(B, n_obj).scatter_reduce(1, idx, need_sim, "mean", include_self=False)
         name_sim = q_sent @ self.name_emb.T
         name_max = torch.full((B, n_obj), -1.0).scatter_reduce(
             1, self.name_owner.unsqueeze(0).expand(B, -1), name_sim, "amax", include_self=True)
         per_label, glob = [], torch.zeros(B, GLOBAL_FEATURES)
         for b in range(B):
+            known = torch.tensor([o >= 0 for o in owners[b]], dtype=torch.bool)
             own = torch.tensor([o for o in owners[b] if o >= 0], dtype=torch.long)
             cols = torch.zeros(len(owners[b]), 3)
-            known = torch.tensor([o >= 0 for o in owners[b]], dtype=torch.bool)
-            if len(own):
-                cols[known] = torch.stack([need_max[b, own], need_mean[b, own], name_max[b, own]], dim=-1)
-            per_label.append(cols)
             absent = torch.ones(n_obj, dtype=torch.bool)
             absent[own] = False
-            glob[b, 0] = need_max[b, own].max() if len(own) else 0.0
-            glob[b, 1] = need_max[b, absent].max()
-            glob[b, 3] = name_max[b, absent].max()
-            glob[b, 4] = name_max[b, own].max() if len(own) else 0.0
+            best_need_else = need_max[b, absent].max()
+            best_name_else = name_max[b, absent].max()
+            if len(own):
+                need, name = need_max[b, own], name_max[b, own]
+                cols[known] = torch.stack([(need / NEED_TEMPERATURE).softmax(-1), need - need.max(),
+                                           name - name.max()], dim=-1)
+                glob[b, 0], glob[b, 1] = need.max(), best_need_else - need.max()
+                glob[b, 3], glob[b, 4] = best_name_else - name.max(), name.max()
+            per_label.append(cols)
         return per_label, glob
 
 

@@ -65,7 +65,8 @@ class EmbeddedTrainConfig:
     use_similarity: bool = True  # ablation: frozen-encoder cosine of query and label
     bilinear: bool = True  # learned metric between query and label sentence embeddings in the object score
     use_knowledge: bool = True  # read the knowledge base's needs, names and attributes (index shipped with the model)
-    drop_best_need: float = 0.5  # share of training turns whose closest need phrase is hidden (unseen phrasings)
+    hide_closest_needs: int = 2  # need phrases closest to each training request that its features do not see
+    # (the request was made from one of them; a stranger's phrasing is in no knowledge base)
     fallback_threshold: float = 0.0  # default confirm-fallback threshold stored with the model
     log_every: int = 50  # steps between loss logs
     encoding_cache: str = ""  # file of cached frozen-encoder outputs ("" = <data>/encodings.pt); reused across runs
@@ -156,7 +157,6 @@ class Trainer:
                 annotate(f, self.knowledge)
             log.info("knowledge index: %d objects, %d need phrases, built in %.0f s", self.knowledge.n_objects,
                      len(self.knowledge.need_owner), time.time() - t0)
-        self.noise = random.Random(cfg.seed + 2)
         self.train_steps = [reply_steps(ex.reply, list(ex.ctx.objects), self.tok) for ex in self.train]
 
         if resume and (self.out / "checkpoint" / "config.json").is_file():
@@ -179,8 +179,7 @@ class Trainer:
 
     def batch(self, idx: list[int]):
         exs = [self.train[i] for i in idx]
-        b = self.embedder.collate([self.train_feats[i] for i in idx], drop_best_p=self.cfg.drop_best_need,
-                                  rng=self.noise)
+        b = self.embedder.collate([self.train_feats[i] for i in idx], hide_closest_needs=self.cfg.hide_closest_needs)
         gold = [_targets_of(ex) for ex in exs]
         N = b.labels.shape[1]
         gold_action = torch.tensor([g[0] for g in gold])

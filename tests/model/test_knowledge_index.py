@@ -76,26 +76,34 @@ def test_unknown_labels_get_zero_columns(index):
     assert not f.any()
 
 
-def test_embedding_features_cosines_and_not_in_view(index):
+def test_embedding_features_are_relative_to_the_labels_in_view(index):
     q = torch.stack([basis(0), basis(3)])  # 1st: a blanket need; 2nd: the toaster's need
     owners = [[0, 1], [0, 1]]  # blanket and diaper in view, toaster not
-    per_label, glob = index.embedding_features(q, owners, [False, False])
+    per_label, glob = index.embedding_features(q, owners)
     assert glob.shape == (2, GLOBAL_FEATURES)
-    assert per_label[0][0, 0] == pytest.approx(1.0)  # best need cosine of the blanket
-    assert per_label[0][0, 1] == pytest.approx(0.5)  # mean over its two needs
-    assert per_label[0][1, 0] == pytest.approx(0.0)
-    assert glob[0, 0] == pytest.approx(1.0) and glob[0, 1] == pytest.approx(0.0)
+    soft = per_label[0][:, 0]
+    assert soft.sum() == pytest.approx(1.0) and soft[0] > 0.99  # the blanket serves it
+    assert per_label[0][0, 1] == pytest.approx(0.0)  # the best label's gap is 0
+    assert per_label[0][1, 1] == pytest.approx(-1.0)
+    assert glob[0, 0] == pytest.approx(1.0) and glob[0, 1] == pytest.approx(-1.0)
     assert glob[1, 0] == pytest.approx(0.0) and glob[1, 1] == pytest.approx(1.0)  # what serves it is not here
 
 
-def test_drop_best_hides_the_closest_need_phrase(index):
+def test_another_name_of_the_object_said_exactly(index):
+    f, _ = index.string_features("give me the blanket", ["rug", "diaper"], [0, 1])
+    assert f[0, 4] == 1.0  # the detector says "rug", the person says "blanket"
+    f, _ = index.string_features("give me the rug", ["rug"], [0])
+    assert f[0, 4] == 0.0  # the label itself is not "another name"
+
+
+def test_hide_closest_hides_the_closest_need_phrase(index):
     q = basis(0).unsqueeze(0)
-    per_label, _ = index.embedding_features(q, [[0]], [True])
-    assert per_label[0][0, 0] == pytest.approx(0.0)  # the other blanket need is orthogonal
+    per_label, glob = index.embedding_features(q, [[0]], hide_closest=1)
+    assert glob[0, 0] == pytest.approx(0.0)  # the other blanket need is orthogonal
 
 
 def test_unknown_label_rows_stay_zero_in_embedding_features(index):
-    per_label, glob = index.embedding_features(basis(0).unsqueeze(0), [[-1, 0]], [False])
+    per_label, glob = index.embedding_features(basis(0).unsqueeze(0), [[-1, 0]])
     assert per_label[0][0].abs().sum() == 0
     assert per_label[0][1, 0] == pytest.approx(1.0)
 
@@ -109,8 +117,8 @@ def test_save_load_roundtrip_and_without(index, tmp_path):
     assert smaller.owner_of("nappy") == -1
     assert smaller.owner_of("toaster") == 1
     assert smaller.need_emb.shape[0] == 3
-    per_label, _ = smaller.embedding_features(basis(3).unsqueeze(0), [[1]], [False])
-    assert per_label[0][0, 0] == pytest.approx(1.0)
+    _, glob = smaller.embedding_features(basis(3).unsqueeze(0), [[1]])
+    assert glob[0, 0] == pytest.approx(1.0)
 
 
 def test_load_of_a_folder_without_index_is_a_model_error(tmp_path):
