@@ -67,3 +67,18 @@ def test_an_arm_touching_an_object_backs_away_before_planning(robot):
     away = motion.forward_kinematics(path[1]).translation
     assert np.linalg.norm(away - base_T_tool.translation) == pytest.approx(0.08, abs=2e-3)
     assert all(motion.world.is_valid(q) for q in path[1:])
+
+
+def test_backing_away_goes_farther_when_the_first_distance_is_not_enough(robot):
+    from manigpt_bt.motion.collision import Obstacle
+
+    motion = Motion(robot)
+    home = robot.pose("home")
+    base_T_tool = motion.forward_kinematics(home)
+    # A big box around the fingers (a pushed object pressed against them): 8 cm back is still inside it.
+    motion.world.set_obstacles([motion._table_obstacle(),
+                                Obstacle("box", "box", pin.SE3(np.eye(3), base_T_tool.translation), (0.2, 0.2, 0.2))])
+    path = motion.plan_path(robot.pose("retract"), home)
+    away = motion.forward_kinematics(path[1]).translation
+    assert np.linalg.norm(away - base_T_tool.translation) > 0.1
+    assert all(motion.world.is_valid(q) for q in path[1:])
