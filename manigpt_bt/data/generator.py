@@ -389,6 +389,14 @@ class Writer:
         yes_sit, no_sit = ("confirm_yes", "confirm_no") if kind == "confirm" else ("substitute_yes", "substitute_no")
         r = rng.random()
         if r < 0.38:
+            extra = [o for o in self.table.objects if o.label != obj.label and o.label not in self.given]
+            if kind == "confirm" and extra and rng.random() < 0.15:
+                # "yes, and the cups too": the offer and one more thing, in one hand-over.
+                more = rng.choice(extra)
+                yes = self.say(HUMAN, "yes").rstrip(".!?")
+                too = rng.choice(["too", "as well", "while you're at it", "please"])
+                return self._grasp_turn(f"{yes}, and {self.ref_label(more)} {too}", [obj.label, more.label],
+                                        "confirm_yes_more")
             return self._grasp_turn(self.say(HUMAN, "yes"), [obj.label], yes_sit)
         if r < 0.50:
             return [DialogueTurn(self.say(HUMAN, "no"), "respond()", self.reply("confirm_no"), no_sit)]

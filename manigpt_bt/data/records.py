@@ -43,6 +43,7 @@ SITUATION_CATEGORY: dict[str, str] = {
     "thanks": "chat",
     "scene_question": "chat",  # "what can you see?", "what's the red thing?" -> respond(), naming what is there
     "confirm_yes": "multi",  # yes to an offer -> grasp(x)
+    "confirm_yes_more": "multi",  # "yes, and the cups too" -> grasp(x, cups)
     "confirm_no": "multi",  # no to an offer -> respond(), asking what they want
     "confirm_alternative": "multi",  # "no, the cup instead" -> grasp(y)
     "confirm_partial": "multi",  # only one of a two-object offer -> grasp(part)
