@@ -258,6 +258,51 @@ TASKS: list[tuple[str, str]] = [
     ("set the table for dinner", "laying out a whole table is beyond what I can do; I can pass you things one by one"),
 ]
 
+#: More tasks the arm cannot do, each beside an object it could hand over for it.
+TASKS += [
+    ("preheat the oven", "I can't reach the oven controls"),
+    ("change the tyre on my car", "I can't leave the table to work on a car"),
+    ("ring my sister", "I can't make phone calls"),
+    ("text my husband that I'm running late", "I can't send messages"),
+    ("take the dog out", "I'm fixed to the table, so I can't go for walks"),
+    ("hoover the living room", "I can't move around the room"),
+    ("iron these trousers", "ironing isn't something I can do safely"),
+    ("hang the washing out", "I can't leave the table to hang washing"),
+    ("film my daughter's recital", "my camera is for finding objects, not videos"),
+    ("unblock the toilet", "I can't leave the table to do repairs"),
+    ("change the bed sheets", "I can't reach the bed from here"),
+    ("brush the cat", "I can't leave the table to groom pets"),
+    ("put the tv on", "I can't reach the TV from here"),
+    ("type up my notes", "I can't use a computer keyboard"),
+    ("fix the leaking tap", "I can't do repairs like that"),
+]
+
+#: Objects a task is about: when one is on the table, the person still asks for the task, not the
+#: object ("walk the dog" with the dog leash in view is still something the arm cannot do).
+TASK_OBJECTS: dict[str, list[str]] = {
+    "walk the dog": ["dog leash", "pet food"], "take the dog out": ["dog leash"],
+    "call my mum": ["phone"], "ring my sister": ["phone"], "text my husband that I'm running late": ["phone"],
+    "charge my phone": ["phone charger", "phone"], "fold my laundry": ["laundry basket", "clothes pegs"],
+    "hang the washing out": ["clothes pegs", "laundry basket"], "water the plants": ["watering can"],
+    "turn on the tv": ["tv remote"], "put the tv on": ["tv remote"], "put the kettle on": ["kettle"],
+    "open this jar": ["jar"], "change the light bulb": ["light bulb"], "vacuum the floor": ["vacuum cleaner"],
+    "hoover the living room": ["vacuum cleaner"], "sweep the kitchen": ["broom"], "brush my hair": ["hairbrush", "comb"],
+    "tie my shoelaces": ["shoelaces"], "paint the wall": ["paint roller"], "iron my shirt": ["iron", "ironing board"],
+    "iron these trousers": ["iron", "ironing board"], "do the dishes": ["sponge", "dish soap"],
+    "take out the trash": ["trash bags"], "mow the lawn": ["lawn mower"], "wake me up at six": ["alarm clock"],
+    "set an alarm for 7": ["alarm clock"], "read me a book": ["book"], "feed the cat": ["pet food"],
+    "pour me a glass of wine": ["wine glass", "corkscrew", "bottle opener"], "peel this orange": ["orange"],
+    "sew this button back on": ["sewing kit"], "make the bed": ["pillow", "duvet", "bed sheets"],
+    "change the bed sheets": ["bed sheets"], "fix the sink": ["wrench", "screwdriver"],
+    "fix the leaking tap": ["wrench"], "unblock the toilet": ["plunger"], "clean the bathroom": ["mop", "sponge"],
+    "type this email": ["laptop", "keyboard"], "type up my notes": ["laptop", "keyboard", "notebook"],
+    "take a photo of me": ["camera", "phone"], "film my daughter's recital": ["camera", "phone"],
+    "wash my car": ["bucket", "sponge"], "do my homework": ["notebook", "calculator"],
+    "play some music": ["bluetooth speaker"], "babysit my kids": ["baby monitor"],
+    "change the tyre on my car": ["car jack"], "preheat the oven": ["oven mitt"], "cook dinner": ["frying pan", "saucepan"],
+    "lock the front door": ["keys", "padlock"], "brush the cat": ["hairbrush", "comb"],
+}
+
 #: Replies to a task the arm cannot do; ``{why}`` is the reason.
 TASK_REPLIES: list[str] = [
     "Sorry, I can't do that: {why}.", "I'm afraid I can't, {why}.", "I wish I could, but {why}.",

@@ -587,6 +587,11 @@ class Writer:
     def ep_incapable(self) -> list[DialogueTurn]:
         rng = self.rng
         task, why = rng.choice(chat.TASKS)
+        on_table = set(self.table.labels)
+        beside = [t for t in chat.TASKS if on_table & set(chat.TASK_OBJECTS.get(t[0], ()))]
+        if beside and rng.random() < 0.6:
+            # The object the task is about is in view: the answer is still "I can't", not an offer.
+            task, why = rng.choice(beside)
         human = self.say(_TASK_BANK, "task", decorate=True, task=task)
         for _ in range(3):  # "pour me a glass of wine for me" reads wrong: pick another frame
             if not (" me " in f" {task} " and "for me" in human.lower().replace(task, "")):

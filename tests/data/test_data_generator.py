@@ -156,3 +156,17 @@ def test_builder_rejects_bad_sizes(kb):
         DatasetBuilder(kb, GenerateConfig(n=2, seed_file=None))
     with pytest.raises(UsageError, match="validation-share"):
         DatasetBuilder(kb, GenerateConfig(n=100, validation_share=0.7, seed_file=None))
+
+
+def test_tasks_the_arm_cannot_do_are_asked_beside_their_objects(generated):
+    """ "walk the dog" with the dog leash in view is still respond(): the object alone is no request."""
+    from manigpt_bt.data import chat
+
+    beside = 0
+    for d in all_dialogues(generated):
+        for t in d.dialogue:
+            if t.situation == "incapable":
+                assert t.action == "respond()"
+                tasks = [task for task, objs in chat.TASK_OBJECTS.items() if task in t.human.lower()]
+                beside += any(set(chat.TASK_OBJECTS[task]) & set(d.objects) for task in tasks)
+    assert beside > 0
