@@ -51,6 +51,7 @@ class EmbeddedTrainConfig:
     max_train_examples: int = 0  # 0 = all; otherwise a random subset of this size
     max_val_examples: int = 3000  # validation examples scored after each epoch
     time_budget_min: float = 55.0  # stop training (and save) after this many minutes
+    stop_after_epoch: int = 0  # 0 = train all epochs; N = stop (and save) after epoch N, on the schedule of `epochs`
     seed: int = 0  # shuffling and initialisation seed
     threads: int = 1  # torch CPU threads (one is faster on a shared two-core machine: no spin-waiting)
     d_model: int = 128  # head width
@@ -267,6 +268,9 @@ class Trainer:
             self._checkpoint(opt, sched, step, epoch + 1)
             if stopped_early:
                 log.info("time budget of %.0f min reached", cfg.time_budget_min)
+                break
+            if cfg.stop_after_epoch and epoch + 1 >= cfg.stop_after_epoch:
+                log.info("stopping after epoch %d of %d (stop_after_epoch)", epoch + 1, cfg.epochs)
                 break
         self._save(self.out)
         (self.out / "train_log.json").write_text(json.dumps(

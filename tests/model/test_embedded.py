@@ -109,3 +109,15 @@ def test_any_input_gives_a_valid_action_on_objects_in_view(policy, query, labels
         assert d.action.objects
     assert 0.0 <= d.confidence <= 1.0
     assert isinstance(policy.reply(ctx, d.action, "done"), str)
+
+
+def test_stop_after_epoch_keeps_the_longer_schedule(tiny_data, tmp_path):
+    from manigpt_bt.model.train import EmbeddedTrainConfig, train_embedded
+
+    cfg = EmbeddedTrainConfig(data=str(tiny_data), out=str(tmp_path / "m"), epochs=3, stop_after_epoch=1,
+                              batch_size=64, warmup_steps=2, d_model=16, n_layers=1, n_heads=2, d_ff=32,
+                              dec_layers=1, use_knowledge=False)
+    out = train_embedded(cfg)
+    log = json.loads((out / "train_log.json").read_text())
+    assert [h["epoch"] for h in log["history"]] == [1]
+    assert (out / "model.safetensors").is_file()
