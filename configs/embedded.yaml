@@ -7,11 +7,12 @@ family: embedded
 data: runs/data
 extra_train: []            # the generator already mixes the seed dialogues (data/seed/) into train.jsonl
 out: runs/manigpt-embedded
-epochs: 4
+epochs: 5                  # the cosine schedule runs over 5 epochs ...
+stop_after_epoch: 3        # ... and the shipped weights are those after epoch 3 (see the model card)
 batch_size: 128
 lr: 0.001
 reply_weight: 0.5
 bilinear: true
-time_budget_min: 40        # the run stops (and saves) after this many minutes of training
+time_budget_min: 45        # the run stops (and saves) after this many minutes of training
 use_knowledge: true        # the knowledge index (needs, names, attributes of each object type) is shipped with the model
 hide_closest_needs: 2      # training: the two need phrases closest to each request are hidden from its features
