@@ -52,33 +52,34 @@ def test_detections_become_oriented_boxes():
     assert ob.base_T_obstacle.rotation[:, 0] == pytest.approx([np.sqrt(0.5), np.sqrt(0.5), 0.0])
 
 
-def test_an_arm_touching_an_object_backs_away_before_planning(robot):
+def backed_away(robot, size_m: float) -> tuple[Motion, np.ndarray, list[np.ndarray]]:
+    """Plan home → retract with a box of ``size_m`` around the fingers at home.
+
+    Returns the motion, the tool position at home and the path.
+    """
     from manigpt_bt.motion.collision import Obstacle
 
     motion = Motion(robot)
     home = robot.pose("home")
     base_T_tool = motion.forward_kinematics(home)
-    # A box the open fingers straddle and touch, as after a grasp that failed around it.
     motion.world.set_obstacles([motion._table_obstacle(),
-                                Obstacle("sponge", "box", pin.SE3(np.eye(3), base_T_tool.translation), (0.08, 0.08, 0.08))])
+                                Obstacle("sponge", "box", pin.SE3(np.eye(3), base_T_tool.translation), (size_m,) * 3)])
     assert not motion.world.is_valid(home)
-    path = motion.plan_path(robot.pose("retract"), home)
-    assert np.allclose(path[0], home) and np.allclose(path[-1], robot.pose("retract"))
+    return motion, base_T_tool.translation, motion.plan_path(robot.pose("retract"), home)
+
+
+def test_an_arm_touching_an_object_backs_away_before_planning(robot):
+    # A box the open fingers straddle and touch, as after a grasp that failed around it.
+    motion, tool_at_home, path = backed_away(robot, 0.08)
+    assert np.allclose(path[0], robot.pose("home")) and np.allclose(path[-1], robot.pose("retract"))
     away = motion.forward_kinematics(path[1]).translation
-    assert np.linalg.norm(away - base_T_tool.translation) == pytest.approx(0.08, abs=2e-3)
+    assert np.linalg.norm(away - tool_at_home) == pytest.approx(0.08, abs=2e-3)
     assert all(motion.world.is_valid(q) for q in path[1:])
 
 
 def test_backing_away_goes_farther_when_the_first_distance_is_not_enough(robot):
-    from manigpt_bt.motion.collision import Obstacle
-
-    motion = Motion(robot)
-    home = robot.pose("home")
-    base_T_tool = motion.forward_kinematics(home)
     # A big box around the fingers (a pushed object pressed against them): 8 cm back is still inside it.
-    motion.world.set_obstacles([motion._table_obstacle(),
-                                Obstacle("box", "box", pin.SE3(np.eye(3), base_T_tool.translation), (0.2, 0.2, 0.2))])
-    path = motion.plan_path(robot.pose("retract"), home)
+    motion, tool_at_home, path = backed_away(robot, 0.2)
     away = motion.forward_kinematics(path[1]).translation
-    assert np.linalg.norm(away - base_T_tool.translation) > 0.1
+    assert np.linalg.norm(away - tool_at_home) > 0.1
     assert all(motion.world.is_valid(q) for q in path[1:])
