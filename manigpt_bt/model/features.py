@@ -238,7 +238,7 @@ class Embedder:
         labels = torch.zeros(B, N, D)
         label_mask = torch.zeros(B, N, dtype=torch.bool)
         kb = self.knowledge
-        n_feats = LABEL_FEATURES + (kb_label_features() if kb is not None else 0)
+        n_feats = LABEL_FEATURES + (kb.n_label_features if kb is not None else 0)
         label_feats = torch.zeros(B, N, n_feats)
         hist_human = torch.zeros(B, K, D)
         hist_ai = torch.zeros(B, K, D)
@@ -292,8 +292,3 @@ class Embedder:
             glob[b, 2] = f.named_absent
         return glob
 
-
-def kb_label_features() -> int:
-    from manigpt_bt.model.knowledge_index import KB_LABEL_FEATURES
-
-    return KB_LABEL_FEATURES

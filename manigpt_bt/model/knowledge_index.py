@@ -68,6 +68,8 @@ def _ngrams(ws: list[str]) -> set[str]:
 class KnowledgeIndex:
     """Need and name embeddings of every object type, and their owners."""
 
+    n_label_features = KB_LABEL_FEATURES
+
     def __init__(self, entries: list[ObjectEntry], need_emb: torch.Tensor, need_owner: torch.Tensor,
                  name_emb: torch.Tensor, name_owner: torch.Tensor):
         self.entries = entries
