@@ -506,15 +506,22 @@ class ReleaseOnTake(_GraspSkill):
         return work
 
 
-@register("move_home", doc="Move the arm to its home pose (or another named pose), around the obstacles.",
-          params=[Param("pose", str, default="home", doc="named robot pose")])
-class MoveHome(_GraspSkill):
+class _ToNamedPose(_GraspSkill):
+    """A skill that ends at the named robot pose of its ``pose`` parameter (checked at setup)."""
+
     def setup(self, **kwargs: Any) -> None:
         super().setup(**kwargs)
-        self.robot.pose(self.params.get("pose", "home"))
+        self.goal()  # an unknown pose name fails at setup, not mid-dialogue
 
+    def goal(self):
+        return self.robot.pose(self.params.get("pose", "home"))
+
+
+@register("move_home", doc="Move the arm to its home pose (or another named pose), around the obstacles.",
+          params=[Param("pose", str, default="home", doc="named robot pose")])
+class MoveHome(_ToNamedPose):
     def begin(self) -> Callable[[threading.Event], Any]:
-        goal = self.robot.pose(self.params.get("pose", "home"))
+        goal = self.goal()
 
         def work(cancel: threading.Event) -> None:
             try:
@@ -528,19 +535,15 @@ class MoveHome(_GraspSkill):
 
 @register("recover", doc="After a failed grasp: let go, back away and go home; stays FAILURE, the first reason stands.",
           params=[Param("pose", str, default="home", doc="named robot pose to return to")])
-class Recover(_GraspSkill):
+class Recover(_ToNamedPose):
     """Best effort: open the gripper (drop what slipped into it), forget held objects, plan home.
 
     It returns FAILURE without writing a reason, so ``/outcome/reason`` keeps what went wrong
     first; a recovery that cannot move is logged, not reported (the person needs the first cause).
     """
 
-    def setup(self, **kwargs: Any) -> None:
-        super().setup(**kwargs)
-        self.robot.pose(self.params.get("pose", "home"))
-
     def begin(self) -> Callable[[threading.Event], Any]:
-        goal = self.robot.pose(self.params.get("pose", "home"))
+        goal = self.goal()
 
         def work(cancel: threading.Event) -> str:
             try:
