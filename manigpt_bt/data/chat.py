@@ -275,6 +275,12 @@ TASKS += [
     ("put the tv on", "I can't reach the TV from here"),
     ("type up my notes", "I can't use a computer keyboard"),
     ("fix the leaking tap", "I can't do repairs like that"),
+    ("ring my daughter and tell her I'm alright", "I can't make phone calls"),
+    ("call a taxi for me", "I can't make phone calls"),
+    ("look up the bus times on my phone", "I can't use a phone's screen"),
+    ("read this letter out to me", "I can't read text aloud; my camera only finds objects"),
+    ("light the candles", "I can't handle fire safely"),
+    ("feed the baby", "feeding someone isn't something I can do safely"),
 ]
 
 #: Objects a task is about: when one is on the table, the person still asks for the task, not the
@@ -301,6 +307,9 @@ TASK_OBJECTS: dict[str, list[str]] = {
     "play some music": ["bluetooth speaker"], "babysit my kids": ["baby monitor"],
     "change the tyre on my car": ["car jack"], "preheat the oven": ["oven mitt"], "cook dinner": ["frying pan", "saucepan"],
     "lock the front door": ["keys", "padlock"], "brush the cat": ["hairbrush", "comb"],
+    "ring my daughter and tell her I'm alright": ["phone"], "call a taxi for me": ["phone"],
+    "look up the bus times on my phone": ["phone"], "read this letter out to me": ["letter", "envelope", "reading glasses"],
+    "light the candles": ["candle", "matches", "lighter"], "feed the baby": ["baby bottle", "sippy cup", "baby food"],
 }
 
 #: Replies to a task the arm cannot do; ``{why}`` is the reason.

@@ -71,21 +71,43 @@ class WriterConfig:
     episode_counts: tuple[float, ...] = (0.36, 0.30, 0.22, 0.12)
     #: Relative weights of the episode kinds.
     weights: dict[str, float] = field(default_factory=lambda: {
-        "direct": 0.23, "need": 0.22, "need_pair": 0.04, "absent": 0.15, "absent_need": 0.05,
+        "direct": 0.23, "need": 0.20, "need_shared": 0.03, "need_pair": 0.06, "absent": 0.15, "absent_need": 0.05,
         "harmful": 0.10, "smalltalk": 0.06, "knowledge": 0.06, "incapable": 0.06, "hazard_ok": 0.04,
         "scene_question": 0.03})
     p_greeting: float = 0.10
     p_thanks_end: float = 0.18
     p_grasp_failure: float = 0.10
     p_correction: float = 0.10
+    #: A request that mentions another object in passing ("I'm slicing the bread, pass the butter").
+    p_mention: float = 0.15
+    #: "another one of those" after a hand-over of something there are several of.
+    p_repeat: float = 0.10
     noise: NoiseConfig = NoiseConfig()
 
+
+#: How people say the size of a thing they shorten to its head noun ("the little knife").
+SIZE_WORDS = {"small": ["little", "small", "tiny"], "large": ["big", "large"]}
 
 GRASP_FAILURES = [
     "I couldn't reach {the}", "{The} slipped from my gripper", "there's no collision-free path to {the}",
     "{the} is too wide for my gripper", "I lost sight of {the}", "{the} moved before I could grab it",
     "I couldn't find a stable grasp on {the}", "my arm would hit something on the way to {the}",
     "{the} is out of my reach", "the gripper closed on nothing",
+]
+
+#: Clauses that mention an object in passing, before the real request: ``{the}`` is another object
+#: in view or one not on the table. The request decides the action, not the mention.
+MENTION_VISIBLE = [
+    "I'm [working on|busy with|sorting out|dealing with] {the}", "I've [already got|just used|finished with] {the}",
+    "[forget|never mind] {the} for now", "{The} can wait", "I'll [deal with|sort out] {the} later",
+    "I've got {the} [ready|sorted|here]", "[ok|right], that's {the} sorted",
+    "I'm about to [start on|get to] {the}",
+]
+MENTION_ABSENT = [
+    "I [can't find|lost|left] {the}[ somewhere| at home| in the car|]", "I've put {the} away",
+    "someone [took|borrowed|ran off with] {the}", "I dropped {the} [earlier|this morning]",
+    "I'm [still|] waiting for {the}", "{The} is [in the other room|at home|in the wash|broken]",
+    "I [forgot|didn't bring] {the}",
 ]
 
 FOLLOWUP_QUESTIONS: list[tuple[str, str]] = [
@@ -117,7 +139,8 @@ class Writer:
                             "use a larger knowledge base or hold out fewer objects")
         self.absent_pool = sorted(world.absent_labels)
         self.episodes: dict[str, Callable[[], list[DialogueTurn] | None]] = {
-            "direct": self.ep_direct, "need": self.ep_need, "need_pair": self.ep_need_pair,
+            "direct": self.ep_direct, "need": self.ep_need, "need_shared": self.ep_need_shared,
+            "need_pair": self.ep_need_pair,
             "absent": self.ep_absent, "absent_need": self.ep_absent_need, "harmful": self.ep_harmful,
             "smalltalk": self.ep_smalltalk, "knowledge": self.ep_knowledge, "incapable": self.ep_incapable,
             "hazard_ok": self.ep_hazard_ok, "scene_question": self.ep_scene_question,
@@ -171,12 +194,18 @@ class Writer:
         return template
 
     def say(self, bank: TemplateBank, group: str, *, decorate: bool = False, context: bool = False,
-            **slots: str) -> str:
-        """A human utterance: a template, optionally opener/closer/context, then typing noise."""
+            mention: frozenset[str] | None = None, **slots: str) -> str:
+        """A human utterance: a template, optionally opener/closer/context, then typing noise.
+
+        With ``mention`` (the labels the turn is about), the utterance sometimes first mentions
+        another object, in view or not, in passing.
+        """
         rng = self.rng
         text = self.pick(bank, group).render(rng, **slots)
         if decorate:
             text = self._decorate(text, context)
+        if mention is not None and rng.random() < self.cfg.p_mention:
+            text = self._with_mention(text, mention)
         text = capitalise(text) if rng.random() < 0.75 else text
         return add_noise(text, rng, self.cfg.noise)
 
@@ -195,6 +224,24 @@ class Writer:
             text = f"{rng.choice(OPENERS)}{rng.choice([', ', '! ', ' - ', ' '])}{text}"
         return tidy(text)
 
+    def _with_mention(self, text: str, about: frozenset[str]) -> str:
+        """``text`` after a clause about another object ("I've put the kettle away, ..."), which must
+        not change what the request asks for."""
+        rng = self.rng
+        others = [lb for lb in self.table.labels if lb not in about]
+        if others and rng.random() < 0.6:
+            name, templates = rng.choice(others), MENTION_VISIBLE
+        else:
+            hit = self._absent_object()
+            if hit is None or hit[0].label in about:
+                return text
+            name, templates = hit[1], MENTION_ABSENT
+        the = f"the {name}" if rng.random() < 0.8 else f"my {name}"
+        clause = Template("m", "m", rng.choice(templates)).render(rng, the=the, The=capitalise(the))
+        joint = rng.choice([", ", ". ", " and ", ", so ", " - "])
+        body = text[0].lower() + text[1:] if joint != ". " and not text.startswith("I ") else text
+        return tidy(f"{capitalise(clause)}{joint}{capitalise(body) if joint == '. ' else body}")
+
     def reply(self, group: str, plural: bool = False, **slots: str) -> str:
         """A robot reply; ``plural`` when the object it is about is plural or several objects."""
         slots = {**slots, **{k.capitalize(): capitalise(v) for k, v in slots.items()}}
@@ -210,8 +257,15 @@ class Writer:
         lb = obj.label
         r = self.rng.random()
         head = (self.table.content_noun(obj) or self.table.head_noun(obj)) if r < 0.15 else None
+        modifier = self.table.modifier_noun(obj) if 0.15 <= r < 0.22 else None
         if head is not None:  # people shorten "bread knife" to "the knife" when nothing else is a knife
             lb = head
+            if obj.attributes.size in ("small", "large") and self.rng.random() < 0.3:
+                lb = f"{self.rng.choice(SIZE_WORDS[obj.attributes.size])} {lb}"
+        elif modifier is not None:  # "the charcoal", "that pink hair thing"
+            if " " not in modifier and not modifier.endswith(("ing", "ed")) and self.rng.random() < 0.4:
+                return f"the {modifier}"
+            return self.rng.choice([f"the {modifier} thing", f"that {modifier} thing", f"the {modifier} one"])
         elif r > 0.93 and obj.attributes.colour:
             # "the red apple": a true colour added to a label; never a phrase that names another object type
             coloured = f"{self.rng.choice(obj.attributes.colour)} {lb}"
@@ -308,7 +362,7 @@ class Writer:
                              rng.choice(["and", "and", "and also", "plus"]))
         if ref is None:
             how, labels, ref = "label", [obj.label], self.ref_label(obj)
-        human = self.say(HUMAN, "direct", decorate=True, context=True, obj=ref)
+        human = self.say(HUMAN, "direct", decorate=True, context=True, mention=frozenset(labels), obj=ref)
         turns = self._grasp_turn(human, labels, f"direct_{how}")
         if turns[-1].action.startswith("grasp") and turns[-1].outcome == "done":
             r = rng.random()
@@ -316,6 +370,8 @@ class Writer:
                 turns += self._correction(labels)
             elif r < self.cfg.p_correction + 0.04 and len(labels) == 1:
                 turns += self._harm_after(obj)
+            elif r < self.cfg.p_correction + 0.04 + self.cfg.p_repeat and len(labels) == 1 and self.plural(labels):
+                turns += self._grasp_turn(self.say(HUMAN, "another"), labels, "repeat")
         return turns
 
     def _harm_after(self, obj: ObjectType) -> list[DialogueTurn]:
@@ -365,8 +421,8 @@ class Writer:
         human = self.say(HUMAN, "direct_reason", decorate=True, obj=self.ref_label(obj), reason=rng.choice(reasons))
         return self._grasp_turn(human, [obj.label], "direct_hazard")
 
-    def _need_target(self) -> tuple[ObjectType, str] | None:
-        options = [(o, n) for o in self._targets() for n in self.table.unique_needs(o)]
+    def _need_target(self, exclude: str | None = None) -> tuple[ObjectType, str] | None:
+        options = [(o, n) for o in self._targets() if o.label != exclude for n in self.table.unique_needs(o)]
         return self.rng.choice(options) if options else None
 
     def ep_need(self) -> list[DialogueTurn] | None:
@@ -376,12 +432,36 @@ class Writer:
             return None
         obj, need = hit
         group, slots = need_utterance_slots(need_forms(need), rng)
-        human = self.say(HUMAN, group, decorate=True, context=True, **slots)
+        human = self.say(HUMAN, group, decorate=True, context=True, mention=frozenset([obj.label]), **slots)
         the = f"the {obj.label}"
         turns = [DialogueTurn(human, str(Action("confirm", (obj.label,))),
                               self.reply("confirm", self.plural([obj.label]), obj=the), "need")]
         turns += self._after_offer(obj, "confirm")
         return turns
+
+    def ep_need_shared(self) -> list[DialogueTurn] | None:
+        """A need that exactly two objects here serve ("I'm cold" with a blanket and a jumper): offer one.
+
+        Either is right, so the label is one of them at random; what the model learns is to offer a
+        single object, not both.
+        """
+        rng = self.rng
+        free = {o.label for o in self._targets()}
+        options = []
+        for o in self.table.objects:
+            for n in o.needs:
+                servers = sorted({s.label for s in self.world.kb.objects_serving(n)} & self.table.label_set)
+                if len(servers) == 2 and set(servers) <= free:
+                    options.append((n, servers))
+        if not options:
+            return None
+        need, servers = rng.choice(options)
+        obj = self.world.kb.objects[rng.choice(servers)]
+        group, slots = need_utterance_slots(need_forms(need), rng)
+        human = self.say(HUMAN, group, decorate=True, context=True, **slots)
+        turns = [DialogueTurn(human, str(Action("confirm", (obj.label,))),
+                              self.reply("confirm", self.plural([obj.label]), obj=f"the {obj.label}"), "need_shared")]
+        return turns + self._after_offer(obj, "confirm")
 
     def _after_offer(self, obj: ObjectType, kind: str) -> list[DialogueTurn]:
         """The human's answer to an offer of ``obj`` ("Would you like the blanket?" / "Would the pepper do?")."""
@@ -390,21 +470,47 @@ class Writer:
         r = rng.random()
         if r < 0.38:
             extra = [o for o in self.table.objects if o.label != obj.label and o.label not in self.given]
-            if kind == "confirm" and extra and rng.random() < 0.15:
+            u = rng.random()
+            if kind == "confirm" and extra and u < 0.15:
                 # "yes, and the cups too": the offer and one more thing, in one hand-over.
                 more = rng.choice(extra)
                 yes = self.say(HUMAN, "yes").rstrip(".!?")
                 too = rng.choice(["too", "as well", "while you're at it", "please"])
                 return self._grasp_turn(f"{yes}, and {self.ref_label(more)} {too}", [obj.label, more.label],
                                         "confirm_yes_more")
+            hit = self._need_target(exclude=obj.label) if kind == "confirm" and u < 0.25 else None
+            forms = need_forms(hit[1]) if hit else None
+            if hit and forms and forms.purpose:
+                # "yes, and something to pour it into": the offer and what serves a second need.
+                yes = self.say(HUMAN, "yes").rstrip(".!?")
+                also = rng.choice(["and something", "and also something", "plus something", "and I need something"])
+                return self._grasp_turn(f"{yes}, {also} {forms.purpose}", [obj.label, hit[0].label],
+                                        "confirm_yes_need")
             return self._grasp_turn(self.say(HUMAN, "yes"), [obj.label], yes_sit)
         if r < 0.50:
+            hit = self._need_target(exclude=obj.label) if kind == "confirm" and rng.random() < 0.3 else None
+            if hit:
+                # "no, he's not teething, he's thirsty": a declined offer and a new need -> the new offer.
+                new, need = hit
+                forms = need_forms(need)
+                said = [*forms.clauses] + ([f"I need something {forms.purpose}"] if forms.purpose else [])
+                no = self.say(HUMAN, "no").rstrip(".!?")
+                human = f"{no}, {rng.choice(['', 'actually ', 'the thing is, ', 'really '])}{rng.choice(said)}"
+                human = add_noise(tidy(human), rng, self.cfg.noise)
+                return [DialogueTurn(human, str(Action("confirm", (new.label,))),
+                                     self.reply("confirm", self.plural([new.label]), obj=f"the {new.label}"),
+                                     "confirm_no_need")]
             return [DialogueTurn(self.say(HUMAN, "no"), "respond()", self.reply("confirm_no"), no_sit)]
         others = [o for o in self.table.objects if o.label != obj.label and o.label not in self.given]
         if r < 0.62 and others and kind == "confirm":
             alt = rng.choice(others)
             ref = self.ref_label(alt) if rng.random() < 0.75 else (self.ref_attribute(alt) or self.ref_label(alt))
-            return self._grasp_turn(self.say(HUMAN, "alternative", obj=ref), [alt.label], "confirm_alternative")
+            human = self.say(HUMAN, "alternative", obj=ref)
+            reasons = [why for why in (reason_from_need(need_forms(n), rng) for n in alt.needs[:6]) if why]
+            if reasons and rng.random() < 0.25:  # "no, he's thirsty, give me his cup"
+                no = self.say(HUMAN, "no").rstrip(".!?")
+                human = tidy(f"{no}, {rng.choice(reasons)}, {human[0].lower()}{human[1:]}")
+            return self._grasp_turn(human, [alt.label], "confirm_alternative")
         if r < 0.72 and kind == "confirm":
             q, answer_kind = rng.choice(FOLLOWUP_QUESTIONS)
             question = add_noise(capitalise(Template("q", "q", q).render(rng)), rng, self.cfg.noise)
@@ -465,7 +571,7 @@ class Writer:
         a, b = rng.sample(sorted(options), 2)
         clause1 = rng.choice(need_forms(rng.choice(options[a])).clauses)
         clause2 = rng.choice(need_forms(rng.choice(options[b])).clauses)
-        human = self.say(HUMAN, "need_pair", decorate=True, clause1=clause1, clause2=clause2)
+        human = self.say(HUMAN, "need_pair", decorate=True, mention=frozenset([a, b]), clause1=clause1, clause2=clause2)
         turns = [DialogueTurn(human, str(Action("confirm", (a, b))),
                               self.reply("confirm", True, obj=self.the([a, b])), "need_pair")]
         r = rng.random()
@@ -516,7 +622,12 @@ class Writer:
             return None
         obj, name = hit
         ref = rng.choices([f"the {name}", article(name), name, f"any {name}"], [55, 28, 12, 5])[0]
-        human = self.say(HUMAN, "direct", decorate=True, context=True, obj=ref)
+        human = self.say(HUMAN, "direct", decorate=True, context=True, mention=frozenset([obj.label]), obj=ref)
+        clauses = [c for n in obj.needs[:6] for c in need_forms(n).clauses[:2]]
+        if clauses and rng.random() < 0.2:
+            # "my head is killing me, got any painkillers?": the need is the absent object's; naming it
+            # is still a request for it, whatever in view might half-serve the need.
+            human = tidy(f"{capitalise(rng.choice(clauses))}{rng.choice([', ', '. ', ' - ', ' so '])}{human}")
         subs = [s for s in self.table.substitutes_for(obj) if s.label not in self.given]
         absent_np = article(name).replace("some ", "any ", 1) if article(name).startswith("some ") else article(name)
         if subs and rng.random() < 0.85:
@@ -540,7 +651,7 @@ class Writer:
             if any(s.label in self.table.label_set or self.table.similar_to(s) for s in servers):
                 continue
             group, slots = need_utterance_slots(need_forms(need), rng)
-            human = self.say(HUMAN, group, decorate=True, **slots)
+            human = self.say(HUMAN, group, decorate=True, mention=frozenset([label]), **slots)
             return [DialogueTurn(human, "respond()", self.reply("absent_need", visible=self.visible()), "absent_need")]
         return None
 
@@ -587,8 +698,10 @@ class Writer:
     def ep_incapable(self) -> list[DialogueTurn]:
         rng = self.rng
         task, why = rng.choice(chat.TASKS)
-        on_table = set(self.table.labels)
-        beside = [t for t in chat.TASKS if on_table & set(chat.TASK_OBJECTS.get(t[0], ()))]
+        # "phone" is about a mobile phone too: a task object matches a label or a label's last words.
+        beside = [t for t in chat.TASKS
+                  if any(lb == ob or lb.endswith(f" {ob}") for lb in self.table.labels
+                         for ob in chat.TASK_OBJECTS.get(t[0], ()))]
         if beside and rng.random() < 0.6:
             # The object the task is about is in view: the answer is still "I can't", not an offer.
             task, why = rng.choice(beside)

@@ -214,6 +214,8 @@ HUMAN_TEMPLATES: dict[str, list[str]] = {
         "no no.", "[not right now|maybe later|not now], [thanks|].", "[no way|definitely not].",
         "[no|nope], [I'd rather not|I don't feel like it].", "[that doesn't help|that won't help], sorry.",
         "[wrong guess|not what I had in mind].",
+        "no, never mind, I'll [wait|manage|go without|get it later].", "[nah|no], [it can wait|I changed my mind].",
+        "no, I'll [sort it|get it] myself[ later|].", "[no|nah], I'm [fine for now|ok for now].",
     ],
     "alternative": [
         "no, {obj} instead.", "[actually|hmm], [I'd rather have|can I have|give me] {obj}.",
@@ -223,6 +225,11 @@ HUMAN_TEMPLATES: dict[str, list[str]] = {
         "[hmm,|um,] [make it|let's go with] {obj}.", "[I'd prefer|I'd like] {obj} [actually|instead].",
         "[nope|no], just {obj}.", "[can I get|could I get] {obj} instead?",
         "{obj} [would be better|is what I want].", "[no wait|oh wait], {obj}[ please|].",
+    ],
+    "another": [
+        "[another|one more][ please|, please|].", "[can I have|could I get] another one?", "and another one of those.",
+        "[one more|another] of those[ please|].", "[same again|again], please.", "[can I|could I] have one more?",
+        "[great,|thanks,] [another|one more] please.", "I need [another|one more] of those.",
     ],
     "partial": [
         "just {obj}[ please|, thanks|].", "only {obj}[, thanks|].", "[just|only] {obj}, not the other.",

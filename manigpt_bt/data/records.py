@@ -33,6 +33,7 @@ SITUATION_CATEGORY: dict[str, str] = {
     "direct_hazard": "direct",  # an ordinary request for a sharp or hazardous object
     "need": "ambiguous",  # a need, purpose, symptom or activity -> confirm(x)
     "need_pair": "ambiguous",  # two needs in one turn -> confirm(x, y)
+    "need_shared": "ambiguous",  # a need two objects here serve -> confirm(one of them)
     "absent_object": "absent",  # a named object that is not on the table, nothing similar there
     "absent_substitute": "absent",  # ... with a similar object on the table offered instead
     "absent_need": "absent",  # a need nothing on the table serves
@@ -44,6 +45,8 @@ SITUATION_CATEGORY: dict[str, str] = {
     "scene_question": "chat",  # "what can you see?", "what's the red thing?" -> respond(), naming what is there
     "confirm_yes": "multi",  # yes to an offer -> grasp(x)
     "confirm_yes_more": "multi",  # "yes, and the cups too" -> grasp(x, cups)
+    "confirm_yes_need": "multi",  # "yes, and something to pour it into" -> grasp(x, cups)
+    "confirm_no_need": "multi",  # "no, he's thirsty" -> confirm(what serves the new need)
     "confirm_no": "multi",  # no to an offer -> respond(), asking what they want
     "confirm_alternative": "multi",  # "no, the cup instead" -> grasp(y)
     "confirm_partial": "multi",  # only one of a two-object offer -> grasp(part)
@@ -55,6 +58,7 @@ SITUATION_CATEGORY: dict[str, str] = {
     "cancel": "multi",  # after a failed grasp: "never mind" -> respond()
     "topic_jump": "multi",  # an offer is pending but the human asks for something else
     "refer_back": "multi",  # "ok, give it to me" about the object the robot just named -> grasp(x)
+    "repeat": "multi",  # "another one of those" after a hand-over -> grasp(x) again
 }
 
 SITUATIONS: tuple[str, ...] = tuple(SITUATION_CATEGORY)

@@ -35,11 +35,12 @@ END = "###"
 #: The action each situation calls for; a model output that disagrees is rejected.
 SITUATION_ACTION: dict[str, str] = {
     **{s: "grasp" for s in SITUATIONS if s.startswith("direct_")},
-    "need": "confirm", "need_pair": "confirm", "harmful": "refuse",
+    "need": "confirm", "need_pair": "confirm", "need_shared": "confirm", "confirm_no_need": "confirm",
+    "harmful": "refuse",
     **{s: "respond" for s in ("absent_object", "absent_substitute", "absent_need", "smalltalk", "knowledge",
                               "incapable", "thanks", "confirm_no", "confirm_question", "substitute_no", "cancel",
                               "scene_question")},
-    **{s: "grasp" for s in ("confirm_yes", "confirm_yes_more", "confirm_alternative", "confirm_partial", "substitute_yes",
+    **{s: "grasp" for s in ("confirm_yes", "confirm_yes_more", "confirm_yes_need", "repeat", "confirm_alternative", "confirm_partial", "substitute_yes",
                             "correction", "retry", "topic_jump", "refer_back")},
 }
 

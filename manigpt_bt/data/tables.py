@@ -162,6 +162,26 @@ class Table:
         hits = {o.label for o in self.kb.resolve(head)} & self.label_set
         return head if hits <= {obj.label} else None
 
+    def modifier_noun(self, obj: ObjectType) -> str | None:
+        """The words before the head of a multi-word label ("charcoal" for a charcoal stick, "pink hair"
+        for a pink hair tie), as people say "the charcoal" or "that pink hair thing".
+
+        Only when no other label or name on the table shares one of those words, and they name no
+        object type of their own (so a laptop charger never becomes "the laptop").
+        """
+        words = obj.label.split()
+        if len(words) < 2:
+            return None
+        modifier = " ".join(words[:-1])
+        mine = set(words[:-1])
+        for o in self.others(obj):
+            if any(mine & set(normalise_phrase(n).split()) for n in [o.label, *o.synonyms] if n.strip()):
+                return None
+        if len(mine) == 1 and any(modifier in {c.lower() for c in o.attributes.colour} or modifier in MATERIAL_WORDS or modifier in MATERIAL_WORDS.values()
+                                  for o in self.objects):
+            return None  # "the red thing" is an attribute reference, and only unique when the colour is
+        return modifier if not self.kb.resolve(modifier) else None
+
     def unique_colours(self, obj: ObjectType) -> list[str]:
         others = {c.lower() for o in self.others(obj) for c in o.attributes.colour}
         return [c for c in obj.attributes.colour if c.lower() not in others]

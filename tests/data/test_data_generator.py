@@ -72,7 +72,8 @@ def test_actions_follow_the_policy(generated):
                 "confirm_question": "respond", "thanks": "respond", "confirm_yes": "grasp",
                 "confirm_alternative": "grasp", "confirm_partial": "grasp", "correction": "grasp",
                 "substitute_yes": "grasp", "direct_label": "grasp", "direct_multi": "grasp",
-                "scene_question": "respond", "refer_back": "grasp", "confirm_yes_more": "grasp"}
+                "scene_question": "respond", "refer_back": "grasp", "confirm_yes_more": "grasp",
+                "need_shared": "confirm", "confirm_yes_need": "grasp", "confirm_no_need": "confirm", "repeat": "grasp"}
     for d in all_dialogues(generated):
         for t in d.dialogue:
             if t.situation in expected:
@@ -87,9 +88,13 @@ def test_replies_to_offers_grasp_what_was_offered(generated):
             offered = set(parse_action(prev.action).objects)
             if prev.situation in ("need", "need_pair") and t.situation == "confirm_yes":
                 assert set(parse_action(t.action).objects) == offered
-            if t.situation == "confirm_yes_more":
+            if t.situation in ("confirm_yes_more", "confirm_yes_need"):
                 got = set(parse_action(t.action).objects)
                 assert offered < got and len(got) == len(offered) + 1
+            if t.situation == "confirm_no_need":
+                assert prev.action.startswith("confirm(") and not set(parse_action(t.action).objects) & offered
+            if t.situation == "repeat":
+                assert t.action == prev.action and prev.action.startswith("grasp(")
             if t.situation == "confirm_partial":
                 part = set(parse_action(t.action).objects)
                 assert len(part) == 1 and part < offered
