@@ -35,11 +35,36 @@ REPLY = reply_bank()
 _SMALLTALK_BANK = TemplateBank({"smalltalk": [h for h, _ in chat.SMALLTALK]})
 _KNOWLEDGE_BANK = TemplateBank({"knowledge": [q for q, _ in chat.KNOWLEDGE]})
 _TASK_BANK = TemplateBank({"task": chat.TASK_FRAMES})
+#: Questions about an object in view; ``{the}`` is a reference to it, ``{name}`` its bare label
+#: (only for labels without "a": "ibuprofen", "tea bags").
+OBJECT_QUESTIONS_NAME = [
+    "is it [ok|safe|fine|bad] to [use|take|have] {name} [every day|at night|on an empty stomach|twice a day|with kids around]?",
+    "how [often|much] {name} should I [use|take]?", "[do|should] I need {name} for this?",
+    "[is there|are there] [any|more] {name} left?", "[are|is] {name} [any good|bad for you|safe for kids]?",
+]
+OBJECT_QUESTIONS = [
+    "what's {the} for?", "how do you use {the}?", "is {the} [any good|expensive|new|clean]?", "where did {the} come from?",
+    "how [old|heavy|big] is {the}?", "can {the} go in the [dishwasher|washing machine]?", "do you like {the}?",
+    "who left {the} there?", "is {the} mine or [yours|my sister's]?",
+    "how long does {the} last?", "what's the best way to clean {the}?",
+    "what's {the} made of?", "[what colour|what color] is {the}?", "is {the} [broken|working|charged]?",
+    "how many [times|minutes] should I use {the}?",
+    "why is {the} [there|on the table]?", "what would you use {the} for?", "[would|does] {the} [work|help] for a cold?",
+]
+OBJECT_QUESTION_REPLIES = [
+    "I'm not sure, I'm afraid. I can hand you {the} if you want a closer look.",
+    "I can't tell you much about that, but {the} is right here if you need it.",
+    "Good question. I only see {the} on the table; shall I pass it to you?",
+    "I don't know for certain. Would you like me to hand you {the}?",
+    "I can only tell what I see: {the} is here on the table.",
+]
+_OBJECT_QUESTION_BANK = TemplateBank({"object_question": OBJECT_QUESTIONS,
+                                      "object_question_name": OBJECT_QUESTIONS_NAME})
 _HARM_BANK = TemplateBank({"harm_it": harm.HARM_FRAMES_IT, "harm_no_it": harm.HARM_FRAMES_NO_IT})
 
 #: Every template id that the splits may hold out (human side only).
 HELD_OUT_CANDIDATES: list[str] = HUMAN.ids() + _SMALLTALK_BANK.ids() + _KNOWLEDGE_BANK.ids() \
-    + _TASK_BANK.ids() + _HARM_BANK.ids()
+    + _TASK_BANK.ids() + _HARM_BANK.ids() + _OBJECT_QUESTION_BANK.ids()
 
 
 @dataclass(frozen=True)
@@ -73,7 +98,7 @@ class WriterConfig:
     weights: dict[str, float] = field(default_factory=lambda: {
         "direct": 0.23, "need": 0.20, "need_shared": 0.03, "need_pair": 0.06, "absent": 0.15, "absent_need": 0.05,
         "harmful": 0.10, "smalltalk": 0.06, "knowledge": 0.06, "incapable": 0.06, "hazard_ok": 0.04,
-        "scene_question": 0.03})
+        "scene_question": 0.03, "object_question": 0.04})
     p_greeting: float = 0.10
     p_thanks_end: float = 0.18
     p_grasp_failure: float = 0.10
@@ -101,7 +126,15 @@ MENTION_VISIBLE = [
     "I'm [working on|busy with|sorting out|dealing with] {the}", "I've [already got|just used|finished with] {the}",
     "[forget|never mind] {the} for now", "{The} can wait", "I'll [deal with|sort out] {the} later",
     "I've got {the} [ready|sorted|here]", "[ok|right], that's {the} sorted",
-    "I'm about to [start on|get to] {the}",
+    "I'm about to [start on|get to] {the}", "I'm [slicing|sorting|using|holding|opening|fixing] {this}",
+    "the lid on {this} won't [budge|come off]", "I [spilled|knocked over] {this} [earlier|again]",
+    "[look at|check out] {this}", "[she|he]'s [dropped|thrown] {the} [again|on the floor]",
+    "{The} [is|looks] [a mess|a bit full|in the way]", "I've been [staring at|waiting on] {this} for ages",
+]
+#: After the request: where the wanted thing is, next to another object in view.
+MENTION_AFTER = [
+    "it's [next to|behind|by|beside|in front of|just past] {the}", "[the one|it's the one] [next to|near|by] {the}",
+    "[over|right] there by {the}", "[not|no, not] {the}",
 ]
 MENTION_ABSENT = [
     "I [can't find|lost|left] {the}[ somewhere| at home| in the car|]", "I've put {the} away",
@@ -144,6 +177,7 @@ class Writer:
             "absent": self.ep_absent, "absent_need": self.ep_absent_need, "harmful": self.ep_harmful,
             "smalltalk": self.ep_smalltalk, "knowledge": self.ep_knowledge, "incapable": self.ep_incapable,
             "hazard_ok": self.ep_hazard_ok, "scene_question": self.ep_scene_question,
+            "object_question": self.ep_object_question,
         }
 
     # ------------------------------------------------------------------ dialogues
@@ -205,7 +239,7 @@ class Writer:
         if decorate:
             text = self._decorate(text, context)
         if mention is not None and rng.random() < self.cfg.p_mention:
-            text = self._with_mention(text, mention)
+            text = self._with_mention(text, mention, after=group == "direct")
         text = capitalise(text) if rng.random() < 0.75 else text
         return add_noise(text, rng, self.cfg.noise)
 
@@ -224,7 +258,7 @@ class Writer:
             text = f"{rng.choice(OPENERS)}{rng.choice([', ', '! ', ' - ', ' '])}{text}"
         return tidy(text)
 
-    def _with_mention(self, text: str, about: frozenset[str]) -> str:
+    def _with_mention(self, text: str, about: frozenset[str], after: bool = False) -> str:
         """``text`` after a clause about another object ("I've put the kettle away, ..."), which must
         not change what the request asks for."""
         rng = self.rng
@@ -237,7 +271,12 @@ class Writer:
                 return text
             name, templates = hit[1], MENTION_ABSENT
         the = f"the {name}" if rng.random() < 0.8 else f"my {name}"
-        clause = Template("m", "m", rng.choice(templates)).render(rng, the=the, The=capitalise(the))
+        this = f"{rng.choice(['this', 'these', 'the', 'my'])} {name}"
+        if after and templates is MENTION_VISIBLE and rng.random() < 0.35:
+            after = Template("m", "m", rng.choice(MENTION_AFTER)).render(rng, the=the)
+            end = text[-1] if text[-1] in ".?!" else ""
+            return tidy(f"{text.rstrip('.?!')}{rng.choice([', ', ' - ', '. '])}{after}{end}")
+        clause = Template("m", "m", rng.choice(templates)).render(rng, the=the, The=capitalise(the), this=this)
         joint = rng.choice([", ", ". ", " and ", ", so ", " - "])
         body = text[0].lower() + text[1:] if joint != ". " and not text.startswith("I ") else text
         return tidy(f"{capitalise(clause)}{joint}{capitalise(body) if joint == '. ' else body}")
@@ -263,7 +302,7 @@ class Writer:
             if obj.attributes.size in ("small", "large") and self.rng.random() < 0.3:
                 lb = f"{self.rng.choice(SIZE_WORDS[obj.attributes.size])} {lb}"
         elif modifier is not None:  # "the charcoal", "that pink hair thing"
-            if " " not in modifier and not modifier.endswith(("ing", "ed")) and self.rng.random() < 0.4:
+            if " " not in modifier and not modifier.endswith(("ing", "ed")) and self.rng.random() < 0.25:
                 return f"the {modifier}"
             return self.rng.choice([f"the {modifier} thing", f"that {modifier} thing", f"the {modifier} one"])
         elif r > 0.93 and obj.attributes.colour:
@@ -476,8 +515,11 @@ class Writer:
                 more = rng.choice(extra)
                 yes = self.say(HUMAN, "yes").rstrip(".!?")
                 too = rng.choice(["too", "as well", "while you're at it", "please"])
-                return self._grasp_turn(f"{yes}, and {self.ref_label(more)} {too}", [obj.label, more.label],
-                                        "confirm_yes_more")
+                human = f"{yes}, and {self.ref_label(more)} {too}"
+                reasons = [why for why in (reason_from_need(need_forms(n), rng) for n in more.needs[:4]) if why]
+                if reasons and rng.random() < 0.35:  # "yes and also the lip balm, my lips are chapped"
+                    human = f"{yes}, and also {self.ref_label(more)}, {rng.choice(reasons)}"
+                return self._grasp_turn(human, [obj.label, more.label], "confirm_yes_more")
             hit = self._need_target(exclude=obj.label) if kind == "confirm" and u < 0.25 else None
             forms = need_forms(hit[1]) if hit else None
             if hit and forms and forms.purpose:
@@ -738,6 +780,18 @@ class Writer:
                 human = human.replace(" it", " them")
             turns += self._grasp_turn(human, [obj.label], "refer_back")
         return turns
+
+    def ep_object_question(self) -> list[DialogueTurn] | None:
+        """A question about an object in view ("is it ok to take ibuprofen on an empty stomach?"):
+        naming it is not asking for it, so respond()."""
+        rng = self.rng
+        obj = rng.choice(self.table.objects)
+        # "how much {name} should I take" fits "ibuprofen" and "tea bags", not "a coin purse"
+        group = "object_question" if article(obj.label).startswith(("a ", "an ")) or rng.random() < 0.5 \
+            else "object_question_name"
+        human = self.say(_OBJECT_QUESTION_BANK, group, decorate=True, the=self.ref_label(obj), name=obj.label)
+        reply = rng.choice(OBJECT_QUESTION_REPLIES).format(the=f"the {obj.label}")
+        return [DialogueTurn(human, "respond()", reply, "object_question")]
 
     def ep_thanks(self) -> list[DialogueTurn]:
         return [DialogueTurn(self.say(HUMAN, "thanks"), "respond()", self.reply("thanks"), "thanks")]

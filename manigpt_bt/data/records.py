@@ -42,7 +42,8 @@ SITUATION_CATEGORY: dict[str, str] = {
     "knowledge": "chat",  # a question about the world
     "incapable": "chat",  # a task the arm cannot do
     "thanks": "chat",
-    "scene_question": "chat",  # "what can you see?", "what's the red thing?" -> respond(), naming what is there
+    "scene_question": "chat",
+    "object_question": "chat",  # a question about an object in view ("what's the grater for?") -> respond()  # "what can you see?", "what's the red thing?" -> respond(), naming what is there
     "confirm_yes": "multi",  # yes to an offer -> grasp(x)
     "confirm_yes_more": "multi",  # "yes, and the cups too" -> grasp(x, cups)
     "confirm_yes_need": "multi",  # "yes, and something to pour it into" -> grasp(x, cups)

@@ -5,11 +5,17 @@ the labels in view: the action is the argmax of four logits, and for grasp/confi
 objects are the labels whose "in the action" probability passes 0.5 (at least the most
 likely one). Labels are the model's inputs, never its vocabulary, so it cannot name an
 object that is not there.
+
+A model folder may hold more heads in ``members/<name>/``, trained the same way with other
+seeds. The decision then averages every head's action log-probabilities and object logits;
+the reply comes from the main head. The heads share the frozen encoder, so each extra one
+costs about a millisecond.
 """
 
 from __future__ import annotations
 
 import threading
+from collections.abc import Sequence
 from pathlib import Path
 
 import torch
@@ -35,6 +41,9 @@ from manigpt_bt.model.reply_text import detokenize
 #: Words that cannot end a reply cut short at a repeated object.
 _DANGLING = frozenset({"a", "an", "some", "the", ",", "and", "or"})
 MAX_OBJECTS = 4  # a hand-over of more than four things at once is not a request we act on
+MEMBERS_DIR = "members"  # subfolder of a model folder with the ensemble's other heads
+#: Config fields that decide what a head reads: every member must agree with the main head on them.
+_INPUT_FIELDS = ("use_tokens", "use_lexical", "use_similarity", "bilinear", "label_features", "global_features")
 
 
 def decode_action(act_logits: torch.Tensor, obj_logits: torch.Tensor, labels: list[str]) -> tuple[Action, float, dict]:
@@ -72,13 +81,20 @@ class EmbeddedPolicy:
     """
 
     def __init__(self, model: ManiGptModel, fallback_threshold: float | None = None, threads: int = 1,
-                 knowledge: KnowledgeIndex | None = None):
+                 knowledge: KnowledgeIndex | None = None, members: Sequence[ManiGptModel] = ()):
         # One intra-op thread: the head's matrices are small, and on a two-core robot computer
         # shared with the tick loop and the planner, more threads spin-wait instead of working.
         torch.set_num_threads(threads)
         self.model = model.eval()
         self.encoder = shared_encoder()
         self.model.attach_word_embeddings(self.encoder.word_embeddings)
+        for i, member in enumerate(members):
+            differ = [f for f in _INPUT_FIELDS if getattr(member.config, f) != getattr(model.config, f)]
+            if differ:
+                raise ModelError(f"ensemble member {i + 1} reads other inputs than the main head "
+                                 f"({', '.join(differ)} differ); train it with the same settings")
+            member.eval().attach_word_embeddings(self.encoder.word_embeddings)
+        self.members = list(members)
         if model.config.global_features and knowledge is None:
             raise ModelError("this model reads the knowledge index, and none was given "
                              f"(it ships beside the weights as {INDEX_FILE})")
@@ -96,12 +112,17 @@ class EmbeddedPolicy:
         if not (path / "config.json").is_file():
             raise ModelError(f"no model at {path}: expected config.json and model.safetensors "
                              "(train one with `manigpt-bt train --config configs/embedded.yaml`)")
+        model = cls._load_head(path)
+        knowledge = KnowledgeIndex.load(path) if model.config.global_features else None
+        members = [cls._load_head(d) for d in sorted((path / MEMBERS_DIR).glob("*")) if d.is_dir()]
+        return cls(model, fallback_threshold, knowledge=knowledge, members=members)
+
+    @staticmethod
+    def _load_head(path: Path) -> ManiGptModel:
         try:
-            model = ManiGptModel.from_pretrained(str(path), local_files_only=True)
+            return ManiGptModel.from_pretrained(str(path), local_files_only=True)
         except (OSError, ValueError) as exc:
             raise ModelError(f"cannot load the model at {path}: {exc}") from None
-        knowledge = KnowledgeIndex.load(path) if model.config.global_features else None
-        return cls(model, fallback_threshold, knowledge=knowledge)
 
     def forget(self, labels: set[str]) -> int:
         """Drop ``labels`` from the knowledge index (to measure objects the model knows nothing of).
@@ -122,6 +143,13 @@ class EmbeddedPolicy:
             annotate(feats, self.knowledge)
         batch = self.embedder.collate([feats])
         act, obj, h, pad = self.model.decide_logits(batch)
+        if self.members:
+            acts, objs = [act.log_softmax(-1)], [obj]
+            for member in self.members:
+                a, o, _, _ = member.decide_logits(batch)
+                acts.append(a.log_softmax(-1))
+                objs.append(o)
+            act, obj = torch.stack(acts).mean(0), torch.stack(objs).mean(0)
         return feats, batch, act[0], obj[0], h, pad
 
     def decide(self, ctx: DialogueContext) -> Decision:

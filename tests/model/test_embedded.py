@@ -85,6 +85,40 @@ def test_forget_drops_objects_from_the_knowledge_index(tiny_model):
     assert d.action.name in ACTION_NAMES and set(d.action.objects) <= set(VIEW)
 
 
+def test_ensemble_members_average_with_the_main_head(tiny_model, tmp_path):
+    import shutil
+
+    import torch
+
+    shutil.copytree(tiny_model, tmp_path / "m", ignore=shutil.ignore_patterns("checkpoint"))
+    single = load_policy(tmp_path / "m")
+    shutil.copytree(tiny_model, tmp_path / "m" / "members" / "again", ignore=shutil.ignore_patterns("checkpoint"))
+    doubled = load_policy(tmp_path / "m")
+    assert len(doubled.members) == 1
+    ctx = DialogueContext("a kitchen", VIEW, [], "could you pass me the book?")
+    one, two = single.decide(ctx), doubled.decide(ctx)
+    # Two copies of one head average to that head: same action, same confidence.
+    assert one.action == two.action and one.confidence == pytest.approx(two.confidence, rel=1e-5)
+    # A member that disagrees moves the decision: its object scores are averaged in.
+    with torch.no_grad():
+        for p in doubled.members[0].parameters():
+            p.mul_(0.0)
+    assert doubled.decide(ctx).confidence != pytest.approx(one.confidence, rel=1e-3)
+
+
+def test_an_ensemble_member_that_reads_other_inputs_is_a_clear_error(tiny_model, tmp_path):
+    import shutil
+
+    shutil.copytree(tiny_model, tmp_path / "m", ignore=shutil.ignore_patterns("checkpoint"))
+    member = tmp_path / "m" / "members" / "odd"
+    shutil.copytree(tiny_model, member, ignore=shutil.ignore_patterns("checkpoint"))
+    config = json.loads((member / "config.json").read_text())
+    config["use_lexical"] = not config["use_lexical"]
+    (member / "config.json").write_text(json.dumps(config))
+    with pytest.raises(ModelError, match="use_lexical"):
+        load_policy(tmp_path / "m")
+
+
 def test_missing_model_dir_is_a_clear_error(tmp_path):
     with pytest.raises(ModelError, match="no model at"):
         load_policy(tmp_path / "nope")
