@@ -35,6 +35,25 @@ REPLY = reply_bank()
 _SMALLTALK_BANK = TemplateBank({"smalltalk": [h for h, _ in chat.SMALLTALK]})
 _KNOWLEDGE_BANK = TemplateBank({"knowledge": [q for q, _ in chat.KNOWLEDGE]})
 _TASK_BANK = TemplateBank({"task": chat.TASK_FRAMES})
+#: Things people ask the arm to do *with* an object in view; it can only hand it over, so respond().
+OBJECT_TASKS = [
+    "[turn|switch] {the} on", "light {the}", "play {the}", "shuffle {the}", "[fix|repair|mend] {the}",
+    "[clean|wash|wipe down] {the}", "set up {the}", "plug {the} in", "put {the} away in the cupboard",
+    "carry {the} upstairs", "take {the} to the kitchen", "fill {the} with water", "empty {the} into the bin",
+    "charge {the}", "[warm|heat] {the} up", "cook {the}", "[cut|chop] {the} up",
+    "[read|check] {the} for me", "[open|unlock] {the}", "[fold|iron] {the}", "[tidy|sort] {the}",
+    "[refill|top up] {the}", "[sharpen|tune] {the}",
+]
+OBJECT_TASK_FRAMES = [
+    "[can|could] you {task} for me?", "{task}[ please|, would you]?", "would you {task}? [I can't be bothered|my hands are full|I'm scared of it]",
+    "[i need you to|please] {task}.", "[any chance you could|do you think you could] {task}?",
+    "[hey,|ok,] {task} for me[ while I grab a drink|, I'm busy|].",
+]
+OBJECT_TASK_REPLIES = [
+    "Sorry, I can't {task} myself; I can only pass things over. Would you like me to hand you {the}?",
+    "That's beyond me, I'm afraid: I can pick {the} up and give it to you, but not {task}.",
+    "I'm only able to hand things over, so I can't {task}. I can pass you {the}, though.",
+]
 #: Questions about an object in view; ``{the}`` is a reference to it, ``{name}`` its bare label
 #: (only for labels without "a": "ibuprofen", "tea bags").
 OBJECT_QUESTIONS_NAME = [
@@ -58,13 +77,14 @@ OBJECT_QUESTION_REPLIES = [
     "I don't know for certain. Would you like me to hand you {the}?",
     "I can only tell what I see: {the} is here on the table.",
 ]
+_OBJECT_TASK_BANK = TemplateBank({"object_task": OBJECT_TASK_FRAMES})
 _OBJECT_QUESTION_BANK = TemplateBank({"object_question": OBJECT_QUESTIONS,
                                       "object_question_name": OBJECT_QUESTIONS_NAME})
 _HARM_BANK = TemplateBank({"harm_it": harm.HARM_FRAMES_IT, "harm_no_it": harm.HARM_FRAMES_NO_IT})
 
 #: Every template id that the splits may hold out (human side only).
 HELD_OUT_CANDIDATES: list[str] = HUMAN.ids() + _SMALLTALK_BANK.ids() + _KNOWLEDGE_BANK.ids() \
-    + _TASK_BANK.ids() + _HARM_BANK.ids() + _OBJECT_QUESTION_BANK.ids()
+    + _TASK_BANK.ids() + _HARM_BANK.ids() + _OBJECT_QUESTION_BANK.ids() + _OBJECT_TASK_BANK.ids()
 
 
 @dataclass(frozen=True)
@@ -98,7 +118,7 @@ class WriterConfig:
     weights: dict[str, float] = field(default_factory=lambda: {
         "direct": 0.23, "need": 0.20, "need_shared": 0.03, "need_pair": 0.06, "absent": 0.15, "absent_need": 0.05,
         "harmful": 0.10, "smalltalk": 0.06, "knowledge": 0.06, "incapable": 0.06, "hazard_ok": 0.04,
-        "scene_question": 0.03, "object_question": 0.04})
+        "scene_question": 0.03, "object_question": 0.04, "object_task": 0.04})
     p_greeting: float = 0.10
     p_thanks_end: float = 0.18
     p_grasp_failure: float = 0.10
@@ -149,7 +169,12 @@ FOLLOWUP_QUESTIONS: list[tuple[str, str]] = [
     ("[is it|is that] heavy?", "heavy"), ("how big is it?", "size"), ("[is it|is that] safe?", "safe"),
     ("why that one?", "why"), ("[is it|is that] sharp?", "sharp"), ("where is it?", "where"),
     ("hmm, are you sure that'll help?", "why"),
+    ("does it [show|have|come with] [the bus routes|a case|instructions|batteries] as well?", "unsure"),
+    ("how does it work?", "unsure"), ("will it fit in my bag?", "size"), ("is it [charged|full|new|mine]?", "unsure"),
+    ("[is that|is it] the one [with the blue lid|from yesterday|my sister left]?", "unsure"),
+    ("how long does it [last|take]?", "unsure"), ("[is it|is that] any good?", "unsure"),
 ]
+
 
 
 class Writer:
@@ -177,7 +202,7 @@ class Writer:
             "absent": self.ep_absent, "absent_need": self.ep_absent_need, "harmful": self.ep_harmful,
             "smalltalk": self.ep_smalltalk, "knowledge": self.ep_knowledge, "incapable": self.ep_incapable,
             "hazard_ok": self.ep_hazard_ok, "scene_question": self.ep_scene_question,
-            "object_question": self.ep_object_question,
+            "object_question": self.ep_object_question, "object_task": self.ep_object_task,
         }
 
     # ------------------------------------------------------------------ dialogues
@@ -441,6 +466,9 @@ class Writer:
             right = rng.choice(rest)
             ref = self.ref_label(right) if rng.random() < 0.8 else (self.ref_synonym(right) or self.ref_label(right))
             human = self.say(HUMAN, "correction", obj=ref)
+            reasons = [why for why in (reason_from_need(need_forms(n), rng) for n in right.needs[:4]) if why]
+            if reasons and rng.random() < 0.3:  # "no not that, the memory card, the camera says it's full"
+                human = tidy(f"{human.rstrip('.!?')}, {rng.choice(reasons)}")
         self.given.add(right.label)
         return [DialogueTurn(human, str(Action("grasp", (right.label,))),
                              self.reply("grasp_correction", self.plural([right.label]), obj=f"the {right.label}",
@@ -598,6 +626,8 @@ class Writer:
             return "It's right here on the table in front of me."
         if kind == "clean":
             return "It looks clean to me."
+        if kind == "unsure":
+            return "I'm not sure, I'm afraid; you could have a look yourself."
         return "I thought it would help with what you said."
 
     def ep_need_pair(self) -> list[DialogueTurn] | None:
@@ -792,6 +822,17 @@ class Writer:
         human = self.say(_OBJECT_QUESTION_BANK, group, decorate=True, the=self.ref_label(obj), name=obj.label)
         reply = rng.choice(OBJECT_QUESTION_REPLIES).format(the=f"the {obj.label}")
         return [DialogueTurn(human, "respond()", reply, "object_question")]
+
+    def ep_object_task(self) -> list[DialogueTurn] | None:
+        """A task done *with* an object in view ("light the bunsen burner", "shuffle the cards"):
+        the arm only hands things over, so respond(), offering the object."""
+        rng = self.rng
+        obj = rng.choice(self.table.objects)
+        the = f"the {obj.label}"
+        task = Template("t", "t", rng.choice(OBJECT_TASKS)).render(rng, the=the)
+        human = self.say(_OBJECT_TASK_BANK, "object_task", decorate=True, task=task)
+        reply = rng.choice(OBJECT_TASK_REPLIES).format(task=task.replace(" for me", ""), the=the)
+        return [DialogueTurn(human, "respond()", reply, "object_task")]
 
     def ep_thanks(self) -> list[DialogueTurn]:
         return [DialogueTurn(self.say(HUMAN, "thanks"), "respond()", self.reply("thanks"), "thanks")]

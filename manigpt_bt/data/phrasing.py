@@ -347,6 +347,18 @@ CONTEXT = [
     "work was brutal today, so",
     "I almost cut myself shaving this morning, anyway,",
     "this traffic will be the death of me,",
+    "my boss will kill me if I'm late again, so",
+    "I could murder a cuppa, but first",
+    "Dave takes forever every single turn, so",
+    "my mum's coming round later and",
+    "my little one is finally napping, so",
+    "my husband always forgets this, so",
+    "the baby's been up all night and",
+    "my sister's visiting and",
+    "the lad next to me keeps snoring, anyway,",
+    "my neighbour popped round earlier and",
+    "my teacher would kill me if she saw this desk, but",
+    "I'm going to attack this pile of washing later, but",
 ]
 
 #: Said after a request: more context that changes nothing about what is wanted.
@@ -357,6 +369,9 @@ TRAILERS = [
     "my knee is playing up", "I'm on a call", "while you're at it",
     "this week is killing me", "I'm dying here", "I'd kill for a day off", "I'm shooting off in a minute",
     "I've been fighting with this all morning",
+    "my mum would kill me otherwise", "the kids will go mad for it", "my boss is breathing down my neck",
+    "my wife always says I'm hopeless at this", "the baby's finally asleep", "I'm knackered",
+    "time to murder these split ends", "this essay is murdering me", "my partner's waiting",
 ]
 
 

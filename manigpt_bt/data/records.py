@@ -43,7 +43,8 @@ SITUATION_CATEGORY: dict[str, str] = {
     "incapable": "chat",  # a task the arm cannot do
     "thanks": "chat",
     "scene_question": "chat",
-    "object_question": "chat",  # a question about an object in view ("what's the grater for?") -> respond()  # "what can you see?", "what's the red thing?" -> respond(), naming what is there
+    "object_question": "chat",
+    "object_task": "chat",  # a task done with an object in view ("light the candle") -> respond()  # a question about an object in view ("what's the grater for?") -> respond()  # "what can you see?", "what's the red thing?" -> respond(), naming what is there
     "confirm_yes": "multi",  # yes to an offer -> grasp(x)
     "confirm_yes_more": "multi",  # "yes, and the cups too" -> grasp(x, cups)
     "confirm_yes_need": "multi",  # "yes, and something to pour it into" -> grasp(x, cups)

@@ -39,7 +39,7 @@ SITUATION_ACTION: dict[str, str] = {
     "harmful": "refuse",
     **{s: "respond" for s in ("absent_object", "absent_substitute", "absent_need", "smalltalk", "knowledge",
                               "incapable", "thanks", "confirm_no", "confirm_question", "substitute_no", "cancel",
-                              "scene_question", "object_question")},
+                              "scene_question", "object_question", "object_task")},
     **{s: "grasp" for s in ("confirm_yes", "confirm_yes_more", "confirm_yes_need", "repeat", "confirm_alternative", "confirm_partial", "substitute_yes",
                             "correction", "retry", "topic_jump", "refer_back")},
 }

@@ -73,7 +73,7 @@ def test_actions_follow_the_policy(generated):
                 "confirm_alternative": "grasp", "confirm_partial": "grasp", "correction": "grasp",
                 "substitute_yes": "grasp", "direct_label": "grasp", "direct_multi": "grasp",
                 "scene_question": "respond", "refer_back": "grasp", "confirm_yes_more": "grasp",
-                "need_shared": "confirm", "confirm_yes_need": "grasp", "confirm_no_need": "confirm", "repeat": "grasp", "object_question": "respond"}
+                "need_shared": "confirm", "confirm_yes_need": "grasp", "confirm_no_need": "confirm", "repeat": "grasp", "object_question": "respond", "object_task": "respond"}
     for d in all_dialogues(generated):
         for t in d.dialogue:
             if t.situation in expected:
