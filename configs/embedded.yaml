@@ -3,6 +3,9 @@
 #   manigpt-bt train --config configs/embedded.yaml
 # then copy config.json, model.safetensors and knowledge_index.* from runs/manigpt-embedded to
 # models/manigpt-embedded (the model card says which data and settings the shipped one had).
+# The shipped model is an ensemble: each extra head is this config with another seed
+#   manigpt-bt train --config configs/embedded.yaml --set seed=1 --set out=runs/manigpt-embedded-seed1
+# and its config.json and model.safetensors go to models/manigpt-embedded/members/seed1/.
 family: embedded
 data: runs/data
 extra_train: []            # the generator already mixes the seed dialogues (data/seed/) into train.jsonl

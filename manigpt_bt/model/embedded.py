@@ -2,8 +2,8 @@
 
 Action decoding follows the grammar ``grasp(l+) | confirm(l+) | respond() | refuse()`` over
 the labels in view: the action is the argmax of four logits, and for grasp/confirm the
-objects are the labels whose "in the action" probability passes 0.5 (at least the most
-likely one). Labels are the model's inputs, never its vocabulary, so it cannot name an
+objects are the most likely label and any other whose "in the action" probability passes
+0.7. Labels are the model's inputs, never its vocabulary, so it cannot name an
 object that is not there.
 
 A model folder may hold more heads in ``members/<name>/``, trained the same way with other
@@ -41,6 +41,11 @@ from manigpt_bt.model.reply_text import detokenize
 #: Words that cannot end a reply cut short at a repeated object.
 _DANGLING = frozenset({"a", "an", "some", "the", ",", "and", "or"})
 MAX_OBJECTS = 4  # a hand-over of more than four things at once is not a request we act on
+#: How sure the model must be to add a second (third, ...) object to the action. Above 0.5 because
+#: handing over an extra thing nobody asked for is the commonest miss on people's phrasings
+#: ("my phone's on 3 %" -> the charger *and* the headphones); on the hand-written development
+#: sets 0.7 gained 1-5 points over 0.5 and cost nothing on the generated test split.
+EXTRA_OBJECT_P = 0.7
 MEMBERS_DIR = "members"  # subfolder of a model folder with the ensemble's other heads
 #: Config fields that decide what a head reads: every member must agree with the main head on them.
 _INPUT_FIELDS = ("use_tokens", "use_lexical", "use_similarity", "bilinear", "label_features", "global_features")
@@ -64,7 +69,7 @@ def decode_action(act_logits: torch.Tensor, obj_logits: torch.Tensor, labels: li
         return Action(name), float(p_act[a]), scores
     p_obj = obj_logits[: len(labels)].sigmoid()
     order = torch.argsort(p_obj, descending=True)
-    chosen = [int(i) for i in order[:MAX_OBJECTS] if p_obj[i] > 0.5] or [int(order[0])]
+    chosen = [int(order[0])] + [int(i) for i in order[1:MAX_OBJECTS] if p_obj[i] > EXTRA_OBJECT_P]
     p_set = 1.0
     for i in range(len(labels)):
         p_set *= float(p_obj[i]) if i in chosen else float(1 - p_obj[i])
