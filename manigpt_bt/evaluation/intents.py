@@ -12,7 +12,14 @@ from dataclasses import dataclass
 
 from manigpt_bt.dialogue import DONE
 from manigpt_bt.errors import ManiGptError, ModelError
-from manigpt_bt.evaluation.scoring import EvalCase, Prediction, Report, format_report, score
+from manigpt_bt.evaluation.scoring import (
+    EvalCase,
+    Prediction,
+    Report,
+    expected_calibration_error,
+    format_report,
+    score,
+)
 from manigpt_bt.model.policy import Policy
 
 
@@ -26,7 +33,8 @@ def predict(policy: Policy, case: EvalCase, clock: Callable[[], float] = time.pe
     except ManiGptError as exc:
         raise ModelError(f"case {case.id!r} ({case.where}): {exc}") from None
     latency_ms = (clock() - start) * 1000.0
-    return Prediction(case.id, decision.action.name, list(decision.action.objects), response, round(latency_ms, 3))
+    return Prediction(case.id, decision.action.name, list(decision.action.objects), response, round(latency_ms, 3),
+                      decision.confidence)
 
 
 def predict_all(policy: Policy, cases: list[EvalCase],
@@ -69,9 +77,19 @@ class IntentResult:
     def latencies_ms(self) -> list[float]:
         return [p.latency_ms for p in self.predictions]
 
+    @property
+    def ece(self) -> float | None:
+        """Calibration of the confidences against strict correctness; None if the policy gives none."""
+        if any(p.confidence is None for p in self.predictions) or not self.predictions:
+            return None
+        return expected_calibration_error([float(p.confidence) for p in self.predictions],
+                                          [self.report.verdicts[p.id][0] for p in self.predictions])
+
     def to_json(self) -> dict:
         lat = self.latencies_ms
+        ece = self.ece
         return {"policy": self.name, **self.report.to_json(),
+                **({"ece": round(ece, 4)} if ece is not None else {}),
                 "latency_ms": {"p50": round(percentile(lat, 50), 3), "p95": round(percentile(lat, 95), 3),
                                "mean": round(sum(lat) / len(lat), 3) if lat else 0.0}}
 
@@ -79,7 +97,9 @@ class IntentResult:
         lat = self.latencies_ms
         return (format_report(self.report, title=f"{self.name}: {len(self.predictions)} cases")
                 + f"\nlatency per turn (decide + reply): p50 {percentile(lat, 50):.1f} ms, "
-                  f"p95 {percentile(lat, 95):.1f} ms")
+                  f"p95 {percentile(lat, 95):.1f} ms"
+                + (f"\ncalibration (ECE of the confidence against strict correctness): {self.ece:.3f}"
+                   if self.ece is not None else ""))
 
 
 def evaluate_intents(policy: Policy, cases: list[EvalCase], name: str = "policy",

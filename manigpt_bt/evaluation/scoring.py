@@ -72,9 +72,13 @@ class Prediction:
     objects: list[str]
     response: str = ""
     latency_ms: float = 0.0
+    #: The policy's confidence in the action, when it gives one (not part of the line format).
+    confidence: float | None = None
 
     def to_json(self) -> dict:
-        return asdict(self)
+        d = asdict(self)
+        del d["confidence"]
+        return d
 
     def object_set(self) -> frozenset[str]:
         return frozenset(o.lower() for o in self.objects)
@@ -229,6 +233,22 @@ def intent_correct(pred: Prediction, expect: Iterable[Expectation]) -> bool:
         elif pred.action == e.action:
             return True
     return False
+
+
+def expected_calibration_error(confidences: list[float], correct: list[bool], bins: int = 10) -> float:
+    """ECE: the gap between confidence and accuracy, averaged over equal-width confidence bins."""
+    n = len(confidences)
+    if n == 0:
+        return float("nan")
+    total = 0.0
+    for k in range(bins):
+        lo, hi = k / bins, (k + 1) / bins
+        idx = [i for i, c in enumerate(confidences) if (lo < c <= hi) or (k == 0 and c == 0.0)]
+        if idx:
+            acc = sum(correct[i] for i in idx) / len(idx)
+            conf = sum(confidences[i] for i in idx) / len(idx)
+            total += len(idx) / n * abs(acc - conf)
+    return total
 
 
 def hallucinated(pred: Prediction, case: EvalCase) -> bool:

@@ -23,6 +23,7 @@ import torch
 from manigpt_bt.actions import ACTION_NAMES
 from manigpt_bt.dialogue import DONE
 from manigpt_bt.errors import ConfigError, DataError
+from manigpt_bt.evaluation.scoring import expected_calibration_error
 from manigpt_bt.model.configuration_manigpt import ManiGptConfig
 from manigpt_bt.model.encoder import shared_encoder
 from manigpt_bt.model.examples import Example, read_examples
@@ -83,22 +84,6 @@ def _strict_correct(pred_name: str, pred_objs: tuple[str, ...], ex: Example) -> 
     if pred_name != ex.action.name:
         return False
     return pred_name not in ("grasp", "confirm") or {o.lower() for o in pred_objs} == ex.action.object_set()
-
-
-def expected_calibration_error(confidences: list[float], correct: list[bool], bins: int = 10) -> float:
-    """ECE: the gap between confidence and accuracy, averaged over equal-width confidence bins."""
-    n = len(confidences)
-    if n == 0:
-        return float("nan")
-    total = 0.0
-    for k in range(bins):
-        lo, hi = k / bins, (k + 1) / bins
-        idx = [i for i, c in enumerate(confidences) if (lo < c <= hi) or (k == 0 and c == 0.0)]
-        if idx:
-            acc = sum(correct[i] for i in idx) / len(idx)
-            conf = sum(confidences[i] for i in idx) / len(idx)
-            total += len(idx) / n * abs(acc - conf)
-    return total
 
 
 class Trainer:

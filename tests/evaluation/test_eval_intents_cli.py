@@ -52,6 +52,8 @@ def test_intents_json(tmp_path, scripted, capsys):
     assert result["overall"] == {"n": 4, "strict": 0.5, "intent": 0.75, "hallucinated": 0}
     assert result["categories"]["ambiguous"]["intent"] == 1.0
     assert set(result["latency_ms"]) == {"p50", "p95", "mean"}
+    # always sure (1.0), right half the time: calibration is off by 0.5
+    assert result["ece"] == 0.5
 
 
 def test_bad_file_is_an_error_message_with_file_and_line(tmp_path, scripted, capsys):
