@@ -10,12 +10,12 @@ family: embedded
 data: runs/data
 extra_train: []            # the generator already mixes the seed dialogues (data/seed/) into train.jsonl
 out: runs/manigpt-embedded
-epochs: 5                  # the cosine schedule runs over 5 epochs ...
-stop_after_epoch: 3        # ... and the shipped weights are those after epoch 3 (see the model card)
+epochs: 5                  # the cosine schedule runs over 5 epochs, and the shipped heads are those after all 5
+stop_after_epoch: 0        # N > 0 stops after epoch N of that schedule (the previous round shipped epoch 3)
 batch_size: 128
 lr: 0.001
 reply_weight: 0.5
 bilinear: true
-time_budget_min: 45        # the run stops (and saves) after this many minutes of training
+time_budget_min: 58        # the run stops (and saves) after this many minutes of training (two heads side by side: ~45)
 use_knowledge: true        # the knowledge index (needs, names, attributes of each object type) is shipped with the model
 hide_closest_needs: 2      # training: the two need phrases closest to each request are hidden from its features
