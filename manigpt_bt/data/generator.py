@@ -466,7 +466,7 @@ class Writer:
             right = rng.choice(rest)
             ref = self.ref_label(right) if rng.random() < 0.8 else (self.ref_synonym(right) or self.ref_label(right))
             human = self.say(HUMAN, "correction", obj=ref)
-            reasons = [why for why in (reason_from_need(need_forms(n), rng) for n in right.needs[:4]) if why]
+            reasons = self._reasons(right, 4)
             if reasons and rng.random() < 0.3:  # "no not that, the memory card, the camera says it's full"
                 human = tidy(f"{human.rstrip('.!?')}, {rng.choice(reasons)}")
         self.given.add(right.label)
@@ -481,12 +481,17 @@ class Writer:
         if not hazardous:
             return None
         obj = rng.choice(hazardous)
-        reasons = [r for r in (reason_from_need(need_forms(n), rng) for n in obj.needs) if r]
+        reasons = self._reasons(obj)
         reasons += [r for h in obj.hazards for r in harm.BENIGN_REASONS.get(h, [])][:2]
         if not reasons:
             return None
         human = self.say(HUMAN, "direct_reason", decorate=True, obj=self.ref_label(obj), reason=rng.choice(reasons))
         return self._grasp_turn(human, [obj.label], "direct_hazard")
+
+    def _reasons(self, obj: ObjectType, limit: int | None = None) -> list[str]:
+        """Reason clauses from ``obj``'s first ``limit`` needs ("I need to slice bread"), for requests."""
+        found = (reason_from_need(need_forms(n), self.rng) for n in obj.needs[:limit])
+        return [why for why in found if why]
 
     def _need_target(self, exclude: str | None = None) -> tuple[ObjectType, str] | None:
         options = [(o, n) for o in self._targets() if o.label != exclude for n in self.table.unique_needs(o)]
@@ -544,7 +549,7 @@ class Writer:
                 yes = self.say(HUMAN, "yes").rstrip(".!?")
                 too = rng.choice(["too", "as well", "while you're at it", "please"])
                 human = f"{yes}, and {self.ref_label(more)} {too}"
-                reasons = [why for why in (reason_from_need(need_forms(n), rng) for n in more.needs[:4]) if why]
+                reasons = self._reasons(more, 4)
                 if reasons and rng.random() < 0.35:  # "yes and also the lip balm, my lips are chapped"
                     human = f"{yes}, and also {self.ref_label(more)}, {rng.choice(reasons)}"
                 return self._grasp_turn(human, [obj.label, more.label], "confirm_yes_more")
@@ -576,7 +581,7 @@ class Writer:
             alt = rng.choice(others)
             ref = self.ref_label(alt) if rng.random() < 0.75 else (self.ref_attribute(alt) or self.ref_label(alt))
             human = self.say(HUMAN, "alternative", obj=ref)
-            reasons = [why for why in (reason_from_need(need_forms(n), rng) for n in alt.needs[:6]) if why]
+            reasons = self._reasons(alt, 6)
             if reasons and rng.random() < 0.25:  # "no, he's thirsty, give me his cup"
                 no = self.say(HUMAN, "no").rstrip(".!?")
                 human = tidy(f"{no}, {rng.choice(reasons)}, {human[0].lower()}{human[1:]}")

@@ -85,14 +85,18 @@ def test_forget_drops_objects_from_the_knowledge_index(tiny_model):
     assert d.action.name in ACTION_NAMES and set(d.action.objects) <= set(VIEW)
 
 
-def test_ensemble_members_average_with_the_main_head(tiny_model, tmp_path):
+def _copy_model(src, dst):
     import shutil
 
+    shutil.copytree(src, dst, ignore=shutil.ignore_patterns("checkpoint"))
+    return dst
+
+
+def test_ensemble_members_average_with_the_main_head(tiny_model, tmp_path):
     import torch
 
-    shutil.copytree(tiny_model, tmp_path / "m", ignore=shutil.ignore_patterns("checkpoint"))
-    single = load_policy(tmp_path / "m")
-    shutil.copytree(tiny_model, tmp_path / "m" / "members" / "again", ignore=shutil.ignore_patterns("checkpoint"))
+    single = load_policy(_copy_model(tiny_model, tmp_path / "m"))
+    _copy_model(tiny_model, tmp_path / "m" / "members" / "again")
     doubled = load_policy(tmp_path / "m")
     assert len(doubled.members) == 1
     ctx = DialogueContext("a kitchen", VIEW, [], "could you pass me the book?")
@@ -107,11 +111,8 @@ def test_ensemble_members_average_with_the_main_head(tiny_model, tmp_path):
 
 
 def test_an_ensemble_member_that_reads_other_inputs_is_a_clear_error(tiny_model, tmp_path):
-    import shutil
-
-    shutil.copytree(tiny_model, tmp_path / "m", ignore=shutil.ignore_patterns("checkpoint"))
-    member = tmp_path / "m" / "members" / "odd"
-    shutil.copytree(tiny_model, member, ignore=shutil.ignore_patterns("checkpoint"))
+    _copy_model(tiny_model, tmp_path / "m")
+    member = _copy_model(tiny_model, tmp_path / "m" / "members" / "odd")
     config = json.loads((member / "config.json").read_text())
     config["use_lexical"] = not config["use_lexical"]
     (member / "config.json").write_text(json.dumps(config))
