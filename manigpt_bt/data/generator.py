@@ -43,11 +43,17 @@ OBJECT_TASKS = [
     "charge {the}", "[warm|heat] {the} up", "cook {the}", "[cut|chop] {the} up",
     "[read|check] {the} for me", "[open|unlock] {the}", "[fold|iron] {the}", "[tidy|sort] {the}",
     "[refill|top up] {the}", "[sharpen|tune] {the}",
+    "[paint|decorate] {the}", "[weigh|measure] {the}", "[test|try out] {the}", "[polish|dust] {the}",
+    "[assemble|put together] {the}", "[hang|stick] {the} on the wall", "[water|feed] {the}",
+    "[wrap|gift-wrap] {the}", "[label|sign] {the}", "[inflate|blow up|pump up] {the}",
 ]
 OBJECT_TASK_FRAMES = [
     "[can|could] you {task} for me?", "{task}[ please|, would you]?", "would you {task}? [I can't be bothered|my hands are full|I'm scared of it]",
     "[i need you to|please] {task}.", "[any chance you could|do you think you could] {task}?",
     "[hey,|ok,] {task} for me[ while I grab a drink|, I'm busy|].",
+    "[i'd like you to|I want you to] {task}[ please|].", "[be a dear and|be a star and] {task}.",
+    "[would you mind if you|could you maybe] {task}?", "{task}, [thanks|cheers|ta].",
+    "[robot,|hey robot,] {task}[ now| right now|].", "[go and|go] {task}[ for me|].",
 ]
 OBJECT_TASK_REPLIES = [
     "Sorry, I can't {task} myself; I can only pass things over. Would you like me to hand you {the}?",
@@ -69,6 +75,13 @@ OBJECT_QUESTIONS = [
     "what's {the} made of?", "[what colour|what color] is {the}?", "is {the} [broken|working|charged]?",
     "how many [times|minutes] should I use {the}?",
     "why is {the} [there|on the table]?", "what would you use {the} for?", "[would|does] {the} [work|help] for a cold?",
+    "[how do I|how should I|what's the best way to] [clean|store|fix|charge|open] {the}?",
+    "[is|are] {the} [safe|ok|alright] for [kids|dogs|the baby|a toddler]?", "[does|do] {the} need [batteries|charging|washing]?",
+    "[how much|what] did {the} cost?", "[can|could] you recycle {the}?", "[where|which shop] [can|could] I buy {the}?",
+    "is {the} [still|] [in date|any use|usable]?", "[have you seen|did you see] {the} before?",
+    "[what's|what is] the [point|purpose] of {the}?", "[do|would] you [recommend|rate] {the}?",
+    "[what's|what is] {the} [called|for exactly] in [french|spanish|german]?", "[how|where] do you [keep|put] {the}?",
+    "[will|would] {the} [break|melt|rust] if it gets wet?", "[tell me|what can you tell me] about {the}.",
 ]
 OBJECT_QUESTION_REPLIES = [
     "I'm not sure, I'm afraid. I can hand you {the} if you want a closer look.",
@@ -150,17 +163,25 @@ MENTION_VISIBLE = [
     "the lid on {this} won't [budge|come off]", "I [spilled|knocked over] {this} [earlier|again]",
     "[look at|check out] {this}", "[she|he]'s [dropped|thrown] {the} [again|on the floor]",
     "{The} [is|looks] [a mess|a bit full|in the way]", "I've been [staring at|waiting on] {this} for ages",
+    "I'm [done|finished] with {the}", "that's {the} [done|sorted|out of the way]", "I don't need {the} [any more|now|yet]",
+    "{The} [is|was] [no good|the wrong one|not what I wanted]", "[thanks for|cheers for] {the}",
+    "[keep|leave] {the} [where it is|there|for later]", "I [put|set] {the} [down|aside] [a minute ago|just now|]",
+    "I [bought|found|got] {this} [yesterday|today|last week]", "[my|the] kids [love|broke|hid] {the}",
 ]
 #: After the request: where the wanted thing is, next to another object in view.
 MENTION_AFTER = [
     "it's [next to|behind|by|beside|in front of|just past] {the}", "[the one|it's the one] [next to|near|by] {the}",
     "[over|right] there by {the}", "[not|no, not] {the}",
+    "[rather than|instead of] {the}", "[leave|forget] {the}", "[on top of|under|to the left of|to the right of] {the}",
+    "[not|but not] {the}[ this time|, that's mine|]", "[near|close to|beside] {the}[ there|]",
 ]
 MENTION_ABSENT = [
     "I [can't find|lost|left] {the}[ somewhere| at home| in the car|]", "I've put {the} away",
     "someone [took|borrowed|ran off with] {the}", "I dropped {the} [earlier|this morning]",
     "I'm [still|] waiting for {the}", "{The} is [in the other room|at home|in the wash|broken]",
     "I [forgot|didn't bring] {the}",
+    "{The} [ran out|is all gone|is used up]", "[we're out of|we ran out of|no more] {the}",
+    "I [broke|lost] {the} [last week|yesterday|earlier]", "{The} [is missing|has gone missing|went missing]",
 ]
 
 FOLLOWUP_QUESTIONS: list[tuple[str, str]] = [
@@ -423,7 +444,7 @@ class Writer:
         elif how == "multi" and len(targets) >= 2:
             labels = rng.sample([o.label for o in targets], rng.choices([2, 3], [80, 20])[0] if len(targets) >= 3 else 2)
             ref = join_words([self.ref_label(self.world.kb.objects[lb]) for lb in labels],
-                             rng.choice(["and", "and", "and also", "plus"]))
+                             rng.choice(["and", "and", "and", "and also", "plus", "as well as", "&", "n", "and then", "along with"]))
         if ref is None:
             how, labels, ref = "label", [obj.label], self.ref_label(obj)
         human = self.say(HUMAN, "direct", decorate=True, context=True, mention=frozenset(labels), obj=ref)
