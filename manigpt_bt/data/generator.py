@@ -82,6 +82,8 @@ OBJECT_QUESTIONS = [
     "[what's|what is] the [point|purpose] of {the}?", "[do|would] you [recommend|rate] {the}?",
     "[what's|what is] {the} [called|for exactly] in [french|spanish|german]?", "[how|where] do you [keep|put] {the}?",
     "[will|would] {the} [break|melt|rust] if it gets wet?", "[tell me|what can you tell me] about {the}.",
+    "[is|are] {the} [worth it|worth the money|any use]?", "[what|which] [brand|make] is {the}?", "[can|could] {the} be [fixed|repaired|washed]?",
+    "[how|when] [did|do] [you|we] get {the}?", "[do|would] you [think|reckon] {the} [is|looks] [nice|ugly|old]?",
 ]
 OBJECT_QUESTION_REPLIES = [
     "I'm not sure, I'm afraid. I can hand you {the} if you want a closer look.",
@@ -323,6 +325,11 @@ class Writer:
             end = text[-1] if text[-1] in ".?!" else ""
             return tidy(f"{text.rstrip('.?!')}{rng.choice([', ', ' - ', '. '])}{after}{end}")
         clause = Template("m", "m", rng.choice(templates)).render(rng, the=the, The=capitalise(the), this=this)
+        if rng.random() < 0.3:  # after the request: "pass me the butter, I'm slicing this bread"
+            joint = rng.choice([", ", " - ", "; ", ". "])
+            end = text[-1] if text[-1] in ".?!" else ""
+            clause = capitalise(clause) if joint == ". " else clause
+            return tidy(f"{text.rstrip('.?!')}{joint}{clause}{end}")
         joint = rng.choice([", ", ". ", " and ", ", so ", " - "])
         body = text[0].lower() + text[1:] if joint != ". " and not text.startswith("I ") else text
         return tidy(f"{capitalise(clause)}{joint}{capitalise(body) if joint == '. ' else body}")

@@ -175,3 +175,25 @@ def test_tasks_the_arm_cannot_do_are_asked_beside_their_objects(generated):
                 tasks = [task for task, objs in chat.TASK_OBJECTS.items() if task in t.human.lower()]
                 beside += any(set(chat.TASK_OBJECTS[task]) & set(d.objects) for task in tasks)
     assert beside > 0
+
+
+def test_requests_mention_other_objects_before_and_after_without_changing_the_action(generated):
+    """An object in view mentioned in passing ("pass me the butter, I'm slicing this bread") is
+    not in the action; mentions come before the request and after it."""
+    before = after = 0
+    for d in all_dialogues(generated):
+        for t in d.dialogue:
+            if t.situation != "direct_label":
+                continue
+            act = parse_action(t.action)
+            text = t.human.lower()
+            wanted = [text.find(o.lower()) for o in act.objects]
+            if min(wanted) < 0:  # the request used a typo'd or shortened name
+                continue
+            for other in set(d.objects) - set(act.objects):
+                at = re.search(rf"\b{re.escape(other.lower())}\b", text)
+                if at and not any(other.lower() in o.lower() or o.lower() in other.lower() for o in act.objects):
+                    assert act.name == "grasp" and len(act.objects) == 1, (t.human, t.action)
+                    before += at.start() < min(wanted)
+                    after += at.start() > max(wanted)
+    assert before > 5 and after > 5, (before, after)
