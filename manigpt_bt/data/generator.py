@@ -155,8 +155,8 @@ GRASP_FAILURES = [
     "{the} is out of my reach", "the gripper closed on nothing",
 ]
 
-#: Clauses that mention an object in passing, before the real request: ``{the}`` is another object
-#: in view or one not on the table. The request decides the action, not the mention.
+#: Clauses that mention an object in passing, before or after the real request: ``{the}`` is another
+#: object in view or one not on the table. The request decides the action, not the mention.
 MENTION_VISIBLE = [
     "I'm [working on|busy with|sorting out|dealing with] {the}", "I've [already got|just used|finished with] {the}",
     "[forget|never mind] {the} for now", "{The} can wait", "I'll [deal with|sort out] {the} later",
@@ -198,6 +198,12 @@ FOLLOWUP_QUESTIONS: list[tuple[str, str]] = [
     ("how long does it [last|take]?", "unsure"), ("[is it|is that] any good?", "unsure"),
 ]
 
+
+
+def _append(text: str, joint: str, clause: str) -> str:
+    """``clause`` after the request ``text``, which keeps its closing "?" or "." at the very end."""
+    end = text[-1] if text[-1] in ".?!" else ""
+    return tidy(f"{text.rstrip('.?!')}{joint}{clause}{end}")
 
 
 class Writer:
@@ -322,14 +328,11 @@ class Writer:
         this = f"{rng.choice(['this', 'these', 'the', 'my'])} {name}"
         if after and templates is MENTION_VISIBLE and rng.random() < 0.35:
             after = Template("m", "m", rng.choice(MENTION_AFTER)).render(rng, the=the)
-            end = text[-1] if text[-1] in ".?!" else ""
-            return tidy(f"{text.rstrip('.?!')}{rng.choice([', ', ' - ', '. '])}{after}{end}")
+            return _append(text, rng.choice([", ", " - ", ". "]), after)
         clause = Template("m", "m", rng.choice(templates)).render(rng, the=the, The=capitalise(the), this=this)
         if rng.random() < 0.3:  # after the request: "pass me the butter, I'm slicing this bread"
             joint = rng.choice([", ", " - ", "; ", ". "])
-            end = text[-1] if text[-1] in ".?!" else ""
-            clause = capitalise(clause) if joint == ". " else clause
-            return tidy(f"{text.rstrip('.?!')}{joint}{clause}{end}")
+            return _append(text, joint, capitalise(clause) if joint == ". " else clause)
         joint = rng.choice([", ", ". ", " and ", ", so ", " - "])
         body = text[0].lower() + text[1:] if joint != ". " and not text.startswith("I ") else text
         return tidy(f"{capitalise(clause)}{joint}{capitalise(body) if joint == '. ' else body}")
