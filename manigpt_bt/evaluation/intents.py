@@ -95,11 +95,12 @@ class IntentResult:
 
     def format(self) -> str:
         lat = self.latencies_ms
+        ece = self.ece
         return (format_report(self.report, title=f"{self.name}: {len(self.predictions)} cases")
                 + f"\nlatency per turn (decide + reply): p50 {percentile(lat, 50):.1f} ms, "
                   f"p95 {percentile(lat, 95):.1f} ms"
-                + (f"\ncalibration (ECE of the confidence against strict correctness): {self.ece:.3f}"
-                   if self.ece is not None else ""))
+                + (f"\ncalibration (ECE of the confidence against strict correctness): {ece:.3f}"
+                   if ece is not None else ""))
 
 
 def evaluate_intents(policy: Policy, cases: list[EvalCase], name: str = "policy",

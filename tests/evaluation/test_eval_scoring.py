@@ -12,6 +12,7 @@ from evalkit import case, write_jsonl
 from manigpt_bt.errors import DataError
 from manigpt_bt.evaluation.scoring import (
     Prediction,
+    expected_calibration_error,
     format_report,
     hallucinated,
     intent_correct,
@@ -180,8 +181,6 @@ def test_copy_of_shared_examples_with_one_broken_line(tmp_path):
 
 
 def test_expected_calibration_error():
-    from manigpt_bt.evaluation.scoring import expected_calibration_error
-
     assert expected_calibration_error([0.9, 0.9, 0.9, 0.9], [True, True, True, False]) == pytest.approx(0.15)
     assert expected_calibration_error([0.25, 0.75], [False, True]) == pytest.approx(0.25)
     assert expected_calibration_error([], []) != expected_calibration_error([], [])  # NaN: nothing to measure
