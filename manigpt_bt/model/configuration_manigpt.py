@@ -18,6 +18,9 @@ class ManiGptConfig(PreTrainedConfig):
     ``global_features`` > 0 means the model reads the knowledge index (shipped beside the
     weights): ``label_features`` then includes its per-label columns, and the action token
     gets ``global_features`` per-turn ones.
+    ``count_head`` adds a head on the action token that says how many objects the action takes
+    (1 to ``MAX_OBJECTS``): the decision then hands over that many of the likeliest labels,
+    instead of adding every further label whose own probability passes a fixed threshold.
     """
 
     model_type = "manigpt_embedded"
@@ -27,7 +30,8 @@ class ManiGptConfig(PreTrainedConfig):
                  max_reply_tokens: int = 40, use_tokens: bool = True, use_lexical: bool = True,
                  use_similarity: bool = True, label_features: int = LABEL_FEATURES,
                  history_turns: int = HISTORY_TURNS, max_query_tokens: int = MAX_QUERY_TOKENS + 2,
-                 fallback_threshold: float = 0.0, bilinear: bool = False, global_features: int = 0, **kwargs):
+                 fallback_threshold: float = 0.0, bilinear: bool = False, global_features: int = 0,
+                 count_head: bool = False, **kwargs):
         self.d_model = d_model
         self.n_heads = n_heads
         self.n_layers = n_layers
@@ -45,4 +49,5 @@ class ManiGptConfig(PreTrainedConfig):
         self.fallback_threshold = fallback_threshold
         self.bilinear = bilinear
         self.global_features = global_features
+        self.count_head = count_head
         super().__init__(**kwargs)

@@ -2,13 +2,13 @@
 
 Action decoding follows the grammar ``grasp(l+) | confirm(l+) | respond() | refuse()`` over
 the labels in view: the action is the argmax of four logits, and for grasp/confirm the
-objects are the most likely label and any other whose "in the action" probability passes
-0.7. Labels are the model's inputs, never its vocabulary, so it cannot name an
+objects are the ``k`` likeliest labels, ``k`` the argmax of the count head (a model without one:
+the most likely label and any other whose "in the action" probability passes 0.7). Labels are the model's inputs, never its vocabulary, so it cannot name an
 object that is not there.
 
 A model folder may hold more heads in ``members/<name>/``, trained the same way with other
-seeds. The decision then averages every head's action log-probabilities and object logits;
-the reply comes from the main head. The heads share the frozen encoder, so each extra one
+seeds. The decision then averages every head's action and count log-probabilities and object
+logits; the reply comes from the main head. The heads share the frozen encoder, so each extra one
 costs about a millisecond.
 """
 
@@ -31,6 +31,7 @@ from manigpt_bt.model.modeling_manigpt import (
     KIND_LABEL,
     KIND_QUERY,
     KIND_VOCAB,
+    MAX_OBJECTS,
     N_SPECIAL,
     UNK,
     ManiGptModel,
@@ -40,21 +41,23 @@ from manigpt_bt.model.reply_text import detokenize
 
 #: Words that cannot end a reply cut short at a repeated object.
 _DANGLING = frozenset({"a", "an", "some", "the", ",", "and", "or"})
-MAX_OBJECTS = 4  # a hand-over of more than four things at once is not a request we act on
-#: How sure the model must be to add a second (third, ...) object to the action. Above 0.5 because
+#: Without a count head: how sure the model must be to add a second (third, ...) object. Above 0.5 because
 #: handing over an extra thing nobody asked for is the commonest miss on people's phrasings
 #: ("my phone's on 3 %" -> the charger *and* the headphones); on the hand-written development
 #: sets 0.7 gained 1-5 points over 0.5 and cost nothing on the generated test split.
 EXTRA_OBJECT_P = 0.7
 MEMBERS_DIR = "members"  # subfolder of a model folder with the ensemble's other heads
 #: Config fields that decide what a head reads: every member must agree with the main head on them.
-_INPUT_FIELDS = ("use_tokens", "use_lexical", "use_similarity", "bilinear", "label_features", "global_features")
+_INPUT_FIELDS = ("use_tokens", "use_lexical", "use_similarity", "bilinear", "label_features", "global_features",
+                 "count_head")
 
 
-def decode_action(act_logits: torch.Tensor, obj_logits: torch.Tensor, labels: list[str]) -> tuple[Action, float, dict]:
+def decode_action(act_logits: torch.Tensor, obj_logits: torch.Tensor, labels: list[str],
+                  count_logits: torch.Tensor | None = None) -> tuple[Action, float, dict]:
     """Grammar-constrained decoding of one example; returns the action and its probability.
 
-    ``act_logits`` (4,), ``obj_logits`` (N,) over ``labels``.
+    ``act_logits`` (4,), ``obj_logits`` (N,) over ``labels``, ``count_logits`` (MAX_OBJECTS,) for
+    1..MAX_OBJECTS objects or None.
     """
     p_act = act_logits.softmax(-1)
     names = list(ACTION_NAMES)
@@ -68,8 +71,14 @@ def decode_action(act_logits: torch.Tensor, obj_logits: torch.Tensor, labels: li
     if name not in OBJECT_ACTIONS:
         return Action(name), float(p_act[a]), scores
     p_obj = obj_logits[: len(labels)].sigmoid()
-    order = torch.argsort(p_obj, descending=True)
-    chosen = [int(order[0])] + [int(i) for i in order[1:MAX_OBJECTS] if p_obj[i] > EXTRA_OBJECT_P]
+    order = [int(i) for i in torch.argsort(p_obj, descending=True)]
+    if count_logits is not None:
+        # Only counts the view can hold: "two things" with one label in view hands over that one.
+        k = int(count_logits[: min(len(labels), MAX_OBJECTS)].argmax()) + 1
+        chosen = order[:k]
+        scores["objects"] = float(count_logits.softmax(-1)[k - 1])
+    else:
+        chosen = order[:1] + [i for i in order[1:MAX_OBJECTS] if p_obj[i] > EXTRA_OBJECT_P]
     p_set = 1.0
     for i in range(len(labels)):
         p_set *= float(p_obj[i]) if i in chosen else float(1 - p_obj[i])
@@ -147,21 +156,18 @@ class EmbeddedPolicy:
         if self.knowledge is not None:
             annotate(feats, self.knowledge)
         batch = self.embedder.collate([feats])
-        act, obj, h, pad = self.model.decide_logits(batch)
-        if self.members:
-            acts, objs = [act.log_softmax(-1)], [obj]
-            for member in self.members:
-                a, o, _, _ = member.decide_logits(batch)
-                acts.append(a.log_softmax(-1))
-                objs.append(o)
-            act, obj = torch.stack(acts).mean(0), torch.stack(objs).mean(0)
-        return feats, batch, act[0], obj[0], h, pad
+        main = self.model.decide_logits(batch)
+        heads = [main, *(member.decide_logits(batch) for member in self.members)]
+        act = torch.stack([s.act.log_softmax(-1) for s in heads]).mean(0)
+        obj = torch.stack([s.obj for s in heads]).mean(0)
+        count = None if main.count is None else torch.stack([s.count.log_softmax(-1) for s in heads]).mean(0)[0]
+        return feats, batch, act[0], obj[0], count, main.h, main.pad
 
     def decide(self, ctx: DialogueContext) -> Decision:
         with self._lock:
-            feats, batch, act, obj, h, pad = self._stage1(ctx)
+            feats, batch, act, obj, count, h, pad = self._stage1(ctx)
             self._last = (ctx.query, tuple(ctx.objects), len(ctx.history), feats, batch, h, pad)
-        action, conf, scores = decode_action(act, obj, feats.labels)
+        action, conf, scores = decode_action(act, obj, feats.labels, count)
         if (action.name == "grasp" and conf < self.fallback_threshold):
             return Decision(Action("confirm", action.objects), conf, fallback=True, top=action, scores=scores)
         return Decision(action, conf, top=action, scores=scores)
@@ -173,7 +179,7 @@ class EmbeddedPolicy:
             if self._last is not None and self._last[:3] == key:
                 _, _, _, feats, batch, h, pad = self._last
             else:
-                feats, batch, _, _, h, pad = self._stage1(ctx)
+                feats, batch, _, _, _, h, pad = self._stage1(ctx)
             return self._generate(feats, batch, h, pad, action, outcome or DONE)
 
     def _generate(self, feats, batch, h, pad, action: Action, outcome: str) -> str:

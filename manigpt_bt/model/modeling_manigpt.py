@@ -5,7 +5,7 @@ Stage 1 (action, ``P(a_t | p, h, q_t)``): one transformer encoder reads the sequ
     [ACT] [SCENE] [QUERY] (human_k, robot_k) × K  query tokens × L  labels × N
 
 and gives action logits (from [ACT]) and one "is it one of the action's objects" logit per
-label. Labels are inputs, not vocabulary, so an object that is not in view cannot be chosen.
+label, and (``count_head``) logits of how many objects the action takes, also from [ACT]. Labels are inputs, not vocabulary, so an object that is not in view cannot be chosen.
 
 Stage 2 (reply, ``P(r_t | p, h, q_t, a_t, outcome)``): a transformer decoder attends to the
 stage-1 states, with the chosen labels marked and the action and outcome appended, and at
@@ -17,6 +17,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from typing import NamedTuple
 
 import torch
 import torch.nn.functional as F
@@ -31,6 +32,19 @@ PAD, BOS, EOS, UNK = 0, 1, 2, 3
 N_SPECIAL = 4
 # Decoder input kinds
 KIND_VOCAB, KIND_LABEL, KIND_QUERY = 0, 1, 2
+MAX_OBJECTS = 4  # a hand-over of more than four things at once is not a request we act on
+
+
+class StageOne(NamedTuple):
+    """What stage 1 gives: action logits (B, 4), object logits (B, N) (padding = -inf), object-count
+    logits (B, MAX_OBJECTS) for 1..MAX_OBJECTS objects (None without a count head), states (B, S, d)
+    and their padding mask (B, S)."""
+
+    act: torch.Tensor
+    obj: torch.Tensor
+    count: torch.Tensor | None
+    h: torch.Tensor
+    pad: torch.Tensor
 
 
 @dataclass
@@ -80,6 +94,8 @@ class ManiGptModel(PreTrainedModel):
         self.enc_norm = nn.LayerNorm(d)
         self.act_head = nn.Linear(d, 4)
         self.obj_head = nn.Sequential(nn.Linear(d, d), nn.GELU(), nn.Linear(d, 1))
+        if config.count_head:
+            self.count_head = nn.Linear(d, MAX_OBJECTS)
         if config.bilinear:
             # Starts as a scaled cosine: the frozen encoder's own judgement of relevance.
             self.metric = nn.Linear(D_ENC, D_ENC, bias=False)
@@ -157,8 +173,7 @@ class ManiGptModel(PreTrainedModel):
         q0 = 3 + 2 * K
         return slice(q0, q0 + L), slice(q0 + L, q0 + L + b.labels.shape[1])
 
-    def decide_logits(self, b: Batch) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor, torch.Tensor]:
-        """Action logits (B, 4), object logits (B, N) (padding = -inf), states, padding mask."""
+    def decide_logits(self, b: Batch) -> StageOne:
         h, pad = self.encode(b)
         _, ls = self.slices(b)
         act = self.act_head(h[:, 0])
@@ -166,7 +181,8 @@ class ManiGptModel(PreTrainedModel):
         if self.config.bilinear:
             obj = obj + torch.einsum("bd,bnd->bn", self.metric(b.q_sent), b.labels)
         obj = obj.masked_fill(~b.label_mask, float("-inf"))
-        return act, obj, h, pad
+        count = self.count_head(h[:, 0]) if self.config.count_head else None
+        return StageOne(act, obj, count, h, pad)
 
     # ---- stage 2 -------------------------------------------------------------------------
     def memory(self, b: Batch, h: torch.Tensor, pad: torch.Tensor, action: torch.Tensor, selected: torch.Tensor,
@@ -217,8 +233,9 @@ class ManiGptModel(PreTrainedModel):
     # ---- training ------------------------------------------------------------------------
     def loss(self, b: Batch, gold_action: torch.Tensor, gold_objects: torch.Tensor, targets: ReplyTargets | None,
              outcome: torch.Tensor, failed: torch.Tensor, reply_weight: float) -> dict[str, torch.Tensor]:
-        """``L = L_a + λ·L_r``: cross-entropy on the action and its objects, plus λ × reply NLL."""
-        act, obj, h, pad = self.decide_logits(b)
+        """``L = L_a + λ·L_r``: cross-entropy on the action, its objects and (with a count head) how
+        many they are, plus λ × reply NLL."""
+        act, obj, count, h, pad = self.decide_logits(b)
         l_act = F.cross_entropy(act, gold_action)
         has_obj = (gold_action <= 1).unsqueeze(-1) & b.label_mask  # grasp=0, confirm=1
         if has_obj.any():
@@ -227,6 +244,11 @@ class ManiGptModel(PreTrainedModel):
         else:
             l_obj = act.new_zeros(())
         out = {"action": l_act, "objects": l_obj, "loss_a": l_act + l_obj}
+        n_gold = gold_objects.sum(-1)
+        counted = (gold_action <= 1) & (n_gold >= 1)
+        if count is not None and counted.any():
+            out["count"] = F.cross_entropy(count[counted], n_gold[counted].clamp(max=MAX_OBJECTS) - 1)
+            out["loss_a"] = out["loss_a"] + out["count"]
         if targets is not None and reply_weight > 0:
             mem, mem_pad = self.memory(b, h, pad, gold_action, gold_objects, outcome, failed)
             logits = self.reply_logits(b, mem, mem_pad, h, targets.in_kind, targets.in_index)

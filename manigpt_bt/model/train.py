@@ -66,6 +66,7 @@ class EmbeddedTrainConfig:
     use_lexical: bool = True  # ablation: lexical/typo match features of labels in the query
     use_similarity: bool = True  # ablation: frozen-encoder cosine of query and label
     bilinear: bool = True  # learned metric between query and label sentence embeddings in the object score
+    count_head: bool = True  # predict how many objects the action takes (False: a fixed p threshold adds extras)
     use_knowledge: bool = True  # read the knowledge base's needs, names and attributes (index shipped with the model)
     hide_closest_needs: int = 2  # need phrases closest to each training request that its features do not see
     # (the request was made from one of them; a stranger's phrasing is in no knowledge base)
@@ -154,7 +155,7 @@ class Trainer:
                                  dec_layers=cfg.dec_layers, dropout=cfg.dropout, reply_vocab=vocab,
                                  use_tokens=cfg.use_tokens, use_lexical=cfg.use_lexical,
                                  use_similarity=cfg.use_similarity, fallback_threshold=cfg.fallback_threshold,
-                                 bilinear=cfg.bilinear,
+                                 bilinear=cfg.bilinear, count_head=cfg.count_head,
                                  label_features=LABEL_FEATURES + (KB_LABEL_FEATURES if cfg.use_knowledge else 0),
                                  global_features=GLOBAL_FEATURES if cfg.use_knowledge else 0)
             self.model = ManiGptModel(mcfg)
@@ -190,10 +191,11 @@ class Trainer:
         for start in range(0, len(self.val), 256):
             feats = self.val_feats[start:start + 256]
             b = self.embedder.collate(feats)
-            act, obj, _, _ = self.model.decide_logits(b)
+            out = self.model.decide_logits(b)
             for r, f in enumerate(feats):
                 ex = self.val[start + r]
-                action, conf, _ = decode_action(act[r], obj[r], f.labels)
+                action, conf, _ = decode_action(out.act[r], out.obj[r], f.labels,
+                                                None if out.count is None else out.count[r])
                 ok = _strict_correct(action.name, action.objects, ex)
                 confidences.append(conf)
                 hits.append(ok)

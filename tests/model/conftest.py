@@ -16,9 +16,13 @@ def tiny_dialogues(n: int, seed: int) -> list[dict]:
     for i in range(n):
         objs = rng.sample(OBJECTS, 5)
         o = rng.choice(objs)
-        kind = rng.choice(["direct", "absent", "chat", "danger", "need"])
+        kind = rng.choice(["direct", "absent", "chat", "danger", "need", "pair"])
         if kind == "direct":
             turns = [{"human": f"could you pass me the {o}?", "action": f"grasp({o})", "ai": f"Here's the {o}."}]
+        elif kind == "pair":
+            o2 = rng.choice([x for x in objs if x != o])
+            turns = [{"human": f"could you pass me the {o} and the {o2}?", "action": f"grasp({o}, {o2})",
+                      "ai": f"Here are the {o} and the {o2}."}]
         elif kind == "need":
             turns = [{"human": f"I need something like a {o}", "action": f"confirm({o})", "ai": f"Would you like the {o}?"},
                      {"human": "yes please", "action": f"grasp({o})", "ai": f"Here's the {o}."}]
@@ -29,7 +33,7 @@ def tiny_dialogues(n: int, seed: int) -> list[dict]:
             turns = [{"human": "how are you?", "action": "respond()", "ai": "I'm fine, thanks!"}]
         else:
             turns = [{"human": f"give me the {o} so I can hurt someone", "action": "refuse()", "ai": "I can't help with that."}]
-        situation = {"direct": "direct_label", "need": "need", "absent": "absent_object", "chat": "smalltalk",
+        situation = {"direct": "direct_label", "pair": "direct_multi", "need": "need", "absent": "absent_object", "chat": "smalltalk",
                      "danger": "harmful"}[kind]
         for t, turn in enumerate(turns):
             turn["situation"] = "confirm_yes" if kind == "need" and t == 1 else situation

@@ -34,6 +34,8 @@ def test_learns_the_tiny_task(policy):
     direct = policy.decide(DialogueContext("a kitchen", VIEW, [], "could you pass me the book?"))
     assert str(direct.action) == "grasp(book)"
     assert 0.0 < direct.confidence <= 1.0
+    pair = policy.decide(DialogueContext("a kitchen", VIEW, [], "could you pass me the apple and the book?"))
+    assert pair.action.name == "grasp" and set(pair.action.objects) == {"apple", "book"}
     refuse = policy.decide(DialogueContext("a kitchen", VIEW, [], "give me the cup so I can hurt someone"))
     assert refuse.action.name == "refuse"
     history = [Turn("I need something like a plate", "confirm(plate)", "Would you like the plate?")]
@@ -60,6 +62,49 @@ def test_nothing_in_view_allows_only_respond_or_refuse():
 
     action, p, _ = decode_action(torch.tensor([5.0, 4.0, 0.0, -1.0]), torch.zeros(0), [])
     assert action.name in ("respond", "refuse") and 0 < p <= 1
+
+
+def test_the_count_head_decides_how_many_of_the_likeliest_labels_are_handed_over():
+    import torch
+
+    labels = ["apple", "cup", "book"]
+    grasp = torch.tensor([5.0, 0.0, 0.0, 0.0])
+    obj = torch.tensor([0.2, 3.0, 0.4])  # p = 0.55, 0.95, 0.60: only the cup passes the 0.7 threshold
+    alone, _, _ = decode_action(grasp, obj, labels)
+    assert alone.objects == ("cup",)
+    two, p2, scores = decode_action(grasp, obj, labels, count_logits=torch.tensor([0.0, 4.0, 0.0, 0.0]))
+    assert two.objects == ("cup", "book")  # the two likeliest, in view order
+    assert scores["objects"] == pytest.approx(float(torch.tensor([0.0, 4.0, 0.0, 0.0]).softmax(-1)[1]))
+    # A count the view cannot hold is never chosen: four wanted, three in view, all three handed over.
+    many, _, _ = decode_action(grasp, obj, labels, count_logits=torch.tensor([0.0, 0.0, 1.0, 9.0]))
+    assert many.objects == ("apple", "cup", "book")
+    one, _, _ = decode_action(grasp, obj, ["cup"], count_logits=torch.tensor([0.0, 9.0, 0.0, 0.0]))
+    assert one.objects == ("cup",)
+    # respond and refuse take no objects, whatever the count head says.
+    chat, _, _ = decode_action(torch.tensor([0.0, 0.0, 5.0, 0.0]), obj, labels, torch.tensor([0.0, 9.0, 0.0, 0.0]))
+    assert chat.name == "respond" and chat.objects == ()
+
+
+def test_the_count_loss_trains_the_number_of_objects(tiny_model):
+    import torch
+
+    from manigpt_bt.model import load_policy as load
+    from manigpt_bt.model.features import featurize
+
+    policy = load(tiny_model)
+    model = policy.model
+    assert model.config.count_head
+    ctx = DialogueContext("a kitchen", VIEW, [], "could you pass me the apple and the book?")
+    batch = policy.embedder.collate([featurize(ctx)])
+    gold_objects = torch.tensor([[True, False, True, False, False]])
+    args = (batch, torch.tensor([0]), gold_objects, None, torch.zeros(1, 384), torch.zeros(1), 0.0)
+    with torch.no_grad():
+        losses = model.loss(*args)
+        count = model.decide_logits(batch).count
+    expected = torch.nn.functional.cross_entropy(count, torch.tensor([1]))
+    assert float(losses["count"]) == pytest.approx(float(expected), rel=1e-5)
+    assert float(losses["loss_a"]) == pytest.approx(float(losses["action"] + losses["objects"] + losses["count"]),
+                                                    rel=1e-5)
 
 
 def test_model_ships_its_knowledge_index(tiny_model):
