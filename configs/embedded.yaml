@@ -16,6 +16,7 @@ batch_size: 128
 lr: 0.001
 reply_weight: 0.5
 bilinear: true
+count_head: true           # a head says how many objects the action takes (before: a second one joined above p 0.7)
 time_budget_min: 58        # the run stops (and saves) after this many minutes of training (two heads side by side: ~35)
 use_knowledge: true        # the knowledge index (needs, names, attributes of each object type) is shipped with the model
 hide_closest_needs: 2      # training: the two need phrases closest to each request are hidden from its features

@@ -76,7 +76,7 @@ def decode_action(act_logits: torch.Tensor, obj_logits: torch.Tensor, labels: li
         # Only counts the view can hold: "two things" with one label in view hands over that one.
         k = int(count_logits[: min(len(labels), MAX_OBJECTS)].argmax()) + 1
         chosen = order[:k]
-        scores["objects"] = float(count_logits.softmax(-1)[k - 1])
+        scores[f"count:{k}"] = float(count_logits.softmax(-1)[k - 1])
     else:
         chosen = order[:1] + [i for i in order[1:MAX_OBJECTS] if p_obj[i] > EXTRA_OBJECT_P]
     p_set = 1.0

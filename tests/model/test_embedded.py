@@ -74,7 +74,7 @@ def test_the_count_head_decides_how_many_of_the_likeliest_labels_are_handed_over
     assert alone.objects == ("cup",)
     two, p2, scores = decode_action(grasp, obj, labels, count_logits=torch.tensor([0.0, 4.0, 0.0, 0.0]))
     assert two.objects == ("cup", "book")  # the two likeliest, in view order
-    assert scores["objects"] == pytest.approx(float(torch.tensor([0.0, 4.0, 0.0, 0.0]).softmax(-1)[1]))
+    assert scores["count:2"] == pytest.approx(float(torch.tensor([0.0, 4.0, 0.0, 0.0]).softmax(-1)[1]))
     # A count the view cannot hold is never chosen: four wanted, three in view, all three handed over.
     many, _, _ = decode_action(grasp, obj, labels, count_logits=torch.tensor([0.0, 0.0, 1.0, 9.0]))
     assert many.objects == ("apple", "cup", "book")
