@@ -84,12 +84,6 @@ OBJECT_QUESTIONS = [
     "[will|would] {the} [break|melt|rust] if it gets wet?", "[tell me|what can you tell me] about {the}.",
     "[is|are] {the} [worth it|worth the money|any use]?", "[what|which] [brand|make] is {the}?", "[can|could] {the} be [fixed|repaired|washed]?",
     "[how|when] [did|do] [you|we] get {the}?", "[do|would] you [think|reckon] {the} [is|looks] [nice|ugly|old]?",
-    # Where a thing comes from or could be bought: "buy" and "get" here ask nothing of the arm.
-    "[where|what shop|which store] [sells|stocks] {the}?", "[where|how] could I [get hold of|order|find] another [one like |]{the}?",
-    "[did|do] [you|we] [buy|order] {the} [online|in a shop|on sale]?", "[who|which of us] [bought|brought|ordered] {the}?",
-    "[how much|what] would {the} cost [new|to replace|in the shops]?", "[when|where] did [you|we|I] [buy|pick up] {the}?",
-    "is {the} [easy|hard|cheap|expensive] to [buy|find|get hold of]?", "[can|could] you [buy|order] {the} [online|anywhere]?",
-    "[was|is] {the} a [present|gift|freebie]?", "[where|how] [do|would] people [usually|normally|] [buy|get] {the}?",
 ]
 OBJECT_QUESTION_REPLIES = [
     "I'm not sure, I'm afraid. I can hand you {the} if you want a closer look.",

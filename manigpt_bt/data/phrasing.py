@@ -156,17 +156,6 @@ HUMAN_TEMPLATES: dict[str, list[str]] = {
         "[could|can] you help me [out |]by [getting|passing] me {obj}?",
         "[gimme|give us|pass us] {obj}[ please|, ta|].",
         "[i'm|I am] [reaching|looking] for {obj} [but I can't get to it|and can't reach it].",
-        # Where to put it rather than what to do: the hand-over is implied.
-        "[put|pop|set] {obj} [down |][beside me|right by me|within my reach|on the table in front of me][ please|].",
-        "[drop|pop|put] {obj} [into|in] my [palm|hands|lap][ please|, ta|].",
-        "[leave|put] {obj} [where I can reach it|somewhere I can reach it|close to me][ please|].",
-        "[move|bring|shift] {obj} [closer to me|nearer to me|within reach][ please|, would you|].",
-        "[could you|can you|would you] [place|set|leave] {obj} [next to me|by me|in front of me|on my side]?",
-        "[lay|rest] {obj} [down |][next to me|beside me|on my lap][ please|].",
-        "{obj}, [right here|just here|next to me|on my lap][ please|].",
-        "{obj}, [when you can|if you could|if that's ok|whenever suits you|in your own time].",
-        "[i want|i'd like|I need] {obj} [on my lap|within reach|next to me|in front of me][ please|].",
-        "[get|bring] {obj} [to my hand|into my hand|to where I am][ please|].",
     ],
     "direct_reason": [
         "[could|can] you [pass|hand] me {obj}? {reason}.",
