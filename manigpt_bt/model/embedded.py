@@ -2,9 +2,10 @@
 
 Action decoding follows the grammar ``grasp(l+) | confirm(l+) | respond() | refuse()`` over
 the labels in view: the action is the argmax of four logits, and for grasp/confirm the
-objects are the ``k`` likeliest labels, ``k`` the argmax of the count head (a model without one:
-the most likely label and any other whose "in the action" probability passes 0.7). Labels are the model's inputs, never its vocabulary, so it cannot name an
-object that is not there.
+objects are the ``k`` likeliest labels, ``k`` the argmax of the count head (those after the
+first only above p 0.1). A model without a count head takes the most likely label and any other
+whose "in the action" probability passes 0.7. Labels are the model's inputs, never its
+vocabulary, so it cannot name an object that is not there.
 
 A model folder may hold more heads in ``members/<name>/``, trained the same way with other
 seeds. The decision then averages every head's action and count log-probabilities and object
@@ -46,6 +47,10 @@ _DANGLING = frozenset({"a", "an", "some", "the", ",", "and", "or"})
 #: ("my phone's on 3 %" -> the charger *and* the headphones); on the hand-written development
 #: sets 0.7 gained 1-5 points over 0.5 and cost nothing on the generated test split.
 EXTRA_OBJECT_P = 0.7
+#: With a count head: a label below this probability never fills the count. "The mug and a spoon"
+#: with no spoon in view is counted as two, and the likeliest other label then has p ~0.001; 0.1
+#: cost 1 of 3,036 validation turns and none of the hand-written development sets.
+COUNTED_OBJECT_MIN_P = 0.1
 MEMBERS_DIR = "members"  # subfolder of a model folder with the ensemble's other heads
 #: Config fields that decide what a head reads: every member must agree with the main head on them.
 _INPUT_FIELDS = ("use_tokens", "use_lexical", "use_similarity", "bilinear", "label_features", "global_features",
@@ -75,7 +80,7 @@ def decode_action(act_logits: torch.Tensor, obj_logits: torch.Tensor, labels: li
     if count_logits is not None:
         # Only counts the view can hold: "two things" with one label in view hands over that one.
         k = int(count_logits[: min(len(labels), MAX_OBJECTS)].argmax()) + 1
-        chosen = order[:k]
+        chosen = order[:1] + [i for i in order[1:k] if p_obj[i] > COUNTED_OBJECT_MIN_P]
         scores[f"count:{k}"] = float(count_logits.softmax(-1)[k - 1])
     else:
         chosen = order[:1] + [i for i in order[1:MAX_OBJECTS] if p_obj[i] > EXTRA_OBJECT_P]

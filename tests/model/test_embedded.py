@@ -80,6 +80,9 @@ def test_the_count_head_decides_how_many_of_the_likeliest_labels_are_handed_over
     assert many.objects == ("apple", "cup", "book")
     one, _, _ = decode_action(grasp, obj, ["cup"], count_logits=torch.tensor([0.0, 9.0, 0.0, 0.0]))
     assert one.objects == ("cup",)
+    # An object the heads all but rule out never fills the count ("the mug and a spoon", no spoon in view).
+    lone, _, _ = decode_action(grasp, torch.tensor([3.0, -6.0, -5.0]), labels, torch.tensor([0.0, 9.0, 0.0, 0.0]))
+    assert lone.objects == ("apple",)
     # respond and refuse take no objects, whatever the count head says.
     chat, _, _ = decode_action(torch.tensor([0.0, 0.0, 5.0, 0.0]), obj, labels, torch.tensor([0.0, 9.0, 0.0, 0.0]))
     assert chat.name == "respond" and chat.objects == ()
