@@ -42,10 +42,10 @@ from manigpt_bt.model.reply_text import detokenize
 
 #: Words that cannot end a reply cut short at a repeated object.
 _DANGLING = frozenset({"a", "an", "some", "the", ",", "and", "or"})
-#: Without a count head: how sure the model must be to add a second (third, ...) object. Above 0.5 because
-#: handing over an extra thing nobody asked for is the commonest miss on people's phrasings
-#: ("my phone's on 3 %" -> the charger *and* the headphones); on the hand-written development
-#: sets 0.7 gained 1-5 points over 0.5 and cost nothing on the generated test split.
+#: Without a count head: how sure the model must be to add a second (third, ...) object. Above
+#: 0.5 because handing over an extra thing nobody asked for is the commonest miss on people's
+#: phrasings ("my phone's on 3 %" -> the charger *and* the headphones); on the hand-written
+#: development sets 0.7 gained 1-5 points over 0.5 and cost nothing on the generated test split.
 EXTRA_OBJECT_P = 0.7
 #: With a count head: a label below this probability never fills the count. "The mug and a spoon"
 #: with no spoon in view is counted as two, and the likeliest other label then has p ~0.001; 0.1

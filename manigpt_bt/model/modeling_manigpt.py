@@ -4,8 +4,9 @@ Stage 1 (action, ``P(a_t | p, h, q_t)``): one transformer encoder reads the sequ
 
     [ACT] [SCENE] [QUERY] (human_k, robot_k) × K  query tokens × L  labels × N
 
-and gives action logits (from [ACT]) and one "is it one of the action's objects" logit per
-label, and (``count_head``) logits of how many objects the action takes, also from [ACT]. Labels are inputs, not vocabulary, so an object that is not in view cannot be chosen.
+and gives action logits (from [ACT]), one "is it one of the action's objects" logit per label
+and, with ``count_head``, logits of how many objects the action takes (also from [ACT]). Labels
+are inputs, not vocabulary, so an object that is not in view cannot be chosen.
 
 Stage 2 (reply, ``P(r_t | p, h, q_t, a_t, outcome)``): a transformer decoder attends to the
 stage-1 states, with the chosen labels marked and the action and outcome appended, and at
