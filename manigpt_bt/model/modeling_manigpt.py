@@ -238,7 +238,8 @@ class ManiGptModel(PreTrainedModel):
         many they are, plus λ × reply NLL."""
         act, obj, count, h, pad = self.decide_logits(b)
         l_act = F.cross_entropy(act, gold_action)
-        has_obj = (gold_action <= 1).unsqueeze(-1) & b.label_mask  # grasp=0, confirm=1
+        takes_objects = gold_action <= 1  # grasp=0, confirm=1
+        has_obj = takes_objects.unsqueeze(-1) & b.label_mask
         if has_obj.any():
             l_obj = F.binary_cross_entropy_with_logits(obj.masked_fill(~b.label_mask, 0.0)[has_obj],
                                                        gold_objects[has_obj].float())
@@ -246,7 +247,7 @@ class ManiGptModel(PreTrainedModel):
             l_obj = act.new_zeros(())
         out = {"action": l_act, "objects": l_obj, "loss_a": l_act + l_obj}
         n_gold = gold_objects.sum(-1)
-        counted = (gold_action <= 1) & (n_gold >= 1)
+        counted = takes_objects & (n_gold >= 1)
         if count is not None and counted.any():
             out["count"] = F.cross_entropy(count[counted], n_gold[counted].clamp(max=MAX_OBJECTS) - 1)
             out["loss_a"] = out["loss_a"] + out["count"]
