@@ -215,18 +215,23 @@ class EmbeddedPolicy:
                 same_word.setdefault(wp, []).append(V + n_lab + pos)
         last_wp: int | None = None
         used_labels: set[int] = set()
+        # A hand-over or an offer names only the objects it takes, as every training reply of
+        # grasp and confirm does; other replies may name any label in view ("no spoon, but a fork").
+        nameable = set(range(N))
+        if action.name in ("grasp", "confirm") and action.objects:
+            nameable = {i for i, lab in enumerate(lower) if selected[0, i]}
         keys: list[tuple[str, int]] = []  # what was written, step by step: ("W", WordPiece) or ("L", label)
         seen_trigrams: dict[tuple, set[tuple[str, int]]] = {}
         for _ in range(m.config.max_reply_tokens):
             logits = m.reply_logits(batch, mem, mem_pad, h, torch.tensor([kinds]), torch.tensor([idxs]))[0, -1]
             logits[UNK] = float("-inf")  # trained as "a word I cannot write", never said
-            if len(used_labels) == N and int(logits.argmax()) - V in used_labels:
-                # Every object is named and the reply wants one more: the list is complete, end it.
+            if used_labels >= nameable and V <= int(logits.argmax()) < V + n_lab:
+                # Every nameable object is named and the reply wants one more: the list is complete, end it.
                 while pieces and pieces[-1] in _DANGLING:
                     pieces.pop()
                 pieces.append(".")
                 break
-            for i in used_labels:  # a reply names each object once ("a knife, a knife, …" is a stutter)
+            for i in set(range(n_lab)) - (nameable - used_labels):  # and each object once ("a knife, a knife")
                 logits[V + i] = float("-inf")
             for key in seen_trigrams.get(tuple(keys[-2:]), ()):  # no word triple said twice
                 logits[same_word.get(key[1], []) if key[0] == "W" else [V + key[1]]] = float("-inf")

@@ -35,3 +35,19 @@ def test_shipped_model_names_each_object_once_and_never_an_unseen_one():
     for label in labels:
         assert len(re.findall(r"\b" + re.escape(label) + r"\b", reply)) <= 1, reply
     assert "  " not in reply and reply[:1].isupper()
+
+
+@pytest.mark.skipif(not (DEFAULT_MODEL_DIR / "model.safetensors").is_file(), reason="the shipped model is missing")
+def test_shipped_model_hand_over_names_only_what_it_hands_over():
+    # "the mug and a spoon" with no spoon in view: the model hands over the mug alone, and its
+    # reply, planned for two objects, once filled the second place with another label in view.
+    from manigpt_bt.actions import Action
+
+    policy = load_policy()
+    labels = ["mug", "fork", "water bottle", "apple", "banana"]
+    for query, taken in (("could you pass me the mug and a spoon", "mug"),
+                         ("hand me the banana and a spoon please", "banana")):
+        ctx = DialogueContext("a kitchen", labels, [], query)
+        for name in ("grasp", "confirm"):
+            reply = policy.reply(ctx, Action(name, [taken]), "done").lower()
+            assert taken in reply and not any(lab in reply for lab in labels if lab != taken), reply
