@@ -20,12 +20,7 @@ from manigpt_bt.daemon.config import ApiLimits, DaemonConfig, ListenAddress  # n
 from manigpt_bt.daemon.conversation import DaemonInbox  # noqa: E402
 from manigpt_bt.daemon.logs import configure_json_logging  # noqa: E402
 from manigpt_bt.daemon.server import Daemon  # noqa: E402
-from manigpt_bt.motion.facade import Motion  # noqa: E402
-from manigpt_bt.perception.sim_detector import SimDetector  # noqa: E402
-from manigpt_bt.robot.config import load_robot_config  # noqa: E402
-from manigpt_bt.robot.pybullet_backend import PyBulletBackend  # noqa: E402
-from manigpt_bt.runtime.app import Application  # noqa: E402
-from manigpt_bt.runtime.services import Services  # noqa: E402
+from manigpt_bt.runtime.app import Application, build_services, close_services  # noqa: E402
 
 
 def main() -> int:
@@ -37,16 +32,13 @@ def main() -> int:
     if args.switch_interval_s:
         sys.setswitchinterval(args.switch_interval_s)
     configure_json_logging("warning")
-    robot = load_robot_config()
-    sim = PyBulletBackend(robot, "kitchen", 0, real_time_factor=args.real_time_factor)
-    services = Services(backend=sim, policy=KeywordPolicyDouble(), detector=SimDetector(sim), robot=robot,
-                        motion=Motion(robot, sim), scene=sim.scene_description, inbox=DaemonInbox())
+    services = build_services(policy=KeywordPolicyDouble(), real_time_factor=args.real_time_factor)
+    services.inbox = DaemonInbox()
     app = Application(services)
     config = DaemonConfig(listen=ListenAddress("127.0.0.1", 0), state_dir=args.state_dir,
                           limits=ApiLimits(utterances_per_s=10000, utterance_burst=10000))
     daemon = Daemon(config, app, services, backend_name="sim (policy double)",
-                    on_close=[app.close, lambda: services.executor.shutdown(wait=False, cancel_futures=True),
-                              sim.close])
+                    on_close=[app.close, lambda: close_services(services)])
     daemon.start()
     return daemon.serve_until_signalled()
 

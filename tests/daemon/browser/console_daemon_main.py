@@ -21,7 +21,6 @@ from manigpt_bt.daemon.conversation import DaemonInbox
 from manigpt_bt.daemon.logs import configure_json_logging
 from manigpt_bt.daemon.server import Daemon
 from manigpt_bt.model.policy import Decision
-from manigpt_bt.runtime.services import Services
 
 #: Words that make the double offer something instead of grasping it.
 VAGUE_NEEDS = ("thirsty", "hungry", "something")
@@ -84,23 +83,17 @@ def main(argv: list[str] | None = None) -> int:
     args = parser.parse_args(argv)
     configure_json_logging("info")
 
-    from manigpt_bt.motion.facade import Motion
-    from manigpt_bt.perception.sim_detector import SimDetector
-    from manigpt_bt.robot.config import load_robot_config
-    from manigpt_bt.robot.pybullet_backend import PyBulletBackend
-    from manigpt_bt.runtime.app import Application
+    from manigpt_bt.runtime.app import Application, build_services, close_services
 
-    robot = load_robot_config()
-    sim = PyBulletBackend(robot, args.scene, args.seed, real_time_factor=args.real_time_factor)
-    services = Services(backend=sim, policy=ConsolePolicyDouble(), detector=SimDetector(sim), robot=robot,
-                        motion=Motion(robot, sim), scene=sim.scene_description, inbox=DaemonInbox())
+    services = build_services(scene=args.scene, seed=args.seed, policy=ConsolePolicyDouble(),
+                              real_time_factor=args.real_time_factor)
+    services.inbox = DaemonInbox()
     app = Application(services)
     config = DaemonConfig(listen=ListenAddress("127.0.0.1", 0), state_dir=args.state_dir, rate_hz=30.0,
                           token_file=args.token_file,
                           limits=ApiLimits(utterances_per_s=max(1.0, args.burst / 10), utterance_burst=args.burst))
     daemon = Daemon(config, app, services, backend_name="sim",
-                    on_close=[app.close, lambda: services.executor.shutdown(wait=False, cancel_futures=True),
-                              sim.close])
+                    on_close=[app.close, lambda: close_services(services)])
     daemon.start()
     return daemon.serve_until_signalled()
 
