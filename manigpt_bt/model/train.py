@@ -69,7 +69,6 @@ class EmbeddedTrainConfig:
     count_head: bool = True  # predict how many objects the action takes (False: a fixed p threshold adds extras)
     use_knowledge: bool = True  # read the knowledge base's needs, names and attributes (index shipped with the model)
     hide_closest_needs: int = 2  # need phrases closest to each training request that its features do not see
-    token_dropout: float = 0.0  # training: chance each query token's encoding is blanked, so no one template word decides
     # (the request was made from one of them; a stranger's phrasing is in no knowledge base)
     fallback_threshold: float = 0.0  # default confirm-fallback threshold stored with the model
     log_every: int = 50  # steps between loss logs
@@ -146,7 +145,6 @@ class Trainer:
             log.info("knowledge index: %d objects, %d need phrases, built in %.0f s", self.knowledge.n_objects,
                      len(self.knowledge.need_owner), time.time() - t0)
         self.train_steps = [reply_steps(ex.reply, list(ex.ctx.objects), self.tok) for ex in self.train]
-        self.token_noise = torch.Generator().manual_seed(cfg.seed + 2)
 
         if resume and (self.out / "checkpoint" / "config.json").is_file():
             self.model = ManiGptModel.from_pretrained(str(self.out / "checkpoint"))
@@ -169,10 +167,6 @@ class Trainer:
     def batch(self, idx: list[int]):
         exs = [self.train[i] for i in idx]
         b = self.embedder.collate([self.train_feats[i] for i in idx], hide_closest_needs=self.cfg.hide_closest_needs)
-        if self.cfg.token_dropout > 0:
-            # Blank the encoding, keep the token: its position stays, and the reply can still copy it.
-            blank = (torch.rand(b.q_mask.shape, generator=self.token_noise) < self.cfg.token_dropout) & b.q_mask
-            b.q_tokens = b.q_tokens.masked_fill(blank.unsqueeze(-1), 0.0)
         gold = [_targets_of(ex) for ex in exs]
         N = b.labels.shape[1]
         gold_action = torch.tensor([g[0] for g in gold])

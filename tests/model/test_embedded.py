@@ -204,21 +204,3 @@ def test_stop_after_epoch_keeps_the_longer_schedule(tiny_data, tmp_path):
     log = json.loads((out / "train_log.json").read_text())
     assert [h["epoch"] for h in log["history"]] == [1]
     assert (out / "model.safetensors").is_file()
-
-
-def test_token_dropout_blanks_some_query_token_encodings_and_keeps_the_mask(tiny_data, tmp_path):
-    import torch
-
-    from manigpt_bt.model.train import EmbeddedTrainConfig, Trainer
-
-    cfg = EmbeddedTrainConfig(data=str(tiny_data), out=str(tmp_path / "m"), d_model=16, n_layers=1, n_heads=2,
-                              d_ff=32, dec_layers=1, use_knowledge=False)
-    plain = Trainer(cfg).batch(list(range(64)))[0]
-    cfg.token_dropout = 0.3
-    noisy = Trainer(cfg).batch(list(range(64)))[0]
-    assert torch.equal(plain.q_mask, noisy.q_mask) and torch.equal(plain.q_ids, noisy.q_ids)
-    blank = (noisy.q_tokens.abs().sum(-1) == 0) & noisy.q_mask
-    assert not ((plain.q_tokens.abs().sum(-1) == 0) & plain.q_mask).any()
-    share = float(blank.sum() / noisy.q_mask.sum())
-    assert 0.2 < share < 0.4  # about the chance asked for
-    assert torch.equal(noisy.q_tokens[~blank], plain.q_tokens[~blank])  # the rest untouched
