@@ -217,9 +217,8 @@ class EmbeddedPolicy:
         used_labels: set[int] = set()
         # A hand-over or an offer names only the objects it takes, as every training reply of
         # grasp and confirm does; other replies may name any label in view ("no spoon, but a fork").
-        nameable = set(range(N))
-        if action.name in ("grasp", "confirm") and action.objects:
-            nameable = {i for i, lab in enumerate(lower) if selected[0, i]}
+        takes = action.name in ("grasp", "confirm") and action.objects
+        nameable = {int(i) for i in selected[0].nonzero()} if takes else set(range(N))
         keys: list[tuple[str, int]] = []  # what was written, step by step: ("W", WordPiece) or ("L", label)
         seen_trigrams: dict[tuple, set[tuple[str, int]]] = {}
         for _ in range(m.config.max_reply_tokens):
