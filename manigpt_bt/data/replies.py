@@ -116,15 +116,25 @@ def reply_bank() -> TemplateBank:
     return TemplateBank(REPLY_TEMPLATES)
 
 
-# Reply words that change when the object is plural ("Here are the scissors", "pass them").
-_PLURAL = [(r"\bHere's\b", "Here are"), (r"\b([Hh])ere is\b", r"\1ere are"), (r"\bThere's\b", "There are"), (r"\bthere's\b", "there are"),
-           (r"\bis in your hand\b", "are in your hand"), (r"\bis here, though\b", "are here, though"),
-           (r"\bisn't\b", "aren't"), (r"\b(hand|pass|get|want|Want|grab|bring) it\b", r"\1 them"),
-           (r"\bit to you\b", "them to you"), (r"\bWould it\b", "Would they")]
+# Reply words that change with the number of what the reply is about: (singular, plural).
+_NUMBER = [("Here's", "Here are"), ("Here is", "Here are"), ("here is", "here are"), ("There's", "There are"),
+           ("there's", "there are"), ("is in your hand", "are in your hand"), ("is here, though", "are here, though"),
+           ("isn't", "aren't"), *((f"{verb} it", f"{verb} them") for verb in ("hand", "pass", "get", "want", "Want",
+                                                                              "grab", "bring")),
+           ("it to you", "them to you"), ("Would it", "Would they")]
+
+
+def _swap(text: str, pairs) -> str:
+    for old, new in pairs:
+        text = re.sub(r"\b" + re.escape(old) + r"\b", new, text)
+    return text
 
 
 def agree_plural(text: str) -> str:
-    """Make a reply about one plural object (or several objects) agree with it."""
-    for pattern, repl in _PLURAL:
-        text = re.sub(pattern, repl, text)
-    return text
+    """Make a reply about one plural object (or several objects) agree with it ("Here are the scissors")."""
+    return _swap(text, _NUMBER)
+
+
+def agree_singular(text: str) -> str:
+    """Make a reply about one singular object agree with it ("Here are the mug" → "Here's the mug")."""
+    return _swap(text, [(plural, singular) for singular, plural in _NUMBER])

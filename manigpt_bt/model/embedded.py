@@ -22,6 +22,8 @@ from pathlib import Path
 import torch
 
 from manigpt_bt.actions import ACTION_NAMES, OBJECT_ACTIONS, Action
+from manigpt_bt.data.records import article
+from manigpt_bt.data.replies import agree_singular
 from manigpt_bt.dialogue import DONE, DialogueContext
 from manigpt_bt.errors import ModelError
 from manigpt_bt.model.encoder import shared_encoder
@@ -264,7 +266,13 @@ class EmbeddedPolicy:
             keys.append(key)
             if last_wp is not None and last_wp not in same_word:
                 last_wp = None
-        return detokenize(pieces) or "Okay."
+        text = detokenize(pieces) or "Okay."
+        named = [feats.labels[i] for i in used_labels]
+        if takes and len(named) == 1 and article(named[0]) != named[0]:
+            # The verb is planned before the list ("Here are ..." when two things were asked for)
+            # and the list may end after one object: make the words agree with what was named.
+            text = agree_singular(text)
+        return text
 
 
 __all__ = ["EmbeddedPolicy", "decode_action", "N_SPECIAL"]

@@ -51,3 +51,6 @@ def test_shipped_model_hand_over_names_only_what_it_hands_over():
         for name in ("grasp", "confirm"):
             reply = policy.reply(ctx, Action(name, [taken]), "done").lower()
             assert taken in reply and not any(lab in reply for lab in labels if lab != taken), reply
+    # The verb was planned for two objects ("Here are the mug."): it agrees with the one named.
+    ctx = DialogueContext("a kitchen", labels, [], "pass me the mug and the fork")
+    assert policy.reply(ctx, Action("grasp", ["mug"]), "done") == "Here's the mug."
