@@ -166,6 +166,11 @@ class Batch:
     hist_failed: torch.Tensor
     hist_mask: torch.Tensor
     global_feats: torch.Tensor | None = None  # (B, GLOBAL_FEATURES) when the knowledge index is used
+    label_mention: torch.Tensor | None = None  # (B, N, D) query token states where each label is named (0 if not)
+
+
+#: Words whose WordPieces never mark a label's mention ("bag of rice" is not named by "of").
+_FUNCTION_WORDS = ("a", "an", "the", "of", "and", "or", "for", "with", "in", "on", "to", "my", "your", "s")
 
 
 class Embedder:
@@ -176,6 +181,8 @@ class Embedder:
         self.knowledge = knowledge
         self.cache: dict[str, tuple[torch.Tensor, torch.Tensor, torch.Tensor]] = {}
         self.cache_size = cache_size
+        tokenizer = getattr(encoder, "tokenizer", None)
+        self._function_ids = frozenset(tokenizer.convert_tokens_to_ids(list(_FUNCTION_WORDS))) if tokenizer else frozenset()
 
     def add(self, texts: list[str], batch_size: int = 128, progress: bool = False) -> None:
         """Encode every text not yet cached (longest first, so padding is small)."""
@@ -237,6 +244,7 @@ class Embedder:
         scene = torch.zeros(B, D)
         labels = torch.zeros(B, N, D)
         label_mask = torch.zeros(B, N, dtype=torch.bool)
+        label_mention = torch.zeros(B, N, D)
         kb = self.knowledge
         n_feats = LABEL_FEATURES + (kb.n_label_features if kb is not None else 0)
         label_feats = torch.zeros(B, N, n_feats)
@@ -260,6 +268,8 @@ class Embedder:
                 lf = torch.from_numpy(f.label_feats)
                 lf[:, 0] = labels[b, :nl] @ q_sent[b]  # frozen-encoder cosine similarity
                 label_feats[b, :nl, :LABEL_FEATURES] = lf
+                for i, label in enumerate(f.labels):
+                    label_mention[b, i] = self._mention_state(label, q_ids[b, :n], q_tokens[b, :n])
             for k in range(len(f.hist_human)):
                 hist_human[b, k] = self.sentence(f.hist_human[k])
                 hist_ai[b, k] = self.sentence(f.hist_ai[k])
@@ -270,7 +280,19 @@ class Embedder:
         if kb is not None:
             global_feats = self._knowledge_columns(items, q_sent, label_feats, hide_closest_needs)
         return Batch(q_tokens, q_mask, q_ids, q_sent, scene, labels, label_mask, label_feats,
-                     hist_human, hist_ai, hist_action, hist_failed, hist_mask, global_feats)
+                     hist_human, hist_ai, hist_action, hist_failed, hist_mask, global_feats, label_mention)
+
+    def _mention_state(self, label: str, q_ids: torch.Tensor, q_tokens: torch.Tensor) -> torch.Tensor:
+        """Mean query token state over the WordPieces of ``label``'s content words (0 if unnamed).
+
+        The encoder's states there are contextual: "not the mug" and "pass the mug" give the mug's
+        pieces different states, which the label's own embedding cannot tell apart.
+        """
+        pieces = {int(i) for i in self.cache[label][2][1:-1]} - self._function_ids
+        hit = torch.isin(q_ids, torch.tensor(sorted(pieces), dtype=q_ids.dtype))
+        if not hit.any():
+            return torch.zeros(q_tokens.shape[-1])
+        return q_tokens[hit].mean(0)
 
     def _knowledge_columns(self, items: list[Features], q_sent: torch.Tensor, label_feats: torch.Tensor,
                            hide_closest_needs: int) -> torch.Tensor:

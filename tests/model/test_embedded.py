@@ -204,3 +204,21 @@ def test_stop_after_epoch_keeps_the_longer_schedule(tiny_data, tmp_path):
     log = json.loads((out / "train_log.json").read_text())
     assert [h["epoch"] for h in log["history"]] == [1]
     assert (out / "model.safetensors").is_file()
+
+
+def test_a_labels_mention_state_comes_from_where_the_query_names_it():
+    import torch
+
+    from manigpt_bt.model.encoder import shared_encoder
+    from manigpt_bt.model.features import Embedder, featurize
+
+    labels = ["kneeling pad", "bucket", "bag of rice"]
+    embedder = Embedder(shared_encoder())
+    queries = ["bring the bucket, not the kneeling pad", "pass me the bucket please", "a bag of rice, please"]
+    b = embedder.collate([featurize(DialogueContext("a garden", labels, query=q)) for q in queries])
+    named = b.label_mention.norm(dim=-1) > 0
+    # "of" in the third query does not name "bag of rice" alone, but "bag" and "rice" do.
+    assert named.tolist() == [[True, True, False], [False, True, False], [False, False, True]]
+    # The states are contextual: the same label named in two sentences reads differently.
+    same = torch.nn.functional.cosine_similarity(b.label_mention[0, 1], b.label_mention[1, 1], dim=0)
+    assert same < 0.99
