@@ -21,8 +21,8 @@ class ManiGptConfig(PreTrainedConfig):
     ``count_head`` adds a head on the action token that says how many objects the action takes
     (1 to ``MAX_OBJECTS``): the decision then hands over that many of the likeliest labels,
     instead of adding every further label whose own probability passes a fixed threshold.
-    ``mention_states`` adds to each label the encoder's query token states where the query names
-    it, so that how a label is named ("not the mug", "stick the mug in my hand") reaches it.
+    ``masked_query`` adds the sentence embedding of the query with the labels it names replaced
+    by "it" to the query token: what is asked, apart from which object.
     """
 
     model_type = "manigpt_embedded"
@@ -33,7 +33,8 @@ class ManiGptConfig(PreTrainedConfig):
                  use_similarity: bool = True, label_features: int = LABEL_FEATURES,
                  history_turns: int = HISTORY_TURNS, max_query_tokens: int = MAX_QUERY_TOKENS + 2,
                  fallback_threshold: float = 0.0, bilinear: bool = False, global_features: int = 0,
-                 count_head: bool = False, mention_states: bool = False, **kwargs):
+                 count_head: bool = False, masked_query: bool = False,
+                 **kwargs):
         self.d_model = d_model
         self.n_heads = n_heads
         self.n_layers = n_layers
@@ -52,5 +53,5 @@ class ManiGptConfig(PreTrainedConfig):
         self.bilinear = bilinear
         self.global_features = global_features
         self.count_head = count_head
-        self.mention_states = mention_states
+        self.masked_query = masked_query
         super().__init__(**kwargs)

@@ -44,6 +44,29 @@ def _stem(w: str) -> str:
     return w[:-1] if len(w) > 3 and w.endswith("s") and not w.endswith("ss") else w
 
 
+def label_pattern(labels: list[str]) -> re.Pattern | None:
+    """Mentions of any of ``labels`` (longest first, plurals folded); None without labels."""
+    if not labels:
+        return None
+    alts = sorted({re.escape(lab.lower()) for lab in labels}, key=len, reverse=True)
+    return re.compile(r"\b(" + "|".join(alts) + r")(?:e?s)?\b", re.IGNORECASE)
+
+
+_DETERMINER_IT = re.compile(r"\b(?:the|a|an|some|that|this|these|those|my|your) it\b", re.IGNORECASE)
+
+
+def masked_query(query: str, labels: list[str]) -> str:
+    """The query with every label in view it names replaced by "it": what is asked, not of what.
+
+    "stick the sugar bag in my hand" and "give me the mug" are far apart to the encoder, the
+    objects dominating; "stick it in my hand" and "give me it" are not.
+    """
+    pattern = label_pattern(labels)
+    if pattern is None:
+        return query
+    return _DETERMINER_IT.sub("it", pattern.sub("it", query))
+
+
 def shorten(text: str, head: int = 16, tail: int = 32) -> str:
     """Long rambles keep their first and last words: requests sit at either end."""
     text = clean_utterance(text)
@@ -99,6 +122,7 @@ class Features:
     owners: list[int] = field(default_factory=list)  # knowledge-base entry of each label, -1 unknown
     kb_feats: np.ndarray | None = None  # (N, KB_LABEL_FEATURES), string columns only
     named_absent: float = 0.0  # the query names an object type that is not in view
+    masked: str = ""  # the query with the labels it names replaced (see masked_query)
 
 
 def annotate(f: Features, index: KnowledgeIndex, rng: random.Random | None = None) -> Features:
@@ -140,7 +164,8 @@ def featurize(ctx: DialogueContext) -> Features:
             feats[i, base] = 1.0 if label.lower() in objs else 0.0
             feats[i, base + 1] = mention_score(label, ai_words)
             feats[i, base + 2] = mention_score(label, human_words)
-    return Features(query, ctx.scene or "a room", labels, hh, ha, acts, failed, feats)
+    return Features(query, ctx.scene or "a room", labels, hh, ha, acts, failed, feats,
+                    masked=masked_query(query, labels))
 
 
 @dataclass
@@ -166,11 +191,7 @@ class Batch:
     hist_failed: torch.Tensor
     hist_mask: torch.Tensor
     global_feats: torch.Tensor | None = None  # (B, GLOBAL_FEATURES) when the knowledge index is used
-    label_mention: torch.Tensor | None = None  # (B, N, D) query token states where each label is named (0 if not)
-
-
-#: Words whose WordPieces never mark a label's mention ("bag of rice" is not named by "of").
-_FUNCTION_WORDS = ("a", "an", "the", "of", "and", "or", "for", "with", "in", "on", "to", "my", "your", "s")
+    q_masked: torch.Tensor | None = None  # (B, D) sentence embedding of the query with its labels masked
 
 
 class Embedder:
@@ -181,8 +202,6 @@ class Embedder:
         self.knowledge = knowledge
         self.cache: dict[str, tuple[torch.Tensor, torch.Tensor, torch.Tensor]] = {}
         self.cache_size = cache_size
-        tokenizer = getattr(encoder, "tokenizer", None)
-        self._function_ids = frozenset(tokenizer.convert_tokens_to_ids(list(_FUNCTION_WORDS))) if tokenizer else frozenset()
 
     def add(self, texts: list[str], batch_size: int = 128, progress: bool = False) -> None:
         """Encode every text not yet cached (longest first, so padding is small)."""
@@ -230,7 +249,7 @@ class Embedder:
         """Pad ``items`` into a batch; ``hide_closest_needs`` is the knowledge-index training noise."""
         needed = []
         for f in items:
-            needed += [f.query, f.scene, *f.labels, *f.hist_human, *f.hist_ai]
+            needed += [f.query, f.masked or f.query, f.scene, *f.labels, *f.hist_human, *f.hist_ai]
         self.add(needed)
         B = len(items)
         D = 384
@@ -241,10 +260,10 @@ class Embedder:
         q_mask = torch.zeros(B, L, dtype=torch.bool)
         q_ids = torch.zeros(B, L, dtype=torch.long)
         q_sent = torch.zeros(B, D)
+        q_masked = torch.zeros(B, D)
         scene = torch.zeros(B, D)
         labels = torch.zeros(B, N, D)
         label_mask = torch.zeros(B, N, dtype=torch.bool)
-        label_mention = torch.zeros(B, N, D)
         kb = self.knowledge
         n_feats = LABEL_FEATURES + (kb.n_label_features if kb is not None else 0)
         label_feats = torch.zeros(B, N, n_feats)
@@ -260,6 +279,7 @@ class Embedder:
             q_ids[b, :n] = ids[:n].long()
             q_mask[b, :n] = True
             q_sent[b] = sent.float()
+            q_masked[b] = self.sentence(f.masked or f.query)
             scene[b] = self.sentence(f.scene)
             nl = len(f.labels)
             if nl:
@@ -268,8 +288,6 @@ class Embedder:
                 lf = torch.from_numpy(f.label_feats)
                 lf[:, 0] = labels[b, :nl] @ q_sent[b]  # frozen-encoder cosine similarity
                 label_feats[b, :nl, :LABEL_FEATURES] = lf
-                for i, label in enumerate(f.labels):
-                    label_mention[b, i] = self._mention_state(label, q_ids[b, :n], q_tokens[b, :n])
             for k in range(len(f.hist_human)):
                 hist_human[b, k] = self.sentence(f.hist_human[k])
                 hist_ai[b, k] = self.sentence(f.hist_ai[k])
@@ -280,19 +298,7 @@ class Embedder:
         if kb is not None:
             global_feats = self._knowledge_columns(items, q_sent, label_feats, hide_closest_needs)
         return Batch(q_tokens, q_mask, q_ids, q_sent, scene, labels, label_mask, label_feats,
-                     hist_human, hist_ai, hist_action, hist_failed, hist_mask, global_feats, label_mention)
-
-    def _mention_state(self, label: str, q_ids: torch.Tensor, q_tokens: torch.Tensor) -> torch.Tensor:
-        """Mean query token state over the WordPieces of ``label``'s content words (0 if unnamed).
-
-        The encoder's states there are contextual: "not the mug" and "pass the mug" give the mug's
-        pieces different states, which the label's own embedding cannot tell apart.
-        """
-        pieces = {int(i) for i in self.cache[label][2][1:-1]} - self._function_ids
-        hit = torch.isin(q_ids, torch.tensor(sorted(pieces), dtype=q_ids.dtype))
-        if not hit.any():
-            return torch.zeros(q_tokens.shape[-1])
-        return q_tokens[hit].mean(0)
+                     hist_human, hist_ai, hist_action, hist_failed, hist_mask, global_feats, q_masked)
 
     def _knowledge_columns(self, items: list[Features], q_sent: torch.Tensor, label_feats: torch.Tensor,
                            hide_closest_needs: int) -> torch.Tensor:

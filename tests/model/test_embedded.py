@@ -206,19 +206,11 @@ def test_stop_after_epoch_keeps_the_longer_schedule(tiny_data, tmp_path):
     assert (out / "model.safetensors").is_file()
 
 
-def test_a_labels_mention_state_comes_from_where_the_query_names_it():
-    import torch
+def test_the_masked_query_keeps_what_is_asked_and_drops_which_labels():
+    from manigpt_bt.model.features import masked_query
 
-    from manigpt_bt.model.encoder import shared_encoder
-    from manigpt_bt.model.features import Embedder, featurize
-
-    labels = ["kneeling pad", "bucket", "bag of rice"]
-    embedder = Embedder(shared_encoder())
-    queries = ["bring the bucket, not the kneeling pad", "pass me the bucket please", "a bag of rice, please"]
-    b = embedder.collate([featurize(DialogueContext("a garden", labels, query=q)) for q in queries])
-    named = b.label_mention.norm(dim=-1) > 0
-    # "of" in the third query does not name "bag of rice" alone, but "bag" and "rice" do.
-    assert named.tolist() == [[True, True, False], [False, True, False], [False, False, True]]
-    # The states are contextual: the same label named in two sentences reads differently.
-    same = torch.nn.functional.cosine_similarity(b.label_mention[0, 1], b.label_mention[1, 1], dim=0)
-    assert same < 0.99
+    labels = ["mug", "sugar bag", "apple"]
+    assert masked_query("Stick the sugar bags in my hand, not the mug.", labels) == "Stick it in my hand, not it."
+    # An object that is not in view stays named: that the query names one matters.
+    assert masked_query("give me a spoon", labels) == "give me a spoon"
+    assert masked_query("hello", []) == "hello"
