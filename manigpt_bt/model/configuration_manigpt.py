@@ -21,8 +21,6 @@ class ManiGptConfig(PreTrainedConfig):
     ``count_head`` adds a head on the action token that says how many objects the action takes
     (1 to ``MAX_OBJECTS``): the decision then hands over that many of the likeliest labels,
     instead of adding every further label whose own probability passes a fixed threshold.
-    ``masked_query`` adds the sentence embedding of the query with the labels it names replaced
-    by "it" to the query token: what is asked, apart from which object.
     """
 
     model_type = "manigpt_embedded"
@@ -33,8 +31,7 @@ class ManiGptConfig(PreTrainedConfig):
                  use_similarity: bool = True, label_features: int = LABEL_FEATURES,
                  history_turns: int = HISTORY_TURNS, max_query_tokens: int = MAX_QUERY_TOKENS + 2,
                  fallback_threshold: float = 0.0, bilinear: bool = False, global_features: int = 0,
-                 count_head: bool = False, masked_query: bool = False,
-                 **kwargs):
+                 count_head: bool = False, **kwargs):
         self.d_model = d_model
         self.n_heads = n_heads
         self.n_layers = n_layers
@@ -53,5 +50,4 @@ class ManiGptConfig(PreTrainedConfig):
         self.bilinear = bilinear
         self.global_features = global_features
         self.count_head = count_head
-        self.masked_query = masked_query
         super().__init__(**kwargs)

@@ -44,29 +44,6 @@ def _stem(w: str) -> str:
     return w[:-1] if len(w) > 3 and w.endswith("s") and not w.endswith("ss") else w
 
 
-def label_pattern(labels: list[str]) -> re.Pattern | None:
-    """Mentions of any of ``labels`` (longest first, plurals folded); None without labels."""
-    if not labels:
-        return None
-    alts = sorted({re.escape(lab.lower()) for lab in labels}, key=len, reverse=True)
-    return re.compile(r"\b(" + "|".join(alts) + r")(?:e?s)?\b", re.IGNORECASE)
-
-
-_DETERMINER_IT = re.compile(r"\b(?:the|a|an|some|that|this|these|those|my|your) it\b", re.IGNORECASE)
-
-
-def masked_query(query: str, labels: list[str]) -> str:
-    """The query with every label in view it names replaced by "it": what is asked, not of what.
-
-    "stick the sugar bag in my hand" and "give me the mug" are far apart to the encoder, the
-    objects dominating; "stick it in my hand" and "give me it" are not.
-    """
-    pattern = label_pattern(labels)
-    if pattern is None:
-        return query
-    return _DETERMINER_IT.sub("it", pattern.sub("it", query))
-
-
 def shorten(text: str, head: int = 16, tail: int = 32) -> str:
     """Long rambles keep their first and last words: requests sit at either end."""
     text = clean_utterance(text)
@@ -122,7 +99,6 @@ class Features:
     owners: list[int] = field(default_factory=list)  # knowledge-base entry of each label, -1 unknown
     kb_feats: np.ndarray | None = None  # (N, KB_LABEL_FEATURES), string columns only
     named_absent: float = 0.0  # the query names an object type that is not in view
-    masked: str = ""  # the query with the labels it names replaced (see masked_query)
 
 
 def annotate(f: Features, index: KnowledgeIndex, rng: random.Random | None = None) -> Features:
@@ -164,8 +140,7 @@ def featurize(ctx: DialogueContext) -> Features:
             feats[i, base] = 1.0 if label.lower() in objs else 0.0
             feats[i, base + 1] = mention_score(label, ai_words)
             feats[i, base + 2] = mention_score(label, human_words)
-    return Features(query, ctx.scene or "a room", labels, hh, ha, acts, failed, feats,
-                    masked=masked_query(query, labels))
+    return Features(query, ctx.scene or "a room", labels, hh, ha, acts, failed, feats)
 
 
 @dataclass
@@ -191,7 +166,6 @@ class Batch:
     hist_failed: torch.Tensor
     hist_mask: torch.Tensor
     global_feats: torch.Tensor | None = None  # (B, GLOBAL_FEATURES) when the knowledge index is used
-    q_masked: torch.Tensor | None = None  # (B, D) sentence embedding of the query with its labels masked
 
 
 class Embedder:
@@ -249,7 +223,7 @@ class Embedder:
         """Pad ``items`` into a batch; ``hide_closest_needs`` is the knowledge-index training noise."""
         needed = []
         for f in items:
-            needed += [f.query, f.masked or f.query, f.scene, *f.labels, *f.hist_human, *f.hist_ai]
+            needed += [f.query, f.scene, *f.labels, *f.hist_human, *f.hist_ai]
         self.add(needed)
         B = len(items)
         D = 384
@@ -260,7 +234,6 @@ class Embedder:
         q_mask = torch.zeros(B, L, dtype=torch.bool)
         q_ids = torch.zeros(B, L, dtype=torch.long)
         q_sent = torch.zeros(B, D)
-        q_masked = torch.zeros(B, D)
         scene = torch.zeros(B, D)
         labels = torch.zeros(B, N, D)
         label_mask = torch.zeros(B, N, dtype=torch.bool)
@@ -279,7 +252,6 @@ class Embedder:
             q_ids[b, :n] = ids[:n].long()
             q_mask[b, :n] = True
             q_sent[b] = sent.float()
-            q_masked[b] = self.sentence(f.masked or f.query)
             scene[b] = self.sentence(f.scene)
             nl = len(f.labels)
             if nl:
@@ -298,7 +270,7 @@ class Embedder:
         if kb is not None:
             global_feats = self._knowledge_columns(items, q_sent, label_feats, hide_closest_needs)
         return Batch(q_tokens, q_mask, q_ids, q_sent, scene, labels, label_mask, label_feats,
-                     hist_human, hist_ai, hist_action, hist_failed, hist_mask, global_feats, q_masked)
+                     hist_human, hist_ai, hist_action, hist_failed, hist_mask, global_feats)
 
     def _knowledge_columns(self, items: list[Features], q_sent: torch.Tensor, label_feats: torch.Tensor,
                            hide_closest_needs: int) -> torch.Tensor:

@@ -91,8 +91,6 @@ class ManiGptModel(PreTrainedModel):
         self.act_token = nn.Parameter(torch.zeros(d))
         if config.global_features:
             self.in_global = nn.Linear(config.global_features, d)
-        if config.masked_query:
-            self.in_masked = nn.Linear(D_ENC, d)
         self.encoder = nn.TransformerEncoder(_layer(config), config.n_layers, enable_nested_tensor=False)
         self.enc_norm = nn.LayerNorm(d)
         self.act_head = nn.Linear(d, 4)
@@ -149,10 +147,7 @@ class ManiGptModel(PreTrainedModel):
         if cfg.global_features:
             act = act + self.in_global(b.global_feats).unsqueeze(1)
         scene = (self.in_scene(b.scene) + t[1]).unsqueeze(1)
-        query = self.in_query(b.q_sent) + t[2]
-        if cfg.masked_query:
-            query = query + self.in_masked(b.q_masked)
-        query = query.unsqueeze(1)
+        query = (self.in_query(b.q_sent) + t[2]).unsqueeze(1)
         pos = self.turn_pos.weight[:K]
         human = self.in_human(b.hist_human) + pos + t[3]
         robot = (self.in_robot(b.hist_ai) + self.act_emb(b.hist_action)

@@ -13,7 +13,6 @@ from collections import Counter
 
 import torch
 
-from manigpt_bt.model.features import label_pattern
 from manigpt_bt.model.modeling_manigpt import (
     BOS,
     EOS,
@@ -26,6 +25,13 @@ from manigpt_bt.model.modeling_manigpt import (
 )
 
 Step = tuple[str, int]  # ("L", label index) or ("W", WordPiece id)
+
+
+def label_pattern(labels: list[str]) -> re.Pattern | None:
+    if not labels:
+        return None
+    alts = sorted({re.escape(lab.lower()) for lab in labels}, key=len, reverse=True)
+    return re.compile(r"\b(" + "|".join(alts) + r")(?:e?s)?\b", re.IGNORECASE)
 
 
 def reply_steps(reply: str, labels: list[str], tokenizer) -> list[Step]:

@@ -67,7 +67,6 @@ class EmbeddedTrainConfig:
     use_similarity: bool = True  # ablation: frozen-encoder cosine of query and label
     bilinear: bool = True  # learned metric between query and label sentence embeddings in the object score
     count_head: bool = True  # predict how many objects the action takes (False: a fixed p threshold adds extras)
-    masked_query: bool = False  # also read the query with the labels it names replaced by "it"
     use_knowledge: bool = True  # read the knowledge base's needs, names and attributes (index shipped with the model)
     hide_closest_needs: int = 2  # need phrases closest to each training request that its features do not see
     # (the request was made from one of them; a stranger's phrasing is in no knowledge base)
@@ -120,7 +119,7 @@ class Trainer:
         self.val_feats = [featurize(ex.ctx) for ex in self.val]
         texts = set()
         for f in self.train_feats + self.val_feats:
-            texts.update([f.query, f.masked, f.scene, *f.labels, *f.hist_human, *f.hist_ai])
+            texts.update([f.query, f.scene, *f.labels, *f.hist_human, *f.hist_ai])
         texts.update(ex.outcome for ex in self.train)
         texts.add(DONE)
         log.info("featurised in %.0f s; %d distinct texts to encode", time.time() - t0, len(texts))
@@ -157,7 +156,6 @@ class Trainer:
                                  use_tokens=cfg.use_tokens, use_lexical=cfg.use_lexical,
                                  use_similarity=cfg.use_similarity, fallback_threshold=cfg.fallback_threshold,
                                  bilinear=cfg.bilinear, count_head=cfg.count_head,
-                                 masked_query=cfg.masked_query,
                                  label_features=LABEL_FEATURES + (KB_LABEL_FEATURES if cfg.use_knowledge else 0),
                                  global_features=GLOBAL_FEATURES if cfg.use_knowledge else 0)
             self.model = ManiGptModel(mcfg)

@@ -204,13 +204,3 @@ def test_stop_after_epoch_keeps_the_longer_schedule(tiny_data, tmp_path):
     log = json.loads((out / "train_log.json").read_text())
     assert [h["epoch"] for h in log["history"]] == [1]
     assert (out / "model.safetensors").is_file()
-
-
-def test_the_masked_query_keeps_what_is_asked_and_drops_which_labels():
-    from manigpt_bt.model.features import masked_query
-
-    labels = ["mug", "sugar bag", "apple"]
-    assert masked_query("Stick the sugar bags in my hand, not the mug.", labels) == "Stick it in my hand, not it."
-    # An object that is not in view stays named: that the query names one matters.
-    assert masked_query("give me a spoon", labels) == "give me a spoon"
-    assert masked_query("hello", []) == "hello"
