@@ -124,7 +124,7 @@ _NUMBER = [("Here's", "Here are"), ("Here is", "Here are"), ("here is", "here ar
            ("it to you", "them to you"), ("Would it", "Would they")]
 
 
-def _swap(text: str, pairs) -> str:
+def _swap(text: str, pairs: list[tuple[str, str]]) -> str:
     for old, new in pairs:
         text = re.sub(r"\b" + re.escape(old) + r"\b", new, text)
     return text
