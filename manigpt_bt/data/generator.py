@@ -24,7 +24,7 @@ from manigpt_bt.data.knowledge import KnowledgeBase, ObjectType, Scenario
 from manigpt_bt.data.needs import need_forms, need_utterance_slots, reason_from_need
 from manigpt_bt.data.noise import NoiseConfig, add_noise
 from manigpt_bt.data.phrasing import CLOSERS, CONTEXT, OPENERS, TRAILERS, human_bank
-from manigpt_bt.data.records import Dialogue, DialogueTurn, article, join_words, make_instruction
+from manigpt_bt.data.records import Dialogue, DialogueTurn, article, is_plural, join_words, make_instruction
 from manigpt_bt.data.replies import agree_plural, reply_bank
 from manigpt_bt.data.tables import Table
 from manigpt_bt.data.templating import Template, TemplateBank, capitalise, tidy
@@ -345,7 +345,7 @@ class Writer:
 
     @staticmethod
     def plural(labels: list[str]) -> bool:
-        return len(labels) > 1 or article(labels[0]) == labels[0]
+        return len(labels) > 1 or is_plural(labels[0])
 
     def ref_label(self, obj: ObjectType) -> str:
         """How a person names an object by its label: "the cup", "that cup", "a cup"."""

@@ -140,6 +140,11 @@ def article(label: str) -> str:
     return ("an " if low[0] in "aeiou" else "a ") + label
 
 
+def is_plural(label: str) -> bool:
+    """Whether a label reads as plural ("scissors", "olives"): :func:`article` leaves those bare."""
+    return article(label) == label
+
+
 def join_words(items: list[str], conj: str = "and") -> str:
     """``a``, ``a and b``, ``a, b and c``."""
     if not items:

@@ -22,7 +22,7 @@ from pathlib import Path
 import torch
 
 from manigpt_bt.actions import ACTION_NAMES, OBJECT_ACTIONS, Action
-from manigpt_bt.data.records import article
+from manigpt_bt.data.records import is_plural
 from manigpt_bt.data.replies import agree_singular
 from manigpt_bt.dialogue import DONE, DialogueContext
 from manigpt_bt.errors import ModelError
@@ -268,7 +268,7 @@ class EmbeddedPolicy:
                 last_wp = None
         text = detokenize(pieces) or "Okay."
         named = [feats.labels[i] for i in used_labels]
-        if takes and len(named) == 1 and article(named[0]) != named[0]:
+        if takes and len(named) == 1 and not is_plural(named[0]):
             # The verb is planned before the list ("Here are ..." when two things were asked for)
             # and the list may end after one object: make the words agree with what was named.
             text = agree_singular(text)
