@@ -21,6 +21,8 @@ class ManiGptConfig(PreTrainedConfig):
     ``count_head`` adds a head on the action token that says how many objects the action takes
     (1 to ``MAX_OBJECTS``): the decision then hands over that many of the likeliest labels,
     instead of adding every further label whose own probability passes a fixed threshold.
+    ``tune_top_layer`` gives the head its own copy of the encoder's top layer over the query's
+    tokens (its weights are stored with the head; the states below it come from the frozen encoder).
     """
 
     model_type = "manigpt_embedded"
@@ -31,7 +33,7 @@ class ManiGptConfig(PreTrainedConfig):
                  use_similarity: bool = True, label_features: int = LABEL_FEATURES,
                  history_turns: int = HISTORY_TURNS, max_query_tokens: int = MAX_QUERY_TOKENS + 2,
                  fallback_threshold: float = 0.0, bilinear: bool = False, global_features: int = 0,
-                 count_head: bool = False, **kwargs):
+                 count_head: bool = False, tune_top_layer: bool = False, **kwargs):
         self.d_model = d_model
         self.n_heads = n_heads
         self.n_layers = n_layers
@@ -50,4 +52,5 @@ class ManiGptConfig(PreTrainedConfig):
         self.bilinear = bilinear
         self.global_features = global_features
         self.count_head = count_head
+        self.tune_top_layer = tune_top_layer
         super().__init__(**kwargs)

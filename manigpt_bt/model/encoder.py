@@ -31,13 +31,16 @@ class Encoded:
     """Token states and sentence embeddings of a batch of texts.
 
     ``tokens`` (B, L, 384) last-layer states; ``mask`` (B, L) bool; ``ids`` (B, L) WordPiece ids;
-    ``sentence`` (B, 384) mean-pooled and L2-normalised (MiniLM's sentence embedding).
+    ``sentence`` (B, 384) mean-pooled and L2-normalised (MiniLM's sentence embedding);
+    ``below_top`` (B, L, 384) the states entering the top layer, when asked for (a model that
+    tunes its own copy of the top layer reads them).
     """
 
     tokens: torch.Tensor
     mask: torch.Tensor
     ids: torch.Tensor
     sentence: torch.Tensor
+    below_top: torch.Tensor | None = None
 
 
 class SentenceEncoder:
@@ -63,16 +66,37 @@ class SentenceEncoder:
         return self.model.get_input_embeddings().weight
 
     @torch.inference_mode()
-    def encode(self, texts: list[str], max_tokens: int | None = None) -> Encoded:
+    def encode(self, texts: list[str], max_tokens: int | None = None, below_top: bool = False) -> Encoded:
         max_tokens = max_tokens or self.max_tokens
         batch = self.tokenizer([t if t.strip() else "(silence)" for t in texts], padding=True, truncation=True,
                                max_length=max_tokens, return_tensors="pt")
         with self._lock:
-            out = self.model(**batch).last_hidden_state  # (B, L, 384)
+            result = self.model(**batch, output_hidden_states=below_top)
+        out = result.last_hidden_state  # (B, L, 384)
         mask = batch["attention_mask"].bool()
-        pooled = (out * mask.unsqueeze(-1)).sum(1) / mask.sum(1, keepdim=True).clamp(min=1)
-        sentence = torch.nn.functional.normalize(pooled, dim=-1)
-        return Encoded(out, mask, batch["input_ids"], sentence)
+        return Encoded(out, mask, batch["input_ids"], mean_pool(out, mask),
+                       result.hidden_states[-2] if below_top else None)
+
+    def top_layer_state(self) -> dict[str, torch.Tensor]:
+        """Weights of the top layer, the starting point of a model's own tuned copy."""
+        return {k: v.clone() for k, v in self.model.encoder.layer[-1].state_dict().items()}
+
+
+def mean_pool(states: torch.Tensor, mask: torch.Tensor) -> torch.Tensor:
+    """MiniLM's sentence embedding: the mean of the real tokens' states, L2-normalised."""
+    pooled = (states * mask.unsqueeze(-1)).sum(1) / mask.sum(1, keepdim=True).clamp(min=1)
+    return torch.nn.functional.normalize(pooled, dim=-1)
+
+
+def top_layer(dropout: float = 0.0) -> torch.nn.Module:
+    """A freshly initialised layer shaped like MiniLM's top layer (load its weights to start from them)."""
+    from transformers import BertConfig
+    from transformers.models.bert.modeling_bert import BertLayer
+
+    cfg = BertConfig(hidden_size=HIDDEN, num_attention_heads=12, intermediate_size=1536, hidden_act="gelu",
+                     layer_norm_eps=1e-12, hidden_dropout_prob=dropout, attention_probs_dropout_prob=dropout)
+    cfg._attn_implementation = "sdpa"
+    return BertLayer(cfg)
 
 
 @lru_cache(maxsize=1)

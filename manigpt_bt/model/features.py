@@ -166,6 +166,15 @@ class Batch:
     hist_failed: torch.Tensor
     hist_mask: torch.Tensor
     global_feats: torch.Tensor | None = None  # (B, GLOBAL_FEATURES) when the knowledge index is used
+    q_below: torch.Tensor | None = None  # (B, L, D) query states entering the encoder's top layer (tuned copy)
+
+
+def _flat(rows: list[torch.Tensor], dtype: torch.dtype, width: int = 0) -> tuple[torch.Tensor, torch.Tensor]:
+    """Row lengths and the rows concatenated (how a cache is stored)."""
+    lengths = torch.tensor([len(r) for r in rows], dtype=torch.long)
+    if not rows:
+        return lengths, torch.zeros((0, width) if width else (0,), dtype=dtype)
+    return lengths, torch.cat(rows)
 
 
 class Embedder:
@@ -176,10 +185,13 @@ class Embedder:
         self.knowledge = knowledge
         self.cache: dict[str, tuple[torch.Tensor, torch.Tensor, torch.Tensor]] = {}
         self.cache_size = cache_size
+        self.keep_below_top = False  # set when a model tunes its own top layer: queries keep `below`
+        self.below: dict[str, torch.Tensor] = {}  # text → (n, 384) states entering the top layer
 
-    def add(self, texts: list[str], batch_size: int = 128, progress: bool = False) -> None:
-        """Encode every text not yet cached (longest first, so padding is small)."""
-        todo = sorted({t for t in texts if t not in self.cache}, key=len)
+    def add(self, texts: list[str], batch_size: int = 128, progress: bool = False, below_top: bool = False) -> None:
+        """Encode every text not yet cached (longest first, so padding is small); with ``below_top``
+        also keep the states entering the encoder's top layer (a tuned top layer reads them)."""
+        todo = sorted({t for t in texts if t not in self.cache or (below_top and t not in self.below)}, key=len)
         it = range(0, len(todo), batch_size)
         if progress:
             from tqdm import tqdm
@@ -187,33 +199,46 @@ class Embedder:
             it = tqdm(it, desc="encoding texts", unit="batch")
         for start in it:
             chunk = todo[start:start + batch_size]
-            enc = self.encoder.encode(chunk, max_tokens=MAX_QUERY_TOKENS + 2)
+            enc = self.encoder.encode(chunk, max_tokens=MAX_QUERY_TOKENS + 2, below_top=below_top)
             for j, text in enumerate(chunk):
                 n = int(enc.mask[j].sum())
                 self.cache[text] = (enc.sentence[j].to(torch.float16).clone(),
                                     enc.tokens[j, :n].to(torch.float16).clone(),
                                     enc.ids[j, :n].to(torch.int32).clone())
+                if below_top:
+                    self.below[text] = enc.below_top[j, :n].to(torch.float16).clone()
         if len(self.cache) > self.cache_size and not progress:
             # Inference-time bound: drop the oldest entries (dicts keep insertion order).
             for key in list(self.cache)[: len(self.cache) - self.cache_size]:
                 del self.cache[key]
+                self.below.pop(key, None)
 
     def save(self, path: str | Path) -> None:
         """Write the cache as a few flat tensors (fast to load; keyed by text)."""
         texts = list(self.cache)
         sent = torch.stack([self.cache[t][0] for t in texts]) if texts else torch.zeros(0, 384, dtype=torch.float16)
-        lengths = torch.tensor([len(self.cache[t][1]) for t in texts], dtype=torch.long)
-        tokens = torch.cat([self.cache[t][1] for t in texts]) if texts else torch.zeros(0, 384, dtype=torch.float16)
-        ids = torch.cat([self.cache[t][2] for t in texts]) if texts else torch.zeros(0, dtype=torch.int32)
+        lengths, tokens = _flat([self.cache[t][1] for t in texts], torch.float16, 384)
+        _, ids = _flat([self.cache[t][2] for t in texts], torch.int32)
         torch.save({"texts": texts, "sentence": sent, "lengths": lengths, "tokens": tokens, "ids": ids}, path)
 
+    def save_below_top(self, path: str | Path) -> None:
+        """Write the below-top-layer states (training only: the queries') the same way."""
+        texts = [t for t in self.cache if t in self.below]
+        lengths, tokens = _flat([self.below[t] for t in texts], torch.float16, 384)
+        torch.save({"texts": texts, "lengths": lengths, "below_top": tokens}, path)
+
     def load(self, path: str | Path) -> int:
-        """Add a saved cache; returns the number of texts read."""
+        """Add a saved cache (either kind); returns the number of texts read."""
         data = torch.load(path, weights_only=False)
         offsets = torch.cat([torch.zeros(1, dtype=torch.long), data["lengths"].cumsum(0)])
+        below = "below_top" in data
         for i, text in enumerate(data["texts"]):
             a, b = int(offsets[i]), int(offsets[i + 1])
-            self.cache[text] = (data["sentence"][i], data["tokens"][a:b], data["ids"][a:b])
+            if below:
+                if text in self.cache:  # states without their text's encoding would be unusable
+                    self.below[text] = data["below_top"][a:b]
+            else:
+                self.cache[text] = (data["sentence"][i], data["tokens"][a:b], data["ids"][a:b])
         return len(data["texts"])
 
     def sentence(self, text: str) -> torch.Tensor:
@@ -224,6 +249,8 @@ class Embedder:
         needed = []
         for f in items:
             needed += [f.query, f.scene, *f.labels, *f.hist_human, *f.hist_ai]
+        if self.keep_below_top:  # first, so a new query is encoded once, both ways
+            self.add([f.query for f in items], below_top=True)
         self.add(needed)
         B = len(items)
         D = 384
@@ -245,10 +272,13 @@ class Embedder:
         hist_action = torch.zeros(B, K, dtype=torch.long)
         hist_failed = torch.zeros(B, K)
         hist_mask = torch.zeros(B, K, dtype=torch.bool)
+        q_below = torch.zeros(B, L, D) if self.keep_below_top else None
         for b, f in enumerate(items):
             sent, toks, ids = self.cache[f.query]
             n = min(len(toks), L)
             q_tokens[b, :n] = toks[:n].float()
+            if q_below is not None:
+                q_below[b, :n] = self.below[f.query][:n].float()
             q_ids[b, :n] = ids[:n].long()
             q_mask[b, :n] = True
             q_sent[b] = sent.float()
@@ -270,7 +300,7 @@ class Embedder:
         if kb is not None:
             global_feats = self._knowledge_columns(items, q_sent, label_feats, hide_closest_needs)
         return Batch(q_tokens, q_mask, q_ids, q_sent, scene, labels, label_mask, label_feats,
-                     hist_human, hist_ai, hist_action, hist_failed, hist_mask, global_feats)
+                     hist_human, hist_ai, hist_action, hist_failed, hist_mask, global_feats, q_below)
 
     def _knowledge_columns(self, items: list[Features], q_sent: torch.Tensor, label_feats: torch.Tensor,
                            hide_closest_needs: int) -> torch.Tensor:

@@ -25,7 +25,9 @@ import torch.nn.functional as F
 from torch import nn
 from transformers import PreTrainedModel
 
+from manigpt_bt.errors import ModelError
 from manigpt_bt.model.configuration_manigpt import ManiGptConfig
+from manigpt_bt.model.encoder import mean_pool, top_layer
 from manigpt_bt.model.features import Batch
 
 D_ENC = 384
@@ -91,6 +93,11 @@ class ManiGptModel(PreTrainedModel):
         self.act_token = nn.Parameter(torch.zeros(d))
         if config.global_features:
             self.in_global = nn.Linear(config.global_features, d)
+        if config.tune_top_layer:
+            # The head's own copy of MiniLM's top layer, over the query only (training starts it from
+            # MiniLM's weights): the frozen encoder's sense of a request shape it never saw in
+            # training is what the head reads, and this lets training adjust it.
+            self.top_layer = top_layer(config.dropout)
         self.encoder = nn.TransformerEncoder(_layer(config), config.n_layers, enable_nested_tensor=False)
         self.enc_norm = nn.LayerNorm(d)
         self.act_head = nn.Linear(d, 4)
@@ -136,7 +143,23 @@ class ManiGptModel(PreTrainedModel):
         self.vocab_ids = torch.tensor([0] * N_SPECIAL + list(self.config.reply_vocab), dtype=torch.long)
 
     # ---- stage 1 -------------------------------------------------------------------------
-    def encode(self, b: Batch) -> tuple[torch.Tensor, torch.Tensor]:
+    def query_states(self, b: Batch) -> tuple[torch.Tensor, torch.Tensor]:
+        """The query's token states (B, L, 384) and sentence embedding (B, 384) the head reads:
+        the frozen encoder's, or with ``tune_top_layer`` those of the head's own top layer."""
+        if not self.config.tune_top_layer:
+            return b.q_tokens, b.q_sent
+        if b.q_below is None:
+            raise ModelError("this model tunes its own top layer and the batch lacks the states below it "
+                             "(set Embedder.keep_below_top)")
+        additive = torch.zeros(b.q_mask.shape, device=b.q_mask.device).masked_fill(~b.q_mask, -1e4)[:, None, None, :]
+        # bf16 in training only: these cores multiply bf16 matrices about 8× faster than fp32,
+        # which is what fits the layer into the training budget; inference stays fp32.
+        with torch.autocast("cpu", dtype=torch.bfloat16, enabled=self.training):
+            tokens = self.top_layer(b.q_below, attention_mask=additive)
+        tokens = tokens.float()
+        return tokens, mean_pool(tokens, b.q_mask)
+
+    def encode(self, b: Batch, q_tokens: torch.Tensor, q_sent: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
         """States (B, S, d) and key-padding mask (B, S) True = padding."""
         cfg = self.config
         B, L, _ = b.q_tokens.shape
@@ -147,12 +170,12 @@ class ManiGptModel(PreTrainedModel):
         if cfg.global_features:
             act = act + self.in_global(b.global_feats).unsqueeze(1)
         scene = (self.in_scene(b.scene) + t[1]).unsqueeze(1)
-        query = (self.in_query(b.q_sent) + t[2]).unsqueeze(1)
+        query = (self.in_query(q_sent) + t[2]).unsqueeze(1)
         pos = self.turn_pos.weight[:K]
         human = self.in_human(b.hist_human) + pos + t[3]
         robot = (self.in_robot(b.hist_ai) + self.act_emb(b.hist_action)
                  + self.fail_emb(b.hist_failed.unsqueeze(-1)) + pos + t[4])
-        tokens = self.in_tokens(b.q_tokens) + self.tok_pos.weight[:L] + t[5]
+        tokens = self.in_tokens(q_tokens) + self.tok_pos.weight[:L] + t[5]
         feats = b.label_feats
         if not cfg.use_lexical:
             feats = feats.clone()
@@ -175,12 +198,13 @@ class ManiGptModel(PreTrainedModel):
         return slice(q0, q0 + L), slice(q0 + L, q0 + L + b.labels.shape[1])
 
     def decide_logits(self, b: Batch) -> StageOne:
-        h, pad = self.encode(b)
+        q_tokens, q_sent = self.query_states(b)
+        h, pad = self.encode(b, q_tokens, q_sent)
         _, ls = self.slices(b)
         act = self.act_head(h[:, 0])
         obj = self.obj_head(h[:, ls]).squeeze(-1)
         if self.config.bilinear:
-            obj = obj + torch.einsum("bd,bnd->bn", self.metric(b.q_sent), b.labels)
+            obj = obj + torch.einsum("bd,bnd->bn", self.metric(q_sent), b.labels)
         obj = obj.masked_fill(~b.label_mask, float("-inf"))
         count = self.count_head(h[:, 0]) if self.config.count_head else None
         return StageOne(act, obj, count, h, pad)

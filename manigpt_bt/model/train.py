@@ -70,6 +70,8 @@ class EmbeddedTrainConfig:
     use_knowledge: bool = True  # read the knowledge base's needs, names and attributes (index shipped with the model)
     hide_closest_needs: int = 2  # need phrases closest to each training request that its features do not see
     # (the request was made from one of them; a stranger's phrasing is in no knowledge base)
+    tune_top_layer: bool = False  # the head gets its own copy of MiniLM's top layer over the query, trained
+    top_layer_lr: float = 1e-4  # peak learning rate of that copy (it starts from MiniLM's weights)
     fallback_threshold: float = 0.0  # default confirm-fallback threshold stored with the model
     log_every: int = 50  # steps between loss logs
     encoding_cache: str = ""  # file of cached frozen-encoder outputs ("" = <data>/encodings.pt); reused across runs
@@ -132,6 +134,8 @@ class Trainer:
             self.embedder.add(sorted(missing), progress=True)
             self.embedder.save(cache)
         log.info("encoded %d new texts in %.0f s", len(missing), time.time() - t0)
+        if cfg.tune_top_layer:
+            self._encode_below_top(cache.with_name(cache.stem + "-below-top.pt"))
         self.knowledge = None
         if cfg.use_knowledge:
             t0 = time.time()
@@ -156,13 +160,37 @@ class Trainer:
                                  use_tokens=cfg.use_tokens, use_lexical=cfg.use_lexical,
                                  use_similarity=cfg.use_similarity, fallback_threshold=cfg.fallback_threshold,
                                  bilinear=cfg.bilinear, count_head=cfg.count_head,
+                                 tune_top_layer=cfg.tune_top_layer,
                                  label_features=LABEL_FEATURES + (KB_LABEL_FEATURES if cfg.use_knowledge else 0),
                                  global_features=GLOBAL_FEATURES if cfg.use_knowledge else 0)
             self.model = ManiGptModel(mcfg)
+            if cfg.tune_top_layer:
+                self.model.top_layer.load_state_dict(self.encoder.top_layer_state())
         self.model.attach_word_embeddings(self.encoder.word_embeddings)
         self.vocab_index = {wp: N_SPECIAL + i for i, wp in enumerate(self.model.config.reply_vocab)}
         n_params = sum(p.numel() for p in self.model.parameters())
         log.info("model: %.2fM trained parameters, reply vocabulary %d", n_params / 1e6, self.model.vocab_size_reply)
+
+    def _encode_below_top(self, path: Path) -> None:
+        """The queries' states below the encoder's top layer, cached beside the other encodings."""
+        t0 = time.time()
+        self.embedder.keep_below_top = True
+        if path.is_file():
+            log.info("read %d cached below-top states from %s", self.embedder.load(path), path)
+        queries = {f.query for f in self.train_feats + self.val_feats}
+        missing = sorted(q for q in queries if q not in self.embedder.below)
+        if missing:
+            self.embedder.add(missing, progress=True, below_top=True)
+            self.embedder.save_below_top(path)
+        log.info("below-top states of %d new queries in %.0f s", len(missing), time.time() - t0)
+
+    def _param_groups(self) -> list[dict]:
+        top = [p for n, p in self.model.named_parameters() if n.startswith("top_layer.")]
+        rest = [p for n, p in self.model.named_parameters() if not n.startswith("top_layer.")]
+        groups = [{"params": rest, "lr": self.cfg.lr}]
+        if top:
+            groups.append({"params": top, "lr": self.cfg.top_layer_lr})
+        return groups
 
     def batch(self, idx: list[int]):
         exs = [self.train[i] for i in idx]
@@ -213,7 +241,7 @@ class Trainer:
         (self.out / "train_config.json").write_text(json.dumps(dataclasses.asdict(cfg), indent=2))
         steps_per_epoch = math.ceil(len(self.train) / cfg.batch_size)
         total = steps_per_epoch * cfg.epochs
-        opt = torch.optim.AdamW(self.model.parameters(), lr=cfg.lr, weight_decay=cfg.weight_decay)
+        opt = torch.optim.AdamW(self._param_groups(), lr=cfg.lr, weight_decay=cfg.weight_decay)
         sched = torch.optim.lr_scheduler.LambdaLR(
             opt, lambda s: min(1.0, (s + 1) / cfg.warmup_steps) * 0.5 * (1 + math.cos(math.pi * min(s / total, 1.0))))
         state_path = self.out / "checkpoint" / "training_state.pt"

@@ -1,0 +1,54 @@
+"""A head with its own copy of the encoder's top layer (``tune_top_layer``)."""
+
+from __future__ import annotations
+
+import torch
+
+from manigpt_bt.dialogue import DialogueContext
+from manigpt_bt.model.encoder import shared_encoder
+from manigpt_bt.model.features import Embedder, featurize
+
+
+def _batch(queries: list[str]):
+    embedder = Embedder(shared_encoder())
+    embedder.keep_below_top = True
+    feats = [featurize(DialogueContext(scene="a kitchen", query=q, objects=["mug", "fork"])) for q in queries]
+    return embedder.collate(feats)
+
+
+def test_the_copy_started_from_minilm_reads_what_the_frozen_encoder_gives():
+    from manigpt_bt.model.configuration_manigpt import ManiGptConfig
+    from manigpt_bt.model.modeling_manigpt import ManiGptModel
+
+    model = ManiGptModel(ManiGptConfig(d_model=16, n_heads=2, n_layers=1, d_ff=32, dec_layers=1,
+                                       tune_top_layer=True)).eval()
+    b = _batch(["stick the mug in my hand", "hi"])
+    assert b.q_below is not None and b.q_below.shape == b.q_tokens.shape
+    with torch.no_grad():
+        fresh_tokens, _ = model.query_states(b)
+        model.top_layer.load_state_dict(shared_encoder().top_layer_state())
+        tokens, sent = model.query_states(b)
+    m = b.q_mask
+    # The cache holds fp16 states, so agreement is to fp16 precision.
+    assert (tokens - b.q_tokens)[m].abs().max() < 0.02
+    assert (sent - b.q_sent).abs().max() < 0.01
+    assert (fresh_tokens - b.q_tokens)[m].abs().max() > 0.5  # and the check can fail: an untrained layer differs
+
+
+def test_training_tunes_the_copy_and_the_policy_uses_it(tiny_data, tmp_path):
+    from manigpt_bt.model import load_policy
+    from manigpt_bt.model.train import EmbeddedTrainConfig, train_embedded
+
+    cfg = EmbeddedTrainConfig(data=str(tiny_data), out=str(tmp_path / "m"), epochs=1, batch_size=64, warmup_steps=2,
+                              d_model=16, n_layers=1, n_heads=2, d_ff=32, dec_layers=1, use_knowledge=False,
+                              tune_top_layer=True, top_layer_lr=1e-3, encoding_cache=str(tmp_path / "enc.pt"))
+    out = train_embedded(cfg)
+    assert (tmp_path / "enc-below-top.pt").is_file()
+    policy = load_policy(out)
+    assert policy.model.config.tune_top_layer and policy.embedder.keep_below_top
+    start = shared_encoder().top_layer_state()
+    tuned = policy.model.top_layer.state_dict()
+    assert any(not torch.equal(tuned[k], start[k]) for k in start), "training moved the layer"
+    decision = policy.decide(DialogueContext(scene="a kitchen", query="could you pass me the cup?", objects=["cup", "apple"]))
+    assert decision.action.name in {"grasp", "confirm", "respond", "refuse"}
+    assert set(decision.action.objects) <= {"cup", "apple"}
