@@ -9,27 +9,16 @@ from __future__ import annotations
 
 from collections.abc import Callable
 
+from manigpt_bt.data.records import make_instruction
 from manigpt_bt.dialogue import DialogueContext, Turn
-
-_VOWELS = "aeiou"
-
-
-def with_article(label: str) -> str:
-    """``an apple``, ``a cup``; plural-looking labels (``keys``, ``scissors``) get ``some``/none."""
-    low = label.lower()
-    if low.endswith(("ss", "us")) or not low.endswith("s"):
-        return f"{'an' if low[:1] in _VOWELS else 'a'} {label}"
-    return label
 
 
 def scene_prompt(scene: str, objects: list[str]) -> str:
-    """The paper's prompt ``p``: the place and the labels in view."""
+    """The paper's prompt ``p``: the place and the labels in view, worded as the training data's."""
     place = scene.strip() or "a room"
     if not objects:
         return f"You are in {place}. You can see nothing on the table."
-    items = [with_article(o) for o in objects]
-    listing = items[0] if len(items) == 1 else ", ".join(items[:-1]) + " and " + items[-1]
-    return f"You are in {place}. You can see {listing}."
+    return make_instruction(place, objects)
 
 
 def clean_utterance(text: str, max_chars: int = 2000) -> str:
