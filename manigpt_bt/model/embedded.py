@@ -56,7 +56,7 @@ COUNTED_OBJECT_MIN_P = 0.1
 MEMBERS_DIR = "members"  # subfolder of a model folder with the ensemble's other heads
 #: Config fields that decide what a head reads: every member must agree with the main head on them.
 _INPUT_FIELDS = ("use_tokens", "use_lexical", "use_similarity", "bilinear", "label_features", "global_features",
-                 "count_head", "tune_top_layer")
+                 "count_head")
 
 
 def decode_action(act_logits: torch.Tensor, obj_logits: torch.Tensor, labels: list[str],
@@ -121,7 +121,8 @@ class EmbeddedPolicy:
                              f"(it ships beside the weights as {INDEX_FILE})")
         self.knowledge = knowledge
         self.embedder = Embedder(self.encoder, knowledge=knowledge)
-        self.embedder.keep_below_top = model.config.tune_top_layer
+        # A head with its own top layer reads the states below it; the others ignore them.
+        self.embedder.keep_below_top = any(m.config.tune_top_layer for m in (model, *members))
         self.tokenizer = self.encoder.tokenizer
         self.fallback_threshold = (model.config.fallback_threshold if fallback_threshold is None
                                    else fallback_threshold)

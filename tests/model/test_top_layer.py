@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import shutil
+
 import torch
 
 from manigpt_bt.dialogue import DialogueContext
@@ -35,12 +37,12 @@ def test_the_copy_started_from_minilm_reads_what_the_frozen_encoder_gives():
     assert (fresh_tokens - b.q_tokens)[m].abs().max() > 0.5  # and the check can fail: an untrained layer differs
 
 
-def test_training_tunes_the_copy_and_the_policy_uses_it(tiny_data, tmp_path):
+def test_training_tunes_the_copy_and_an_ensemble_can_mix_it_with_a_plain_head(tiny_data, tiny_model, tmp_path):
     from manigpt_bt.model import load_policy
     from manigpt_bt.model.train import EmbeddedTrainConfig, train_embedded
 
     cfg = EmbeddedTrainConfig(data=str(tiny_data), out=str(tmp_path / "m"), epochs=1, batch_size=64, warmup_steps=2,
-                              d_model=16, n_layers=1, n_heads=2, d_ff=32, dec_layers=1, use_knowledge=False,
+                              d_model=16, n_layers=1, n_heads=2, d_ff=32, dec_layers=1,
                               tune_top_layer=True, top_layer_lr=1e-3, encoding_cache=str(tmp_path / "enc.pt"))
     out = train_embedded(cfg)
     assert (tmp_path / "enc-below-top.pt").is_file()
@@ -49,6 +51,14 @@ def test_training_tunes_the_copy_and_the_policy_uses_it(tiny_data, tmp_path):
     start = shared_encoder().top_layer_state()
     tuned = policy.model.top_layer.state_dict()
     assert any(not torch.equal(tuned[k], start[k]) for k in start), "training moved the layer"
-    decision = policy.decide(DialogueContext(scene="a kitchen", query="could you pass me the cup?", objects=["cup", "apple"]))
+
+    # The plain tiny model as main head, the tuned one as member: the batch carries what it reads.
+    mixed = tmp_path / "mixed"
+    shutil.copytree(tiny_model, mixed, ignore=shutil.ignore_patterns("checkpoint"))
+    shutil.copytree(out, mixed / "members" / "tuned", ignore=shutil.ignore_patterns("checkpoint", "knowledge_index*"))
+    ensemble = load_policy(mixed)
+    assert not ensemble.model.config.tune_top_layer and ensemble.embedder.keep_below_top
+    decision = ensemble.decide(DialogueContext(scene="a kitchen", query="could you pass me the cup?",
+                                               objects=["cup", "apple"]))
     assert decision.action.name in {"grasp", "confirm", "respond", "refuse"}
     assert set(decision.action.objects) <= {"cup", "apple"}
