@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import dataclasses
 import difflib
+import re
 import types
 import typing
 from pathlib import Path
@@ -17,6 +18,8 @@ from typing import Any, TypeVar
 import yaml
 
 from manigpt_bt.errors import ConfigError
+
+_EXPONENT_NUMBER = re.compile(r"[-+]?(\d+\.?\d*|\.\d+)[eE][-+]?\d+")
 
 T = TypeVar("T")
 
@@ -151,6 +154,9 @@ def _coerce(value: Any, hint: Any, name: str, where: str | None) -> Any:
         kt, vt = args or (Any, Any)
         return {_coerce(k, kt, name, where): _coerce(v, vt, f"{name}.{k}", _where(value, k) or where) for k, v in value.items()}
     if hint is float:
+        if isinstance(value, str) and _EXPONENT_NUMBER.fullmatch(value.strip()):
+            # YAML 1.1 reads "3e-5" (no dot) as a string; it is the way people write small rates.
+            return float(value)
         if isinstance(value, bool) or not isinstance(value, int | float):
             raise ConfigError(f"{name}: expected a number, got {value!r}", where=where)
         return float(value)
