@@ -128,6 +128,8 @@ _AN_BEFORE = ("hour", "honest", "heir", "herb", "mp3", "mri", "led ", "x-ray", "
 def article(label: str) -> str:
     """``an apple``, ``a cup``, ``some vinegar``; plural-looking labels (``scissors``) go bare."""
     low = label.lower()
+    if not low.strip():  # a detector may report a blank label; the prompt must still be written
+        return label
     last = low.split()[-1]
     if last in _MASS_NOUNS:
         return f"some {label}"

@@ -26,3 +26,8 @@ def test_windowing_drops_the_oldest_turns_first():
     turns = [Turn(f"q{i}", "respond()", f"a{i}") for i in range(5)]
     assert window_history(turns, lambda kept: len(kept) <= 2) == turns[-2:]
     assert window_history(turns, lambda kept: True, max_turns=0) == []
+
+
+def test_a_blank_label_still_gives_a_prompt():
+    # (hypothesis found it: the data's article rule read the last word of an empty label)
+    assert scene_prompt("", ["", "cup"]).endswith(" and a cup.")
