@@ -22,7 +22,7 @@ from pathlib import Path
 import torch
 
 from manigpt_bt.actions import ACTION_NAMES, OBJECT_ACTIONS, Action
-from manigpt_bt.data.records import is_plural
+from manigpt_bt.data.records import article, is_plural
 from manigpt_bt.data.replies import agree_singular
 from manigpt_bt.dialogue import DONE, DialogueContext
 from manigpt_bt.errors import ModelError
@@ -208,6 +208,7 @@ class EmbeddedPolicy:
         L = batch.q_tokens.shape[1]
         kinds, idxs = [KIND_VOCAB], [1]  # BOS
         pieces: list[str] = []
+        piece_kinds: list[int] = []  # where each piece came from (vocabulary, label, query)
         q_ids = batch.q_ids[0]
         n_lab = batch.labels.shape[1]
         vocab_wp = m.vocab_ids.tolist()
@@ -232,7 +233,9 @@ class EmbeddedPolicy:
                 # Every nameable object is named and the reply wants one more: the list is complete, end it.
                 while pieces and pieces[-1] in _DANGLING:
                     pieces.pop()
+                    piece_kinds.pop()
                 pieces.append(".")
+                piece_kinds.append(KIND_VOCAB)
                 break
             for i in set(range(n_lab)) - (nameable - used_labels):  # and each object once ("a knife, a knife")
                 logits[V + i] = float("-inf")
@@ -262,19 +265,42 @@ class EmbeddedPolicy:
                 idxs.append(pos)
                 last_wp = int(q_ids[pos])
                 pieces.append(self.tokenizer.convert_ids_to_tokens(last_wp))
+            piece_kinds.append(kinds[-1])
             key = ("L", idxs[-1]) if kinds[-1] == KIND_LABEL else ("W", last_wp)
             if len(keys) >= 2:
                 seen_trigrams.setdefault(tuple(keys[-2:]), set()).add(key)
             keys.append(key)
             if last_wp is not None and last_wp not in same_word:
                 last_wp = None
-        text = detokenize(pieces) or "Okay."
+        text = detokenize(_article_before_copies(pieces, piece_kinds)) or "Okay."
         named = [feats.labels[i] for i in used_labels]
         if takes and len(named) == 1 and not is_plural(named[0]):
             # The verb is planned before the list ("Here are ..." when two things were asked for)
             # and the list may end after one object: make the words agree with what was named.
             text = agree_singular(text)
         return text
+
+
+def _article_before_copies(pieces: list[str], kinds: list[int]) -> list[str]:
+    """Give a word copied from the query the article the training replies give it: the decoder
+    writes "a" before it without knowing the word ("I don't see a vinegar" → "any vinegar")."""
+    out: list[str] = []
+    i = 0
+    while i < len(pieces):
+        if pieces[i] in ("a", "an") and kinds[i] == KIND_VOCAB and i + 1 < len(pieces) and kinds[i + 1] == KIND_QUERY:
+            j = i + 1
+            while j < len(pieces) and kinds[j] == KIND_QUERY:
+                j += 1
+            word = detokenize(pieces[i + 1:j])
+            determiner = article(word)[: -len(word)].strip() if word else pieces[i]
+            if determiner:  # none for a plural ("scissors"), as the generator writes it
+                out.append("any" if determiner == "some" else determiner)
+            out.extend(pieces[i + 1:j])
+            i = j
+            continue
+        out.append(pieces[i])
+        i += 1
+    return out
 
 
 __all__ = ["EmbeddedPolicy", "decode_action", "N_SPECIAL"]

@@ -54,3 +54,23 @@ def test_shipped_model_hand_over_names_only_what_it_hands_over():
     # The verb was planned for two objects ("Here are the mug."): it agrees with the one named.
     ctx = DialogueContext("a kitchen", labels, [], "pass me the mug and the fork")
     assert policy.reply(ctx, Action("grasp", ["mug"]), "done") == "Here's the mug."
+
+
+def test_a_word_copied_from_the_query_gets_the_training_replies_article():
+    from manigpt_bt.model.embedded import _article_before_copies
+    from manigpt_bt.model.modeling_manigpt import KIND_LABEL, KIND_QUERY, KIND_VOCAB
+
+    V, L, Q = KIND_VOCAB, KIND_LABEL, KIND_QUERY
+    said = ["i", "don", "'", "t", "see", "a", "vine", "##gar", "here", "."]
+    assert detokenize(_article_before_copies(said, [V, V, V, V, V, V, Q, Q, V, V])) == "I don't see any vinegar here."
+    assert _article_before_copies(["see", "a", "scissors"], [V, V, Q]) == ["see", "scissors"]
+    assert _article_before_copies(["see", "a", "umbrella"], [V, V, Q]) == ["see", "an", "umbrella"]
+    assert _article_before_copies(["see", "a", "mug"], [V, V, L]) == ["see", "a", "mug"]  # labels: detokenize's rule
+
+
+@pytest.mark.skipif(not (DEFAULT_MODEL_DIR / "model.safetensors").is_file(), reason="the shipped model is missing")
+def test_shipped_model_says_any_before_an_absent_mass_noun():
+    policy = load_policy()
+    ctx = DialogueContext("a kitchen", ["apple", "fork", "mug"], [], "could you pass me the vinegar")
+    reply = policy.reply(ctx, policy.decide(ctx).action, "done")
+    assert "a vinegar" not in reply.lower(), reply
