@@ -191,6 +191,9 @@ class Embedder:
     def add(self, texts: list[str], batch_size: int = 128, progress: bool = False, below_top: bool = False) -> None:
         """Encode every text not yet cached (longest first, so padding is small); with ``below_top``
         also keep the states entering the encoder's top layer (a tuned top layer reads them)."""
+        for t in texts:  # least recently used first: what this call needs is never what it evicts
+            if t in self.cache:
+                self.cache[t] = self.cache.pop(t)
         todo = sorted({t for t in texts if t not in self.cache or (below_top and t not in self.below)}, key=len)
         it = range(0, len(todo), batch_size)
         if progress:

@@ -62,3 +62,15 @@ def test_training_tunes_the_copy_and_an_ensemble_can_mix_it_with_a_plain_head(ti
                                                objects=["cup", "apple"]))
     assert decision.action.name in {"grasp", "confirm", "respond", "refuse"}
     assert set(decision.action.objects) <= {"cup", "apple"}
+
+
+def test_a_long_running_cache_never_evicts_what_the_turn_needs():
+    # The scene and the labels are encoded once and read every turn; a bounded cache that
+    # dropped the oldest entries dropped them first, in the very call that needed them.
+    embedder = Embedder(shared_encoder(), cache_size=4)
+    embedder.keep_below_top = True
+    for i in range(4):
+        ctx = DialogueContext(scene="a kitchen", query=f"pass me the mug number {i}", objects=["mug", "fork"])
+        batch = embedder.collate([featurize(ctx)])
+        assert batch.q_below is not None
+    assert len(embedder.cache) <= 6  # bounded: at most the limit plus what one turn needs
