@@ -90,11 +90,12 @@ def mean_pool(states: torch.Tensor, mask: torch.Tensor) -> torch.Tensor:
 
 def top_layer(dropout: float = 0.0) -> torch.nn.Module:
     """A freshly initialised layer shaped like MiniLM's top layer (load its weights to start from them)."""
-    from transformers import BertConfig
+    from transformers import AutoConfig
     from transformers.models.bert.modeling_bert import BertLayer
 
-    cfg = BertConfig(hidden_size=HIDDEN, num_attention_heads=12, intermediate_size=1536, hidden_act="gelu",
-                     layer_norm_eps=1e-12, hidden_dropout_prob=dropout, attention_probs_dropout_prob=dropout)
+    # The shape comes from the package's own config, so it cannot drift from the encoder's.
+    cfg = AutoConfig.from_pretrained(encoder_path(), local_files_only=True,
+                                     hidden_dropout_prob=dropout, attention_probs_dropout_prob=dropout)
     cfg._attn_implementation = "sdpa"
     return BertLayer(cfg)
 
