@@ -282,19 +282,28 @@ class EmbeddedPolicy:
 
 
 def _article_before_copies(pieces: list[str], kinds: list[int]) -> list[str]:
-    """Give a word copied from the query the article the training replies give it: the decoder
-    writes "a" before it without knowing the word ("I don't see a vinegar" → "any vinegar")."""
+    """Give a copied word the article the training replies give it (``article``).
+
+    The decoder writes "a" or "an" before a copy without knowing what will be copied. A label in
+    view gets its own article ("an apple", "some rice", none for "scissors"); a word copied from
+    the query names something not in view, after a negation, so "some" reads "any" ("I don't
+    see a vinegar" → "any vinegar").
+    """
     out: list[str] = []
     i = 0
     while i < len(pieces):
-        if pieces[i] in ("a", "an") and kinds[i] == KIND_VOCAB and i + 1 < len(pieces) and kinds[i + 1] == KIND_QUERY:
-            j = i + 1
-            while j < len(pieces) and kinds[j] == KIND_QUERY:
-                j += 1
+        if (pieces[i] in ("a", "an") and kinds[i] == KIND_VOCAB and i + 1 < len(pieces)
+                and kinds[i + 1] in (KIND_QUERY, KIND_LABEL)):
+            j = i + 2
+            if kinds[i + 1] == KIND_QUERY:  # a query word comes as WordPieces; a label is one piece
+                while j < len(pieces) and kinds[j] == KIND_QUERY:
+                    j += 1
             word = detokenize(pieces[i + 1:j])
             determiner = article(word)[: -len(word)].strip() if word else pieces[i]
+            if determiner == "some" and kinds[i + 1] == KIND_QUERY:
+                determiner = "any"
             if determiner:  # none for a plural ("scissors"), as the generator writes it
-                out.append("any" if determiner == "some" else determiner)
+                out.append(determiner)
             out.extend(pieces[i + 1:j])
             i = j
             continue

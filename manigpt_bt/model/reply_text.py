@@ -94,7 +94,6 @@ def make_targets(batch_steps: list[list[Step]], q_ids: torch.Tensor, q_mask: tor
 _NO_SPACE_BEFORE = re.compile(r"\s+([.,!?;:%)\]])")
 _APOSTROPHE = re.compile(r"(\w) ' (s|t|re|ll|ve|d|m)\b")
 _SENTENCE_START = re.compile(r"(^|[.!?]\s+)([a-z])")
-_A_VOWEL = re.compile(r"\b([Aa]) ([aeio]\w*)")
 _PRONOUN_I = re.compile(r"\bi\b(?=$|[\s'’.,!?])")
 
 
@@ -113,7 +112,6 @@ def detokenize(pieces: list[str]) -> str:
     text = re.sub(r"\s+-\s+", " - ", text)
     text = _SENTENCE_START.sub(lambda m: m.group(1) + m.group(2).upper(), text)
     text = _PRONOUN_I.sub("I", text)  # the encoder's WordPiece vocabulary is lowercase
-    text = _A_VOWEL.sub(lambda m: m.group(1) + "n " + m.group(2), text)  # copied labels: "a apple" → "an apple"
     return text.strip()
 
 

@@ -11,8 +11,8 @@ from manigpt_bt.model import DEFAULT_MODEL_DIR, load_policy
 from manigpt_bt.model.reply_text import detokenize, reply_steps
 
 
-def test_detokenize_joins_pieces_and_fixes_case_and_articles():
-    pieces = ["here", "'", "s", "a", "apple", "and", "a", "mug", ".", "i", "'", "m", "glad", "."]
+def test_detokenize_joins_pieces_and_fixes_case():
+    pieces = ["here", "'", "s", "an", "apple", "and", "a", "mug", ".", "i", "'", "m", "glad", "."]
     assert detokenize(pieces) == "Here's an apple and a mug. I'm glad."
     assert detokenize(["wood", "##en", "spoon", "?"]) == "Wooden spoon?"
 
@@ -65,7 +65,12 @@ def test_a_word_copied_from_the_query_gets_the_training_replies_article():
     assert detokenize(_article_before_copies(said, [V, V, V, V, V, V, Q, Q, V, V])) == "I don't see any vinegar here."
     assert _article_before_copies(["see", "a", "scissors"], [V, V, Q]) == ["see", "scissors"]
     assert _article_before_copies(["see", "a", "umbrella"], [V, V, Q]) == ["see", "an", "umbrella"]
-    assert _article_before_copies(["see", "a", "mug"], [V, V, L]) == ["see", "a", "mug"]  # labels: detokenize's rule
+    # A label in view gets its own article, whichever one the decoder wrote before it.
+    assert _article_before_copies(["see", "a", "apple"], [V, V, L]) == ["see", "an", "apple"]
+    assert _article_before_copies(["see", "an", "mug", "and", "a", "rice"], [V, V, L, V, V, L]) == \
+        ["see", "a", "mug", "and", "some", "rice"]
+    assert _article_before_copies(["see", "a", "scissors"], [V, V, L]) == ["see", "scissors"]
+    assert _article_before_copies(["the", "mug"], [V, L]) == ["the", "mug"]
 
 
 @pytest.mark.skipif(not (DEFAULT_MODEL_DIR / "model.safetensors").is_file(), reason="the shipped model is missing")
