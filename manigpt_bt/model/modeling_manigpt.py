@@ -142,6 +142,15 @@ class ManiGptModel(PreTrainedModel):
         self.word_embeddings = weights.detach()
         self.vocab_ids = torch.tensor([0] * N_SPECIAL + list(self.config.reply_vocab), dtype=torch.long)
 
+    def shipped_state_dict(self) -> dict[str, torch.Tensor]:
+        """The weights as a finished model stores them: the tuned top layer in float16.
+
+        It holds 1.8 M of a tuned head's 3.1 M parameters and was trained under bf16 autocast, so
+        float16 (finer than bf16) keeps what training gave it in half the bytes (3.5 MB, not 7.1);
+        ``from_pretrained`` casts it back to float32. Checkpoints keep float32, so resuming is exact.
+        """
+        return {k: v.half() if k.startswith("top_layer.") else v for k, v in self.state_dict().items()}
+
     # ---- stage 1 -------------------------------------------------------------------------
     def query_states(self, b: Batch) -> tuple[torch.Tensor, torch.Tensor]:
         """The query's token states (B, L, 384) and sentence embedding (B, 384) the head reads:

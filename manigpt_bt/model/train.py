@@ -287,13 +287,13 @@ class Trainer:
             if cfg.stop_after_epoch and epoch + 1 >= cfg.stop_after_epoch:
                 log.info("stopping after epoch %d of %d (stop_after_epoch)", epoch + 1, cfg.epochs)
                 break
-        self._save(self.out)
+        self._save(self.out, final=True)
         (self.out / "train_log.json").write_text(json.dumps(
             {"history": history, "train_examples": len(self.train), "minutes": (time.time() - t_start) / 60}, indent=2))
         return self.out
 
-    def _save(self, folder: Path) -> None:
-        self.model.save_pretrained(str(folder))
+    def _save(self, folder: Path, final: bool = False) -> None:
+        self.model.save_pretrained(str(folder), state_dict=self.model.shipped_state_dict() if final else None)
         if self.knowledge is not None:
             self.knowledge.save(folder)
 

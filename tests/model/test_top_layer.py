@@ -5,6 +5,7 @@ from __future__ import annotations
 import shutil
 
 import torch
+from safetensors.torch import load_file
 
 from manigpt_bt.dialogue import DialogueContext
 from manigpt_bt.model.encoder import shared_encoder
@@ -51,6 +52,16 @@ def test_training_tunes_the_copy_and_an_ensemble_can_mix_it_with_a_plain_head(ti
     start = shared_encoder().top_layer_state()
     tuned = policy.model.top_layer.state_dict()
     assert any(not torch.equal(tuned[k], start[k]) for k in start), "training moved the layer"
+    # The finished model stores the layer in float16 (half the bytes) and loads it as float32,
+    # to float16 precision of the trained weights; the checkpoint keeps float32 for resuming.
+    stored = load_file(str(out / "model.safetensors"))
+    assert {stored[f"top_layer.{k}"].dtype for k in start} == {torch.float16}
+    assert {v.dtype for v in tuned.values()} == {torch.float32}
+    assert stored["act_head.weight"].dtype == torch.float32
+    exact = load_file(str(out / "checkpoint" / "model.safetensors"))
+    assert {exact[f"top_layer.{k}"].dtype for k in start} == {torch.float32}
+    for k in start:
+        assert torch.allclose(tuned[k], exact[f"top_layer.{k}"], rtol=1e-3, atol=1e-4)
 
     # The plain tiny model as main head, the tuned one as member: the batch carries what it reads.
     mixed = tmp_path / "mixed"
