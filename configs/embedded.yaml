@@ -20,4 +20,4 @@ count_head: true           # a head says how many objects the action takes (befo
 time_budget_min: 58        # the run stops (and saves) after this many minutes of training (two heads side by side: ~35)
 use_knowledge: true        # the knowledge index (needs, names, attributes of each object type) is shipped with the model
 hide_closest_needs: 2      # training: the two need phrases closest to each request are hidden from its features
-tune_top_layer: false      # true: each head trains its own copy of MiniLM's top layer over the query (round 8, not shipped: model card)
+tune_top_layer: false      # true: each head trains its own copy of MiniLM's top layer over the query (rounds 8 and 9, not shipped: model card)
