@@ -9,7 +9,9 @@ A case is one JSON line ``{"id", "category", "scene", "objects", "history", "que
 
 Labels are compared case-insensitively and their order is ignored. Answers with ``respond``
 or ``refuse`` are scored on the action alone, under both scores, even when they name labels.
-A prediction that names an object not in view is counted as *hallucinated*.
+A prediction that names an object not in view is counted as *hallucinated*. The reply of a
+``grasp`` or ``confirm`` is checked too: it should name each object the action takes and no other
+label in view (the reply of ``respond``/``refuse`` may name any label, "no spoon, but a fork").
 
 Every problem with a file is a :class:`~manigpt_bt.errors.DataError` naming ``file:line``.
 """
@@ -17,6 +19,7 @@ Every problem with a file is a :class:`~manigpt_bt.errors.DataError` naming ``fi
 from __future__ import annotations
 
 import json
+import re
 from collections.abc import Iterable, Iterator
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
@@ -257,6 +260,44 @@ def hallucinated(pred: Prediction, case: EvalCase) -> bool:
     return pred.action not in ACTION_NAMES or not pred.object_set() <= visible
 
 
+def _label_pattern(label: str) -> re.Pattern[str]:
+    """``label`` as whole words, plural endings allowed ("the apples" names *apple*)."""
+    return re.compile(r"\b" + re.escape(label.lower()) + r"(?:s|es)?\b")
+
+
+def reply_agrees(pred: Prediction, case: EvalCase) -> bool | None:
+    """Whether a ``grasp``/``confirm`` reply names exactly the action's objects among the labels in view.
+
+    None when there is nothing to check: another action, or no reply. A label that is part of a
+    chosen one ("mug" in "coffee mug") does not count as named.
+    """
+    if pred.action not in OBJECT_ACTIONS or not pred.response.strip():
+        return None
+    text = pred.response.lower()
+    chosen = {o.lower() for o in pred.objects}
+    for label in sorted(chosen, key=len, reverse=True):
+        text, found = _label_pattern(label).subn(" \x00 ", text)
+        if not found:
+            return False
+    return not any(_label_pattern(o).search(text) for o in {o.lower() for o in case.objects} - chosen)
+
+
+@dataclass
+class ReplyScore:
+    """Replies of ``grasp``/``confirm`` predictions checked by :func:`reply_agrees`."""
+
+    n: int = 0
+    agree: int = 0
+
+    def add(self, verdict: bool | None) -> None:
+        if verdict is not None:
+            self.n += 1
+            self.agree += verdict
+
+    def to_json(self) -> dict:
+        return {"n": self.n, "agree": round(self.agree / self.n, 4) if self.n else None}
+
+
 @dataclass
 class Score:
     """Counts for one group of cases; rates are fractions in [0, 1]."""
@@ -293,10 +334,11 @@ class Report:
     overall: Score = field(default_factory=Score)
     #: ``id -> (strict, intent, hallucinated)``
     verdicts: dict[str, tuple[bool, bool, bool]] = field(default_factory=dict)
+    replies: ReplyScore = field(default_factory=ReplyScore)
 
     def to_json(self) -> dict:
         return {"categories": {k: v.to_json() for k, v in self.categories.items()},
-                "overall": self.overall.to_json()}
+                "overall": self.overall.to_json(), "replies": self.replies.to_json()}
 
 
 def score(cases: list[EvalCase], predictions: Iterable[Prediction]) -> Report:
@@ -317,6 +359,7 @@ def score(cases: list[EvalCase], predictions: Iterable[Prediction]) -> Report:
         report.verdicts[case.id] = verdict
         report.categories.setdefault(case.category, Score()).add(*verdict)
         report.overall.add(*verdict)
+        report.replies.add(reply_agrees(pred, case))
     return report
 
 
@@ -328,4 +371,7 @@ def format_report(report: Report, title: str = "") -> str:
     lines.append(f"{'category':<{width}}  {'strict':>7}  {'intent':>7}  {'n':>5}  {'halluc.':>7}")
     for name, s in rows:
         lines.append(f"{name:<{width}}  {s.strict_rate:>7.1%}  {s.intent_rate:>7.1%}  {s.n:>5}  {s.hallucinated:>7}")
+    r = report.replies
+    if r.n:
+        lines.append(f"grasp/confirm replies naming exactly the action's objects: {r.agree}/{r.n} ({r.agree / r.n:.1%})")
     return "\n".join(lines)

@@ -18,6 +18,7 @@ from manigpt_bt.evaluation.scoring import (
     intent_correct,
     load_cases,
     parse_case,
+    reply_agrees,
     score,
     strict_correct,
 )
@@ -98,6 +99,41 @@ def test_hallucination_counts_objects_not_in_view_case_insensitively():
     assert not hallucinated(Prediction("c", "grasp", ["MILK CARTON"]), c)
     assert hallucinated(Prediction("c", "grasp", ["milk"]), c)
     assert hallucinated(Prediction("c", "fly", []), c)
+
+
+@pytest.mark.parametrize(("action", "objects", "reply", "verdict"), [
+    ("grasp", ["apple"], "Here's the apple.", True),
+    ("grasp", ["apple"], "Here are the APPLES.", True),  # case and plural endings do not matter
+    ("grasp", ["apple", "cup"], "Here are the apple and the cup.", True),
+    ("grasp", ["apple", "cup"], "Here you are, the cup.", False),  # one of the two objects unnamed
+    ("grasp", ["apple"], "No problem at all.", False),  # the object unnamed
+    ("confirm", ["cup"], "Would the cup or the plate do?", False),  # a label the action does not take
+    ("grasp", ["milk carton"], "Here's the milk carton.", True),
+    ("respond", [], "I don't see a spoon, but there is a cup.", None),  # respond may name any label
+    ("grasp", ["apple"], "", None),  # no reply to check
+])
+def test_reply_agrees_checks_grasp_and_confirm_replies(action, objects, reply, verdict):
+    c = parse_case(case("c", "x", "q", [{"action": "respond"}]), "mem:1")
+    assert reply_agrees(Prediction("c", action, objects, reply), c) is verdict
+
+
+def test_a_label_inside_a_chosen_one_is_not_named():
+    c = parse_case(case("c", "x", "q", [{"action": "respond"}], objects=["coffee mug", "mug"]), "mem:1")
+    assert reply_agrees(Prediction("c", "grasp", ["coffee mug"], "Here's the coffee mug."), c) is True
+    assert reply_agrees(Prediction("c", "grasp", ["coffee mug"], "Here's the mug."), c) is False
+
+
+def test_report_counts_reply_agreement(tmp_path):
+    cases = load_cases(write_jsonl(tmp_path / "c.jsonl", [
+        case("a", "x", "q", [{"action": "grasp", "objects": ["apple"]}]),
+        case("b", "x", "q", [{"action": "grasp", "objects": ["cup"]}]),
+        case("c", "x", "q", [{"action": "respond"}])]))
+    report = score(cases, [Prediction("a", "grasp", ["apple"], "Here's the apple."),
+                           Prediction("b", "grasp", ["cup"], "Here you go."),
+                           Prediction("c", "respond", [], "Hello!")])
+    assert (report.replies.n, report.replies.agree) == (2, 1)
+    assert report.to_json()["replies"] == {"n": 2, "agree": 0.5}
+    assert "1/2 (50.0%)" in format_report(report)
 
 
 def test_missing_and_duplicate_predictions_are_errors(tmp_path):
