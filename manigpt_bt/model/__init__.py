@@ -18,10 +18,12 @@ from manigpt_bt.errors import ModelError
 DEFAULT_MODEL_DIR = PROJECT_ROOT / "models" / "manigpt-embedded"
 
 
-def load_policy(model_dir: str | Path | None = None, fallback_threshold: float | None = None):
+def load_policy(model_dir: str | Path | None = None, fallback_threshold: float | None = None,
+                bf16_encoder: bool = True):
     """Load a policy from ``model_dir`` (default: the shipped embedded model).
 
-    The family is read from the directory's ``config.json`` (``model_type``).
+    The family is read from the directory's ``config.json`` (``model_type``). ``bf16_encoder``: the
+    embedded family's frozen encoder in bfloat16 where the CPU does that natively.
     """
     path = Path(model_dir) if model_dir is not None else DEFAULT_MODEL_DIR
     config = path / "config.json"
@@ -34,7 +36,7 @@ def load_policy(model_dir: str | Path | None = None, fallback_threshold: float |
     if model_type == "manigpt_embedded":
         from manigpt_bt.model.embedded import EmbeddedPolicy
 
-        return EmbeddedPolicy.from_dir(path, fallback_threshold)
+        return EmbeddedPolicy.from_dir(path, fallback_threshold, bf16_encoder=bf16_encoder)
     from manigpt_bt.model.hf_causal import HFCausalPolicy
 
     return HFCausalPolicy.from_dir(path, fallback_threshold=fallback_threshold)

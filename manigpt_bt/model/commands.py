@@ -26,6 +26,9 @@ def add_commands(sub, bench) -> None:
                    help="dialogue JSONL whose turns are the benchmark contexts")
     b.add_argument("--n", type=int, default=200, help="number of turns to time")
     b.add_argument("--json", action="store_true", help="print JSON")
+    b.add_argument("--float32-encoder", action="store_true",
+                   help="keep the frozen encoder in float32 (by default it runs in bfloat16 where the CPU "
+                        "does that natively)")
     b.set_defaults(func=cmd_bench_decide)
 
 
@@ -82,7 +85,7 @@ def cmd_bench_decide(args: argparse.Namespace) -> int:
     from manigpt_bt.model import load_policy
     from manigpt_bt.model.examples import read_examples
 
-    policy = load_policy(args.model)
+    policy = load_policy(args.model, bf16_encoder=not args.float32_encoder)
     examples = read_examples(args.data)
     if not examples:
         raise UsageError(f"no turns in {args.data}")

@@ -99,15 +99,18 @@ class EmbeddedPolicy:
 
     ``fallback_threshold``: below this confidence a ``grasp`` becomes ``confirm`` of the same
     objects (ask before acting, KnowNo-style). ``refuse`` is never overridden.
+    ``bf16_encoder``: run the frozen encoder in bfloat16 where the CPU does so natively (most of a
+    decision's time is the encoder; the model card gives the speed and the scores with it).
     """
 
     def __init__(self, model: ManiGptModel, fallback_threshold: float | None = None, threads: int = 1,
-                 knowledge: KnowledgeIndex | None = None, members: Sequence[ManiGptModel] = ()):
+                 knowledge: KnowledgeIndex | None = None, members: Sequence[ManiGptModel] = (),
+                 bf16_encoder: bool = True):
         # One intra-op thread: the head's matrices are small, and on a two-core robot computer
         # shared with the tick loop and the planner, more threads spin-wait instead of working.
         torch.set_num_threads(threads)
         self.model = model.eval()
-        self.encoder = shared_encoder()
+        self.encoder = shared_encoder(bf16=bf16_encoder)
         self.model.attach_word_embeddings(self.encoder.word_embeddings)
         for i, member in enumerate(members):
             differ = [f for f in _INPUT_FIELDS if getattr(member.config, f) != getattr(model.config, f)]
@@ -130,7 +133,8 @@ class EmbeddedPolicy:
         self._last: tuple | None = None  # stage-1 states of the last decision, reused by reply()
 
     @classmethod
-    def from_dir(cls, path: str | Path, fallback_threshold: float | None = None) -> EmbeddedPolicy:
+    def from_dir(cls, path: str | Path, fallback_threshold: float | None = None,
+                 bf16_encoder: bool = True) -> EmbeddedPolicy:
         path = Path(path)
         if not (path / "config.json").is_file():
             raise ModelError(f"no model at {path}: expected config.json and model.safetensors "
@@ -138,7 +142,7 @@ class EmbeddedPolicy:
         model = cls._load_head(path)
         knowledge = KnowledgeIndex.load(path) if model.config.global_features else None
         members = [cls._load_head(d) for d in sorted((path / MEMBERS_DIR).glob("*")) if d.is_dir()]
-        return cls(model, fallback_threshold, knowledge=knowledge, members=members)
+        return cls(model, fallback_threshold, knowledge=knowledge, members=members, bf16_encoder=bf16_encoder)
 
     @staticmethod
     def _load_head(path: Path) -> ManiGptModel:

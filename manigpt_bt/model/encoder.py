@@ -43,10 +43,21 @@ class Encoded:
     below_top: torch.Tensor | None = None
 
 
-class SentenceEncoder:
-    """MiniLM with its WordPiece tokenizer; inference only, thread-safe."""
+def bf16_supported() -> bool:
+    """Whether this CPU multiplies bfloat16 matrices natively (AVX512-BF16 or AMX)."""
+    return bool(torch.backends.mkldnn.is_available() and torch.ops.mkldnn._is_mkldnn_bf16_supported())
 
-    def __init__(self, max_tokens: int = 64):
+
+class SentenceEncoder:
+    """MiniLM with its WordPiece tokenizer; inference only, thread-safe.
+
+    ``bf16``: hold the weights in bfloat16 (outputs stay float32). On a CPU that multiplies
+    bfloat16 natively a short text encodes about a quarter faster, and the sentence embeddings
+    keep a cosine of 0.9999 with float32's; elsewhere it would be slower, so it is ignored there.
+    Training and the knowledge index use float32, the reference they are measured against.
+    """
+
+    def __init__(self, max_tokens: int = 64, bf16: bool = False):
         from transformers import AutoModel, AutoTokenizer
 
         path = encoder_path()
@@ -57,13 +68,16 @@ class SentenceEncoder:
             raise ModelError(f"cannot load the sentence encoder from {path}: {exc}") from None
         for p in self.model.parameters():
             p.requires_grad_(False)
+        self.bf16 = bf16 and bf16_supported()
+        if self.bf16:
+            self.model = self.model.to(torch.bfloat16)
         self.max_tokens = max_tokens
         self._lock = threading.Lock()
 
     @property
     def word_embeddings(self) -> torch.Tensor:
-        """(30522, 384) input embeddings of the vocabulary (frozen)."""
-        return self.model.get_input_embeddings().weight
+        """(30522, 384) input embeddings of the vocabulary (frozen), in float32."""
+        return self.model.get_input_embeddings().weight.float()
 
     @torch.inference_mode()
     def encode(self, texts: list[str], max_tokens: int | None = None, below_top: bool = False) -> Encoded:
@@ -72,14 +86,14 @@ class SentenceEncoder:
                                max_length=max_tokens, return_tensors="pt")
         with self._lock:
             result = self.model(**batch, output_hidden_states=below_top)
-        out = result.last_hidden_state  # (B, L, 384)
+        out = result.last_hidden_state.float()  # (B, L, 384)
         mask = batch["attention_mask"].bool()
         return Encoded(out, mask, batch["input_ids"], mean_pool(out, mask),
-                       result.hidden_states[-2] if below_top else None)
+                       result.hidden_states[-2].float() if below_top else None)
 
     def top_layer_state(self) -> dict[str, torch.Tensor]:
         """Weights of the top layer, the starting point of a model's own tuned copy."""
-        return {k: v.clone() for k, v in self.model.encoder.layer[-1].state_dict().items()}
+        return {k: v.float().clone() for k, v in self.model.encoder.layer[-1].state_dict().items()}
 
 
 def mean_pool(states: torch.Tensor, mask: torch.Tensor) -> torch.Tensor:
@@ -100,7 +114,7 @@ def top_layer(dropout: float = 0.0) -> torch.nn.Module:
     return BertLayer(cfg)
 
 
-@lru_cache(maxsize=1)
-def shared_encoder() -> SentenceEncoder:
-    """One encoder per process (loading costs about a second)."""
-    return SentenceEncoder()
+@lru_cache(maxsize=2)
+def shared_encoder(bf16: bool = False) -> SentenceEncoder:
+    """One encoder per process and precision (loading costs about a second)."""
+    return SentenceEncoder(bf16=bf16)
