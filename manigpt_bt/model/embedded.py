@@ -111,13 +111,14 @@ class EmbeddedPolicy:
         torch.set_num_threads(threads)
         self.model = model.eval()
         self.encoder = shared_encoder(bf16=bf16_encoder)
-        self.model.attach_word_embeddings(self.encoder.word_embeddings)
+        words = self.encoder.word_embeddings  # one float32 copy for every head (a bf16 encoder makes one)
+        self.model.attach_word_embeddings(words)
         for i, member in enumerate(members):
             differ = [f for f in _INPUT_FIELDS if getattr(member.config, f) != getattr(model.config, f)]
             if differ:
                 raise ModelError(f"ensemble member {i + 1} reads other inputs than the main head "
                                  f"({', '.join(differ)} differ); train it with the same settings")
-            member.eval().attach_word_embeddings(self.encoder.word_embeddings)
+            member.eval().attach_word_embeddings(words)
         self.members = list(members)
         if model.config.global_features and knowledge is None:
             raise ModelError("this model reads the knowledge index, and none was given "
