@@ -55,8 +55,9 @@ class SentenceEncoder:
     """MiniLM with its WordPiece tokenizer; inference only, thread-safe.
 
     ``bf16``: hold the weights in bfloat16 (outputs stay float32). On a CPU that multiplies
-    bfloat16 natively a short text encodes about a quarter faster, and the sentence embeddings
-    keep a cosine of 0.9999 with float32's; elsewhere it would be slower, so it is ignored there.
+    bfloat16 natively a short text encoded 10–30 % faster in this project's timings, and the
+    sentence embeddings keep a cosine of 0.9999 with float32's. Elsewhere it would be slower, so
+    it is ignored there.
     Training and the knowledge index use float32, the reference they are measured against.
     """
 
