@@ -57,8 +57,8 @@ class SentenceEncoder:
     ``bf16``: hold the weights in bfloat16 (outputs stay float32). On a CPU that multiplies
     bfloat16 natively a short text encoded 10–30 % faster in this project's timings, and the
     sentence embeddings keep a cosine of 0.9999 with float32's. Elsewhere it would be slower, so
-    it is ignored there.
-    Training and the knowledge index use float32, the reference they are measured against.
+    it is ignored there. Training and the knowledge index use float32, the reference they are
+    measured against.
     """
 
     def __init__(self, max_tokens: int = 64, bf16: bool = False):
