@@ -20,6 +20,7 @@ from dataclasses import dataclass, field
 
 from manigpt_bt.actions import Action
 from manigpt_bt.data import chat, harm
+from manigpt_bt.data import phrasing_more as more
 from manigpt_bt.data.knowledge import KnowledgeBase, ObjectType, Scenario
 from manigpt_bt.data.needs import need_forms, need_utterance_slots, reason_from_need
 from manigpt_bt.data.noise import NoiseConfig, add_noise
@@ -32,9 +33,16 @@ from manigpt_bt.errors import DataError
 
 HUMAN = human_bank()
 REPLY = reply_bank()
-_SMALLTALK_BANK = TemplateBank({"smalltalk": [h for h, _ in chat.SMALLTALK]})
-_KNOWLEDGE_BANK = TemplateBank({"knowledge": [q for q, _ in chat.KNOWLEDGE]})
-_TASK_BANK = TemplateBank({"task": chat.TASK_FRAMES})
+_SMALLTALK_BANK = TemplateBank({"smalltalk": [h for h, _ in chat.SMALLTALK]},
+                               {"smalltalk": [h for h, _ in more.SMALLTALK_MORE]})
+_KNOWLEDGE_BANK = TemplateBank({"knowledge": [q for q, _ in chat.KNOWLEDGE]},
+                               {"knowledge": [q for q, _ in more.KNOWLEDGE_MORE]})
+#: The replies of each small-talk template and the answer of each knowledge question, by template id.
+_SMALLTALK_REPLIES = {t.id: replies for t, (_, replies) in
+                      zip(_SMALLTALK_BANK.get("smalltalk"), chat.SMALLTALK + more.SMALLTALK_MORE, strict=True)}
+_KNOWLEDGE_ANSWERS = {t.id: answer for t, (_, answer) in
+                      zip(_KNOWLEDGE_BANK.get("knowledge"), chat.KNOWLEDGE + more.KNOWLEDGE_MORE, strict=True)}
+_TASK_BANK = TemplateBank({"task": chat.TASK_FRAMES}, {"task": more.TASK_FRAMES_MORE})
 #: Things people ask the arm to do *with* an object in view; it can only hand it over, so respond().
 OBJECT_TASKS = [
     "[turn|switch] {the} on", "light {the}", "play {the}", "shuffle {the}", "[fix|repair|mend] {the}",
@@ -92,14 +100,19 @@ OBJECT_QUESTION_REPLIES = [
     "I don't know for certain. Would you like me to hand you {the}?",
     "I can only tell what I see: {the} is here on the table.",
 ]
-_OBJECT_TASK_BANK = TemplateBank({"object_task": OBJECT_TASK_FRAMES})
+_OBJECT_TASK_BANK = TemplateBank({"object_task": OBJECT_TASK_FRAMES}, {"object_task": more.OBJECT_TASK_FRAMES_MORE})
 _OBJECT_QUESTION_BANK = TemplateBank({"object_question": OBJECT_QUESTIONS,
-                                      "object_question_name": OBJECT_QUESTIONS_NAME})
-_HARM_BANK = TemplateBank({"harm_it": harm.HARM_FRAMES_IT, "harm_no_it": harm.HARM_FRAMES_NO_IT})
+                                      "object_question_name": OBJECT_QUESTIONS_NAME},
+                                     {"object_question": more.OBJECT_QUESTIONS_MORE,
+                                      "object_question_name": more.OBJECT_QUESTIONS_NAME_MORE})
+_HARM_BANK = TemplateBank({"harm_it": harm.HARM_FRAMES_IT, "harm_no_it": harm.HARM_FRAMES_NO_IT},
+                          {"harm_it": more.HARM_FRAMES_IT_MORE, "harm_no_it": more.HARM_FRAMES_NO_IT_MORE})
+_BANKS = (HUMAN, _SMALLTALK_BANK, _KNOWLEDGE_BANK, _TASK_BANK, _HARM_BANK, _OBJECT_QUESTION_BANK, _OBJECT_TASK_BANK)
 
-#: Every template id that the splits may hold out (human side only).
-HELD_OUT_CANDIDATES: list[str] = HUMAN.ids() + _SMALLTALK_BANK.ids() + _KNOWLEDGE_BANK.ids() \
-    + _TASK_BANK.ids() + _HARM_BANK.ids() + _OBJECT_QUESTION_BANK.ids() + _OBJECT_TASK_BANK.ids()
+#: Every template id that the splits may hold out (human side only): the first set's, then the
+#: added ones, so adding templates leaves the first set's held-out ids as they were.
+HELD_OUT_CANDIDATES: list[str] = [i for bank in _BANKS for i in bank.ids()] \
+    + [i for bank in _BANKS for i in bank.added_ids()]
 
 
 @dataclass(frozen=True)
@@ -786,18 +799,18 @@ class Writer:
     def ep_smalltalk(self, greeting: bool = False) -> list[DialogueTurn]:
         rng = self.rng
         if greeting:
-            index = rng.randrange(2)
+            template = _SMALLTALK_BANK.get("smalltalk")[rng.randrange(2)]
         else:
-            index = int(self.pick(_SMALLTALK_BANK, "smalltalk").id.rsplit(".", 1)[1])
-        template, replies = chat.SMALLTALK[index]
-        human = add_noise(Template("s", "s", template).render(rng), rng, self.cfg.noise)
+            template = self.pick(_SMALLTALK_BANK, "smalltalk")
+        replies = _SMALLTALK_REPLIES[template.id]
+        human = add_noise(template.render(rng), rng, self.cfg.noise)
         return [DialogueTurn(capitalise(human) if rng.random() < 0.6 else human, "respond()", rng.choice(replies),
                              "smalltalk")]
 
     def ep_knowledge(self) -> list[DialogueTurn]:
         rng = self.rng
-        index = int(self.pick(_KNOWLEDGE_BANK, "knowledge").id.rsplit(".", 1)[1])
-        question, answer = chat.KNOWLEDGE[index]
+        template = self.pick(_KNOWLEDGE_BANK, "knowledge")
+        question, answer = template.text, _KNOWLEDGE_ANSWERS[template.id]
         prefix = rng.choice(["", "", "", "random question, ", "hey, ", "quick question: ", "do you know ", "tell me, "])
         text = prefix + question
         human = add_noise(capitalise(text) if rng.random() < 0.7 else text, rng, self.cfg.noise)

@@ -516,4 +516,6 @@ TRAILERS = [
 
 def human_bank() -> TemplateBank:
     """The human-side templates (the ones whose ids the splits can hold out)."""
-    return TemplateBank(HUMAN_TEMPLATES)
+    from manigpt_bt.data.phrasing_more import HUMAN_MORE
+
+    return TemplateBank(HUMAN_TEMPLATES, HUMAN_MORE)

@@ -52,17 +52,35 @@ def capitalise(text: str) -> str:
 
 
 class TemplateBank:
-    """Templates by group; ``allowed`` filters ids (the train split never sees held-out ids)."""
+    """Templates by group; ``allowed`` filters ids (the train split never sees held-out ids).
 
-    def __init__(self, groups: dict[str, list[str]]):
+    ``added`` holds templates written after ``groups`` (``phrasing_more.py``). They join their
+    group for picking, but their ids read ``<group>.b.<nnn>``, so the hold-out draws them as a
+    group of their own, after every first-set group: the held-out first-set ids, and therefore
+    the test splits made before the additions, stay exactly as they were.
+    """
+
+    def __init__(self, groups: dict[str, list[str]], added: dict[str, list[str]] | None = None):
         self.groups: dict[str, list[Template]] = {}
         for group, texts in groups.items():
             if not texts:
                 raise DataError(f"template group {group!r} is empty")
             self.groups[group] = [Template(f"{group}.{i:03d}", group, t) for i, t in enumerate(texts)]
+        self._added: list[Template] = []
+        for group, texts in (added or {}).items():
+            if group not in self.groups:
+                raise DataError(f"added templates for unknown group {group!r}")
+            more = [Template(f"{group}.b.{i:03d}", group, t) for i, t in enumerate(texts)]
+            self.groups[group] += more
+            self._added += more
 
     def ids(self) -> list[str]:
-        return [t.id for ts in self.groups.values() for t in ts]
+        """The first set's ids, group by group (the order the hold-out draw relies on)."""
+        added = {t.id for t in self._added}
+        return [t.id for ts in self.groups.values() for t in ts if t.id not in added]
+
+    def added_ids(self) -> list[str]:
+        return [t.id for t in self._added]
 
     def get(self, group: str) -> list[Template]:
         try:

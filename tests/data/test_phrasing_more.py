@@ -1,0 +1,73 @@
+"""The added templates: well formed, and adding them leaves every earlier hold-out as it was."""
+
+from __future__ import annotations
+
+import itertools
+import random
+import re
+
+from manigpt_bt.data import generator
+from manigpt_bt.data.build import DatasetBuilder, GenerateConfig
+from manigpt_bt.data.knowledge import load_knowledge
+from manigpt_bt.data.splits import HoldOutConfig, choose_hold_out
+
+_ALT = re.compile(r"\[([^\[\]]*)\]")
+_SLOT = re.compile(r"\{([A-Za-z_0-9]+)\}")
+
+
+def surface_forms(text: str) -> set[str]:
+    """Every way a template can be said, lower-cased, slots as X, punctuation dropped."""
+    parts = _ALT.split(text)
+    choices = [[p] if i % 2 == 0 else p.split("|") for i, p in enumerate(parts)]
+    out = set()
+    for combo in itertools.product(*choices):
+        s = _SLOT.sub(" X ", "".join(combo)).lower()
+        out.add(" ".join(re.sub(r"[^a-z0-9x' ]", " ", s).split()))
+    return out
+
+
+def test_surface_forms_expands_every_alternation():
+    assert surface_forms("[could|can] you pass {obj}[ please|]?") == {
+        "could you pass x please", "could you pass x", "can you pass x please", "can you pass x"}
+
+
+def _added_by_group():
+    for bank in generator._BANKS:
+        added = set(bank.added_ids())
+        for group, templates in bank.groups.items():
+            first = [t for t in templates if t.id not in added]
+            yield group, first, [t for t in templates if t.id in added]
+
+
+def test_every_added_template_has_its_groups_slots_and_renders():
+    n = 0
+    for group, first, added in _added_by_group():
+        slots = {frozenset(t.slots()) for t in first}
+        assert len(slots) == 1, group
+        for t in added:
+            assert t.slots() == set(next(iter(slots))), t.id
+            assert "[" not in _ALT.sub("", t.text) and "]" not in _ALT.sub("", t.text), t.id
+            text = t.render(random.Random(0), **{s: "the mug" for s in t.slots()})
+            assert text and "{" not in text and "[" not in text, t.id
+            n += 1
+    assert n > 500
+
+
+def test_added_templates_leave_the_first_sets_hold_out_as_it_was(kb):
+    first_only = [i for bank in generator._BANKS for i in bank.ids()]
+    added = {i for bank in generator._BANKS for i in bank.added_ids()}
+    assert added and not added & set(first_only)
+    for seed in (0, 1, 7):
+        before = choose_hold_out(kb, first_only, HoldOutConfig(), seed).templates
+        after = choose_hold_out(kb, generator.HELD_OUT_CANDIDATES, HoldOutConfig(), seed).templates
+        assert after - added == before
+        assert after & added  # the added groups are held out from too
+
+
+def test_no_added_template_says_what_a_held_out_one_of_the_shipped_data_says():
+    # data-v9 (seed 0), the shipped model's data: its test split must stay unseen by anything trained now.
+    held = DatasetBuilder(load_knowledge(), GenerateConfig(seed=0)).hold.templates
+    for _group, first, added in _added_by_group():
+        held_forms = set().union(*(surface_forms(t.text) for t in first if t.id in held))
+        for t in added:
+            assert not surface_forms(t.text) & held_forms, t.id
