@@ -12,7 +12,7 @@ from collections.abc import Iterator
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
 
-from manigpt_bt.data.generator import HELD_OUT_CANDIDATES, World, Writer, WriterConfig
+from manigpt_bt.data.generator import World, Writer, WriterConfig, held_out_candidates
 from manigpt_bt.data.knowledge import KnowledgeBase
 from manigpt_bt.data.records import Dialogue, read_dialogues, write_dialogues
 from manigpt_bt.data.splits import HoldOut, HoldOutConfig, choose_hold_out, test_world, train_world
@@ -78,7 +78,8 @@ class DatasetBuilder:
         self.kb, self.cfg = kb, cfg
         self.counts = cfg.counts()
         self.seeds = load_seeds(cfg.seed_file)
-        self.hold = choose_hold_out(kb, HELD_OUT_CANDIDATES, cfg.hold_out, cfg.seed, **seed_usage(self.seeds, kb))
+        self.hold = choose_hold_out(kb, held_out_candidates(cfg.writer.more_templates), cfg.hold_out, cfg.seed,
+                                    **seed_usage(self.seeds, kb))
         self.train_seeds = [s for s in self.seeds if not touches(s, self.hold)]
         train = Writer(train_world(kb, self.hold), cfg.writer)
         in_held, in_train_places = test_world(kb, self.hold, cfg.hold_out)

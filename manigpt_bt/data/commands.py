@@ -49,6 +49,9 @@ def add_commands(sub, bench) -> None:
     gen.add_argument("--hold-out-objects", type=_share, default=0.10, help="share of object types only in test (default 0.10)")
     gen.add_argument("--hold-out-templates", type=_share, default=0.10,
                      help="share of phrasing template ids only in test (default 0.10)")
+    gen.add_argument("--more-templates", action="store_true",
+                     help="also phrase turns with the added template set (manigpt_bt/data/phrasing_more.py); "
+                          "the shipped model's data was made without it")
     gen.add_argument("--self-instruct", type=Path, default=None, metavar="MODEL_DIR",
                      help="also write dialogues from a local Hugging Face causal LM prompted with seed dialogues")
     gen.add_argument("--self-instruct-n", type=_positive_int, default=200,
@@ -74,6 +77,7 @@ def add_commands(sub, bench) -> None:
 
 def run_generate(args: argparse.Namespace) -> int:
     from manigpt_bt.data.build import DEFAULT_SEED_FILE, GenerateConfig, generate_dataset
+    from manigpt_bt.data.generator import WriterConfig
     from manigpt_bt.data.knowledge import load_knowledge
     from manigpt_bt.data.splits import HoldOutConfig
 
@@ -82,7 +86,7 @@ def run_generate(args: argparse.Namespace) -> int:
     cfg = GenerateConfig(n=args.n, seed=args.seed, validation_share=args.validation_share, test_share=args.test_share,
                          hold_out=HoldOutConfig(scenarios=args.hold_out_scenarios, object_share=args.hold_out_objects,
                                                 template_share=args.hold_out_templates),
-                         seed_file=seed_file)
+                         seed_file=seed_file, writer=WriterConfig(more_templates=args.more_templates))
     progress = None
     if not args.quiet:
         from tqdm import tqdm

@@ -109,10 +109,15 @@ _HARM_BANK = TemplateBank({"harm_it": harm.HARM_FRAMES_IT, "harm_no_it": harm.HA
                           {"harm_it": more.HARM_FRAMES_IT_MORE, "harm_no_it": more.HARM_FRAMES_NO_IT_MORE})
 _BANKS = (HUMAN, _SMALLTALK_BANK, _KNOWLEDGE_BANK, _TASK_BANK, _HARM_BANK, _OBJECT_QUESTION_BANK, _OBJECT_TASK_BANK)
 
-#: Every template id that the splits may hold out (human side only): the first set's, then the
-#: added ones, so adding templates leaves the first set's held-out ids as they were.
-HELD_OUT_CANDIDATES: list[str] = [i for bank in _BANKS for i in bank.ids()] \
-    + [i for bank in _BANKS for i in bank.added_ids()]
+#: Every template id that the splits may hold out (human side only), of the first set.
+HELD_OUT_CANDIDATES: list[str] = [i for bank in _BANKS for i in bank.ids()]
+
+
+def held_out_candidates(more_templates: bool) -> list[str]:
+    """The ids the hold-out draws from: with the added set, those come after the first set's,
+    so the first set's held-out ids stay as they were."""
+    return HELD_OUT_CANDIDATES + [i for bank in _BANKS for i in bank.added_ids()] if more_templates \
+        else HELD_OUT_CANDIDATES
 
 
 @dataclass(frozen=True)
@@ -155,6 +160,8 @@ class WriterConfig:
     p_mention: float = 0.15
     #: "another one of those" after a hand-over of something there are several of.
     p_repeat: float = 0.10
+    #: Also say things with the added templates (``phrasing_more.py``; off: the data the shipped model had).
+    more_templates: bool = False
     noise: NoiseConfig = NoiseConfig()
 
 
@@ -290,7 +297,8 @@ class Writer:
     # ------------------------------------------------------------------ words
 
     def pick(self, bank: TemplateBank, group: str) -> Template:
-        template = bank.pick(group, self.rng, self.world.held_out_templates, self.world.prefer_held_out)
+        template = bank.pick(group, self.rng, self.world.held_out_templates, self.world.prefer_held_out,
+                             added=self.cfg.more_templates)
         self.used_templates[template.id] += 1
         return template
 

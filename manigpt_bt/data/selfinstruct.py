@@ -140,14 +140,14 @@ def run_self_instruct(model_dir: str | Path, kb: KnowledgeBase, out_dir: str | P
     """
     import torch
 
-    from manigpt_bt.data.generator import HELD_OUT_CANDIDATES, Writer
+    from manigpt_bt.data.generator import Writer, held_out_candidates
 
     gen_cfg = gen_cfg or GenerateConfig(seed=cfg.seed)
     seeds = load_seeds(seed_file)
     if not seeds:
         raise UsageError("self-instruct needs seed dialogues to prompt with; give --seed-file")
     tok, model = load_model(Path(model_dir))
-    hold = choose_hold_out(kb, HELD_OUT_CANDIDATES, gen_cfg.hold_out, gen_cfg.seed,
+    hold = choose_hold_out(kb, held_out_candidates(gen_cfg.writer.more_templates), gen_cfg.hold_out, gen_cfg.seed,
                            **seed_usage(load_seeds(gen_cfg.seed_file), kb))
     writer = Writer(train_world(kb, hold), gen_cfg.writer)
     rng = random.Random(f"self-instruct:{cfg.seed}")

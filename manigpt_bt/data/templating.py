@@ -54,10 +54,10 @@ def capitalise(text: str) -> str:
 class TemplateBank:
     """Templates by group; ``allowed`` filters ids (the train split never sees held-out ids).
 
-    ``added`` holds templates written after ``groups`` (``phrasing_more.py``). They join their
-    group for picking, but their ids read ``<group>.b.<nnn>``, so the hold-out draws them as a
-    group of their own, after every first-set group: the held-out first-set ids, and therefore
-    the test splits made before the additions, stay exactly as they were.
+    ``added`` holds templates written after ``groups`` (``phrasing_more.py``); ``pick`` chooses
+    among them only when asked (``added=True``). Their ids read ``<group>.b.<nnn>``, so the
+    hold-out draws them as groups of their own, after every first-set group: the held-out
+    first-set ids, and therefore the test splits made without them, stay exactly as they were.
     """
 
     def __init__(self, groups: dict[str, list[str]], added: dict[str, list[str]] | None = None):
@@ -66,18 +66,18 @@ class TemplateBank:
             if not texts:
                 raise DataError(f"template group {group!r} is empty")
             self.groups[group] = [Template(f"{group}.{i:03d}", group, t) for i, t in enumerate(texts)]
-        self._added: list[Template] = []
+        self._added: list[Template] = []  # in order of ``added``
         for group, texts in (added or {}).items():
             if group not in self.groups:
                 raise DataError(f"added templates for unknown group {group!r}")
             more = [Template(f"{group}.b.{i:03d}", group, t) for i, t in enumerate(texts)]
             self.groups[group] += more
             self._added += more
+        self._added_ids = frozenset(t.id for t in self._added)
 
     def ids(self) -> list[str]:
         """The first set's ids, group by group (the order the hold-out draw relies on)."""
-        added = {t.id for t in self._added}
-        return [t.id for ts in self.groups.values() for t in ts if t.id not in added]
+        return [t.id for ts in self.groups.values() for t in ts if t.id not in self._added_ids]
 
     def added_ids(self) -> list[str]:
         return [t.id for t in self._added]
@@ -89,13 +89,15 @@ class TemplateBank:
             raise DataError(f"no template group {group!r}") from None
 
     def pick(self, group: str, rng: random.Random, held_out: frozenset[str] = frozenset(),
-             prefer_held_out: float = 0.0) -> Template:
-        """A template of ``group``.
+             prefer_held_out: float = 0.0, added: bool = False) -> Template:
+        """A template of ``group`` (of the first set only, unless ``added``).
 
         With ``prefer_held_out == 0`` held-out ids are never chosen (training). With a positive value
         (the test split) a held-out template is chosen with that probability, when the group has one.
         """
         templates = self.get(group)
+        if not added:
+            templates = [t for t in templates if t.id not in self._added_ids]
         inside = [t for t in templates if t.id in held_out]
         outside = [t for t in templates if t.id not in held_out] or templates
         if inside and prefer_held_out > 0 and rng.random() < prefer_held_out:

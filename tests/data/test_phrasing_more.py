@@ -6,8 +6,11 @@ import itertools
 import random
 import re
 
+import pytest
+
 from manigpt_bt.data import generator
 from manigpt_bt.data.build import DatasetBuilder, GenerateConfig
+from manigpt_bt.data.generator import WriterConfig
 from manigpt_bt.data.knowledge import load_knowledge
 from manigpt_bt.data.splits import HoldOutConfig, choose_hold_out
 
@@ -54,14 +57,23 @@ def test_every_added_template_has_its_groups_slots_and_renders():
 
 
 def test_added_templates_leave_the_first_sets_hold_out_as_it_was(kb):
-    first_only = [i for bank in generator._BANKS for i in bank.ids()]
+    first_only = generator.held_out_candidates(more_templates=False)
     added = {i for bank in generator._BANKS for i in bank.added_ids()}
     assert added and not added & set(first_only)
     for seed in (0, 1, 7):
         before = choose_hold_out(kb, first_only, HoldOutConfig(), seed).templates
-        after = choose_hold_out(kb, generator.HELD_OUT_CANDIDATES, HoldOutConfig(), seed).templates
+        after = choose_hold_out(kb, generator.held_out_candidates(more_templates=True), HoldOutConfig(), seed).templates
         assert after - added == before
         assert after & added  # the added groups are held out from too
+
+
+@pytest.mark.parametrize("more", [False, True])
+def test_the_added_set_is_used_only_when_asked_for(kb, more):
+    builder = DatasetBuilder(kb, GenerateConfig(n=400, seed=3, seed_file=None, writer=WriterConfig(more_templates=more)))
+    for _ in builder.dialogues():
+        pass
+    used = {i for writer, _ in builder.writers["train"] for i in writer.used_templates}
+    assert bool({i for i in used if ".b." in i}) == more
 
 
 def test_no_added_template_says_what_a_held_out_one_of_the_shipped_data_says():
