@@ -2,12 +2,13 @@
 
 Each writer had one brief (requests in two registers, needs, follow-up turns, chat and
 questions, harmful frames and knowledge questions) and read nothing of the project: not the
-first set, not the knowledge base, not any evaluation set. Duplicates of first-set surface
-forms were dropped on merging (``tests/data/test_phrasing_more.py`` keeps it so).
+first set, not the knowledge base, not any evaluation set. Merging dropped the templates whose
+every surface form the first set already has, and every one sharing a surface form with a
+template that data-v9 (seed 0) holds out (``tests/data/test_phrasing_more.py`` keeps that so).
 
-The templates join their groups (``TemplateBank(added=...)``); their ids read
-``<group>.b.<nnn>``, so the hold-out draws them after every first-set group and the held-out
-first-set ids stay as they were (data-v9's test split is still held out from data made now).
+Opt-in: ``manigpt-bt data generate --more-templates``. The templates join their groups
+(``TemplateBank(added=...)``); their ids read ``<group>.b.<nnn>``, so the hold-out draws them
+after every first-set group and the held-out first-set ids stay as they were.
 """
 
 from __future__ import annotations
