@@ -61,30 +61,32 @@ class TemplateBank:
     """
 
     def __init__(self, groups: dict[str, list[str]], added: dict[str, list[str]] | None = None):
-        self.groups: dict[str, list[Template]] = {}
+        #: The first set by group, and every template by group (first set, then added).
+        self.first: dict[str, list[Template]] = {}
         for group, texts in groups.items():
             if not texts:
                 raise DataError(f"template group {group!r} is empty")
-            self.groups[group] = [Template(f"{group}.{i:03d}", group, t) for i, t in enumerate(texts)]
+            self.first[group] = [Template(f"{group}.{i:03d}", group, t) for i, t in enumerate(texts)]
+        self.groups = dict(self.first)
         self._added: list[Template] = []  # in order of ``added``
         for group, texts in (added or {}).items():
             if group not in self.groups:
                 raise DataError(f"added templates for unknown group {group!r}")
             more = [Template(f"{group}.b.{i:03d}", group, t) for i, t in enumerate(texts)]
-            self.groups[group] += more
+            self.groups[group] = self.groups[group] + more
             self._added += more
-        self._added_ids = frozenset(t.id for t in self._added)
 
     def ids(self) -> list[str]:
         """The first set's ids, group by group (the order the hold-out draw relies on)."""
-        return [t.id for ts in self.groups.values() for t in ts if t.id not in self._added_ids]
+        return [t.id for ts in self.first.values() for t in ts]
 
     def added_ids(self) -> list[str]:
         return [t.id for t in self._added]
 
-    def get(self, group: str) -> list[Template]:
+    def get(self, group: str, added: bool = True) -> list[Template]:
+        """The templates of ``group``: all of them, or the first set's only."""
         try:
-            return self.groups[group]
+            return self.groups[group] if added else self.first[group]
         except KeyError:
             raise DataError(f"no template group {group!r}") from None
 
@@ -95,9 +97,7 @@ class TemplateBank:
         With ``prefer_held_out == 0`` held-out ids are never chosen (training). With a positive value
         (the test split) a held-out template is chosen with that probability, when the group has one.
         """
-        templates = self.get(group)
-        if not added:
-            templates = [t for t in templates if t.id not in self._added_ids]
+        templates = self.get(group, added)
         inside = [t for t in templates if t.id in held_out]
         outside = [t for t in templates if t.id not in held_out] or templates
         if inside and prefer_held_out > 0 and rng.random() < prefer_held_out:
