@@ -245,22 +245,28 @@ class Trainer:
         sched = torch.optim.lr_scheduler.LambdaLR(
             opt, lambda s: min(1.0, (s + 1) / cfg.warmup_steps) * 0.5 * (1 + math.cos(math.pi * min(s / total, 1.0))))
         state_path = self.out / "checkpoint" / "training_state.pt"
-        step, start_epoch = 0, 0
+        step, start_epoch, skip, history, minutes_before = 0, 0, 0, [], 0.0
         if self.resume and state_path.is_file():
             state = torch.load(state_path, weights_only=False)
             opt.load_state_dict(state["optimizer"])
             sched.load_state_dict(state["scheduler"])
-            step, start_epoch = state["step"], state["epoch"]
+            step, start_epoch, history = state["step"], state["epoch"], state.get("history", [])
+            minutes_before = state.get("minutes", 0.0)
+            # A run stopped by its time budget mid-epoch goes on from the next batch of that epoch (its order
+            # is a function of the seed and the epoch), so the schedule still ends where it would have.
+            skip = state.get("batches_done", 0)
+            log.info("resuming at epoch %d, batch %d, step %d", start_epoch + 1, skip, step)
         from tqdm import tqdm
 
-        history = []
         t_start = time.time()
         self.model.train()
         stopped_early = False
         for epoch in range(start_epoch, cfg.epochs):
             order = list(range(len(self.train)))
             random.Random(cfg.seed + epoch).shuffle(order)
-            bar = tqdm(range(0, len(order), cfg.batch_size), desc=f"epoch {epoch + 1}/{cfg.epochs}", unit="step")
+            starts = range(0, len(order), cfg.batch_size)[skip:]
+            batches_done, skip = skip, 0
+            bar = tqdm(starts, desc=f"epoch {epoch + 1}/{cfg.epochs}", unit="step")
             for start in bar:
                 losses = self.model.loss(*self._loss_args(order[start:start + cfg.batch_size]))
                 opt.zero_grad(set_to_none=True)
@@ -269,6 +275,7 @@ class Trainer:
                 opt.step()
                 sched.step()
                 step += 1
+                batches_done += 1
                 if step % cfg.log_every == 0:
                     bar.set_postfix(loss_a=f"{float(losses['loss_a']):.3f}",
                                     loss_r=f"{float(losses.get('loss_r', torch.tensor(0.0))):.3f}")
@@ -280,7 +287,11 @@ class Trainer:
             history.append(metrics)
             log.info("epoch %d: validation strict %.4f, ECE %.4f %s", epoch + 1, metrics["strict"], metrics["ece"],
                      metrics["by_action"])
-            self._checkpoint(opt, sched, step, epoch + 1)
+            minutes = minutes_before + (time.time() - t_start) / 60
+            if stopped_early and batches_done < steps_per_epoch:
+                self._checkpoint(opt, sched, step, epoch, history, minutes, batches_done)
+            else:
+                self._checkpoint(opt, sched, step, epoch + 1, history, minutes)
             if stopped_early:
                 log.info("time budget of %.0f min reached", cfg.time_budget_min)
                 break
@@ -289,7 +300,7 @@ class Trainer:
                 break
         self._save(self.out, final=True)
         (self.out / "train_log.json").write_text(json.dumps(
-            {"history": history, "train_examples": len(self.train), "minutes": (time.time() - t_start) / 60}, indent=2))
+            {"history": history, "train_examples": len(self.train), "minutes": minutes_before + (time.time() - t_start) / 60}, indent=2))
         return self.out
 
     def _save(self, folder: Path, final: bool = False) -> None:
@@ -301,11 +312,13 @@ class Trainer:
         b, ga, go, tg, oc, fl = self.batch(idx)
         return b, ga, go, tg, oc, fl, self.cfg.reply_weight
 
-    def _checkpoint(self, opt, sched, step: int, epoch: int) -> None:
+    def _checkpoint(self, opt, sched, step: int, epoch: int, history: list, minutes: float,
+                    batches_done: int = 0) -> None:
+        """Save the model and where training stands: `epoch` epochs complete, then `batches_done` of the next."""
         ck = self.out / "checkpoint"
         self._save(ck)
-        torch.save({"optimizer": opt.state_dict(), "scheduler": sched.state_dict(), "step": step, "epoch": epoch},
-                   ck / "training_state.pt")
+        torch.save({"optimizer": opt.state_dict(), "scheduler": sched.state_dict(), "step": step, "epoch": epoch,
+                    "batches_done": batches_done, "history": history, "minutes": minutes}, ck / "training_state.pt")
 
 
 def train_embedded(cfg: EmbeddedTrainConfig, resume: bool = False) -> Path:

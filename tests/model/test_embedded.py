@@ -204,3 +204,22 @@ def test_stop_after_epoch_keeps_the_longer_schedule(tiny_data, tmp_path):
     log = json.loads((out / "train_log.json").read_text())
     assert [h["epoch"] for h in log["history"]] == [1]
     assert (out / "model.safetensors").is_file()
+
+
+def test_resume_after_the_time_budget_finishes_the_interrupted_epoch(tiny_data, tmp_path):
+    import math
+
+    from manigpt_bt.model.train import EmbeddedTrainConfig, train_embedded
+
+    kw = dict(data=str(tiny_data), out=str(tmp_path / "m"), epochs=2, batch_size=64, warmup_steps=2, d_model=16,
+              n_layers=1, n_heads=2, d_ff=32, dec_layers=1, use_knowledge=False)
+    out = train_embedded(EmbeddedTrainConfig(**kw, time_budget_min=0.0))  # stops after the first batch
+    first = json.loads((out / "train_log.json").read_text())
+    assert [h["step"] for h in first["history"]] == [1]
+    out = train_embedded(EmbeddedTrainConfig(**kw), resume=True)
+    log = json.loads((out / "train_log.json").read_text())
+    per_epoch = math.ceil(log["train_examples"] / 64)
+    # every batch of both epochs ran once: none of the interrupted epoch was skipped, none repeated
+    assert [h["step"] for h in log["history"]] == [1, per_epoch, 2 * per_epoch]
+    assert [h["epoch"] for h in log["history"]] == [1, 1, 2]
+    assert log["minutes"] >= first["minutes"]
