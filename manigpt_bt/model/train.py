@@ -277,8 +277,8 @@ class Trainer:
                 step += 1
                 batches_done += 1
                 if step % cfg.log_every == 0:
-                    bar.set_postfix(loss_a=f"{float(losses['loss_a']):.3f}",
-                                    loss_r=f"{float(losses.get('loss_r', torch.tensor(0.0))):.3f}")
+                    bar.set_postfix(loss_a=f"{losses['loss_a'].item():.3f}",
+                                    loss_r=f"{losses.get('loss_r', torch.tensor(0.0)).item():.3f}")
                 if (time.time() - t_start) / 60 > cfg.time_budget_min:
                     stopped_early = True
                     break
