@@ -283,11 +283,11 @@ class Trainer:
                     stopped_early = True
                     break
             metrics = self.validate()
-            metrics.update(epoch=epoch + 1, step=step, minutes=(time.time() - t_start) / 60)
+            minutes = minutes_before + (time.time() - t_start) / 60  # a resumed run counts the time before it
+            metrics.update(epoch=epoch + 1, step=step, minutes=minutes)
             history.append(metrics)
             log.info("epoch %d: validation strict %.4f, ECE %.4f %s", epoch + 1, metrics["strict"], metrics["ece"],
                      metrics["by_action"])
-            minutes = minutes_before + (time.time() - t_start) / 60
             if stopped_early and batches_done < steps_per_epoch:
                 self._checkpoint(opt, sched, step, epoch, history, minutes, batches_done)
             else:
