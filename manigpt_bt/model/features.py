@@ -12,6 +12,7 @@ from __future__ import annotations
 import difflib
 import random
 import re
+from collections.abc import Collection
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import TYPE_CHECKING
@@ -188,13 +189,17 @@ class Embedder:
         self.keep_below_top = False  # set when a model tunes its own top layer: queries keep `below`
         self.below: dict[str, torch.Tensor] = {}  # text → (n, 384) states entering the top layer
 
-    def add(self, texts: list[str], batch_size: int = 128, progress: bool = False, below_top: bool = False) -> None:
-        """Encode every text not yet cached (longest first, so padding is small); with ``below_top``
-        also keep the states entering the encoder's top layer (a tuned top layer reads them)."""
+    def add(self, texts: list[str], batch_size: int = 128, progress: bool = False,
+            below_top_for: Collection[str] = ()) -> None:
+        """Encode every text not yet cached (shortest first, so padding is small), and keep the states
+        entering the encoder's top layer for the texts in ``below_top_for`` (a tuned top layer reads
+        them). One pass serves both: the states below the top are a by-product of the encoding, and
+        a second encoder call per decision costs more than the head that reads them."""
         for t in texts:  # least recently used first: what this call needs is never what it evicts
             if t in self.cache:
                 self.cache[t] = self.cache.pop(t)
-        todo = sorted({t for t in texts if t not in self.cache or (below_top and t not in self.below)}, key=len)
+        want_below = {t for t in below_top_for if t not in self.below}
+        todo = sorted({t for t in texts if t not in self.cache} | want_below, key=len)
         it = range(0, len(todo), batch_size)
         if progress:
             from tqdm import tqdm
@@ -202,13 +207,14 @@ class Embedder:
             it = tqdm(it, desc="encoding texts", unit="batch")
         for start in it:
             chunk = todo[start:start + batch_size]
-            enc = self.encoder.encode(chunk, max_tokens=MAX_QUERY_TOKENS + 2, below_top=below_top)
+            below = [t in want_below for t in chunk]
+            enc = self.encoder.encode(chunk, max_tokens=MAX_QUERY_TOKENS + 2, below_top=any(below))
             for j, text in enumerate(chunk):
                 n = int(enc.mask[j].sum())
                 self.cache[text] = (enc.sentence[j].to(torch.float16).clone(),
                                     enc.tokens[j, :n].to(torch.float16).clone(),
                                     enc.ids[j, :n].to(torch.int32).clone())
-                if below_top:
+                if below[j]:
                     self.below[text] = enc.below_top[j, :n].to(torch.float16).clone()
         if len(self.cache) > self.cache_size and not progress:
             # Inference-time bound: drop the oldest entries (dicts keep insertion order).
@@ -252,9 +258,7 @@ class Embedder:
         needed = []
         for f in items:
             needed += [f.query, f.scene, *f.labels, *f.hist_human, *f.hist_ai]
-        if self.keep_below_top:  # first, so a new query is encoded once, both ways
-            self.add([f.query for f in items], below_top=True)
-        self.add(needed)
+        self.add(needed, below_top_for=[f.query for f in items] if self.keep_below_top else ())
         B = len(items)
         D = 384
         L = max(min(len(self.cache[f.query][1]), MAX_QUERY_TOKENS + 2) for f in items)

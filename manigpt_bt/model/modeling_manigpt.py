@@ -160,12 +160,19 @@ class ManiGptModel(PreTrainedModel):
         if b.q_below is None:
             raise ModelError("this model tunes its own top layer and the batch lacks the states below it "
                              "(set Embedder.keep_below_top)")
-        additive = torch.zeros(b.q_mask.shape, device=b.q_mask.device).masked_fill(~b.q_mask, -1e4)[:, None, None, :]
-        # bf16 in training only: these cores multiply bf16 matrices about 8× faster than fp32,
-        # which is what fits the layer into the training budget; inference stays fp32.
-        with torch.autocast("cpu", dtype=torch.bfloat16, enabled=self.training):
-            tokens = self.top_layer(b.q_below, attention_mask=additive)
-        tokens = tokens.float()
+        # Queries of a training batch run through the layer in groups of similar length, each padded to its
+        # own longest: the layer reads one query at a time, so this changes nothing but the padding it
+        # computes (a batch is padded to its longest query, about three times the mean).
+        lengths = b.q_mask.sum(1)
+        tokens = torch.zeros(b.q_below.shape, device=b.q_below.device)
+        for rows in lengths.argsort(descending=True).chunk(max(1, len(lengths) // 32)):
+            n = max(int(lengths[rows].max()), 1)
+            additive = torch.zeros(len(rows), n, device=tokens.device).masked_fill(~b.q_mask[rows, :n], -1e4)
+            # bf16 in training only: these cores multiply bf16 matrices about 8× faster than fp32,
+            # which is what fits the layer into the training budget; inference stays fp32.
+            with torch.autocast("cpu", dtype=torch.bfloat16, enabled=self.training):
+                states = self.top_layer(b.q_below[rows, :n], attention_mask=additive[:, None, None, :])
+            tokens[rows, :n] = states.float()
         return tokens, mean_pool(tokens, b.q_mask)
 
     def encode(self, b: Batch, q_tokens: torch.Tensor, q_sent: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
@@ -247,21 +254,25 @@ class ManiGptModel(PreTrainedModel):
         return x + self.dec_pos.weight[:T]
 
     def reply_logits(self, b: Batch, mem: torch.Tensor, mem_pad: torch.Tensor, h: torch.Tensor,
-                     kind: torch.Tensor, index: torch.Tensor) -> torch.Tensor:
-        """(B, T, V + N + L) logits over vocabulary, labels in view and query tokens."""
+                     kind: torch.Tensor, index: torch.Tensor, steps: torch.Tensor | None = None) -> torch.Tensor:
+        """(B, T, V + N + L) logits over vocabulary, labels in view and query tokens; with ``steps``
+        (B, T) bool, only those steps' rows, (R, V + N + L). Training scores only the real steps: the
+        vocabulary rows are the largest tensors of a step, and padding is about half of them."""
         T = kind.shape[1]
         x = self.embed_reply_inputs(b, kind, index)
         causal = torch.triu(torch.ones(T, T, dtype=torch.bool, device=x.device), diagonal=1)
         y = self.dec_norm(self.decoder(x, mem, tgt_mask=causal, memory_key_padding_mask=mem_pad))
         qs, ls = self.slices(b)
         scale = 1.0 / math.sqrt(self.config.d_model)
-        vocab = self.out_vocab(y)
-        vocab[..., PAD] = float("-inf")
-        vocab[..., BOS] = float("-inf")
         lab = torch.einsum("btd,bnd->btn", y, self.copy_label(h[:, ls])) * scale
         lab = lab.masked_fill(~b.label_mask.unsqueeze(1), float("-inf"))
         qry = torch.einsum("btd,bld->btl", y, self.copy_query(h[:, qs])) * scale
         qry = qry.masked_fill(~b.q_mask.unsqueeze(1), float("-inf"))
+        if steps is not None:
+            y, lab, qry = y[steps], lab[steps], qry[steps]
+        vocab = self.out_vocab(y)
+        vocab[..., PAD] = float("-inf")
+        vocab[..., BOS] = float("-inf")
         return torch.cat([vocab, lab, qry], dim=-1)
 
     # ---- training ------------------------------------------------------------------------
@@ -286,11 +297,12 @@ class ManiGptModel(PreTrainedModel):
             out["loss_a"] = out["loss_a"] + out["count"]
         if targets is not None and reply_weight > 0:
             mem, mem_pad = self.memory(b, h, pad, gold_action, gold_objects, outcome, failed)
-            logits = self.reply_logits(b, mem, mem_pad, h, targets.in_kind, targets.in_index)
-            logp = logits.log_softmax(-1)
-            gold_logp = logp.masked_fill(~targets.gold, float("-inf")).logsumexp(-1)  # marginal over ways to write it
-            gold_logp = gold_logp.masked_fill(targets.mask == 0, 0.0)  # padding steps have no gold: -inf × 0 is NaN
-            l_reply = -(gold_logp * targets.mask).sum() / targets.mask.sum().clamp(min=1)
+            real = targets.mask > 0
+            logits = self.reply_logits(b, mem, mem_pad, h, targets.in_kind, targets.in_index, steps=real)
+            # log p(gold), marginal over the ways to write it: logsumexp over the gold outputs − over all
+            # (a log_softmax summed over gold, without materialising one more (R, V + N + L) tensor).
+            gold_logp = logits.masked_fill(~targets.gold[real], float("-inf")).logsumexp(-1) - logits.logsumexp(-1)
+            l_reply = -gold_logp.sum() / real.sum().clamp(min=1)
             out["loss_r"] = l_reply
             out["loss"] = out["loss_a"] + reply_weight * l_reply
         else:

@@ -70,6 +70,8 @@ class EmbeddedTrainConfig:
     use_knowledge: bool = True  # read the knowledge base's needs, names and attributes (index shipped with the model)
     hide_closest_needs: int = 2  # need phrases closest to each training request that its features do not see
     # (the request was made from one of them; a stranger's phrasing is in no knowledge base)
+    bf16: bool = False  # run the training forward under bfloat16 autocast (weights, optimiser and validation stay
+    # float32): on cores with AVX512-BF16 a step takes about two thirds of the time; off, training is as it was
     tune_top_layer: bool = False  # the head gets its own copy of MiniLM's top layer over the query, trained
     top_layer_lr: float = 1e-4  # peak learning rate of that copy (it starts from MiniLM's weights)
     fallback_threshold: float = 0.0  # default confirm-fallback threshold stored with the model
@@ -180,7 +182,7 @@ class Trainer:
         queries = {f.query for f in self.train_feats + self.val_feats}
         missing = sorted(q for q in queries if q not in self.embedder.below)
         if missing:
-            self.embedder.add(missing, progress=True, below_top=True)
+            self.embedder.add(missing, progress=True, below_top_for=missing)
             self.embedder.save_below_top(path)
         log.info("below-top states of %d new queries in %.0f s", len(missing), time.time() - t0)
 
@@ -268,7 +270,9 @@ class Trainer:
             batches_done, skip = skip, 0
             bar = tqdm(starts, desc=f"epoch {epoch + 1}/{cfg.epochs}", unit="step")
             for start in bar:
-                losses = self.model.loss(*self._loss_args(order[start:start + cfg.batch_size]))
+                args = self._loss_args(order[start:start + cfg.batch_size])
+                with torch.autocast("cpu", dtype=torch.bfloat16, enabled=cfg.bf16):
+                    losses = self.model.loss(*args)
                 opt.zero_grad(set_to_none=True)
                 losses["loss"].backward()
                 torch.nn.utils.clip_grad_norm_(self.model.parameters(), 1.0)

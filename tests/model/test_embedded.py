@@ -110,6 +110,37 @@ def test_the_count_loss_trains_the_number_of_objects(tiny_model):
                                                     rel=1e-5)
 
 
+def test_the_reply_loss_is_the_nll_of_the_gold_pieces_over_the_real_steps_only(tiny_model):
+    import torch
+
+    from manigpt_bt.model import load_policy as load
+    from manigpt_bt.model.features import featurize
+    from manigpt_bt.model.modeling_manigpt import N_SPECIAL
+    from manigpt_bt.model.reply_text import make_targets, reply_steps
+
+    policy = load(tiny_model)
+    model = policy.model
+    ctxs = [DialogueContext("a kitchen", VIEW, [], q) for q in ("could you pass me the apple?", "how are you?")]
+    replies = ["Here's the apple.", "I'm fine, thanks! How can I help you today in this kitchen?"]
+    batch = policy.embedder.collate([featurize(c) for c in ctxs])
+    vocab_index = {wp: N_SPECIAL + i for i, wp in enumerate(model.config.reply_vocab)}
+    steps = [reply_steps(r, VIEW, policy.tokenizer) for r in replies]
+    targets = make_targets(steps, batch.q_ids, batch.q_mask, len(VIEW), vocab_index, model.vocab_size_reply,
+                           model.config.max_reply_tokens)
+    assert (targets.mask == 0).any(), "the short reply is padded"
+    action, objects = torch.tensor([0, 2]), torch.tensor([[True] + [False] * 4, [False] * 5])
+    outcome, failed = torch.zeros(2, 384), torch.zeros(2)
+    with torch.no_grad():
+        losses = model.loss(batch, action, objects, targets, outcome, failed, 1.0)
+        # The reference: a log-softmax over every step's outputs, summed over its gold ones, on real steps.
+        s1 = model.decide_logits(batch)
+        mem, mem_pad = model.memory(batch, s1.h, s1.pad, action, objects, outcome, failed)
+        logp = model.reply_logits(batch, mem, mem_pad, s1.h, targets.in_kind, targets.in_index).log_softmax(-1)
+        gold = logp.masked_fill(~targets.gold, float("-inf")).logsumexp(-1)
+        expected = -gold[targets.mask > 0].mean()
+    assert float(losses["loss_r"]) == pytest.approx(float(expected), rel=1e-5)
+
+
 def test_model_ships_its_knowledge_index(tiny_model):
     assert (tiny_model / "knowledge_index.safetensors").is_file()
     assert (tiny_model / "knowledge_index.json").is_file()

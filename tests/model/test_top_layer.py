@@ -38,6 +38,45 @@ def test_the_copy_started_from_minilm_reads_what_the_frozen_encoder_gives():
     assert (fresh_tokens - b.q_tokens)[m].abs().max() > 0.5  # and the check can fail: an untrained layer differs
 
 
+def test_a_batch_runs_the_layer_in_length_groups_and_gets_what_it_gets_at_once():
+    from manigpt_bt.model.configuration_manigpt import ManiGptConfig
+    from manigpt_bt.model.modeling_manigpt import ManiGptModel
+
+    model = ManiGptModel(ManiGptConfig(d_model=16, n_heads=2, n_layers=1, d_ff=32, dec_layers=1,
+                                       tune_top_layer=True)).eval()
+    queries = [" ".join(["the mug"] * (1 + i % 9)) + " please" for i in range(70)]  # three groups
+    b = _batch(queries)
+    with torch.no_grad():
+        tokens, sent = model.query_states(b)
+        # The reference: the whole batch through the layer at once, padded to its longest query.
+        additive = torch.zeros(b.q_mask.shape).masked_fill(~b.q_mask, -1e4)[:, None, None, :]
+        whole = model.top_layer(b.q_below, attention_mask=additive)
+    m = b.q_mask
+    assert m.sum(1).unique().numel() == 9
+    assert torch.allclose(tokens[m], whole[m], atol=1e-5)
+
+
+def test_a_decision_encodes_its_new_texts_in_one_pass_and_keeps_below_top_states_for_the_query_only():
+    calls = []
+
+    class CountingEncoder:  # test double: the shared encoder, counting its calls
+        tokenizer = shared_encoder().tokenizer
+
+        def encode(self, texts, **kw):
+            calls.append((list(texts), kw.get("below_top")))
+            return shared_encoder().encode(texts, **kw)
+
+    embedder = Embedder(CountingEncoder())
+    embedder.keep_below_top = True
+    ctx = DialogueContext(scene="a kitchen", query="the mug please", objects=["mug", "fork"])
+    embedder.collate([featurize(ctx)])
+    assert len(calls) == 1 and calls[0][1] is True
+    assert set(embedder.below) == {"the mug please"}
+    assert {"the mug please", "a kitchen", "mug", "fork"} <= set(embedder.cache)
+    embedder.collate([featurize(ctx)])
+    assert len(calls) == 1, "everything was cached"
+
+
 def test_training_tunes_the_copy_and_an_ensemble_can_mix_it_with_a_plain_head(tiny_data, tiny_model, tmp_path):
     from manigpt_bt.model import load_policy
     from manigpt_bt.model.train import EmbeddedTrainConfig, train_embedded
