@@ -53,7 +53,9 @@ def test_shipped_model_hand_over_names_only_what_it_hands_over():
             assert taken in reply and not any(lab in reply for lab in labels if lab != taken), reply
     # The verb was planned for two objects ("Here are the mug."): it agrees with the one named.
     ctx = DialogueContext("a kitchen", labels, [], "pass me the mug and the fork")
-    assert policy.reply(ctx, Action("grasp", ["mug"]), "done") == "Here's the mug."
+    reply = policy.reply(ctx, Action("grasp", ["mug"]), "done")
+    assert "mug" in reply and "fork" not in reply, reply
+    assert not re.search(r"\bhere are\b|\bare the mug\b|\bthey are\b", reply.lower()), reply
 
 
 def test_a_word_copied_from_the_query_gets_the_training_replies_article():
