@@ -3,9 +3,11 @@
 #   manigpt-bt train --config configs/embedded.yaml
 # then copy config.json, model.safetensors and knowledge_index.* from runs/manigpt-embedded to
 # models/manigpt-embedded (the model card says which data and settings the shipped one had).
-# The shipped model is an ensemble: each extra head is this config with another seed
-#   manigpt-bt train --config configs/embedded.yaml --set seed=1 --set out=runs/manigpt-embedded-seed1
-# and its config.json and model.safetensors go to models/manigpt-embedded/members/seed1/.
+# The shipped model is an ensemble of two heads trained side by side on data made with
+# `--more-templates` (round 13; the model card gives both commands): this config with
+#   --set seed=0 --set bf16=true                       (the main head, which writes the replies)
+#   --set seed=1 --set bf16=true --set tune_top_layer=true --set reply_weight=0
+# the second's config.json and model.safetensors go to models/manigpt-embedded/members/<name>/.
 family: embedded
 data: runs/data
 extra_train: []            # the generator already mixes the seed dialogues (data/seed/) into train.jsonl
