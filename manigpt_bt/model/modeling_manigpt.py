@@ -257,7 +257,7 @@ class ManiGptModel(PreTrainedModel):
                      kind: torch.Tensor, index: torch.Tensor, steps: torch.Tensor | None = None) -> torch.Tensor:
         """(B, T, V + N + L) logits over vocabulary, labels in view and query tokens; with ``steps``
         (B, T) bool, only those steps' rows, (R, V + N + L). Training scores only the real steps: the
-        vocabulary rows are the largest tensors of a step, and padding is about half of them."""
+        vocabulary rows are the largest tensors of a step, and a shorter reply's padding rows are waste."""
         T = kind.shape[1]
         x = self.embed_reply_inputs(b, kind, index)
         causal = torch.triu(torch.ones(T, T, dtype=torch.bool, device=x.device), diagonal=1)
