@@ -9,6 +9,7 @@ Run with ``manigpt-bt train --config configs/embedded.yaml``; every option is a 
 
 from __future__ import annotations
 
+import contextlib
 import dataclasses
 import json
 import logging
@@ -19,6 +20,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 import torch
+from torch.nn.attention import SDPBackend, sdpa_kernel
 
 from manigpt_bt.actions import ACTION_NAMES
 from manigpt_bt.dialogue import DONE
@@ -77,6 +79,17 @@ class EmbeddedTrainConfig:
     fallback_threshold: float = 0.0  # default confirm-fallback threshold stored with the model
     log_every: int = 50  # steps between loss logs
     encoding_cache: str = ""  # file of cached frozen-encoder outputs ("" = <data>/encodings.pt); reused across runs
+
+
+def attention_kernel(bf16: bool):
+    """The attention kernel of a training step: under bf16, the plain matrix-product one.
+
+    On this machine's CPU the default (flash) kernel's backward took 40 % of a bf16 step, about
+    100 ms per attention call for these short sequences; the matrix-product kernel computes the same
+    attention and made a plain-head step 1.5-2x faster (`docs/model.md`, round 14). In float32 it
+    was no faster, so float32 training keeps the default.
+    """
+    return sdpa_kernel([SDPBackend.MATH]) if bf16 else contextlib.nullcontext()
 
 
 def _targets_of(ex: Example) -> tuple[int, list[bool]]:
@@ -271,10 +284,11 @@ class Trainer:
             bar = tqdm(starts, desc=f"epoch {epoch + 1}/{cfg.epochs}", unit="step")
             for start in bar:
                 args = self._loss_args(order[start:start + cfg.batch_size])
-                with torch.autocast("cpu", dtype=torch.bfloat16, enabled=cfg.bf16):
-                    losses = self.model.loss(*args)
-                opt.zero_grad(set_to_none=True)
-                losses["loss"].backward()
+                with attention_kernel(cfg.bf16):
+                    with torch.autocast("cpu", dtype=torch.bfloat16, enabled=cfg.bf16):
+                        losses = self.model.loss(*args)
+                    opt.zero_grad(set_to_none=True)
+                    losses["loss"].backward()
                 torch.nn.utils.clip_grad_norm_(self.model.parameters(), 1.0)
                 opt.step()
                 sched.step()
