@@ -254,3 +254,29 @@ def test_resume_after_the_time_budget_finishes_the_interrupted_epoch(tiny_data, 
     assert [h["step"] for h in log["history"]] == [1, per_epoch, 2 * per_epoch]
     assert [h["epoch"] for h in log["history"]] == [1, 1, 2]
     assert log["minutes"] >= first["minutes"]
+
+
+def test_the_training_attention_kernel_computes_the_same_loss_and_gradients(tiny_model):
+    import torch
+
+    from manigpt_bt.model import load_policy as load
+    from manigpt_bt.model.features import featurize
+    from manigpt_bt.model.train import attention_kernel
+
+    policy = load(tiny_model)
+    model = policy.model
+    ctxs = [DialogueContext("a kitchen", VIEW, [], q) for q in ("could you pass me the apple?", "hi there")]
+    batch = policy.embedder.collate([featurize(c) for c in ctxs])
+    args = (batch, torch.tensor([0, 2]), torch.tensor([[True] + [False] * 4, [False] * 5]), None,
+            torch.zeros(2, 384), torch.zeros(2), 0.0)
+    model.train()
+    results = []
+    for bf16 in (False, True):  # bf16 picks the kernel; the comparison itself runs in float32
+        model.zero_grad()
+        with attention_kernel(bf16):
+            loss = model.loss(*args)["loss"]
+            loss.backward()
+        results.append((loss.item(), torch.cat([p.grad.flatten() for p in model.parameters() if p.grad is not None])))
+    (l0, g0), (l1, g1) = results
+    assert l1 == pytest.approx(l0, rel=1e-5)
+    assert torch.allclose(g0, g1, rtol=1e-4, atol=1e-6)
