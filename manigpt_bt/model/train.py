@@ -86,7 +86,7 @@ def attention_kernel(bf16: bool):
 
     On this machine's CPU the default (flash) kernel's backward took 40 % of a bf16 step, about
     100 ms per attention call for these short sequences; the matrix-product kernel computes the same
-    attention and made a plain-head step 1.5-2x faster (`docs/model.md`, round 14). In float32 it
+    attention and made a plain-head step 1.4-2x faster (the model card, round 14). In float32 it
     was no faster, so float32 training keeps the default.
     """
     return sdpa_kernel([SDPBackend.MATH]) if bf16 else contextlib.nullcontext()
