@@ -23,4 +23,4 @@ time_budget_min: 58        # the run stops (and saves) after this many minutes o
 use_knowledge: true        # the knowledge index (needs, names, attributes of each object type) is shipped with the model
 hide_closest_needs: 2      # training: the two need phrases closest to each request are hidden from its features
 tune_top_layer: false      # true: each head trains its own copy of MiniLM's top layer over the query (rounds 8 and 9, not shipped: model card)
-bf16: false                # true: the training forward under bfloat16 autocast, faster on AVX512-BF16 cores (model card, round 13)
+bf16: false                # true: the training forward under bfloat16 autocast with the matrix-product attention kernel, faster on AVX512-BF16 cores (model card, rounds 13 and 14)

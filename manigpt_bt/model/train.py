@@ -73,7 +73,8 @@ class EmbeddedTrainConfig:
     hide_closest_needs: int = 2  # need phrases closest to each training request that its features do not see
     # (the request was made from one of them; a stranger's phrasing is in no knowledge base)
     bf16: bool = False  # run the training forward under bfloat16 autocast (weights, optimiser and validation stay
-    # float32): on cores with AVX512-BF16 a step with the reply loss is faster (the model card has the times)
+    # float32) and with the matrix-product attention kernel (`attention_kernel`): on cores with AVX512-BF16 a step is
+    # faster (the model card has the times)
     tune_top_layer: bool = False  # the head gets its own copy of MiniLM's top layer over the query, trained
     top_layer_lr: float = 1e-4  # peak learning rate of that copy (it starts from MiniLM's weights)
     fallback_threshold: float = 0.0  # default confirm-fallback threshold stored with the model
