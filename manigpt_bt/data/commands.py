@@ -30,6 +30,25 @@ def _share(text: str) -> float:
     return value
 
 
+def _episode_weight(text: str) -> tuple[str, float]:
+    """``KIND=W``: the relative weight of one episode kind (``WriterConfig.weights``)."""
+    from manigpt_bt.data.generator import WriterConfig
+
+    kinds = WriterConfig().weights
+    kind, sep, number = text.partition("=")
+    if not sep:
+        raise argparse.ArgumentTypeError(f"expected KIND=WEIGHT, got {text!r}")
+    if kind not in kinds:
+        raise argparse.ArgumentTypeError(f"unknown episode kind {kind!r}; the kinds: {', '.join(kinds)}")
+    try:
+        weight = float(number)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"the weight of {kind} must be a number, got {number!r}") from None
+    if not 0.0 <= weight < float("inf"):
+        raise argparse.ArgumentTypeError(f"the weight of {kind} must be finite and at least 0, got {weight}")
+    return kind, weight
+
+
 def add_commands(sub, bench) -> None:
     """Register the ``data`` command group."""
     data = sub.add_parser("data", help="dialogue data: generate, export to the eval format, stats")
@@ -52,6 +71,9 @@ def add_commands(sub, bench) -> None:
     gen.add_argument("--more-templates", action="store_true",
                      help="also phrase turns with the added template set (manigpt_bt/data/phrasing_more.py); "
                           "the shipped model's data was made without it")
+    gen.add_argument("--weight", type=_episode_weight, action="append", default=[], metavar="KIND=W",
+                     help="relative weight of one episode kind, repeatable (e.g. absent_need=0.09; "
+                          "the defaults: WriterConfig.weights in manigpt_bt/data/generator.py)")
     gen.add_argument("--self-instruct", type=Path, default=None, metavar="MODEL_DIR",
                      help="also write dialogues from a local Hugging Face causal LM prompted with seed dialogues")
     gen.add_argument("--self-instruct-n", type=_positive_int, default=200,
@@ -86,7 +108,9 @@ def run_generate(args: argparse.Namespace) -> int:
     cfg = GenerateConfig(n=args.n, seed=args.seed, validation_share=args.validation_share, test_share=args.test_share,
                          hold_out=HoldOutConfig(scenarios=args.hold_out_scenarios, object_share=args.hold_out_objects,
                                                 template_share=args.hold_out_templates),
-                         seed_file=seed_file, writer=WriterConfig(more_templates=args.more_templates))
+                         seed_file=seed_file,
+                         writer=WriterConfig(more_templates=args.more_templates,
+                                             weights={**WriterConfig().weights, **dict(args.weight)}))
     progress = None
     if not args.quiet:
         from tqdm import tqdm

@@ -40,11 +40,30 @@ def test_generate_stats_export_end_to_end(kb_dir, tmp_path, capsys):
     (["--test-share", "1.5"], "must be in [0, 1)"),
     (["--hold-out-scenarios", "9"], "hold-out-scenarios must be between 0 and 7"),
     (["--hold-out-objects", "0.9"], "no scenario has 4 graspable objects left"),
+    (["--weight", "absent_need"], "expected KIND=WEIGHT"),
+    (["--weight", "absnet_need=0.1"], "unknown episode kind 'absnet_need'"),
+    (["--weight", "absent_need=lots"], "must be a number"),
+    (["--weight", "absent_need=-1"], "must be finite and at least 0"),
 ])
 def test_bad_generate_arguments(args, message, kb_dir, tmp_path, capsys):
     status, _, err = run(["data", "generate", "--out", str(tmp_path / "o"), "--knowledge", str(kb_dir), "--quiet",
                           "--no-seeds", *args], capsys)
     assert status == 2 and message in err
+
+
+def test_an_episode_weight_changes_the_mix_and_is_recorded(kb_dir, tmp_path, capsys):
+    def absent_need_turns(extra):
+        out = tmp_path / "-".join(extra or ["default"])
+        status, _, _ = run(["data", "generate", "--n", "300", "--seed", "1", "--out", str(out), "--knowledge",
+                            str(kb_dir), "--quiet", "--no-seeds", *extra], capsys)
+        assert status == 0
+        turns = [t for line in (out / "train.jsonl").read_text().splitlines() for t in json.loads(line)["dialogue"]]
+        return sum(t["situation"] == "absent_need" for t in turns), json.loads((out / "manifest.json").read_text())
+
+    default, _ = absent_need_turns([])
+    more, manifest = absent_need_turns(["--weight", "absent_need=0.5"])
+    assert more > 2 * default
+    assert '"absent_need": 0.5' in json.dumps(manifest)
 
 
 def test_broken_knowledge_files_are_reported_with_their_position(tmp_path, capsys):
