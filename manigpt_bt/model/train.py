@@ -80,6 +80,8 @@ class EmbeddedTrainConfig:
     fallback_threshold: float = 0.0  # default confirm-fallback threshold stored with the model
     log_every: int = 50  # steps between loss logs
     encoding_cache: str = ""  # file of cached frozen-encoder outputs ("" = <data>/encodings.pt); reused across runs
+    init_from: str = ""  # a trained head's folder: start from its weights and architecture (the size and feature
+    # options above are then its own) instead of random ones, to train a shipped head further on new data
 
 
 def attention_kernel(bf16: bool):
@@ -169,6 +171,8 @@ class Trainer:
         if resume and (self.out / "checkpoint" / "config.json").is_file():
             self.model = ManiGptModel.from_pretrained(str(self.out / "checkpoint"))
             log.info("resuming from %s", self.out / "checkpoint")
+        elif cfg.init_from:
+            self.model = self._initial_head(Path(cfg.init_from))
         else:
             vocab = build_reply_vocab(self.train_steps, max_size=cfg.reply_vocab_size)
             mcfg = ManiGptConfig(d_model=cfg.d_model, n_heads=cfg.n_heads, n_layers=cfg.n_layers, d_ff=cfg.d_ff,
@@ -186,6 +190,20 @@ class Trainer:
         self.vocab_index = {wp: N_SPECIAL + i for i, wp in enumerate(self.model.config.reply_vocab)}
         n_params = sum(p.numel() for p in self.model.parameters())
         log.info("model: %.2fM trained parameters, reply vocabulary %d", n_params / 1e6, self.model.vocab_size_reply)
+
+    def _initial_head(self, path: Path) -> ManiGptModel:
+        """The head of ``init_from``; it must read what this run feeds it."""
+        if not (path / "config.json").is_file():
+            raise ConfigError(f"init_from: no trained head at {path} (expected config.json and model.safetensors)")
+        model = ManiGptModel.from_pretrained(str(path), local_files_only=True)
+        wanted = {"tune_top_layer": self.cfg.tune_top_layer,
+                  "global_features": GLOBAL_FEATURES if self.cfg.use_knowledge else 0}
+        differ = [f"{k} is {getattr(model.config, k)!r} there, {v!r} here" for k, v in wanted.items()
+                  if getattr(model.config, k) != v]
+        if differ:
+            raise ConfigError(f"init_from: the head at {path} does not match this run: {'; '.join(differ)}")
+        log.info("starting from the head at %s", path)
+        return model
 
     def _encode_below_top(self, path: Path) -> None:
         """The queries' states below the encoder's top layer, cached beside the other encodings."""

@@ -280,3 +280,25 @@ def test_the_training_attention_kernel_computes_the_same_loss_and_gradients(tiny
     (l0, g0), (l1, g1) = results
     assert l1 == pytest.approx(l0, rel=1e-5)
     assert torch.allclose(g0, g1, rtol=1e-4, atol=1e-6)
+
+
+def test_init_from_starts_at_a_trained_heads_weights(tiny_data, tiny_model, tmp_path):
+    import torch
+    from safetensors.torch import load_file
+
+    from manigpt_bt.errors import ConfigError
+    from manigpt_bt.model.train import EmbeddedTrainConfig, train_embedded
+
+    # lr 0: one epoch from the trained head must give back exactly its weights, not the random ones
+    # of a new head of the run's own size (d_model 16 here, 32 there: init_from's architecture wins)
+    kw = dict(data=str(tiny_data), epochs=1, batch_size=64, warmup_steps=2, d_model=16, n_layers=1, n_heads=2,
+              d_ff=32, dec_layers=1, lr=0.0)
+    out = train_embedded(EmbeddedTrainConfig(**kw, out=str(tmp_path / "ft"), init_from=str(tiny_model)))
+    before, after = load_file(tiny_model / "model.safetensors"), load_file(out / "model.safetensors")
+    assert before.keys() == after.keys()
+    assert all(torch.equal(before[k], after[k]) for k in before)
+    with pytest.raises(ConfigError, match="use_knowledge|global_features"):
+        train_embedded(EmbeddedTrainConfig(**kw, out=str(tmp_path / "x"), init_from=str(tiny_model),
+                                           use_knowledge=False))
+    with pytest.raises(ConfigError, match="no trained head"):
+        train_embedded(EmbeddedTrainConfig(**kw, out=str(tmp_path / "y"), init_from=str(tmp_path / "none")))
