@@ -34,6 +34,7 @@ from manigpt_bt.model.modeling_manigpt import (
     KIND_LABEL,
     KIND_QUERY,
     KIND_VOCAB,
+    LOAD_ERRORS,
     MAX_OBJECTS,
     N_SPECIAL,
     UNK,
@@ -149,7 +150,7 @@ class EmbeddedPolicy:
     def _load_head(path: Path) -> ManiGptModel:
         try:
             return ManiGptModel.from_pretrained(str(path), local_files_only=True)
-        except (OSError, ValueError) as exc:
+        except LOAD_ERRORS as exc:
             raise ModelError(f"cannot load the model at {path}: {exc}") from None
 
     def forget(self, labels: set[str]) -> int:

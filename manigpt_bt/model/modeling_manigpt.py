@@ -22,6 +22,7 @@ from typing import NamedTuple
 
 import torch
 import torch.nn.functional as F
+from safetensors import SafetensorError
 from torch import nn
 from transformers import PreTrainedModel
 
@@ -29,6 +30,9 @@ from manigpt_bt.errors import ModelError
 from manigpt_bt.model.configuration_manigpt import ManiGptConfig
 from manigpt_bt.model.encoder import mean_pool, top_layer
 from manigpt_bt.model.features import Batch
+
+#: What ``ManiGptModel.from_pretrained`` raises for a folder it cannot read (a missing or corrupt file).
+LOAD_ERRORS = (OSError, ValueError, SafetensorError)
 
 D_ENC = 384
 PAD, BOS, EOS, UNK = 0, 1, 2, 3

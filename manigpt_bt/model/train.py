@@ -31,7 +31,7 @@ from manigpt_bt.model.encoder import shared_encoder
 from manigpt_bt.model.examples import Example, read_examples
 from manigpt_bt.model.features import LABEL_FEATURES, Embedder, annotate, featurize
 from manigpt_bt.model.knowledge_index import GLOBAL_FEATURES, KB_LABEL_FEATURES, KnowledgeIndex
-from manigpt_bt.model.modeling_manigpt import N_SPECIAL, ManiGptModel
+from manigpt_bt.model.modeling_manigpt import LOAD_ERRORS, N_SPECIAL, ManiGptModel
 from manigpt_bt.model.reply_text import build_reply_vocab, make_targets, reply_steps
 
 log = logging.getLogger("manigpt_bt.train")
@@ -195,7 +195,10 @@ class Trainer:
         """The head of ``init_from``; it must read what this run feeds it."""
         if not (path / "config.json").is_file():
             raise ConfigError(f"init_from: no trained head at {path} (expected config.json and model.safetensors)")
-        model = ManiGptModel.from_pretrained(str(path), local_files_only=True)
+        try:
+            model = ManiGptModel.from_pretrained(str(path), local_files_only=True)
+        except LOAD_ERRORS as exc:
+            raise ConfigError(f"init_from: cannot load the head at {path}: {exc}") from None
         wanted = {"tune_top_layer": self.cfg.tune_top_layer,
                   "global_features": GLOBAL_FEATURES if self.cfg.use_knowledge else 0}
         differ = [f"{k} is {getattr(model.config, k)!r} there, {v!r} here" for k, v in wanted.items()

@@ -302,3 +302,23 @@ def test_init_from_starts_at_a_trained_heads_weights(tiny_data, tiny_model, tmp_
                                            use_knowledge=False))
     with pytest.raises(ConfigError, match="no trained head"):
         train_embedded(EmbeddedTrainConfig(**kw, out=str(tmp_path / "y"), init_from=str(tmp_path / "none")))
+    broken = tmp_path / "broken"
+    broken.mkdir()
+    (broken / "config.json").write_text((tiny_model / "config.json").read_text())
+    (broken / "model.safetensors").write_bytes(b"not weights")
+    with pytest.raises(ConfigError, match="cannot load the head"):
+        train_embedded(EmbeddedTrainConfig(**kw, out=str(tmp_path / "z"), init_from=str(broken)))
+
+
+def test_a_corrupt_weights_file_is_a_model_error_that_names_the_folder(tiny_model, tmp_path):
+    from manigpt_bt.errors import ModelError
+    from manigpt_bt.model import load_policy as load
+
+    broken = tmp_path / "broken"
+    broken.mkdir()
+    for f in tiny_model.iterdir():
+        if f.is_file():
+            (broken / f.name).write_bytes(f.read_bytes())
+    (broken / "model.safetensors").write_bytes(b"not weights")
+    with pytest.raises(ModelError, match=f"cannot load the model at {broken}"):
+        load(broken)
