@@ -10,6 +10,8 @@ carry the dialogue state (a "yes" after ``confirm(x)`` means ``x``).
 from __future__ import annotations
 
 import difflib
+import os
+import pickle
 import random
 import re
 from collections.abc import Collection
@@ -178,6 +180,19 @@ def _flat(rows: list[torch.Tensor], dtype: torch.dtype, width: int = 0) -> tuple
     return lengths, torch.cat(rows)
 
 
+
+def _save_atomic(obj: dict, path: str | Path) -> None:
+    """Write beside ``path`` and rename over it: two runs sharing a cache (heads trained side by
+    side) then read either the old file or the new one, never one half written."""
+    path = Path(path)
+    tmp = path.with_name(f".{path.name}.{os.getpid()}.tmp")
+    try:
+        torch.save(obj, tmp)
+        os.replace(tmp, path)
+    finally:
+        tmp.unlink(missing_ok=True)
+
+
 class Embedder:
     """Sentence/token encodings by text, cached; the one path to the encoder for features."""
 
@@ -228,17 +243,20 @@ class Embedder:
         sent = torch.stack([self.cache[t][0] for t in texts]) if texts else torch.zeros(0, 384, dtype=torch.float16)
         lengths, tokens = _flat([self.cache[t][1] for t in texts], torch.float16, 384)
         _, ids = _flat([self.cache[t][2] for t in texts], torch.int32)
-        torch.save({"texts": texts, "sentence": sent, "lengths": lengths, "tokens": tokens, "ids": ids}, path)
+        _save_atomic({"texts": texts, "sentence": sent, "lengths": lengths, "tokens": tokens, "ids": ids}, path)
 
     def save_below_top(self, path: str | Path) -> None:
         """Write the below-top-layer states (training only: the queries') the same way."""
         texts = [t for t in self.cache if t in self.below]
         lengths, tokens = _flat([self.below[t] for t in texts], torch.float16, 384)
-        torch.save({"texts": texts, "lengths": lengths, "below_top": tokens}, path)
+        _save_atomic({"texts": texts, "lengths": lengths, "below_top": tokens}, path)
 
     def load(self, path: str | Path) -> int:
         """Add a saved cache (either kind); returns the number of texts read."""
-        data = torch.load(path, weights_only=False)
+        try:
+            data = torch.load(path, weights_only=False)
+        except (OSError, RuntimeError, EOFError, pickle.UnpicklingError) as e:
+            raise DataError(f"{path}: unreadable encoding cache ({e}); delete it to encode the texts again") from e
         offsets = torch.cat([torch.zeros(1, dtype=torch.long), data["lengths"].cumsum(0)])
         below = "below_top" in data
         for i, text in enumerate(data["texts"]):
