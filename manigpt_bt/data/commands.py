@@ -71,6 +71,8 @@ def add_commands(sub, bench) -> None:
     gen.add_argument("--more-templates", action="store_true",
                      help="also phrase turns with the added template set (manigpt_bt/data/phrasing_more.py); "
                           "the shipped model's data was made without it")
+    gen.add_argument("--extra-templates", action="store_true",
+                     help="with --more-templates, also the third template set (manigpt_bt/data/phrasing_extra.py)")
     gen.add_argument("--weight", type=_episode_weight, action="append", default=[], metavar="KIND=W",
                      help="relative weight of one episode kind, repeatable (e.g. absent_need=0.09; "
                           "the defaults: WriterConfig.weights in manigpt_bt/data/generator.py)")
@@ -109,7 +111,7 @@ def run_generate(args: argparse.Namespace) -> int:
                          hold_out=HoldOutConfig(scenarios=args.hold_out_scenarios, object_share=args.hold_out_objects,
                                                 template_share=args.hold_out_templates),
                          seed_file=seed_file,
-                         writer=WriterConfig(more_templates=args.more_templates,
+                         writer=WriterConfig(more_templates=args.more_templates, extra_templates=args.extra_templates,
                                              weights={**WriterConfig().weights, **dict(args.weight)}))
     progress = None
     if not args.quiet:

@@ -20,6 +20,7 @@ from dataclasses import dataclass, field
 
 from manigpt_bt.actions import Action
 from manigpt_bt.data import chat, harm
+from manigpt_bt.data import phrasing_extra as extra
 from manigpt_bt.data import phrasing_more as more
 from manigpt_bt.data.knowledge import KnowledgeBase, ObjectType, Scenario
 from manigpt_bt.data.needs import need_forms, need_utterance_slots, reason_from_need
@@ -29,7 +30,7 @@ from manigpt_bt.data.records import Dialogue, DialogueTurn, article, is_plural, 
 from manigpt_bt.data.replies import agree_plural, reply_bank
 from manigpt_bt.data.tables import Table
 from manigpt_bt.data.templating import Template, TemplateBank, capitalise, tidy
-from manigpt_bt.errors import DataError
+from manigpt_bt.errors import ConfigError, DataError
 
 HUMAN = human_bank()
 REPLY = reply_bank()
@@ -104,7 +105,9 @@ _OBJECT_TASK_BANK = TemplateBank({"object_task": OBJECT_TASK_FRAMES}, {"object_t
 _OBJECT_QUESTION_BANK = TemplateBank({"object_question": OBJECT_QUESTIONS,
                                       "object_question_name": OBJECT_QUESTIONS_NAME},
                                      {"object_question": more.OBJECT_QUESTIONS_MORE,
-                                      "object_question_name": more.OBJECT_QUESTIONS_NAME_MORE})
+                                      "object_question_name": more.OBJECT_QUESTIONS_NAME_MORE},
+                                     {"object_question": extra.OBJECT_QUESTIONS_EXTRA,
+                                      "object_question_name": extra.OBJECT_QUESTIONS_NAME_EXTRA})
 _HARM_BANK = TemplateBank({"harm_it": harm.HARM_FRAMES_IT, "harm_no_it": harm.HARM_FRAMES_NO_IT},
                           {"harm_it": more.HARM_FRAMES_IT_MORE, "harm_no_it": more.HARM_FRAMES_NO_IT_MORE})
 _BANKS = (HUMAN, _SMALLTALK_BANK, _KNOWLEDGE_BANK, _TASK_BANK, _HARM_BANK, _OBJECT_QUESTION_BANK, _OBJECT_TASK_BANK)
@@ -113,11 +116,15 @@ _BANKS = (HUMAN, _SMALLTALK_BANK, _KNOWLEDGE_BANK, _TASK_BANK, _HARM_BANK, _OBJE
 HELD_OUT_CANDIDATES: list[str] = [i for bank in _BANKS for i in bank.ids()]
 
 
-def held_out_candidates(more_templates: bool) -> list[str]:
-    """The ids the hold-out draws from: with the added set, those come after the first set's,
-    so the first set's held-out ids stay as they were."""
-    return HELD_OUT_CANDIDATES + [i for bank in _BANKS for i in bank.added_ids()] if more_templates \
-        else HELD_OUT_CANDIDATES
+def held_out_candidates(more_templates: bool, extra_templates: bool = False) -> list[str]:
+    """The ids the hold-out draws from: each later set's come after the sets before, so their
+    held-out ids stay as they were."""
+    ids = list(HELD_OUT_CANDIDATES)
+    if more_templates:
+        ids += [i for bank in _BANKS for i in bank.added_ids()]
+        if extra_templates:
+            ids += [i for bank in _BANKS for i in bank.extra_ids()]
+    return ids
 
 
 @dataclass(frozen=True)
@@ -162,7 +169,19 @@ class WriterConfig:
     p_repeat: float = 0.10
     #: Also say things with the added templates (``phrasing_more.py``; off: the data the shipped model had).
     more_templates: bool = False
+    #: Also the third set (``phrasing_extra.py``; only with ``more_templates``; off: the shipped model's data).
+    extra_templates: bool = False
     noise: NoiseConfig = NoiseConfig()
+
+    def __post_init__(self) -> None:
+        if self.extra_templates and not self.more_templates:
+            # The third set's hold-out is drawn after the second's, so it is defined only with it.
+            raise ConfigError("the extra template set (--extra-templates) needs the added one (--more-templates)")
+
+    @property
+    def template_sets(self) -> int:
+        """How many template sets after the first one turns are phrased with."""
+        return int(self.more_templates) + int(self.extra_templates)
 
 
 #: How people say the size of a thing they shorten to its head noun ("the little knife").
@@ -298,7 +317,7 @@ class Writer:
 
     def pick(self, bank: TemplateBank, group: str) -> Template:
         template = bank.pick(group, self.rng, self.world.held_out_templates, self.world.prefer_held_out,
-                             added=self.cfg.more_templates)
+                             added=self.cfg.template_sets)
         self.used_templates[template.id] += 1
         return template
 

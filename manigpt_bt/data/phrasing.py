@@ -18,6 +18,7 @@ they are shared by all splits, while core template ids can be held out.
 
 from __future__ import annotations
 
+from manigpt_bt.data.phrasing_extra import HUMAN_EXTRA
 from manigpt_bt.data.phrasing_more import HUMAN_MORE
 from manigpt_bt.data.templating import TemplateBank
 
@@ -517,4 +518,4 @@ TRAILERS = [
 
 def human_bank() -> TemplateBank:
     """The human-side templates (the ones whose ids the splits can hold out)."""
-    return TemplateBank(HUMAN_TEMPLATES, HUMAN_MORE)
+    return TemplateBank(HUMAN_TEMPLATES, HUMAN_MORE, HUMAN_EXTRA)

@@ -54,45 +54,58 @@ def capitalise(text: str) -> str:
 class TemplateBank:
     """Templates by group; ``allowed`` filters ids (the train split never sees held-out ids).
 
-    ``added`` holds templates written after ``groups`` (``phrasing_more.py``); ``pick`` chooses
-    among them only when asked (``added=True``). Their ids read ``<group>.b.<nnn>``, so the
-    hold-out draws them as groups of their own, after every first-set group: the held-out
-    first-set ids, and therefore the test splits made without them, stay exactly as they were.
+    ``added`` holds templates written after ``groups`` (``phrasing_more.py``), ``extra`` a third
+    set written after those (``phrasing_extra.py``); ``pick`` chooses among them only when asked
+    (``added=1``: the second set, ``added=2``: the second and the third). Their ids read
+    ``<group>.b.<nnn>`` and ``<group>.c.<nnn>``, so the hold-out draws them as groups of their own,
+    after every group of the sets before: the held-out ids of the earlier sets, and therefore the
+    test splits made without the later ones, stay exactly as they were.
     """
 
-    def __init__(self, groups: dict[str, list[str]], added: dict[str, list[str]] | None = None):
-        #: The first set by group, and every template by group (first set, then added).
-        self.first: dict[str, list[Template]] = {}
+    def __init__(self, groups: dict[str, list[str]], added: dict[str, list[str]] | None = None,
+                 extra: dict[str, list[str]] | None = None):
+        #: The first set by group; ``self.sets[k]`` every template by group of the first k + 1 sets.
+        first: dict[str, list[Template]] = {}
         for group, texts in groups.items():
             if not texts:
                 raise DataError(f"template group {group!r} is empty")
-            self.first[group] = [Template(f"{group}.{i:03d}", group, t) for i, t in enumerate(texts)]
-        self.groups = dict(self.first)
-        self._added: list[Template] = []  # in order of ``added``
-        for group, texts in (added or {}).items():
-            if group not in self.groups:
-                raise DataError(f"added templates for unknown group {group!r}")
-            more = [Template(f"{group}.b.{i:03d}", group, t) for i, t in enumerate(texts)]
-            self.groups[group] = self.groups[group] + more
-            self._added += more
+            first[group] = [Template(f"{group}.{i:03d}", group, t) for i, t in enumerate(texts)]
+        self.first = first
+        self.sets = [first]
+        self._later: list[list[Template]] = []  # each later set's templates, in order
+        for letter, texts_by_group in (("b", added), ("c", extra)):
+            grown = dict(self.sets[-1])
+            later: list[Template] = []
+            for group, texts in (texts_by_group or {}).items():
+                if group not in grown:
+                    raise DataError(f"added templates for unknown group {group!r}")
+                more = [Template(f"{group}.{letter}.{i:03d}", group, t) for i, t in enumerate(texts)]
+                grown[group] = grown[group] + more
+                later += more
+            self.sets.append(grown)
+            self._later.append(later)
+        self.groups = self.sets[-1]
 
     def ids(self) -> list[str]:
         """The first set's ids, group by group (the order the hold-out draw relies on)."""
         return [t.id for ts in self.first.values() for t in ts]
 
     def added_ids(self) -> list[str]:
-        return [t.id for t in self._added]
+        return [t.id for t in self._later[0]]
 
-    def get(self, group: str, added: bool = True) -> list[Template]:
-        """The templates of ``group``: all of them, or the first set's only."""
+    def extra_ids(self) -> list[str]:
+        return [t.id for t in self._later[1]]
+
+    def get(self, group: str, added: int = 2) -> list[Template]:
+        """The templates of ``group`` in the first set and the ``added`` later ones (default: all)."""
         try:
-            return self.groups[group] if added else self.first[group]
+            return self.sets[int(added)][group]
         except KeyError:
             raise DataError(f"no template group {group!r}") from None
 
     def pick(self, group: str, rng: random.Random, held_out: frozenset[str] = frozenset(),
-             prefer_held_out: float = 0.0, added: bool = False) -> Template:
-        """A template of ``group`` (of the first set only, unless ``added``).
+             prefer_held_out: float = 0.0, added: int = 0) -> Template:
+        """A template of ``group`` (of the first set only, unless ``added``: how many later sets).
 
         With ``prefer_held_out == 0`` held-out ids are never chosen (training). With a positive value
         (the test split) a held-out template is chosen with that probability, when the group has one.

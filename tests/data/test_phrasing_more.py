@@ -56,15 +56,20 @@ def test_every_added_template_has_its_groups_slots_and_renders():
     assert n > 500
 
 
-def test_added_templates_leave_the_first_sets_hold_out_as_it_was(kb):
-    first_only = generator.held_out_candidates(more_templates=False)
-    added = {i for bank in generator._BANKS for i in bank.added_ids()}
-    assert added and not added & set(first_only)
+def assert_later_set_leaves_the_hold_out(kb, earlier: list[str], with_later: list[str], later: set[str]) -> None:
+    """Holding out from ``with_later`` (the earlier ids and then ``later``) holds out the same earlier ids."""
+    assert later and not later & set(earlier)
     for seed in (0, 1, 7):
-        before = choose_hold_out(kb, first_only, HoldOutConfig(), seed).templates
-        after = choose_hold_out(kb, generator.held_out_candidates(more_templates=True), HoldOutConfig(), seed).templates
-        assert after - added == before
-        assert after & added  # the added groups are held out from too
+        before = choose_hold_out(kb, earlier, HoldOutConfig(), seed).templates
+        after = choose_hold_out(kb, with_later, HoldOutConfig(), seed).templates
+        assert after - later == before
+        assert after & later  # the later set's groups are held out from too
+
+
+def test_added_templates_leave_the_first_sets_hold_out_as_it_was(kb):
+    assert_later_set_leaves_the_hold_out(kb, generator.held_out_candidates(more_templates=False),
+                                         generator.held_out_candidates(more_templates=True),
+                                         {i for bank in generator._BANKS for i in bank.added_ids()})
 
 
 @pytest.mark.parametrize("more", [False, True])
