@@ -8,8 +8,8 @@
 #   --set seed=0 --set bf16=true                       (the main head, which writes the replies)
 #   --set seed=1 --set bf16=true --set tune_top_layer=true --set reply_weight=0
 # the second's config.json and model.safetensors go to models/manigpt-embedded/members/<name>/.
-# Round 18 then trained both one more epoch on data with more harmful requests, absent needs and
-# object questions (data-v18), from their weights:
+# Round 21 then trained both one more epoch on data with more harmful requests and the third
+# template set (data-v21: --more-templates --extra-templates --weight harmful=0.2), from their weights:
 #   --set init_from=DIR --set epochs=1 --set lr=2e-4 --set warmup_steps=40 (the model card has the rest)
 family: embedded
 data: runs/data
