@@ -44,6 +44,7 @@ def test_generate_stats_export_end_to_end(kb_dir, tmp_path, capsys):
     (["--weight", "absnet_need=0.1"], "unknown episode kind 'absnet_need'"),
     (["--weight", "absent_need=lots"], "must be a number"),
     (["--weight", "absent_need=-1"], "must be finite and at least 0"),
+    (["--extra-templates"], "needs the added one (--more-templates)"),
 ])
 def test_bad_generate_arguments(args, message, kb_dir, tmp_path, capsys):
     status, _, err = run(["data", "generate", "--out", str(tmp_path / "o"), "--knowledge", str(kb_dir), "--quiet",
