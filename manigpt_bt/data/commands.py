@@ -69,8 +69,8 @@ def add_commands(sub, bench) -> None:
     gen.add_argument("--hold-out-templates", type=_share, default=0.10,
                      help="share of phrasing template ids only in test (default 0.10)")
     gen.add_argument("--more-templates", action="store_true",
-                     help="also phrase turns with the added template set (manigpt_bt/data/phrasing_more.py); "
-                          "the shipped model's data was made without it")
+                     help="also phrase turns with the added template set (manigpt_bt/data/phrasing_more.py), "
+                          "as the shipped model's data was")
     gen.add_argument("--extra-templates", action="store_true",
                      help="with --more-templates, also the third template set (manigpt_bt/data/phrasing_extra.py)")
     gen.add_argument("--weight", type=_episode_weight, action="append", default=[], metavar="KIND=W",

@@ -167,9 +167,9 @@ class WriterConfig:
     p_mention: float = 0.15
     #: "another one of those" after a hand-over of something there are several of.
     p_repeat: float = 0.10
-    #: Also say things with the added templates (``phrasing_more.py``; off: the data the shipped model had).
+    #: Also say things with the added templates (``phrasing_more.py``; the shipped model's data has them).
     more_templates: bool = False
-    #: Also the third set (``phrasing_extra.py``; only with ``more_templates``; off: the shipped model's data).
+    #: Also the third set (``phrasing_extra.py``; only with ``more_templates``; the shipped model's last epoch had it).
     extra_templates: bool = False
     noise: NoiseConfig = NoiseConfig()
 
