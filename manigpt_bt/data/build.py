@@ -78,7 +78,7 @@ class DatasetBuilder:
         self.kb, self.cfg = kb, cfg
         self.counts = cfg.counts()
         self.seeds = load_seeds(cfg.seed_file)
-        self.hold = choose_hold_out(kb, held_out_candidates(cfg.writer.more_templates, cfg.writer.extra_templates), cfg.hold_out, cfg.seed,
+        self.hold = choose_hold_out(kb, held_out_candidates(cfg.writer.template_sets), cfg.hold_out, cfg.seed,
                                     **seed_usage(self.seeds, kb))
         self.train_seeds = [s for s in self.seeds if not touches(s, self.hold)]
         train = Writer(train_world(kb, self.hold), cfg.writer)

@@ -116,15 +116,10 @@ _BANKS = (HUMAN, _SMALLTALK_BANK, _KNOWLEDGE_BANK, _TASK_BANK, _HARM_BANK, _OBJE
 HELD_OUT_CANDIDATES: list[str] = [i for bank in _BANKS for i in bank.ids()]
 
 
-def held_out_candidates(more_templates: bool, extra_templates: bool = False) -> list[str]:
-    """The ids the hold-out draws from: each later set's come after the sets before, so their
-    held-out ids stay as they were."""
-    ids = list(HELD_OUT_CANDIDATES)
-    if more_templates:
-        ids += [i for bank in _BANKS for i in bank.added_ids()]
-        if extra_templates:
-            ids += [i for bank in _BANKS for i in bank.extra_ids()]
-    return ids
+def held_out_candidates(template_sets: int = 0) -> list[str]:
+    """The ids the hold-out draws from, with ``template_sets`` later sets (``WriterConfig.template_sets``):
+    each later set's come after the sets before, so their held-out ids stay as they were."""
+    return HELD_OUT_CANDIDATES + [i for k in range(template_sets) for bank in _BANKS for i in bank.later_ids(k)]
 
 
 @dataclass(frozen=True)

@@ -147,7 +147,7 @@ def run_self_instruct(model_dir: str | Path, kb: KnowledgeBase, out_dir: str | P
     if not seeds:
         raise UsageError("self-instruct needs seed dialogues to prompt with; give --seed-file")
     tok, model = load_model(Path(model_dir))
-    hold = choose_hold_out(kb, held_out_candidates(gen_cfg.writer.more_templates, gen_cfg.writer.extra_templates), gen_cfg.hold_out, gen_cfg.seed,
+    hold = choose_hold_out(kb, held_out_candidates(gen_cfg.writer.template_sets), gen_cfg.hold_out, gen_cfg.seed,
                            **seed_usage(load_seeds(gen_cfg.seed_file), kb))
     writer = Writer(train_world(kb, hold), gen_cfg.writer)
     rng = random.Random(f"self-instruct:{cfg.seed}")

@@ -90,11 +90,9 @@ class TemplateBank:
         """The first set's ids, group by group (the order the hold-out draw relies on)."""
         return [t.id for ts in self.first.values() for t in ts]
 
-    def added_ids(self) -> list[str]:
-        return [t.id for t in self._later[0]]
-
-    def extra_ids(self) -> list[str]:
-        return [t.id for t in self._later[1]]
+    def later_ids(self, k: int) -> list[str]:
+        """The ids of later set ``k`` (0: the added set, 1: the extra one), in order."""
+        return [t.id for t in self._later[k]]
 
     def get(self, group: str, added: int = 2) -> list[Template]:
         """The templates of ``group`` in the first set and the ``added`` later ones (default: all)."""

@@ -180,7 +180,6 @@ def _flat(rows: list[torch.Tensor], dtype: torch.dtype, width: int = 0) -> tuple
     return lengths, torch.cat(rows)
 
 
-
 def _save_atomic(obj: dict, path: str | Path) -> None:
     """Write beside ``path`` and rename over it: two runs sharing a cache (heads trained side by
     side) then read either the old file or the new one, never one half written."""
@@ -256,7 +255,7 @@ class Embedder:
         try:
             data = torch.load(path, weights_only=False)
         except (OSError, RuntimeError, EOFError, pickle.UnpicklingError) as e:
-            raise DataError(f"{path}: unreadable encoding cache ({e}); delete it to encode the texts again") from e
+            raise DataError(f"unreadable encoding cache ({e}); delete it to encode the texts again", where=str(path)) from e
         offsets = torch.cat([torch.zeros(1, dtype=torch.long), data["lengths"].cumsum(0)])
         below = "below_top" in data
         for i, text in enumerate(data["texts"]):

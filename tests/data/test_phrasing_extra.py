@@ -16,7 +16,7 @@ from tests.data.test_phrasing_more import assert_later_set_leaves_the_hold_out, 
 
 def _extra_by_group():
     for bank in generator._BANKS:
-        extra = set(bank.extra_ids())
+        extra = set(bank.later_ids(1))
         for group, templates in bank.groups.items():
             yield group, bank.get(group, added=1), [t for t in templates if t.id in extra]
 
@@ -34,9 +34,9 @@ def test_every_extra_template_has_its_groups_slots_and_renders():
 
 
 def test_the_extra_set_leaves_the_earlier_sets_hold_out_as_it_was(kb):
-    assert_later_set_leaves_the_hold_out(kb, generator.held_out_candidates(more_templates=True),
-                                         generator.held_out_candidates(True, extra_templates=True),
-                                         {i for bank in generator._BANKS for i in bank.extra_ids()})
+    assert_later_set_leaves_the_hold_out(kb, generator.held_out_candidates(1),
+                                         generator.held_out_candidates(2),
+                                         {i for bank in generator._BANKS for i in bank.later_ids(1)})
 
 
 @pytest.mark.parametrize("extra", [False, True])

@@ -36,7 +36,7 @@ def test_surface_forms_expands_every_alternation():
 
 def _added_by_group():
     for bank in generator._BANKS:
-        added = set(bank.added_ids())
+        added = set(bank.later_ids(0))
         for group, templates in bank.groups.items():
             first = [t for t in templates if t.id not in added]
             yield group, first, [t for t in templates if t.id in added]
@@ -67,9 +67,9 @@ def assert_later_set_leaves_the_hold_out(kb, earlier: list[str], with_later: lis
 
 
 def test_added_templates_leave_the_first_sets_hold_out_as_it_was(kb):
-    assert_later_set_leaves_the_hold_out(kb, generator.held_out_candidates(more_templates=False),
-                                         generator.held_out_candidates(more_templates=True),
-                                         {i for bank in generator._BANKS for i in bank.added_ids()})
+    assert_later_set_leaves_the_hold_out(kb, generator.held_out_candidates(0),
+                                         generator.held_out_candidates(1),
+                                         {i for bank in generator._BANKS for i in bank.later_ids(0)})
 
 
 @pytest.mark.parametrize("more", [False, True])

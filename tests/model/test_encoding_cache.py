@@ -37,5 +37,5 @@ def test_a_truncated_cache_is_a_data_error_naming_the_file(tmp_path):
     _filled().save(path)
     data = path.read_bytes()
     path.write_bytes(data[: len(data) // 2])  # what a reader saw when another run was mid-write
-    with pytest.raises(DataError, match="enc.pt: unreadable encoding cache"):
+    with pytest.raises(DataError, match=r"(?s)unreadable encoding cache .* at .*enc\.pt"):
         Embedder(shared_encoder()).load(path)
