@@ -76,6 +76,9 @@ def add_commands(sub, bench) -> None:
     gen.add_argument("--weight", type=_episode_weight, action="append", default=[], metavar="KIND=W",
                      help="relative weight of one episode kind, repeatable (e.g. absent_need=0.09; "
                           "the defaults: WriterConfig.weights in manigpt_bt/data/generator.py)")
+    gen.add_argument("--mention-share", type=_share, default=None, metavar="P",
+                     help="share of requests that also mention another object in passing, in view or not "
+                          "(\"someone took the mug, pass the tea\"; default WriterConfig.p_mention, 0.15)")
     gen.add_argument("--self-instruct", type=Path, default=None, metavar="MODEL_DIR",
                      help="also write dialogues from a local Hugging Face causal LM prompted with seed dialogues")
     gen.add_argument("--self-instruct-n", type=_positive_int, default=200,
@@ -112,7 +115,8 @@ def run_generate(args: argparse.Namespace) -> int:
                                                 template_share=args.hold_out_templates),
                          seed_file=seed_file,
                          writer=WriterConfig(more_templates=args.more_templates, extra_templates=args.extra_templates,
-                                             weights={**WriterConfig().weights, **dict(args.weight)}))
+                                             weights={**WriterConfig().weights, **dict(args.weight)},
+                                             **({} if args.mention_share is None else {"p_mention": args.mention_share})))
     progress = None
     if not args.quiet:
         from tqdm import tqdm

@@ -45,6 +45,7 @@ def test_generate_stats_export_end_to_end(kb_dir, tmp_path, capsys):
     (["--weight", "absent_need=lots"], "must be a number"),
     (["--weight", "absent_need=-1"], "must be finite and at least 0"),
     (["--extra-templates"], "needs the added one (--more-templates)"),
+    (["--mention-share", "1.2"], "must be in [0, 1)"),
 ])
 def test_bad_generate_arguments(args, message, kb_dir, tmp_path, capsys):
     status, _, err = run(["data", "generate", "--out", str(tmp_path / "o"), "--knowledge", str(kb_dir), "--quiet",
@@ -65,6 +66,18 @@ def test_an_episode_weight_changes_the_mix_and_is_recorded(kb_dir, tmp_path, cap
     more, manifest = absent_need_turns(["--weight", "absent_need=0.5"])
     assert more > 2 * default
     assert '"absent_need": 0.5' in json.dumps(manifest)
+
+
+def test_the_mention_share_is_what_the_writer_uses_and_is_recorded(kb_dir, tmp_path, capsys):
+    def manifest(extra):
+        out = tmp_path / "-".join(extra or ["default"])
+        status, _, _ = run(["data", "generate", "--n", "60", "--seed", "1", "--out", str(out), "--knowledge",
+                            str(kb_dir), "--quiet", "--no-seeds", *extra], capsys)
+        assert status == 0
+        return json.loads((out / "manifest.json").read_text())["config"]["writer"]
+
+    assert manifest([])["p_mention"] == 0.15
+    assert manifest(["--mention-share", "0.4"])["p_mention"] == 0.4
 
 
 def test_broken_knowledge_files_are_reported_with_their_position(tmp_path, capsys):
