@@ -21,6 +21,9 @@ class ManiGptConfig(PreTrainedConfig):
     ``count_head`` adds a head on the action token that says how many objects the action takes
     (1 to ``MAX_OBJECTS``): the decision then hands over that many of the likeliest labels,
     instead of adding every further label whose own probability passes a fixed threshold.
+    ``exclusion_feature`` makes the head read one more label column, whether the query names the
+    label to rule it out ("the mug, not the fork"; ``features.excluded``); it is counted in
+    ``label_features``. Heads trained before it existed do not read it.
     ``tune_top_layer`` gives the head its own copy of the encoder's top layer over the query's
     tokens (its weights are stored with the head; the states below it come from the frozen encoder).
     """
@@ -33,7 +36,8 @@ class ManiGptConfig(PreTrainedConfig):
                  use_similarity: bool = True, label_features: int = LABEL_FEATURES,
                  history_turns: int = HISTORY_TURNS, max_query_tokens: int = MAX_QUERY_TOKENS + 2,
                  fallback_threshold: float = 0.0, bilinear: bool = False, global_features: int = 0,
-                 count_head: bool = False, tune_top_layer: bool = False, **kwargs):
+                 count_head: bool = False, tune_top_layer: bool = False, exclusion_feature: bool = False,
+                 **kwargs):
         self.d_model = d_model
         self.n_heads = n_heads
         self.n_layers = n_layers
@@ -53,4 +57,5 @@ class ManiGptConfig(PreTrainedConfig):
         self.global_features = global_features
         self.count_head = count_head
         self.tune_top_layer = tune_top_layer
+        self.exclusion_feature = exclusion_feature
         super().__init__(**kwargs)

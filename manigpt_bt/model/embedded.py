@@ -57,7 +57,7 @@ COUNTED_OBJECT_MIN_P = 0.1
 MEMBERS_DIR = "members"  # subfolder of a model folder with the ensemble's other heads
 #: Config fields that decide what a head reads: every member must agree with the main head on them.
 _INPUT_FIELDS = ("use_tokens", "use_lexical", "use_similarity", "bilinear", "label_features", "global_features",
-                 "count_head")
+                 "count_head", "exclusion_feature")
 
 
 def decode_action(act_logits: torch.Tensor, obj_logits: torch.Tensor, labels: list[str],

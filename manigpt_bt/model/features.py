@@ -2,9 +2,9 @@
 
 The frozen encoder gives token states of the query and sentence embeddings of the query,
 the scene, every visible label and every earlier turn. Lexical and history features per
-label (does the query name it, with a typo; was it in the last action; did the last reply
-offer it) are computed from the strings: they let the head ground references exactly and
-carry the dialogue state (a "yes" after ``confirm(x)`` means ``x``).
+label (does the query name it, with a typo; does it name it to rule it out; was it in the last
+action; did the last reply offer it) are computed from the strings: they let the head ground
+references exactly and carry the dialogue state (a "yes" after ``confirm(x)`` means ``x``).
 """
 
 from __future__ import annotations
@@ -37,6 +37,16 @@ _PER_TURN = 3  # in_action, in_ai, in_human
 LABEL_FEATURES = 6 + _PER_TURN * HISTORY_TURNS
 
 _WORD = re.compile(r"[a-z0-9]+")
+
+#: A word or two that rules out what follows ("the mug, not the fork", "leave the plant mister",
+#: "rather than the bucket"), then at most one determiner and the words named (up to the next
+#: punctuation). A sentence embedding barely tells "not the fork" from "the fork"; this column does.
+_EXCLUDING = re.compile(
+    r"(?<![a-z0-9'])(?P<cue>not|leave|forget|skip|except|excluding|without|besides|rather than|instead of|"
+    r"other than|apart from|never mind)\s+(?:(?:the|my|your|a|an|that|this|those|these|any|some)\s+)?"
+    r"(?P<named>[a-z0-9][a-z0-9' -]*)")
+#: Before a cue, these undo it: "don't forget the keys" asks for the keys.
+_UNDOING = re.compile(r"(?:\bdon'?t|\bdo not|\bnever)\s+$")
 
 
 def words(text: str) -> list[str]:
@@ -82,6 +92,29 @@ def lexical_features(label: str, query: str) -> list[float]:
     return [exact, overlap, head, fuzzy if fuzzy >= 0.75 else 0.0]
 
 
+def _same_word(a: str, b: str) -> bool:
+    if _stem(a) == _stem(b):
+        return True
+    return len(a) >= 4 and a[:1] == b[:1] and difflib.SequenceMatcher(None, a, b).ratio() >= 0.8
+
+
+def excluded(label: str, query: str) -> float:
+    """1.0 when ``query`` names ``label`` to rule it out: the words after the cue start with the
+    label or its last words ("not the fork" for a hand fork), typos and one adjective allowed."""
+    lw = words(label)
+    text = query.lower()
+    for m in _EXCLUDING.finditer(text):
+        if _UNDOING.search(text[:m.start()]):
+            continue
+        named = words(m.group("named"))
+        for skip in (0, 1):  # "not the blue mug"
+            for j in range(len(lw), 0, -1):
+                span = named[skip:skip + j]
+                if len(span) == j and all(_same_word(a, b) for a, b in zip(lw[-j:], span, strict=True)):
+                    return 1.0
+    return 0.0
+
+
 @dataclass
 class Features:
     """Inputs of one decision, encoder outputs still as texts to embed.
@@ -98,6 +131,7 @@ class Features:
     hist_action: list[int]  # action index, most recent first
     hist_failed: list[float]
     label_feats: np.ndarray  # (N, LABEL_FEATURES) without the cosine column filled
+    excluded: np.ndarray  # (N,) the query rules the label out (the batch's last label column)
     # Filled by :func:`annotate` when the model uses the knowledge index:
     owners: list[int] = field(default_factory=list)  # knowledge-base entry of each label, -1 unknown
     kb_feats: np.ndarray | None = None  # (N, KB_LABEL_FEATURES), string columns only
@@ -143,7 +177,8 @@ def featurize(ctx: DialogueContext) -> Features:
             feats[i, base] = 1.0 if label.lower() in objs else 0.0
             feats[i, base + 1] = mention_score(label, ai_words)
             feats[i, base + 2] = mention_score(label, human_words)
-    return Features(query, ctx.scene or "a room", labels, hh, ha, acts, failed, feats)
+    excl = np.array([excluded(label, query) for label in labels], dtype=np.float32)
+    return Features(query, ctx.scene or "a room", labels, hh, ha, acts, failed, feats, excl)
 
 
 @dataclass
@@ -289,7 +324,8 @@ class Embedder:
         labels = torch.zeros(B, N, D)
         label_mask = torch.zeros(B, N, dtype=torch.bool)
         kb = self.knowledge
-        n_feats = LABEL_FEATURES + (kb.n_label_features if kb is not None else 0)
+        # The exclusion column comes last, so a head trained before it existed reads the others as it did.
+        n_feats = LABEL_FEATURES + (kb.n_label_features if kb is not None else 0) + 1
         label_feats = torch.zeros(B, N, n_feats)
         hist_human = torch.zeros(B, K, D)
         hist_ai = torch.zeros(B, K, D)
@@ -314,6 +350,7 @@ class Embedder:
                 lf = torch.from_numpy(f.label_feats)
                 lf[:, 0] = labels[b, :nl] @ q_sent[b]  # frozen-encoder cosine similarity
                 label_feats[b, :nl, :LABEL_FEATURES] = lf
+                label_feats[b, :nl, -1] = torch.from_numpy(f.excluded)
             for k in range(len(f.hist_human)):
                 hist_human[b, k] = self.sentence(f.hist_human[k])
                 hist_ai[b, k] = self.sentence(f.hist_ai[k])
@@ -342,7 +379,7 @@ class Embedder:
             cols = torch.from_numpy(f.kb_feats).clone()
             cols[:, 0] = torch.tensor([1.0 if o >= 0 else 0.0 for o in f.owners])
             cols[:, 1:4] = per_label[b]
-            label_feats[b, :nl, c:] = cols
+            label_feats[b, :nl, c:-1] = cols
             glob[b, 2] = f.named_absent
         return glob
 

@@ -196,10 +196,14 @@ class ManiGptModel(PreTrainedModel):
         robot = (self.in_robot(b.hist_ai) + self.act_emb(b.hist_action)
                  + self.fail_emb(b.hist_failed.unsqueeze(-1)) + pos + t[4])
         tokens = self.in_tokens(q_tokens) + self.tok_pos.weight[:L] + t[5]
-        feats = b.label_feats
+        # The batch's last label column is the exclusion one (``features.excluded``); a head
+        # trained before it existed does not read it.
+        feats = b.label_feats if cfg.exclusion_feature else b.label_feats[..., :-1]
         if not cfg.use_lexical:
             feats = feats.clone()
             feats[..., 1:5] = 0
+            if cfg.exclusion_feature:
+                feats[..., -1] = 0
         if not cfg.use_similarity:
             feats = feats.clone()
             feats[..., 0] = 0
@@ -210,6 +214,21 @@ class ManiGptModel(PreTrainedModel):
         keep = torch.cat([ones, b.hist_mask, b.hist_mask, q_mask, b.label_mask], dim=1)
         h = self.enc_norm(self.encoder(x, src_key_padding_mask=~keep))
         return h, ~keep
+
+    def add_exclusion_feature(self) -> None:
+        """Read the exclusion column from now on, through a zero weight: the head decides exactly as
+        before until training moves it (how a head trained before the column existed learns it)."""
+        if self.config.exclusion_feature:
+            return
+        old = self.in_label_feat
+        new = nn.Linear(old.in_features + 1, old.out_features)
+        with torch.no_grad():
+            new.weight.zero_()
+            new.weight[:, :-1] = old.weight
+            new.bias.copy_(old.bias)
+        self.in_label_feat = new
+        self.config.exclusion_feature = True
+        self.config.label_features = new.in_features
 
     def slices(self, b: Batch) -> tuple[slice, slice]:
         K = b.hist_human.shape[1]

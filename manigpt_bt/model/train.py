@@ -67,6 +67,7 @@ class EmbeddedTrainConfig:
     use_tokens: bool = True  # ablation: feed the query's token states (False = sentence embedding only)
     use_lexical: bool = True  # ablation: lexical/typo match features of labels in the query
     use_similarity: bool = True  # ablation: frozen-encoder cosine of query and label
+    exclusion_feature: bool = True  # a label column: the query names it to rule it out ("not the fork")
     bilinear: bool = True  # learned metric between query and label sentence embeddings in the object score
     count_head: bool = True  # predict how many objects the action takes (False: a fixed p threshold adds extras)
     use_knowledge: bool = True  # read the knowledge base's needs, names and attributes (index shipped with the model)
@@ -81,7 +82,8 @@ class EmbeddedTrainConfig:
     log_every: int = 50  # steps between loss logs
     encoding_cache: str = ""  # file of cached frozen-encoder outputs ("" = <data>/encodings.pt); reused across runs
     init_from: str = ""  # a trained head's folder: start from its weights and architecture (the size and feature
-    # options above are then its own) instead of random ones, to train a shipped head further on new data
+    # options above are then its own, but exclusion_feature adds its column, at zero weight, to a head without it)
+    # instead of random ones, to train a shipped head further on new data
 
 
 def attention_kernel(bf16: bool):
@@ -181,7 +183,9 @@ class Trainer:
                                  use_similarity=cfg.use_similarity, fallback_threshold=cfg.fallback_threshold,
                                  bilinear=cfg.bilinear, count_head=cfg.count_head,
                                  tune_top_layer=cfg.tune_top_layer,
-                                 label_features=LABEL_FEATURES + (KB_LABEL_FEATURES if cfg.use_knowledge else 0),
+                                 exclusion_feature=cfg.exclusion_feature,
+                                 label_features=LABEL_FEATURES + (KB_LABEL_FEATURES if cfg.use_knowledge else 0)
+                                 + int(cfg.exclusion_feature),
                                  global_features=GLOBAL_FEATURES if cfg.use_knowledge else 0)
             self.model = ManiGptModel(mcfg)
             if cfg.tune_top_layer:
@@ -205,6 +209,9 @@ class Trainer:
                   if getattr(model.config, k) != v]
         if differ:
             raise ConfigError(f"init_from: the head at {path} does not match this run: {'; '.join(differ)}")
+        if self.cfg.exclusion_feature and not model.config.exclusion_feature:
+            model.add_exclusion_feature()
+            log.info("the head at %s gets the exclusion column, at zero weight", path)
         log.info("starting from the head at %s", path)
         return model
 
