@@ -79,6 +79,9 @@ def add_commands(sub, bench) -> None:
     gen.add_argument("--mention-share", type=_share, default=None, metavar="P",
                      help="share of requests that also mention another object in passing, in view or not "
                           "(\"someone took the mug, pass the tea\"; default WriterConfig.p_mention, 0.15)")
+    gen.add_argument("--exclusion-share", type=_share, default=0.0, metavar="P",
+                     help="share of requests by name that also rule out another object in view "
+                          "(\"the mug, not the fork\"; default 0)")
     gen.add_argument("--self-instruct", type=Path, default=None, metavar="MODEL_DIR",
                      help="also write dialogues from a local Hugging Face causal LM prompted with seed dialogues")
     gen.add_argument("--self-instruct-n", type=_positive_int, default=200,
@@ -116,6 +119,7 @@ def run_generate(args: argparse.Namespace) -> int:
                          seed_file=seed_file,
                          writer=WriterConfig(more_templates=args.more_templates, extra_templates=args.extra_templates,
                                              weights={**WriterConfig().weights, **dict(args.weight)},
+                                             p_exclusion=args.exclusion_share,
                                              **({} if args.mention_share is None else {"p_mention": args.mention_share})))
     progress = None
     if not args.quiet:

@@ -162,6 +162,9 @@ class WriterConfig:
     p_mention: float = 0.15
     #: "another one of those" after a hand-over of something there are several of.
     p_repeat: float = 0.10
+    #: A request by name that also rules out another object in view ("the mug, not the fork"), on
+    #: top of the mentions; 0 draws nothing, so data written without it stays as it was.
+    p_exclusion: float = 0.0
     #: Also say things with the added templates (``phrasing_more.py``; the shipped model's data has them).
     more_templates: bool = False
     #: Also the third set (``phrasing_extra.py``; only with ``more_templates``; the shipped model's last epoch had it).
@@ -232,6 +235,20 @@ FOLLOWUP_QUESTIONS: list[tuple[str, str]] = [
     ("how long does it [last|take]?", "unsure"), ("[is it|is that] any good?", "unsure"),
 ]
 
+
+#: Ruling out another object in view, after the request and before it (``p_exclusion``).
+EXCLUDE_AFTER = [
+    "not {the}", "no, not {the}", "but not {the}", "not {the}, that's mine", "not {the} this time",
+    "rather than {the}", "instead of {the}", "leave {the}", "leave {the} where it is", "forget {the}",
+    "skip {the}", "{the} can stay [there|where it is|put]", "I don't [need|want] {the}", "I've already got {the}",
+    "[anything|whatever you do,] [but|not] {the}", "[keep|leave] {the} [on the table|out of it]",
+    "except {the}", "not {the} [though|please|thanks]", "never mind {the}", "{the} is [fine|ok] where it is",
+]
+EXCLUDE_BEFORE = [
+    "not {the} -", "leave {the},", "forget {the},", "I don't [want|need] {the},", "never mind {the},",
+    "I've got {the} already,", "[skip|forget about] {the} -", "{the} can stay there,", "no, not {the},",
+    "[rather than|instead of] {the},", "leave {the} where it is and",
+]
 
 
 def _append(text: str, joint: str, clause: str) -> str:
@@ -329,6 +346,8 @@ class Writer:
             text = self._decorate(text, context)
         if mention is not None and rng.random() < self.cfg.p_mention:
             text = self._with_mention(text, mention, after=group == "direct")
+        if group == "direct" and mention is not None and self.cfg.p_exclusion and rng.random() < self.cfg.p_exclusion:
+            text = self._with_exclusion(text, mention)
         text = capitalise(text) if rng.random() < 0.75 else text
         return add_noise(text, rng, self.cfg.noise)
 
@@ -371,6 +390,20 @@ class Writer:
         joint = rng.choice([", ", ". ", " and ", ", so ", " - "])
         body = text[0].lower() + text[1:] if joint != ". " and not text.startswith("I ") else text
         return tidy(f"{capitalise(clause)}{joint}{capitalise(body) if joint == '. ' else body}")
+
+    def _with_exclusion(self, text: str, about: frozenset[str]) -> str:
+        """``text`` with a clause that rules out another object in view, which must not change
+        what the request asks for ("pass me the mug, not the fork")."""
+        rng = self.rng
+        others = [lb for lb in self.table.labels if lb not in about]
+        if not others:
+            return text
+        the = f"{rng.choice(['the', 'the', 'the', 'my', 'that'])} {rng.choice(others)}"
+        if rng.random() < 0.7:
+            clause = Template("x", "x", rng.choice(EXCLUDE_AFTER)).render(rng, the=the)
+            return _append(text, rng.choice([", ", " - ", ". ", "; "]), clause)
+        clause = Template("x", "x", rng.choice(EXCLUDE_BEFORE)).render(rng, the=the)
+        return tidy(f"{capitalise(clause)} {text[0].lower() + text[1:] if not text.startswith('I ') else text}")
 
     def reply(self, group: str, plural: bool = False, **slots: str) -> str:
         """A robot reply; ``plural`` when the object it is about is plural or several objects."""

@@ -46,6 +46,7 @@ def test_generate_stats_export_end_to_end(kb_dir, tmp_path, capsys):
     (["--weight", "absent_need=-1"], "must be finite and at least 0"),
     (["--extra-templates"], "needs the added one (--more-templates)"),
     (["--mention-share", "1.2"], "must be in [0, 1)"),
+    (["--exclusion-share", "-0.1"], "must be in [0, 1)"),
 ])
 def test_bad_generate_arguments(args, message, kb_dir, tmp_path, capsys):
     status, _, err = run(["data", "generate", "--out", str(tmp_path / "o"), "--knowledge", str(kb_dir), "--quiet",
@@ -78,6 +79,27 @@ def test_the_mention_share_is_what_the_writer_uses_and_is_recorded(kb_dir, tmp_p
 
     assert manifest([])["p_mention"] == 0.15
     assert manifest(["--mention-share", "0.4"])["p_mention"] == 0.4
+
+
+def test_the_exclusion_share_rules_out_other_objects_in_view_and_never_what_is_handed_over(kb_dir, tmp_path, capsys):
+    from manigpt_bt.actions import parse_action
+    from manigpt_bt.model.features import excluded
+
+    def direct_turns(extra):
+        out = tmp_path / "-".join(extra or ["default"])
+        status, _, _ = run(["data", "generate", "--n", "300", "--seed", "1", "--out", str(out), "--knowledge",
+                            str(kb_dir), "--quiet", "--no-seeds", *extra], capsys)
+        assert status == 0
+        dialogues = [json.loads(line) for line in (out / "train.jsonl").read_text().splitlines()]
+        return [(d["objects"], t) for d in dialogues for t in d["dialogue"] if t["situation"].startswith("direct")]
+
+    def ruled_out(turns):
+        hits = [(lb, t) for objects, t in turns for lb in objects if excluded(lb, t["human"])]
+        assert all(lb not in parse_action(t["action"]).objects for lb, t in hits)
+        return len({id(t) for _, t in hits})
+
+    default, more = direct_turns([]), direct_turns(["--exclusion-share", "0.8"])
+    assert ruled_out(more) > 0.3 * len(more) > 3 * ruled_out(default)
 
 
 def test_broken_knowledge_files_are_reported_with_their_position(tmp_path, capsys):
