@@ -22,8 +22,8 @@ class ManiGptConfig(PreTrainedConfig):
     (1 to ``MAX_OBJECTS``): the decision then hands over that many of the likeliest labels,
     instead of adding every further label whose own probability passes a fixed threshold.
     ``exclusion_feature`` makes the head read one more label column, whether the query names the
-    label to rule it out ("the mug, not the fork"; ``features.excluded``); it is counted in
-    ``label_features``. Heads trained before it existed do not read it.
+    label to rule it out ("the mug, not the fork"; ``features.excluded``), through a vector of its
+    own added to the label's token. Heads trained before it existed do not read it.
     ``tune_top_layer`` gives the head its own copy of the encoder's top layer over the query's
     tokens (its weights are stored with the head; the states below it come from the frozen encoder).
     """

@@ -95,6 +95,10 @@ class ManiGptModel(PreTrainedModel):
         self.tok_pos = nn.Embedding(config.max_query_tokens, d)
         self.type_emb = nn.Embedding(8, d)
         self.act_token = nn.Parameter(torch.zeros(d))
+        if config.exclusion_feature:
+            # Added to a label's token when the query rules the label out; zero at first, so a head
+            # given it by ``add_exclusion_feature`` decides as before until training moves it.
+            self.excluded_emb = nn.Parameter(torch.zeros(d))
         if config.global_features:
             self.in_global = nn.Linear(config.global_features, d)
         if config.tune_top_layer:
@@ -196,18 +200,19 @@ class ManiGptModel(PreTrainedModel):
         robot = (self.in_robot(b.hist_ai) + self.act_emb(b.hist_action)
                  + self.fail_emb(b.hist_failed.unsqueeze(-1)) + pos + t[4])
         tokens = self.in_tokens(q_tokens) + self.tok_pos.weight[:L] + t[5]
-        # The batch's last label column is the exclusion one (``features.excluded``); a head
-        # trained before it existed does not read it.
-        feats = b.label_feats if cfg.exclusion_feature else b.label_feats[..., :-1]
+        # The batch's last label column is the exclusion one (``features.excluded``), read through
+        # its own vector; a head trained before it existed does not read it.
+        feats, excluded = b.label_feats[..., :-1], b.label_feats[..., -1:]
         if not cfg.use_lexical:
             feats = feats.clone()
             feats[..., 1:5] = 0
-            if cfg.exclusion_feature:
-                feats[..., -1] = 0
+            excluded = torch.zeros_like(excluded)
         if not cfg.use_similarity:
             feats = feats.clone()
             feats[..., 0] = 0
         labels = self.in_label(b.labels) + self.in_label_feat(feats) + t[6]
+        if cfg.exclusion_feature:
+            labels = labels + excluded * self.excluded_emb
         x = torch.cat([act, scene, query, human, robot, tokens, labels], dim=1)
         ones = torch.ones(B, 3, dtype=torch.bool, device=dev)
         q_mask = b.q_mask if cfg.use_tokens else torch.zeros_like(b.q_mask)
@@ -216,19 +221,12 @@ class ManiGptModel(PreTrainedModel):
         return h, ~keep
 
     def add_exclusion_feature(self) -> None:
-        """Read the exclusion column from now on, through a zero weight: the head decides exactly as
+        """Read the exclusion column from now on, through a zero vector: the head decides exactly as
         before until training moves it (how a head trained before the column existed learns it)."""
         if self.config.exclusion_feature:
             return
-        old = self.in_label_feat
-        new = nn.Linear(old.in_features + 1, old.out_features)
-        with torch.no_grad():
-            new.weight.zero_()
-            new.weight[:, :-1] = old.weight
-            new.bias.copy_(old.bias)
-        self.in_label_feat = new
+        self.excluded_emb = nn.Parameter(torch.zeros(self.config.d_model, device=self.act_token.device))
         self.config.exclusion_feature = True
-        self.config.label_features = new.in_features
 
     def slices(self, b: Batch) -> tuple[slice, slice]:
         K = b.hist_human.shape[1]

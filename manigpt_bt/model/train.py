@@ -68,6 +68,8 @@ class EmbeddedTrainConfig:
     use_lexical: bool = True  # ablation: lexical/typo match features of labels in the query
     use_similarity: bool = True  # ablation: frozen-encoder cosine of query and label
     exclusion_feature: bool = True  # a label column: the query names it to rule it out ("not the fork")
+    exclusion_lr: float = 0.0  # peak learning rate of that column's vector (0 = lr); a head given the column by
+    # init_from starts it at zero, and at a fine-tune's small lr one epoch barely moves it
     bilinear: bool = True  # learned metric between query and label sentence embeddings in the object score
     count_head: bool = True  # predict how many objects the action takes (False: a fixed p threshold adds extras)
     use_knowledge: bool = True  # read the knowledge base's needs, names and attributes (index shipped with the model)
@@ -184,8 +186,7 @@ class Trainer:
                                  bilinear=cfg.bilinear, count_head=cfg.count_head,
                                  tune_top_layer=cfg.tune_top_layer,
                                  exclusion_feature=cfg.exclusion_feature,
-                                 label_features=LABEL_FEATURES + (KB_LABEL_FEATURES if cfg.use_knowledge else 0)
-                                 + int(cfg.exclusion_feature),
+                                 label_features=LABEL_FEATURES + (KB_LABEL_FEATURES if cfg.use_knowledge else 0),
                                  global_features=GLOBAL_FEATURES if cfg.use_knowledge else 0)
             self.model = ManiGptModel(mcfg)
             if cfg.tune_top_layer:
@@ -229,11 +230,13 @@ class Trainer:
         log.info("below-top states of %d new queries in %.0f s", len(missing), time.time() - t0)
 
     def _param_groups(self) -> list[dict]:
-        top = [p for n, p in self.model.named_parameters() if n.startswith("top_layer.")]
-        rest = [p for n, p in self.model.named_parameters() if not n.startswith("top_layer.")]
-        groups = [{"params": rest, "lr": self.cfg.lr}]
-        if top:
-            groups.append({"params": top, "lr": self.cfg.top_layer_lr})
+        own_lr = {"top_layer.": self.cfg.top_layer_lr, "excluded_emb": self.cfg.exclusion_lr or self.cfg.lr}
+        named = list(self.model.named_parameters())
+        groups = [{"params": [p for n, p in named if not n.startswith(tuple(own_lr))], "lr": self.cfg.lr}]
+        for prefix, lr in own_lr.items():
+            params = [p for n, p in named if n.startswith(prefix)]
+            if params:
+                groups.append({"params": params, "lr": lr})
         return groups
 
     def batch(self, idx: list[int]):

@@ -47,26 +47,51 @@ def test_the_column_comes_last_and_a_head_without_it_does_not_read_it():
     with torch.no_grad():
         before = old.decide_logits(b)
         old.add_exclusion_feature()
-        assert old.config.exclusion_feature and old.config.label_features == b.label_feats.shape[-1]
-        after = old.decide_logits(b)  # the column is read through a zero weight: nothing changes yet
+        assert old.config.exclusion_feature
+        after = old.decide_logits(b)  # the column is read through a zero vector: nothing changes yet
         assert torch.equal(before.h, after.h) and torch.equal(before.obj, after.obj)
-        old.in_label_feat.weight[:, -1] = 1.0  # and the check can fail: a weight on it changes the scores
+        old.excluded_emb.fill_(1.0)  # and the check can fail: a weight on it changes the states
         moved = old.decide_logits(b)
     assert not torch.allclose(before.h, moved.h)
 
 
-def test_init_from_gives_a_head_trained_without_the_column_a_zero_weight_for_it(tiny_data, tmp_path):
+OBJECTS = ["apple", "cup", "bread knife", "plate", "milk carton", "water bottle", "blanket", "book", "tv remote"]
+
+
+def _with_exclusions(tiny_data, out):
+    """The tiny task plus requests that rule a second object out, which only the column can tell."""
+    import json
+    import random
+
+    rng = random.Random(7)
+    out.mkdir()
+    for name in ("train", "validation"):
+        rows = (tiny_data / f"{name}.jsonl").read_text().splitlines()
+        for i in range(60 if name == "train" else 10):
+            want, other = rng.sample(OBJECTS, 2)
+            objs = [want, other, *rng.sample([o for o in OBJECTS if o not in (want, other)], 3)]
+            rows.append(json.dumps({"id": f"excl-{name}-{i}", "scenario": "kitchen", "instruction": "A kitchen.",
+                                    "objects": objs, "dialogue": [{
+                                        "human": f"pass me the {want}, not the {other}", "action": f"grasp({want})",
+                                        "ai": f"Here's the {want}.", "situation": "direct_label"}]}))
+        (out / f"{name}.jsonl").write_text("\n".join(rows) + "\n")
+    return out
+
+
+def test_init_from_gives_a_head_trained_without_the_column_a_zero_vector_with_its_own_rate(tiny_data, tmp_path):
     from safetensors.torch import load_file
 
     from manigpt_bt.model.train import EmbeddedTrainConfig, train_embedded
 
-    kw = dict(data=str(tiny_data), epochs=1, batch_size=64, warmup_steps=2, d_model=16, n_layers=1, n_heads=2,
+    data = _with_exclusions(tiny_data, tmp_path / "data")
+    kw = dict(data=str(data), epochs=1, batch_size=64, warmup_steps=2, d_model=16, n_layers=1, n_heads=2,
               d_ff=32, dec_layers=1)
     old = train_embedded(EmbeddedTrainConfig(**kw, out=str(tmp_path / "old"), exclusion_feature=False))
-    new = train_embedded(EmbeddedTrainConfig(**kw, out=str(tmp_path / "new"), init_from=str(old), lr=0.0))
-    w_old = load_file(old / "model.safetensors")["in_label_feat.weight"]
-    w_new = load_file(new / "model.safetensors")["in_label_feat.weight"]
-    assert w_new.shape[1] == w_old.shape[1] + 1
-    assert torch.equal(w_new[:, :-1], w_old) and not w_new[:, -1].any()
-    loaded = ManiGptModel.from_pretrained(str(new))
-    assert loaded.config.exclusion_feature and loaded.config.label_features == w_new.shape[1]
+    # lr 0 for every weight but the new vector's: the old weights come back unchanged, the vector moves
+    new = train_embedded(EmbeddedTrainConfig(**kw, out=str(tmp_path / "new"), init_from=str(old), lr=0.0,
+                                             exclusion_lr=1e-2))
+    w_old, w_new = load_file(old / "model.safetensors"), load_file(new / "model.safetensors")
+    assert set(w_new) - set(w_old) == {"excluded_emb"}
+    assert all(torch.equal(w_old[k], w_new[k]) for k in w_old)
+    assert w_new["excluded_emb"].abs().max() > 1e-3
+    assert ManiGptModel.from_pretrained(str(new)).config.exclusion_feature
