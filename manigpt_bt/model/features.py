@@ -39,12 +39,19 @@ LABEL_FEATURES = 6 + _PER_TURN * HISTORY_TURNS
 _WORD = re.compile(r"[a-z0-9]+")
 
 #: A word or two that rules out what follows ("the mug, not the fork", "leave the plant mister",
-#: "rather than the bucket"), then at most one determiner and the words named (up to the next
-#: punctuation). A sentence embedding barely tells "not the fork" from "the fork"; this column does.
+#: "rather than the bucket", "I don't want the apple"), then at most one determiner and the words
+#: named (up to the next punctuation). A sentence embedding barely tells "not the fork" from "the
+#: fork"; this column does.
+_DET = r"(?:the|my|your|a|an|that|this|those|these|any|some)"
 _EXCLUDING = re.compile(
     r"(?<![a-z0-9'])(?P<cue>not|leave|forget|skip|except|excluding|without|besides|rather than|instead of|"
-    r"other than|apart from|never mind)\s+(?:(?:the|my|your|a|an|that|this|those|these|any|some)\s+)?"
-    r"(?P<named>[a-z0-9][a-z0-9' -]*)")
+    r"other than|apart from|never mind|anything but|everything but|no need for|don'?t (?:want|need)|"
+    r"do not (?:want|need)|already (?:got|have|has))\s+(?:" + _DET + r"\s+)?(?P<named>[a-z0-9][a-z0-9' -]*)")
+#: The name first, then words that leave it where it is ("the kettle's fine where it is", "the
+#: towel can stay there").
+_LEFT_BE = re.compile(
+    r"(?<![a-z0-9'])" + _DET + r"\s+(?P<named>[a-z0-9][a-z0-9 -]*?)(?:'s|\s+is|\s+are|\s+can|\s+could)\s+"
+    r"(?:stay|fine|ok|okay|good)\s+(?:where|there|put)")
 #: Before a cue, these undo it: "don't forget the keys" asks for the keys.
 _UNDOING = re.compile(r"(?:\bdon'?t|\bdo not|\bnever)\s+$")
 
@@ -103,9 +110,8 @@ def excluded(label: str, query: str) -> float:
     label or its last words ("not the fork" for a hand fork), typos and one adjective allowed."""
     lw = words(label)
     text = query.lower()
-    for m in _EXCLUDING.finditer(text):
-        if _UNDOING.search(text[:m.start()]):
-            continue
+    found = [m for m in _EXCLUDING.finditer(text) if not _UNDOING.search(text[:m.start()])]
+    for m in [*found, *_LEFT_BE.finditer(text)]:
         named = words(m.group("named"))
         for skip in (0, 1):  # "not the blue mug"
             for j in range(len(lw), 0, -1):

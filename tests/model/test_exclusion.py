@@ -28,6 +28,13 @@ from manigpt_bt.model.modeling_manigpt import ManiGptModel
     ("mug", "leave the fork, pass me the mug", 0.0),
     ("bread", "i'm not sure the bread is fresh", 0.0),  # "not" does not rule out the bread
     ("mug", "i want the mug", 0.0),
+    ("apple", "I don't want the apple, give me the banana", 1.0),
+    ("spoon", "I've already got the spoon, I just need a fork", 1.0),
+    ("hammer", "anything but the hammer", 1.0),
+    ("kettle", "the kettle's fine where it is; can you pass the teabags", 1.0),  # the name first
+    ("fork", "pass the mug, the fork can stay put", 1.0),
+    ("mug", "pass the mug, the fork can stay put", 0.0),
+    ("mug", "the mug is good, thanks", 0.0),
 ])
 def test_excluded_marks_a_label_named_after_a_cue_that_rules_it_out(label, query, want):
     assert excluded(label, query) == want
