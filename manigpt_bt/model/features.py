@@ -105,20 +105,25 @@ def _same_word(a: str, b: str) -> bool:
     return len(a) >= 4 and a[:1] == b[:1] and difflib.SequenceMatcher(None, a, b).ratio() >= 0.8
 
 
+def _names(lw: list[str], named: list[str], at_end: bool) -> bool:
+    """Whether ``named`` (words) names the label of words ``lw``: the label, or its last words,
+    starting it (one adjective may come first) or, ``at_end``, ending it."""
+    for j in range(len(lw), 0, -1):
+        spans = [named[-j:]] if at_end else [named[skip:skip + j] for skip in (0, 1)]  # "not the blue mug"
+        if any(len(span) == j and all(_same_word(a, b) for a, b in zip(lw[-j:], span, strict=True)) for span in spans):
+            return True
+    return False
+
+
 def excluded(label: str, query: str) -> float:
-    """1.0 when ``query`` names ``label`` to rule it out: the words after the cue start with the
-    label or its last words ("not the fork" for a hand fork), typos and one adjective allowed."""
+    """1.0 when ``query`` names ``label`` to rule it out: right after a cue ("not the fork" for a hand
+    fork) or right before words that leave it where it is; typos allowed."""
     lw = words(label)
     text = query.lower()
-    found = [m for m in _EXCLUDING.finditer(text) if not _UNDOING.search(text[:m.start()])]
-    for m in [*found, *_LEFT_BE.finditer(text)]:
-        named = words(m.group("named"))
-        for skip in (0, 1):  # "not the blue mug"
-            for j in range(len(lw), 0, -1):
-                span = named[skip:skip + j]
-                if len(span) == j and all(_same_word(a, b) for a, b in zip(lw[-j:], span, strict=True)):
-                    return 1.0
-    return 0.0
+    after_cue = [m for m in _EXCLUDING.finditer(text) if not _UNDOING.search(text[:m.start()])]
+    if any(_names(lw, words(m.group("named")), at_end=False) for m in after_cue):
+        return 1.0
+    return 1.0 if any(_names(lw, words(m.group("named")), at_end=True) for m in _LEFT_BE.finditer(text)) else 0.0
 
 
 @dataclass

@@ -35,6 +35,8 @@ from manigpt_bt.model.modeling_manigpt import ManiGptModel
     ("fork", "pass the mug, the fork can stay put", 1.0),
     ("mug", "pass the mug, the fork can stay put", 0.0),
     ("mug", "the mug is good, thanks", 0.0),
+    ("teddy bear", "I'll take a teddy bear - that blanket is ok where it is", 0.0),  # the name just before
+    ("blanket", "I'll take a teddy bear - that blanket is ok where it is", 1.0),
 ])
 def test_excluded_marks_a_label_named_after_a_cue_that_rules_it_out(label, query, want):
     assert excluded(label, query) == want
