@@ -84,7 +84,7 @@ class EmbeddedTrainConfig:
     log_every: int = 50  # steps between loss logs
     encoding_cache: str = ""  # file of cached frozen-encoder outputs ("" = <data>/encodings.pt); reused across runs
     init_from: str = ""  # a trained head's folder: start from its weights and architecture (the size and feature
-    # options above are then its own, but exclusion_feature adds its column, at zero weight, to a head without it)
+    # options above are then its own, but exclusion_feature gives a head without it the column's vector, at zero)
     # instead of random ones, to train a shipped head further on new data
 
 
@@ -212,7 +212,7 @@ class Trainer:
             raise ConfigError(f"init_from: the head at {path} does not match this run: {'; '.join(differ)}")
         if self.cfg.exclusion_feature and not model.config.exclusion_feature:
             model.add_exclusion_feature()
-            log.info("the head at %s gets the exclusion column, at zero weight", path)
+            log.info("the head at %s gets the exclusion column's vector, at zero", path)
         log.info("starting from the head at %s", path)
         return model
 
