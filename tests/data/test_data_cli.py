@@ -54,14 +54,20 @@ def test_bad_generate_arguments(args, message, kb_dir, tmp_path, capsys):
     assert status == 2 and message in err
 
 
+def generated(extra, kb_dir, tmp_path, capsys, n=300):
+    """``data generate`` (seed 1) with the ``extra`` options: the training dialogues and the manifest."""
+    out = tmp_path / "-".join(extra or ["default"])
+    status, _, _ = run(["data", "generate", "--n", str(n), "--seed", "1", "--out", str(out), "--knowledge",
+                        str(kb_dir), "--quiet", "--no-seeds", *extra], capsys)
+    assert status == 0
+    dialogues = [json.loads(line) for line in (out / "train.jsonl").read_text().splitlines()]
+    return dialogues, json.loads((out / "manifest.json").read_text())
+
+
 def test_an_episode_weight_changes_the_mix_and_is_recorded(kb_dir, tmp_path, capsys):
     def absent_need_turns(extra):
-        out = tmp_path / "-".join(extra or ["default"])
-        status, _, _ = run(["data", "generate", "--n", "300", "--seed", "1", "--out", str(out), "--knowledge",
-                            str(kb_dir), "--quiet", "--no-seeds", *extra], capsys)
-        assert status == 0
-        turns = [t for line in (out / "train.jsonl").read_text().splitlines() for t in json.loads(line)["dialogue"]]
-        return sum(t["situation"] == "absent_need" for t in turns), json.loads((out / "manifest.json").read_text())
+        dialogues, manifest = generated(extra, kb_dir, tmp_path, capsys)
+        return sum(t["situation"] == "absent_need" for d in dialogues for t in d["dialogue"]), manifest
 
     default, _ = absent_need_turns([])
     more, manifest = absent_need_turns(["--weight", "absent_need=0.5"])
@@ -70,15 +76,11 @@ def test_an_episode_weight_changes_the_mix_and_is_recorded(kb_dir, tmp_path, cap
 
 
 def test_the_mention_share_is_what_the_writer_uses_and_is_recorded(kb_dir, tmp_path, capsys):
-    def manifest(extra):
-        out = tmp_path / "-".join(extra or ["default"])
-        status, _, _ = run(["data", "generate", "--n", "60", "--seed", "1", "--out", str(out), "--knowledge",
-                            str(kb_dir), "--quiet", "--no-seeds", *extra], capsys)
-        assert status == 0
-        return json.loads((out / "manifest.json").read_text())["config"]["writer"]
+    def writer(extra):
+        return generated(extra, kb_dir, tmp_path, capsys, n=60)[1]["config"]["writer"]
 
-    assert manifest([])["p_mention"] == 0.15
-    assert manifest(["--mention-share", "0.4"])["p_mention"] == 0.4
+    assert writer([])["p_mention"] == 0.15
+    assert writer(["--mention-share", "0.4"])["p_mention"] == 0.4
 
 
 def test_the_exclusion_share_rules_out_other_objects_in_view_and_never_what_is_handed_over(kb_dir, tmp_path, capsys):
@@ -86,11 +88,7 @@ def test_the_exclusion_share_rules_out_other_objects_in_view_and_never_what_is_h
     from manigpt_bt.model.features import excluded
 
     def direct_turns(extra):
-        out = tmp_path / "-".join(extra or ["default"])
-        status, _, _ = run(["data", "generate", "--n", "300", "--seed", "1", "--out", str(out), "--knowledge",
-                            str(kb_dir), "--quiet", "--no-seeds", *extra], capsys)
-        assert status == 0
-        dialogues = [json.loads(line) for line in (out / "train.jsonl").read_text().splitlines()]
+        dialogues, _ = generated(extra, kb_dir, tmp_path, capsys)
         return [(d["objects"], t) for d in dialogues for t in d["dialogue"] if t["situation"].startswith("direct")]
 
     def ruled_out(turns):
