@@ -115,15 +115,24 @@ def _names(lw: list[str], named: list[str], at_end: bool) -> bool:
     return False
 
 
-def excluded(label: str, query: str) -> float:
-    """1.0 when ``query`` names ``label`` to rule it out: right after a cue ("not the fork" for a hand
-    fork) or right before words that leave it where it is; typos allowed."""
-    lw = words(label)
+def excluded_labels(labels: list[str], query: str) -> np.ndarray:
+    """Per label, 1.0 when ``query`` names it to rule it out: right after a cue ("not the fork" for a
+    hand fork) or right before words that leave it where it is; typos allowed. The query is parsed
+    once for all the labels."""
     text = query.lower()
-    after_cue = [m for m in _EXCLUDING.finditer(text) if not _UNDOING.search(text[:m.start()])]
-    if any(_names(lw, words(m.group("named")), at_end=False) for m in after_cue):
-        return 1.0
-    return 1.0 if any(_names(lw, words(m.group("named")), at_end=True) for m in _LEFT_BE.finditer(text)) else 0.0
+    after_cue = [words(m.group("named")) for m in _EXCLUDING.finditer(text) if not _UNDOING.search(text[:m.start()])]
+    before_verb = [words(m.group("named")) for m in _LEFT_BE.finditer(text)]
+    out = np.zeros(len(labels), dtype=np.float32)
+    for i, label in enumerate(labels):
+        lw = words(label)
+        if any(_names(lw, n, at_end=False) for n in after_cue) or any(_names(lw, n, at_end=True) for n in before_verb):
+            out[i] = 1.0
+    return out
+
+
+def excluded(label: str, query: str) -> float:
+    """:func:`excluded_labels` of one label."""
+    return float(excluded_labels([label], query)[0])
 
 
 @dataclass
@@ -188,8 +197,7 @@ def featurize(ctx: DialogueContext) -> Features:
             feats[i, base] = 1.0 if label.lower() in objs else 0.0
             feats[i, base + 1] = mention_score(label, ai_words)
             feats[i, base + 2] = mention_score(label, human_words)
-    excl = np.array([excluded(label, query) for label in labels], dtype=np.float32)
-    return Features(query, ctx.scene or "a room", labels, hh, ha, acts, failed, feats, excl)
+    return Features(query, ctx.scene or "a room", labels, hh, ha, acts, failed, feats, excluded_labels(labels, query))
 
 
 @dataclass
