@@ -24,6 +24,8 @@ class ManiGptConfig(PreTrainedConfig):
     ``exclusion_feature`` makes the head read one more label column, whether the query names the
     label to rule it out ("the mug, not the fork"; ``features.excluded``), through a vector of its
     own added to the label's token. Heads trained before it existed do not read it.
+    ``clause_feature`` makes it read the knowledge columns of the query's parts too (a request that
+    states two needs; ``KnowledgeIndex.clause_features``), through a linear map of its own.
     ``tune_top_layer`` gives the head its own copy of the encoder's top layer over the query's
     tokens (its weights are stored with the head; the states below it come from the frozen encoder).
     """
@@ -37,7 +39,7 @@ class ManiGptConfig(PreTrainedConfig):
                  history_turns: int = HISTORY_TURNS, max_query_tokens: int = MAX_QUERY_TOKENS + 2,
                  fallback_threshold: float = 0.0, bilinear: bool = False, global_features: int = 0,
                  count_head: bool = False, tune_top_layer: bool = False, exclusion_feature: bool = False,
-                 **kwargs):
+                 clause_feature: bool = False, **kwargs):
         self.d_model = d_model
         self.n_heads = n_heads
         self.n_layers = n_layers
@@ -58,4 +60,5 @@ class ManiGptConfig(PreTrainedConfig):
         self.count_head = count_head
         self.tune_top_layer = tune_top_layer
         self.exclusion_feature = exclusion_feature
+        self.clause_feature = clause_feature
         super().__init__(**kwargs)

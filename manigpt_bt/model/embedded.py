@@ -57,7 +57,7 @@ COUNTED_OBJECT_MIN_P = 0.1
 MEMBERS_DIR = "members"  # subfolder of a model folder with the ensemble's other heads
 #: Config fields that decide what a head reads: every member must agree with the main head on them.
 _INPUT_FIELDS = ("use_tokens", "use_lexical", "use_similarity", "bilinear", "label_features", "global_features",
-                 "count_head", "exclusion_feature")
+                 "count_head", "exclusion_feature", "clause_feature")
 
 
 def decode_action(act_logits: torch.Tensor, obj_logits: torch.Tensor, labels: list[str],
@@ -128,6 +128,7 @@ class EmbeddedPolicy:
         self.embedder = Embedder(self.encoder, knowledge=knowledge)
         # A head with its own top layer reads the states below it; the others ignore them.
         self.embedder.keep_below_top = any(m.config.tune_top_layer for m in (model, *members))
+        self.embedder.with_clauses = model.config.clause_feature
         self.tokenizer = self.encoder.tokenizer
         self.fallback_threshold = (model.config.fallback_threshold if fallback_threshold is None
                                    else fallback_threshold)

@@ -54,6 +54,12 @@ _LEFT_BE = re.compile(
     r"(?:stay|fine|ok|okay|good)\s+(?:where|there|put)")
 #: Before a cue, these undo it: "don't forget the keys" asks for the keys.
 _UNDOING = re.compile(r"(?:\bdon'?t|\bdo not|\bnever)\s+$")
+#: Where a request that states two needs splits ("it's cold in here and the desk is too shiny for
+#: the mouse"): punctuation, a dash, and the words that join one need to the next.
+_CLAUSE_BREAK = re.compile(
+    r"[,.;:!?&()\u2014\u2013]+|\s-+\s|\b(?:and|plus|also|meanwhile|besides|first(?:ly)?|second(?:ly)?|"
+    r"at the same time|as well as|on top of that|(?:one more|another) thing)\b")
+MAX_CLAUSES = 6
 
 
 def words(text: str) -> list[str]:
@@ -130,6 +136,16 @@ def excluded_labels(labels: list[str], query: str) -> np.ndarray:
     return out
 
 
+def need_clauses(query: str) -> list[str]:
+    """The parts of ``query`` that may each state a need, in order (at most :data:`MAX_CLAUSES`, each
+    of two words or more); none when it does not split. A sentence embedding of "it's cold in here
+    and the desk is too shiny for the mouse" sits between the two needs and near neither, so the
+    knowledge columns also compare each part on its own (:meth:`Embedder.collate`)."""
+    parts = [" ".join(p.split()) for p in _CLAUSE_BREAK.split(query.lower())]
+    parts = [p for p in parts if len(words(p)) >= 2]
+    return parts[:MAX_CLAUSES] if len(parts) >= 2 else []
+
+
 def excluded(label: str, query: str) -> float:
     """:func:`excluded_labels` of one label."""
     return float(excluded_labels([label], query)[0])
@@ -156,6 +172,7 @@ class Features:
     owners: list[int] = field(default_factory=list)  # knowledge-base entry of each label, -1 unknown
     kb_feats: np.ndarray | None = None  # (N, KB_LABEL_FEATURES), string columns only
     named_absent: float = 0.0  # the query names an object type that is not in view
+    clauses: list[str] = field(default_factory=list)  # :func:`need_clauses` of the query
 
 
 def annotate(f: Features, index: KnowledgeIndex, rng: random.Random | None = None) -> Features:
@@ -197,7 +214,8 @@ def featurize(ctx: DialogueContext) -> Features:
             feats[i, base] = 1.0 if label.lower() in objs else 0.0
             feats[i, base + 1] = mention_score(label, ai_words)
             feats[i, base + 2] = mention_score(label, human_words)
-    return Features(query, ctx.scene or "a room", labels, hh, ha, acts, failed, feats, excluded_labels(labels, query))
+    return Features(query, ctx.scene or "a room", labels, hh, ha, acts, failed, feats, excluded_labels(labels, query),
+                    clauses=need_clauses(query))
 
 
 @dataclass
@@ -224,6 +242,7 @@ class Batch:
     hist_mask: torch.Tensor
     global_feats: torch.Tensor | None = None  # (B, GLOBAL_FEATURES) when the knowledge index is used
     q_below: torch.Tensor | None = None  # (B, L, D) query states entering the encoder's top layer (tuned copy)
+    clause_feats: torch.Tensor | None = None  # (B, N, CLAUSE_FEATURES) when the embedder computes them
 
 
 def _flat(rows: list[torch.Tensor], dtype: torch.dtype, width: int = 0) -> tuple[torch.Tensor, torch.Tensor]:
@@ -256,6 +275,7 @@ class Embedder:
         self.cache_size = cache_size
         self.keep_below_top = False  # set when a model tunes its own top layer: queries keep `below`
         self.below: dict[str, torch.Tensor] = {}  # text → (n, 384) states entering the top layer
+        self.with_clauses = False  # set when a model reads the clause columns: the parts of each query are encoded
 
     def add(self, texts: list[str], batch_size: int = 128, progress: bool = False,
             below_top_for: Collection[str] = ()) -> None:
@@ -329,6 +349,8 @@ class Embedder:
         needed = []
         for f in items:
             needed += [f.query, f.scene, *f.labels, *f.hist_human, *f.hist_ai]
+            if self.with_clauses:
+                needed += f.clauses
         self.add(needed, below_top_for=[f.query for f in items] if self.keep_below_top else ())
         B = len(items)
         D = 384
@@ -376,11 +398,24 @@ class Embedder:
                 hist_action[b, k] = f.hist_action[k]
                 hist_failed[b, k] = f.hist_failed[k]
                 hist_mask[b, k] = True
-        global_feats = None
+        global_feats = clause_feats = None
         if kb is not None:
             global_feats = self._knowledge_columns(items, q_sent, label_feats, hide_closest_needs)
+            if self.with_clauses:
+                clause_feats = self._clause_columns(items, N, hide_closest_needs)
         return Batch(q_tokens, q_mask, q_ids, q_sent, scene, labels, label_mask, label_feats,
-                     hist_human, hist_ai, hist_action, hist_failed, hist_mask, global_feats, q_below)
+                     hist_human, hist_ai, hist_action, hist_failed, hist_mask, global_feats, q_below, clause_feats)
+
+    def _clause_columns(self, items: list[Features], n_labels: int, hide_closest_needs: int) -> torch.Tensor:
+        """The knowledge index's columns of each query's parts (zeros for a query that does not split)."""
+        from manigpt_bt.model.knowledge_index import CLAUSE_FEATURES
+
+        out = torch.zeros(len(items), n_labels, CLAUSE_FEATURES)
+        for b, f in enumerate(items):
+            if f.clauses and f.labels:
+                sent = torch.stack([self.sentence(c) for c in f.clauses])
+                out[b, :len(f.labels)] = self.knowledge.clause_features(sent, f.owners, hide_closest_needs)
+        return out
 
     def _knowledge_columns(self, items: list[Features], q_sent: torch.Tensor, label_feats: torch.Tensor,
                            hide_closest_needs: int) -> torch.Tensor:

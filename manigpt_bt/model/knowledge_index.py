@@ -39,6 +39,8 @@ KB_LABEL_FEATURES = 9
 #: serves the request; an object not in view named exactly; how much better an object not in view
 #: matches by name; best name cosine of a visible object.
 GLOBAL_FEATURES = 5
+#: Per-label columns of a request that splits into parts (:meth:`KnowledgeIndex.clause_features`).
+CLAUSE_FEATURES = 4
 #: Softmax temperature of the need column: cosines of different objects differ by a few hundredths.
 NEED_TEMPERATURE = 0.05
 
@@ -191,6 +193,38 @@ class KnowledgeIndex:
                 break
         return out, named_absent
 
+    def _best_per_object(self, sent: torch.Tensor, hide_closest: int) -> tuple[torch.Tensor, torch.Tensor]:
+        """Per sentence (rows of ``sent``) and object type, the best need cosine and the best name
+        cosine (R, n_objects); ``hide_closest`` as in :meth:`embedding_features`."""
+        R = sent.shape[0]
+        need_sim = sent @ self.need_emb.T  # (R, P)
+        if hide_closest > 0:
+            k = min(hide_closest, need_sim.shape[1])
+            need_sim.scatter_(1, need_sim.topk(k, dim=-1).indices, -1.0)
+        need_max = torch.full((R, self.n_objects), -1.0).scatter_reduce(
+            1, self.need_owner.unsqueeze(0).expand(R, -1), need_sim, "amax", include_self=True)
+        name_max = torch.full((R, self.n_objects), -1.0).scatter_reduce(
+            1, self.name_owner.unsqueeze(0).expand(R, -1), sent @ self.name_emb.T, "amax", include_self=True)
+        return need_max, name_max
+
+    def clause_features(self, clause_sent: torch.Tensor, owners: list[int], hide_closest: int = 0) -> torch.Tensor:
+        """Per label (N, :data:`CLAUSE_FEATURES`) of one request split into parts (rows of
+        ``clause_sent``, from :func:`~manigpt_bt.model.features.need_clauses`): over the parts, the
+        best share of the need softmax over the labels in view, the best need cosine and the best
+        share of the name softmax, and a 1 that says the request split. The whole request's columns
+        favour one need; these let each part pick its own object. Unknown labels get zeros."""
+        out = torch.zeros(len(owners), CLAUSE_FEATURES)
+        known = torch.tensor([o >= 0 for o in owners], dtype=torch.bool)
+        own = torch.tensor([o for o in owners if o >= 0], dtype=torch.long)
+        if not len(own) or not len(clause_sent):
+            return out
+        need_max, name_max = self._best_per_object(clause_sent, hide_closest)
+        need, name = need_max[:, own], name_max[:, own]  # (C, known labels)
+        out[known] = torch.stack([(need / NEED_TEMPERATURE).softmax(-1).amax(0), need.amax(0),
+                                  (name / NEED_TEMPERATURE).softmax(-1).amax(0),
+                                  torch.ones(len(own))], dim=-1)
+        return out
+
     def embedding_features(self, q_sent: torch.Tensor, owners: list[list[int]], hide_closest: int = 0
                            ) -> tuple[list[torch.Tensor], torch.Tensor]:
         """Cosine columns (1..3 per label) and global columns 0, 1, 3, 4, for a batch.
@@ -206,15 +240,7 @@ class KnowledgeIndex:
         """
         B = q_sent.shape[0]
         n_obj = self.n_objects
-        need_sim = q_sent @ self.need_emb.T  # (B, P)
-        if hide_closest > 0:
-            k = min(hide_closest, need_sim.shape[1])
-            need_sim.scatter_(1, need_sim.topk(k, dim=-1).indices, -1.0)
-        idx = self.need_owner.unsqueeze(0).expand(B, -1)
-        need_max = torch.full((B, n_obj), -1.0).scatter_reduce(1, idx, need_sim, "amax", include_self=True)
-        name_sim = q_sent @ self.name_emb.T
-        name_max = torch.full((B, n_obj), -1.0).scatter_reduce(
-            1, self.name_owner.unsqueeze(0).expand(B, -1), name_sim, "amax", include_self=True)
+        need_max, name_max = self._best_per_object(q_sent, hide_closest)
         per_label, glob = [], torch.zeros(B, GLOBAL_FEATURES)
         for b in range(B):
             known = torch.tensor([o >= 0 for o in owners[b]], dtype=torch.bool)

@@ -30,6 +30,7 @@ from manigpt_bt.errors import ModelError
 from manigpt_bt.model.configuration_manigpt import ManiGptConfig
 from manigpt_bt.model.encoder import mean_pool, top_layer
 from manigpt_bt.model.features import Batch
+from manigpt_bt.model.knowledge_index import CLAUSE_FEATURES
 
 #: What ``ManiGptModel.from_pretrained`` raises for a folder it cannot read (a missing or corrupt file).
 LOAD_ERRORS = (OSError, ValueError, SafetensorError)
@@ -134,7 +135,20 @@ class ManiGptModel(PreTrainedModel):
                              persistent=False)
         # Frozen MiniLM input embeddings (30522, 384), attached after loading; never saved.
         self.register_buffer("word_embeddings", torch.zeros(1, D_ENC), persistent=False)
+        if config.clause_feature:
+            # The knowledge columns of the query's parts (``Batch.clause_feats``), added to each label's
+            # token; zero at first, like ``excluded_emb``. Made last, so the weights made before it are
+            # initialised as in a head without it.
+            self.in_clause = nn.Linear(CLAUSE_FEATURES, d)
         self.post_init()
+        if config.clause_feature:
+            self._zero(self.in_clause)
+
+    @staticmethod
+    def _zero(layer: nn.Linear) -> None:
+        with torch.no_grad():
+            layer.weight.zero_()
+            layer.bias.zero_()
 
     def _init_weights(self, module: nn.Module) -> None:
         super()._init_weights(module)
@@ -213,6 +227,11 @@ class ManiGptModel(PreTrainedModel):
         labels = self.in_label(b.labels) + self.in_label_feat(feats) + t[6]
         if cfg.exclusion_feature:
             labels = labels + excluded * self.excluded_emb
+        if cfg.clause_feature:
+            if b.clause_feats is None:
+                raise ModelError("this model reads the clause columns and the batch lacks them "
+                                 "(set Embedder.with_clauses, with the knowledge index)")
+            labels = labels + self.in_clause(b.clause_feats)
         x = torch.cat([act, scene, query, human, robot, tokens, labels], dim=1)
         ones = torch.ones(B, 3, dtype=torch.bool, device=dev)
         q_mask = b.q_mask if cfg.use_tokens else torch.zeros_like(b.q_mask)
@@ -220,13 +239,22 @@ class ManiGptModel(PreTrainedModel):
         h = self.enc_norm(self.encoder(x, src_key_padding_mask=~keep))
         return h, ~keep
 
-    def add_exclusion_feature(self) -> None:
-        """Read the exclusion column from now on, through a zero vector: the head decides exactly as
-        before until training moves it (how a head trained before the column existed learns it)."""
-        if self.config.exclusion_feature:
+    def add_input(self, name: str) -> None:
+        """Read one more input from now on, ``exclusion_feature`` (the exclusion column) or
+        ``clause_feature`` (the clause columns), through new weights at zero: the head decides
+        exactly as before until training moves them (how a head trained before the input existed
+        learns it)."""
+        if getattr(self.config, name):
             return
-        self.excluded_emb = nn.Parameter(torch.zeros(self.config.d_model, device=self.act_token.device))
-        self.config.exclusion_feature = True
+        dev = self.act_token.device
+        if name == "exclusion_feature":
+            self.excluded_emb = nn.Parameter(torch.zeros(self.config.d_model, device=dev))
+        elif name == "clause_feature":
+            self.in_clause = nn.Linear(CLAUSE_FEATURES, self.config.d_model, device=dev)
+            self._zero(self.in_clause)
+        else:
+            raise ValueError(f"no input called {name!r}")
+        setattr(self.config, name, True)
 
     def slices(self, b: Batch) -> tuple[slice, slice]:
         K = b.hist_human.shape[1]

@@ -70,6 +70,9 @@ class EmbeddedTrainConfig:
     exclusion_feature: bool = True  # a label column: the query names it to rule it out ("not the fork")
     exclusion_lr: float = 0.0  # peak learning rate of that column's vector (0 = lr); a head given the column by
     # init_from starts it at zero, and at a fine-tune's small lr one epoch barely moves it
+    clause_feature: bool = True  # label columns from each part of a request that states two needs, compared with
+    # the knowledge index ("it's cold in here and the desk is too shiny for the mouse"); off without use_knowledge
+    clause_lr: float = 0.0  # peak learning rate of the map that reads them (0 = lr); init_from starts it at zero
     bilinear: bool = True  # learned metric between query and label sentence embeddings in the object score
     count_head: bool = True  # predict how many objects the action takes (False: a fixed p threshold adds extras)
     use_knowledge: bool = True  # read the knowledge base's needs, names and attributes (index shipped with the model)
@@ -84,7 +87,8 @@ class EmbeddedTrainConfig:
     log_every: int = 50  # steps between loss logs
     encoding_cache: str = ""  # file of cached frozen-encoder outputs ("" = <data>/encodings.pt); reused across runs
     init_from: str = ""  # a trained head's folder: start from its weights and architecture (the size and feature
-    # options above are then its own, but exclusion_feature gives a head without it the column's vector, at zero)
+    # options above are then its own, but exclusion_feature and clause_feature give a head without them their
+    # weights, at zero)
     # instead of random ones, to train a shipped head further on new data
 
 
@@ -138,12 +142,15 @@ class Trainer:
         self.encoder = shared_encoder()
         self.embedder = Embedder(self.encoder, cache_size=10**9)
         self.tok = self.encoder.tokenizer
+        self.clauses = cfg.clause_feature and cfg.use_knowledge  # the columns come from the knowledge index
         t0 = time.time()
         self.train_feats = [featurize(ex.ctx) for ex in self.train]
         self.val_feats = [featurize(ex.ctx) for ex in self.val]
         texts = set()
         for f in self.train_feats + self.val_feats:
             texts.update([f.query, f.scene, *f.labels, *f.hist_human, *f.hist_ai])
+            if self.clauses:
+                texts.update(f.clauses)
         texts.update(ex.outcome for ex in self.train)
         texts.add(DONE)
         log.info("featurised in %.0f s; %d distinct texts to encode", time.time() - t0, len(texts))
@@ -185,13 +192,14 @@ class Trainer:
                                  use_similarity=cfg.use_similarity, fallback_threshold=cfg.fallback_threshold,
                                  bilinear=cfg.bilinear, count_head=cfg.count_head,
                                  tune_top_layer=cfg.tune_top_layer,
-                                 exclusion_feature=cfg.exclusion_feature,
+                                 exclusion_feature=cfg.exclusion_feature, clause_feature=self.clauses,
                                  label_features=LABEL_FEATURES + (KB_LABEL_FEATURES if cfg.use_knowledge else 0),
                                  global_features=GLOBAL_FEATURES if cfg.use_knowledge else 0)
             self.model = ManiGptModel(mcfg)
             if cfg.tune_top_layer:
                 self.model.top_layer.load_state_dict(self.encoder.top_layer_state())
         self.model.attach_word_embeddings(self.encoder.word_embeddings)
+        self.embedder.with_clauses = self.model.config.clause_feature
         self.vocab_index = {wp: N_SPECIAL + i for i, wp in enumerate(self.model.config.reply_vocab)}
         n_params = sum(p.numel() for p in self.model.parameters())
         log.info("model: %.2fM trained parameters, reply vocabulary %d", n_params / 1e6, self.model.vocab_size_reply)
@@ -210,9 +218,11 @@ class Trainer:
                   if getattr(model.config, k) != v]
         if differ:
             raise ConfigError(f"init_from: the head at {path} does not match this run: {'; '.join(differ)}")
-        if self.cfg.exclusion_feature and not model.config.exclusion_feature:
-            model.add_exclusion_feature()
-            log.info("the head at %s gets the exclusion column's vector, at zero", path)
+        for name, wanted, what in (("exclusion_feature", self.cfg.exclusion_feature, "the exclusion column's vector"),
+                                   ("clause_feature", self.clauses, "the clause columns' map")):
+            if wanted and not getattr(model.config, name):
+                model.add_input(name)
+                log.info("the head at %s gets %s, at zero", path, what)
         log.info("starting from the head at %s", path)
         return model
 
@@ -230,7 +240,8 @@ class Trainer:
         log.info("below-top states of %d new queries in %.0f s", len(missing), time.time() - t0)
 
     def _param_groups(self) -> list[dict]:
-        own_lr = {"top_layer.": self.cfg.top_layer_lr, "excluded_emb": self.cfg.exclusion_lr or self.cfg.lr}
+        own_lr = {"top_layer.": self.cfg.top_layer_lr, "excluded_emb": self.cfg.exclusion_lr or self.cfg.lr,
+                  "in_clause.": self.cfg.clause_lr or self.cfg.lr}
         named = list(self.model.named_parameters())
         groups = [{"params": [p for n, p in named if not n.startswith(tuple(own_lr))], "lr": self.cfg.lr}]
         for prefix, lr in own_lr.items():

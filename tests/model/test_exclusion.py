@@ -55,7 +55,7 @@ def test_the_column_comes_last_and_a_head_without_it_does_not_read_it():
                                      label_features=b.label_feats.shape[-1] - 1)).eval()
     with torch.no_grad():
         before = old.decide_logits(b)
-        old.add_exclusion_feature()
+        old.add_input("exclusion_feature")
         assert old.config.exclusion_feature
         after = old.decide_logits(b)  # the column is read through a zero vector: nothing changes yet
         assert torch.equal(before.h, after.h) and torch.equal(before.obj, after.obj)

@@ -13,6 +13,7 @@ import torch
 
 from manigpt_bt.errors import ModelError
 from manigpt_bt.model.knowledge_index import (
+    CLAUSE_FEATURES,
     GLOBAL_FEATURES,
     KB_LABEL_FEATURES,
     KnowledgeIndex,
@@ -87,6 +88,25 @@ def test_embedding_features_are_relative_to_the_labels_in_view(index):
     assert per_label[0][1, 1] == pytest.approx(-1.0)
     assert glob[0, 0] == pytest.approx(1.0) and glob[0, 1] == pytest.approx(-1.0)
     assert glob[1, 0] == pytest.approx(0.0) and glob[1, 1] == pytest.approx(1.0)  # what serves it is not here
+
+
+def test_clause_features_let_each_part_of_a_request_pick_its_own_object(index):
+    # Two parts: one a blanket need, one the toaster's; the whole request's embedding would sit between them.
+    parts = torch.stack([basis(0), basis(3)])
+    cols = index.clause_features(parts, [0, 2, 1])  # blanket, toaster, diaper in view
+    assert cols.shape == (3, CLAUSE_FEATURES)
+    assert cols[0, 0] > 0.99 and cols[1, 0] > 0.99  # each part's own best object gets its softmax
+    assert cols[2, 0] < 0.01  # the diaper serves neither part
+    assert cols[:, 1].tolist() == pytest.approx([1.0, 1.0, 0.0])  # best need cosine over the parts
+    assert cols[:, 3].tolist() == [1.0, 1.0, 1.0]  # the request split
+    whole, _ = index.embedding_features(((basis(0) + basis(3)) / 2 ** 0.5).unsqueeze(0), [[0, 2]])
+    assert whole[0][:, 0].tolist() == pytest.approx([0.5, 0.5])  # the whole request splits its vote
+
+
+def test_clause_features_of_unknown_labels_or_no_parts_are_zero(index):
+    cols = index.clause_features(torch.stack([basis(0), basis(3)]), [-1, 0])
+    assert not cols[0].any() and cols[1, 0] > 0.99
+    assert not index.clause_features(torch.zeros(0, 16), [0, 1]).any()
 
 
 def test_another_name_of_the_object_said_exactly(index):
