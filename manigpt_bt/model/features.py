@@ -411,10 +411,14 @@ class Embedder:
         from manigpt_bt.model.knowledge_index import CLAUSE_FEATURES
 
         out = torch.zeros(len(items), n_labels, CLAUSE_FEATURES)
+        parts = [c for f in items for c in f.clauses]
+        if not parts:
+            return out
+        sent = torch.stack([self.sentence(c) for c in parts])
+        cols = self.knowledge.clause_features(sent, [len(f.clauses) for f in items], [f.owners for f in items],
+                                              hide_closest_needs)
         for b, f in enumerate(items):
-            if f.clauses and f.labels:
-                sent = torch.stack([self.sentence(c) for c in f.clauses])
-                out[b, :len(f.labels)] = self.knowledge.clause_features(sent, f.owners, hide_closest_needs)
+            out[b, :len(f.labels)] = cols[b]
         return out
 
     def _knowledge_columns(self, items: list[Features], q_sent: torch.Tensor, label_feats: torch.Tensor,

@@ -207,22 +207,27 @@ class KnowledgeIndex:
             1, self.name_owner.unsqueeze(0).expand(R, -1), sent @ self.name_emb.T, "amax", include_self=True)
         return need_max, name_max
 
-    def clause_features(self, clause_sent: torch.Tensor, owners: list[int], hide_closest: int = 0) -> torch.Tensor:
-        """Per label (N, :data:`CLAUSE_FEATURES`) of one request split into parts (rows of
-        ``clause_sent``, from :func:`~manigpt_bt.model.features.need_clauses`): over the parts, the
-        best share of the need softmax over the labels in view, the best need cosine and the best
-        share of the name softmax, and a 1 that says the request split. The whole request's columns
-        favour one need; these let each part pick its own object. Unknown labels get zeros."""
-        out = torch.zeros(len(owners), CLAUSE_FEATURES)
-        known = torch.tensor([o >= 0 for o in owners], dtype=torch.bool)
-        own = torch.tensor([o for o in owners if o >= 0], dtype=torch.long)
-        if not len(own) or not len(clause_sent):
-            return out
-        need_max, name_max = self._best_per_object(clause_sent, hide_closest)
-        need, name = need_max[:, own], name_max[:, own]  # (C, known labels)
-        out[known] = torch.stack([(need / NEED_TEMPERATURE).softmax(-1).amax(0), need.amax(0),
-                                  (name / NEED_TEMPERATURE).softmax(-1).amax(0),
-                                  torch.ones(len(own))], dim=-1)
+    def clause_features(self, clause_sent: torch.Tensor, n_parts: list[int], owners: list[list[int]],
+                        hide_closest: int = 0) -> list[torch.Tensor]:
+        """Per request of a batch, per label (N, :data:`CLAUSE_FEATURES`): over the request's parts
+        (``n_parts[b]`` consecutive rows of ``clause_sent``, from
+        :func:`~manigpt_bt.model.features.need_clauses`), the best share of the need softmax over the
+        labels in view, the best need cosine and the best share of the name softmax, and a 1 that
+        says the request split. The whole request's columns favour one need; these let each part
+        pick its own object. Unknown labels and requests without parts get zeros."""
+        need_max, name_max = self._best_per_object(clause_sent, hide_closest)  # one product for the batch
+        out, start = [], 0
+        for n, own_b in zip(n_parts, owners, strict=True):
+            cols = torch.zeros(len(own_b), CLAUSE_FEATURES)
+            known = torch.tensor([o >= 0 for o in own_b], dtype=torch.bool)
+            own = torch.tensor([o for o in own_b if o >= 0], dtype=torch.long)
+            if n and len(own):
+                need, name = need_max[start:start + n, own], name_max[start:start + n, own]  # (parts, known labels)
+                cols[known] = torch.stack([(need / NEED_TEMPERATURE).softmax(-1).amax(0), need.amax(0),
+                                           (name / NEED_TEMPERATURE).softmax(-1).amax(0),
+                                           torch.ones(len(own))], dim=-1)
+            out.append(cols)
+            start += n
         return out
 
     def embedding_features(self, q_sent: torch.Tensor, owners: list[list[int]], hide_closest: int = 0

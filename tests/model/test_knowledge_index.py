@@ -93,7 +93,7 @@ def test_embedding_features_are_relative_to_the_labels_in_view(index):
 def test_clause_features_let_each_part_of_a_request_pick_its_own_object(index):
     # Two parts: one a blanket need, one the toaster's; the whole request's embedding would sit between them.
     parts = torch.stack([basis(0), basis(3)])
-    cols = index.clause_features(parts, [0, 2, 1])  # blanket, toaster, diaper in view
+    cols = index.clause_features(parts, [2], [[0, 2, 1]])[0]  # blanket, toaster, diaper in view
     assert cols.shape == (3, CLAUSE_FEATURES)
     assert cols[0, 0] > 0.99 and cols[1, 0] > 0.99  # each part's own best object gets its softmax
     assert cols[2, 0] < 0.01  # the diaper serves neither part
@@ -104,9 +104,9 @@ def test_clause_features_let_each_part_of_a_request_pick_its_own_object(index):
 
 
 def test_clause_features_of_unknown_labels_or_no_parts_are_zero(index):
-    cols = index.clause_features(torch.stack([basis(0), basis(3)]), [-1, 0])
-    assert not cols[0].any() and cols[1, 0] > 0.99
-    assert not index.clause_features(torch.zeros(0, 16), [0, 1]).any()
+    cols = index.clause_features(torch.stack([basis(0), basis(3)]), [2, 0], [[-1, 0], [0, 1]])
+    assert not cols[0][0].any() and cols[0][1, 0] > 0.99
+    assert not cols[1].any()  # the second request has no parts
 
 
 def test_another_name_of_the_object_said_exactly(index):
