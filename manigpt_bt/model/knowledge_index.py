@@ -253,8 +253,9 @@ class KnowledgeIndex:
             cols = torch.zeros(len(owners[b]), 3)
             absent = torch.ones(n_obj, dtype=torch.bool)
             absent[own] = False
-            best_need_else = need_max[b, absent].max()
-            best_name_else = name_max[b, absent].max()
+            # Every type in view (a small index) leaves nothing out of view: its best cosine is the floor, -1.
+            best_need_else = need_max[b, absent].max() if absent.any() else torch.tensor(-1.0)
+            best_name_else = name_max[b, absent].max() if absent.any() else torch.tensor(-1.0)
             if len(own):
                 need, name = need_max[b, own], name_max[b, own]
                 cols[known] = torch.stack([(need / NEED_TEMPERATURE).softmax(-1), need - need.max(),

@@ -109,6 +109,12 @@ def test_clause_features_of_unknown_labels_or_no_parts_are_zero(index):
     assert not cols[1].any()  # the second request has no parts
 
 
+def test_embedding_features_with_every_object_type_in_view(index):
+    per_label, glob = index.embedding_features(basis(0).unsqueeze(0), [[0, 1, 2]])
+    assert per_label[0][0, 0] > 0.99
+    assert glob[0, 1] == pytest.approx(-2.0)  # nothing out of view serves it: the floor, -1, less the best, 1
+
+
 def test_another_name_of_the_object_said_exactly(index):
     f, _ = index.string_features("give me the blanket", ["rug", "diaper"], [0, 1])
     assert f[0, 4] == 1.0  # the detector says "rug", the person says "blanket"
