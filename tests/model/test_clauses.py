@@ -92,18 +92,4 @@ def test_a_head_that_reads_the_columns_says_so_when_the_batch_lacks_them(embedde
         head.decide_logits(b)
 
 
-def test_init_from_gives_a_head_without_the_columns_a_zero_map_with_its_own_rate(tiny_data, tmp_path):
-    from safetensors.torch import load_file
-
-    from manigpt_bt.model.train import EmbeddedTrainConfig, train_embedded
-
-    kw = dict(data=str(tiny_data), epochs=1, batch_size=64, warmup_steps=2, d_model=16, n_layers=1, n_heads=2,
-              d_ff=32, dec_layers=1)
-    old = train_embedded(EmbeddedTrainConfig(**kw, out=str(tmp_path / "old"), clause_feature=False))
-    new = train_embedded(EmbeddedTrainConfig(**kw, out=str(tmp_path / "new"), init_from=str(old), lr=0.0,
-                                             clause_lr=1e-2))
-    w_old, w_new = load_file(old / "model.safetensors"), load_file(new / "model.safetensors")
-    assert set(w_new) - set(w_old) == {"in_clause.weight", "in_clause.bias"}
-    assert all(torch.equal(w_old[k], w_new[k]) for k in w_old)
-    assert w_new["in_clause.weight"].abs().max() > 1e-3
-    assert ManiGptModel.from_pretrained(str(new)).config.clause_feature
+# How init_from gives a head without the columns their map, at zero: test_exclusion.py.

@@ -1,4 +1,5 @@
-"""The exclusion column: the query names a label to rule it out ("the mug, not the fork")."""
+"""The exclusion column: the query names a label to rule it out ("the mug, not the fork"); and how
+``init_from`` gives a head trained before an input existed (this column, the clause columns) its weights."""
 
 from __future__ import annotations
 
@@ -87,7 +88,12 @@ def _with_exclusions(tiny_data, out):
     return out
 
 
-def test_init_from_gives_a_head_trained_without_the_column_a_zero_vector_with_its_own_rate(tiny_data, tmp_path):
+@pytest.mark.parametrize("name, rate, added", [
+    ("exclusion_feature", "exclusion_lr", {"excluded_emb"}),
+    ("clause_feature", "clause_lr", {"in_clause.weight", "in_clause.bias"}),  # test_clauses.py
+])
+def test_init_from_gives_a_head_without_an_input_zero_weights_with_their_own_rate(tiny_data, tmp_path, name, rate,
+                                                                                  added):
     from safetensors.torch import load_file
 
     from manigpt_bt.model.train import EmbeddedTrainConfig, train_embedded
@@ -95,12 +101,12 @@ def test_init_from_gives_a_head_trained_without_the_column_a_zero_vector_with_it
     data = _with_exclusions(tiny_data, tmp_path / "data")
     kw = dict(data=str(data), epochs=1, batch_size=64, warmup_steps=2, d_model=16, n_layers=1, n_heads=2,
               d_ff=32, dec_layers=1)
-    old = train_embedded(EmbeddedTrainConfig(**kw, out=str(tmp_path / "old"), exclusion_feature=False))
-    # lr 0 for every weight but the new vector's: the old weights come back unchanged, the vector moves
+    old = train_embedded(EmbeddedTrainConfig(**kw, out=str(tmp_path / "old"), **{name: False}))
+    # lr 0 for every weight but the new ones: the old weights come back unchanged, the new ones move
     new = train_embedded(EmbeddedTrainConfig(**kw, out=str(tmp_path / "new"), init_from=str(old), lr=0.0,
-                                             exclusion_lr=1e-2))
+                                             **{rate: 1e-2}))
     w_old, w_new = load_file(old / "model.safetensors"), load_file(new / "model.safetensors")
-    assert set(w_new) - set(w_old) == {"excluded_emb"}
+    assert set(w_new) - set(w_old) == added
     assert all(torch.equal(w_old[k], w_new[k]) for k in w_old)
-    assert w_new["excluded_emb"].abs().max() > 1e-3
-    assert ManiGptModel.from_pretrained(str(new)).config.exclusion_feature
+    assert max(w_new[k].abs().max() for k in added) > 1e-3
+    assert getattr(ManiGptModel.from_pretrained(str(new)).config, name)
