@@ -219,8 +219,7 @@ class KnowledgeIndex:
         out, start = [], 0
         for n, own_b in zip(n_parts, owners, strict=True):
             cols = torch.zeros(len(own_b), CLAUSE_FEATURES)
-            known = torch.tensor([o >= 0 for o in own_b], dtype=torch.bool)
-            own = torch.tensor([o for o in own_b if o >= 0], dtype=torch.long)
+            known, own = _in_view(own_b)
             if n and len(own):
                 need, name = need_max[start:start + n, own], name_max[start:start + n, own]  # (parts, known labels)
                 cols[known] = torch.stack([(need / NEED_TEMPERATURE).softmax(-1).amax(0), need.amax(0),
@@ -248,14 +247,14 @@ class KnowledgeIndex:
         need_max, name_max = self._best_per_object(q_sent, hide_closest)
         per_label, glob = [], torch.zeros(B, GLOBAL_FEATURES)
         for b in range(B):
-            known = torch.tensor([o >= 0 for o in owners[b]], dtype=torch.bool)
-            own = torch.tensor([o for o in owners[b] if o >= 0], dtype=torch.long)
+            known, own = _in_view(owners[b])
             cols = torch.zeros(len(owners[b]), 3)
             absent = torch.ones(n_obj, dtype=torch.bool)
             absent[own] = False
-            # Every type in view (a small index) leaves nothing out of view: its best cosine is the floor, -1.
-            best_need_else = need_max[b, absent].max() if absent.any() else torch.tensor(-1.0)
-            best_name_else = name_max[b, absent].max() if absent.any() else torch.tensor(-1.0)
+            if absent.any():
+                best_need_else, best_name_else = need_max[b, absent].max(), name_max[b, absent].max()
+            else:  # every type in view (a small index): nothing out of view, so the floor cosine
+                best_need_else = best_name_else = torch.tensor(-1.0)
             if len(own):
                 need, name = need_max[b, own], name_max[b, own]
                 cols[known] = torch.stack([(need / NEED_TEMPERATURE).softmax(-1), need - need.max(),
@@ -264,6 +263,12 @@ class KnowledgeIndex:
                 glob[b, 3], glob[b, 4] = best_name_else - name.max(), name.max()
             per_label.append(cols)
         return per_label, glob
+
+
+def _in_view(owners: list[int]) -> tuple[torch.Tensor, torch.Tensor]:
+    """Which labels in view the index knows (bool mask) and their entries (the known ones, in order)."""
+    return (torch.tensor([o >= 0 for o in owners], dtype=torch.bool),
+            torch.tensor([o for o in owners if o >= 0], dtype=torch.long))
 
 
 def forget_some(owners: list[int], rng: random.Random, p_label: float = 0.1, p_all: float = 0.05) -> list[int]:
