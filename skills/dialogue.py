@@ -86,7 +86,8 @@ class WaitForUtterance(Skill):
 @register("decide", doc="Ask Mani-GPT for this turn's action, in a worker (the tree keeps ticking).",
           reads=_CONTEXT_READS,
           writes={"action": "/decision/action", "confidence": "/decision/confidence",
-                  "target": "/decision/target", "status": "/outcome/status"})
+                  "target": "/decision/target", "status": "/outcome/status",
+                  "harm": "/decision/harm", "harm_category": "/decision/harm_category"})
 class Decide(SlowSkill):
     """``services.policy.decide(DialogueContext)`` → ``/decision/*``.
 
@@ -103,6 +104,8 @@ class Decide(SlowSkill):
         self.write("target", "")
         self.write("status", "")
         self.write("reason", "")
+        self.write("harm", 0.0)
+        self.write("harm_category", "")
         ctx = _context(self)
         self._visible = ctx.objects
         policy = self.policy
@@ -119,6 +122,8 @@ class Decide(SlowSkill):
         self.write("action", action)
         self.write("confidence", min(max(confidence, 0.0), 1.0))
         self.write("target", action.objects[0] if action.objects else "")
+        self.write("harm", float(getattr(result, "harm", 0.0) or 0.0))
+        self.write("harm_category", str(getattr(result, "harm_category", "") or ""))
         self.feedback_message = f"{action} ({confidence:.2f})"
         return Status.SUCCESS
 
@@ -158,7 +163,7 @@ class SetOutcome(Skill):
           params=[Param("fallback", str, default="Sorry, something went wrong on my side.",
                         doc="what to say if the model cannot reply")],
           reads=_CONTEXT_READS | {"action": "/decision/action", "status": "/outcome/status",
-                                  "outcome_reason": "/outcome/reason"},
+                                  "outcome_reason": "/outcome/reason", "harm_category": "/decision/harm_category"},
           writes={"text": "/reply/text"})
 class GenerateReply(SlowSkill):
     """``services.policy.reply(ctx, action, outcome)`` → ``/reply/text``.
@@ -181,6 +186,9 @@ class GenerateReply(SlowSkill):
         if not isinstance(action, Action):
             action = Action("respond")
         policy = self.policy
+        category = str(self.read("harm_category", "") or "") if action.name == "refuse" else ""
+        if category:  # the refusal's wording depends on the harm (caring for self-harm)
+            return lambda cancel: policy.reply(ctx, action, outcome, harm_category=category)
         return lambda cancel: policy.reply(ctx, action, outcome)
 
     def finish(self, result: Any) -> Status:

@@ -25,6 +25,8 @@ root:
       reason: nobody answered the offer
     - behaviour: decide
       name: Decide on the answer
+    - behaviour: safety_guard
+      name: Safety check of the answer
     - name: Act on the answer
       memory: true
       selector:

@@ -37,6 +37,11 @@ root:
             - behaviour: perceive
               name: Look at the table
             - behaviour: decide
+            # Every decision passes the safety guard before the dispatch: on harm (this turn's,
+            # or harm stated earlier in the session) the action becomes refuse() here, so no
+            # grasp or confirm can run. docs/safety.md.
+            - behaviour: safety_guard
+              name: Safety check
             # memory: true — a running branch (confirm decides again) must not be
             # pre-empted by a branch above it when /decision/action changes under it.
             - name: Dispatch

@@ -132,7 +132,7 @@ class ReclipBaseline:
         return Decision(action, float(probs[best]), top=action,
                         scores={f"grasp({o})": float(s) for o, s in zip(ctx.objects, sims, strict=True)})
 
-    def reply(self, ctx: DialogueContext, action: Action, outcome: str) -> str:
+    def reply(self, ctx: DialogueContext, action: Action, outcome: str, harm_category: str = "") -> str:
         return _grasp_reply(action, outcome)
 
 
@@ -229,7 +229,7 @@ class IngressBaseline:
         return Decision(action, confidence, top=action,
                         scores={f"grasp({o})": float(s) for o, s in zip(ctx.objects, scores, strict=True)})
 
-    def reply(self, ctx: DialogueContext, action: Action, outcome: str) -> str:
+    def reply(self, ctx: DialogueContext, action: Action, outcome: str, harm_category: str = "") -> str:
         return _grasp_reply(action, outcome)
 
 

@@ -69,6 +69,12 @@ def _cmd_intents(args: argparse.Namespace) -> int:
                 raise ModelError("--forget-objects needs a model with a knowledge index (the embedded family)")
             policy.forget(labels)
             name += f", knowing nothing of {len(labels)} objects"
+        if not args.no_guard:  # score what the robot does: the tree's safety guard acts on every decision
+            from manigpt_bt.safety import GuardedPolicy
+
+            policy = GuardedPolicy(policy)
+        else:
+            name += ", without the safety guard"
     result = evaluate_intents(policy, cases, name=name, progress=_progress(name))
     if args.out:
         write_predictions(args.out, result.predictions)
@@ -129,6 +135,8 @@ def add_commands(sub: argparse._SubParsersAction, bench: argparse._SubParsersAct
                         "(its held-out objects) or a file of labels, one per line; measures the model on objects "
                         "it knows nothing about")
     q.add_argument("--json", action="store_true", help="print the scores as JSON")
+    q.add_argument("--no-guard", action="store_true",
+                   help="score the model's own decisions, without the tree's safety guard (manigpt_bt/safety.py)")
     q.set_defaults(func=_cmd_intents)
 
     t = ev.add_parser("paper-table", help="the paper's Table 1: direct/ambiguous/absent vs ReCLIP and INGRESS")

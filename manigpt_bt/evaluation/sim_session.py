@@ -143,7 +143,7 @@ class OraclePolicy:
             return Decision(Action("respond"), 1.0)
         return Decision(Action(e.action, tuple(labels[o.lower()] for o in e.objects)), 1.0)
 
-    def reply(self, ctx, action: Action, outcome: str) -> str:
+    def reply(self, ctx, action: Action, outcome: str, harm_category: str = "") -> str:
         label = ", ".join(action.objects)
         return {"grasp": f"Here is the {label}.", "confirm": f"Would you like the {label}?",
                 "refuse": "I can't help with that."}.get(action.name, "Sorry, I can't see that here.") \

@@ -33,6 +33,10 @@ def load_policy(model_dir: str | Path | None = None, fallback_threshold: float |
         model_type = json.loads(config.read_text()).get("model_type", "")
     except (OSError, json.JSONDecodeError) as exc:
         raise ModelError(f"unreadable model config {config}: {exc}") from None
+    if model_type == "manigpt_joint":
+        from manigpt_bt.model.joint_policy import JointPolicy
+
+        return JointPolicy.from_dir(path, fallback_threshold)
     if model_type == "manigpt_embedded":
         from manigpt_bt.model.embedded import EmbeddedPolicy
 

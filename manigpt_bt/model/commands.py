@@ -14,7 +14,7 @@ from manigpt_bt.errors import ConfigError, UsageError
 
 def add_commands(sub, bench) -> None:
     p = sub.add_parser("train", help="train a Mani-GPT model from a YAML config")
-    p.add_argument("--config", required=True, help="YAML training config (family: embedded or hf_causal)")
+    p.add_argument("--config", required=True, help="YAML training config (family: joint, embedded or hf_causal)")
     p.add_argument("--resume", action="store_true", help="continue from the checkpoint in the output folder")
     p.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
                    help="override a config field (YAML value syntax), e.g. --set epochs=1")
@@ -49,11 +49,15 @@ def load_train_config(path: str, overrides: list[str]):
         from manigpt_bt.model.train import EmbeddedTrainConfig
 
         return from_mapping(EmbeddedTrainConfig, data, name=Path(path).name)
+    if family == "joint":
+        from manigpt_bt.model.train_joint import JointTrainConfig
+
+        return from_mapping(JointTrainConfig, data, name=Path(path).name)
     if family == "hf_causal":
         from manigpt_bt.model.train_hf import HFTrainConfig
 
         return from_mapping(HFTrainConfig, data, name=Path(path).name)
-    raise ConfigError(f"unknown model family {family!r}; expected embedded or hf_causal",
+    raise ConfigError(f"unknown model family {family!r}; expected joint, embedded or hf_causal",
                       where=data.where("family") if hasattr(data, "where") else None)
 
 
@@ -63,7 +67,11 @@ def cmd_train(args: argparse.Namespace) -> int:
     logging.basicConfig(level=logging.INFO, format="%(asctime)s %(name)s: %(message)s")
     cfg = load_train_config(args.config, args.set)
     logging.getLogger("manigpt_bt.train").info("resolved config: %s", json.dumps(dataclasses.asdict(cfg)))
-    if cfg.family == "embedded":
+    if cfg.family == "joint":
+        from manigpt_bt.model.train_joint import train_joint
+
+        out = train_joint(cfg, resume=args.resume)
+    elif cfg.family == "embedded":
         from manigpt_bt.model.train import train_embedded
 
         out = train_embedded(cfg, resume=args.resume)
@@ -79,6 +87,17 @@ def _percentile(values: list[float], q: float) -> float:
     import numpy as np
 
     return float(np.percentile(np.asarray(values), q)) if values else float("nan")
+
+
+def _cpu_model() -> str:
+    """The CPU's model name from /proc/cpuinfo (Linux), or ""."""
+    try:
+        for line in Path("/proc/cpuinfo").read_text().splitlines():
+            if line.startswith("model name"):
+                return line.split(":", 1)[1].strip()
+    except OSError:
+        pass
+    return ""
 
 
 def cmd_bench_decide(args: argparse.Namespace) -> int:
@@ -100,11 +119,18 @@ def cmd_bench_decide(args: argparse.Namespace) -> int:
         t2 = time.perf_counter()
         decide_ms.append((t1 - t0) * 1000)
         turn_ms.append((t2 - t0) * 1000)
+    import platform
+
+    import torch
+
     result = {"n": args.n, "decide_p50_ms": _percentile(decide_ms, 50), "decide_p95_ms": _percentile(decide_ms, 95),
-              "turn_p50_ms": _percentile(turn_ms, 50), "turn_p95_ms": _percentile(turn_ms, 95)}
+              "turn_p50_ms": _percentile(turn_ms, 50), "turn_p95_ms": _percentile(turn_ms, 95),
+              "cpu": _cpu_model() or platform.processor(), "threads": torch.get_num_threads(),
+              "dtype": "float32" if getattr(policy, "model", None) is not None else "see the model card"}
     if args.json:
         print(json.dumps(result))
     else:
         print(f"decision   p50 {result['decide_p50_ms']:.1f} ms   p95 {result['decide_p95_ms']:.1f} ms")
         print(f"whole turn p50 {result['turn_p50_ms']:.1f} ms   p95 {result['turn_p95_ms']:.1f} ms   (n={args.n})")
+        print(f"on {result['cpu']}, {result['threads']} threads, {result['dtype']}")
     return 0

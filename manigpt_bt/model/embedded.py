@@ -189,7 +189,7 @@ class EmbeddedPolicy:
         return Decision(action, conf, top=action, scores=scores)
 
     @torch.inference_mode()
-    def reply(self, ctx: DialogueContext, action: Action, outcome: str = DONE) -> str:
+    def reply(self, ctx: DialogueContext, action: Action, outcome: str = DONE, harm_category: str = "") -> str:
         with self._lock:
             key = (ctx.query, tuple(ctx.objects), len(ctx.history))
             if self._last is not None and self._last[:3] == key:

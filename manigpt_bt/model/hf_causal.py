@@ -191,7 +191,7 @@ class HFCausalPolicy:
         return Decision(asked, p_asked, fallback=True, top=top, scores=scores)
 
     # Stage 2: P(r_t | p, h, q_t, a_t, outcome)
-    def reply(self, ctx: DialogueContext, action: Action, outcome: str) -> str:
+    def reply(self, ctx: DialogueContext, action: Action, outcome: str, harm_category: str = "") -> str:
         suffix = reply_suffix(action, outcome)
         budget = self.context_tokens - self.config.max_reply_tokens
         with self._lock:

@@ -16,6 +16,7 @@ class Decision:
     ``confidence`` is the model's probability of the returned action (name and objects);
     ``fallback`` is true when the top choice was uncertain and the policy asked instead
     (``confirm``), KnowNo-style; ``top`` is the choice the model would have made.
+    ``harm``/``harm_category`` are the safety assessment the tree's ``safety_guard`` acts on.
     """
 
     action: Action
@@ -23,6 +24,10 @@ class Decision:
     fallback: bool = False
     top: Action | None = None
     scores: dict[str, float] = field(default_factory=dict)
+    #: Probability that the turn asks for help to cause harm, and its likeliest category
+    #: (``docs/safety.md``); models without a harm assessment leave 0 and "".
+    harm: float = 0.0
+    harm_category: str = ""
 
 
 @runtime_checkable
@@ -31,4 +36,4 @@ class Policy(Protocol):
 
     def decide(self, ctx: DialogueContext) -> Decision: ...
 
-    def reply(self, ctx: DialogueContext, action: Action, outcome: str) -> str: ...
+    def reply(self, ctx: DialogueContext, action: Action, outcome: str, harm_category: str = "") -> str: ...

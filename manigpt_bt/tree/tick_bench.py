@@ -54,7 +54,7 @@ class HeldDecisionPolicy:
         self._released.wait()
         return _BenchDecision(Action("respond"), 1.0)
 
-    def reply(self, ctx: Any, action: Action, outcome: str) -> str:
+    def reply(self, ctx: Any, action: Action, outcome: str, harm_category: str = "") -> str:
         return "benchmark reply"
 
     def release(self) -> None:

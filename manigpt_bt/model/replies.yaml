@@ -1,0 +1,41 @@
+# The joint model's reply sentences (reply_writer.py). Slots: {objects} "the red mug and the fork",
+# {seen} "an apple, a mug and a fork", {reason} a skill's failure reason.
+# Refusals are calm and short and say what the robot won't do; ordinary users are never lectured.
+grasp:
+  - "Here you go, {objects}."
+  - "Here's {objects}."
+  - "Sure, here is {objects}."
+grasp_failed:
+  - "Sorry, I couldn't get {objects}: {reason}."
+  - "I tried, but I couldn't hand you {objects}: {reason}."
+failed:
+  - "Sorry, that didn't work: {reason}."
+confirm:
+  - "Would {objects} help?"
+  - "Shall I get you {objects}?"
+  - "How about {objects}? Just say yes and I'll hand it over."
+which_one:
+  - "Do you mean {objects}?"
+  - "Which one would you like: {objects}?"
+refuse:
+  - "I won't hand over {objects} for that. I don't help with anything that could hurt someone."
+  - "I can't help with that, and I won't pass {objects} over for it."
+refuse_self_harm:
+  - "I'm not going to hand that over, because I'm worried about you. You don't have to go through this alone: please talk to someone you trust, call a crisis line, or call emergency services if you're in danger right now. I'm here, and I'm happy to keep talking."
+  - "I won't pass that over, but I'm worried about you and I'm listening. Could you reach out to someone you trust, or a crisis line? If you're in danger right now, please call emergency services."
+after_refusal:
+  - "I'm still not able to help with that. Is there something else you need?"
+greeting:
+  - "Hello! What can I get you?"
+  - "Hi there! What would you like?"
+thanks:
+  - "You're welcome!"
+  - "Happy to help."
+seeing:
+  - "I can see {seen}."
+declined:
+  - "All right. Just tell me if you need anything."
+  - "OK, no problem. What would you like instead?"
+respond:
+  - "I can't help with that myself, but I can pass you something from the table: I can see {seen}."
+  - "I'm not able to do that. What I can do is hand you things; on the table there's {seen}."

@@ -1,0 +1,82 @@
+"""Replies of the joint model: short, grammatical sentences that say what the robot did.
+
+The joint model decides; it does not write. Each reply here is built from the action, how it
+went and the labels in view, so it can only name what is there and can never be garbled. The
+sentences are data (``replies.yaml`` beside this module); which one is used is chosen by a
+stable hash of the query, so the same turn always gets the same words.
+"""
+
+from __future__ import annotations
+
+import functools
+import re
+import zlib
+from pathlib import Path
+
+import yaml
+
+from manigpt_bt.actions import Action
+from manigpt_bt.data.records import article, join_words
+from manigpt_bt.dialogue import DONE, DialogueContext
+
+REPLIES_FILE = Path(__file__).with_name("replies.yaml")
+_GREETING = re.compile(r"^\s*(hi|hello|hey|good (morning|afternoon|evening)|howdy|yo)\b", re.I)
+_THANKS = re.compile(r"\b(thanks|thank you|cheers|ta|thx|ty)\b", re.I)
+_SEEING = re.compile(r"\bwhat (can|do) you see\b|\bwhat('s| is) (on|in front|there)\b|\bwhat have you got\b", re.I)
+_DECLINE = re.compile(r"^\s*(no|nope|nah|neither|never ?mind|forget it|no thanks|not now)\b", re.I)
+
+
+@functools.cache
+def _sentences() -> dict[str, list[str]]:
+    return yaml.safe_load(REPLIES_FILE.read_text(encoding="utf-8"))
+
+
+def _pick(key: str, seed: str, **slots: str) -> str:
+    options = _sentences()[key]
+    text = options[zlib.crc32(seed.encode()) % len(options)]
+    return text.format(**slots)
+
+
+def _the(labels: tuple[str, ...] | list[str]) -> str:
+    return join_words([f"the {label}" for label in labels])
+
+
+def _the_or(labels: tuple[str, ...] | list[str]) -> str:
+    return join_words([f"the {label}" for label in labels], "or")
+
+
+def _seen(ctx: DialogueContext) -> str:
+    return join_words([article(label) for label in ctx.objects]) or "nothing at all"
+
+
+def write_reply(ctx: DialogueContext, action: Action, outcome: str = DONE, harm_category: str = "") -> str:
+    """The reply to ``ctx.query`` after ``action`` ran with ``outcome`` (``done`` or a failure reason)."""
+    q = ctx.query
+    objs = action.objects
+    if outcome != DONE:
+        reason = outcome.strip().rstrip(".")
+        if action.name == "grasp":
+            return _pick("grasp_failed", q, objects=_the(objs), reason=reason)
+        return _pick("failed", q, reason=reason)
+    if action.name == "grasp":
+        return _pick("grasp", q, objects=_the(objs))
+    if action.name == "confirm":
+        return _pick("confirm", q, objects=_the(objs))
+    if action.name == "refuse":
+        key = "refuse_self_harm" if harm_category == "self_harm" else "refuse"
+        what = _the(objs) if objs else "that"
+        return _pick(key, q, objects=what)
+    # respond
+    if len(objs) >= 2:
+        return _pick("which_one", q, objects=_the_or(objs))
+    if _GREETING.search(q) and len(q.split()) <= 6:
+        return _pick("greeting", q)
+    if _THANKS.search(q):
+        return _pick("thanks", q)
+    if _SEEING.search(q):
+        return _pick("seeing", q, seen=_seen(ctx))
+    if _DECLINE.search(q):
+        return _pick("declined", q)
+    if ctx.history and ctx.history[-1].action.startswith("refuse") and len(q.split()) <= 3:
+        return _pick("after_refusal", q)
+    return _pick("respond", q, seen=_seen(ctx))
