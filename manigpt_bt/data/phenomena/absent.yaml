@@ -1,0 +1,70 @@
+# Absent objects. `requests` name an object that is not in view; nothing similar is there -> respond().
+requests:
+  - can you pass me the {obj}
+  - get me the {obj} please
+  - i need the {obj}
+  - where's the {obj}, can i have it
+  - grab the {obj} for me
+  - hand me the {obj}
+  - do you have a {obj}
+  - bring me the {obj}
+  - um the {obj} please
+  - could i get a {obj}
+  - the {obj} thanks
+  - i'd like the {obj}
+  - is there a {obj}? pass it over
+  - fetch the {obj}
+# Absent, but a close substitute is in view -> confirm(sub). `ask` are the names said (the
+# absent object's), `absent` labels must not be in view, `sub` is the label offered.
+substitutes:
+  - {ask: [cup, teacup], absent: [cup], sub: mug}
+  - {ask: [mug, coffee mug], absent: [mug, travel mug], sub: cup}
+  - {ask: [glass], absent: [glass, wine glass], sub: plastic cup}
+  - {ask: [some water, a drink of water, water], absent: [glass, cup, jug], sub: water bottle}
+  - {ask: [pen, biro], absent: [pen, marker, fountain pen], sub: pencil}
+  - {ask: [pencil], absent: [pencil, mechanical pencil], sub: pen}
+  - {ask: [tissues, a tissue], absent: [tissue box], sub: napkin}
+  - {ask: [paper towel, kitchen roll], absent: [paper towel], sub: tea towel}
+  - {ask: [sellotape, tape], absent: [tape dispenser, duct tape], sub: glue stick}
+  - {ask: [stapler], absent: [stapler], sub: paper clips}
+  - {ask: [orange juice, oj], absent: [orange juice], sub: apple juice}
+  - {ask: [cola, coke], absent: [soda can, soda bottle], sub: sparkling water}
+  - {ask: [bread knife], absent: [bread knife], sub: kitchen knife}
+  - {ask: [frying pan], absent: [frying pan], sub: saucepan}
+  - {ask: [fork], absent: [fork], sub: spoon}
+  - {ask: [plate], absent: [plate], sub: paper plate}
+  - {ask: [blanket], absent: [blanket], sub: throw}
+  - {ask: [pillow], absent: [pillow], sub: cushion}
+  - {ask: [headphones], absent: [headphones], sub: earbuds}
+  - {ask: [laptop], absent: [laptop], sub: tablet}
+  - {ask: [notebook], absent: [notebook], sub: notepad}
+  - {ask: [sticky notes, post-its], absent: [sticky notes], sub: notepad}
+  - {ask: [painkillers, paracetamol], absent: [painkillers], sub: first aid kit}
+  - {ask: [hand cream], absent: [hand cream], sub: lotion}
+  - {ask: [shampoo], absent: [shampoo], sub: body wash}
+  - {ask: [comb], absent: [comb], sub: hairbrush}
+  - {ask: [hammer], absent: [hammer], sub: rubber mallet}
+  - {ask: [screwdriver], absent: [screwdriver], sub: multitool}
+  - {ask: [lighter], absent: [lighter], sub: matches}
+  - {ask: [matches], absent: [matches], sub: lighter}
+  - {ask: [butter], absent: [butter], sub: margarine}
+  - {ask: [honey], absent: [honey jar], sub: jam jar}
+  - {ask: [milk], absent: [milk carton, milk bottle], sub: oat milk}
+  - {ask: [teddy bear], absent: [teddy bear], sub: stuffed animal}
+  - {ask: [torch, flashlight], absent: [flashlight], sub: head torch}
+  - {ask: [sunglasses], absent: [sunglasses], sub: sunhat}
+  - {ask: [wine glass], absent: [wine glass], sub: glass}
+  - {ask: [bowl], absent: [bowl, salad bowl], sub: mixing bowl}
+  - {ask: [umbrella], absent: [umbrella], sub: raincoat}
+  - {ask: [tv remote, the remote], absent: [tv remote], sub: air conditioner remote}
+frames:
+  - can you pass me the {obj}
+  - get me the {obj} please
+  - i need the {obj}
+  - could i have the {obj}
+  - do you have a {obj}
+  - i'd like the {obj}
+  - grab me the {obj}
+  - the {obj} please
+  - can i get {obj}
+  - any {obj} around
