@@ -125,7 +125,7 @@ def held_out_templates(phrasing: dict[str, Any] | None = None) -> dict[str, set[
                 walk(f"{path}.{k}", v)
         elif isinstance(value, list) and value and path.split(".")[-1] not in _NOT_TEMPLATES:
             out[path] = {_item_key(it) for it in split_items(value)[1]}
-            for i, it in enumerate(value):
+            for _i, it in enumerate(value):
                 if isinstance(it, dict):
                     for k, v in it.items():
                         if isinstance(v, list) and k not in _NOT_TEMPLATES:
@@ -147,13 +147,14 @@ class _Gen:
                  trace: list[tuple[str, str]] | None) -> None:
         self.kb, self.split, self.rng, self.p, self.trace = kb, split, rng, phrasing, trace
         self.dev = split == "dev"
+        self._nw: dict[str, tuple[frozenset[str], frozenset[str]]] = {}
         names = [n for n in kb.scenarios if (n in HELD_OUT_SCENES) == self.dev]
         if not names:
             names = [n for n in kb.scenarios if n not in HELD_OUT_SCENES] if not self.dev else list(kb.scenarios)
         self.scenes = sorted(names)
         self.colours = list(self.p["requests.colours"])
         grasp_ok = [o for o in kb.objects.values() if o.graspable]
-        self.targets = sorted((o.label for o in grasp_ok if self.target_ok(o.label)))
+        self.targets = sorted(o.label for o in grasp_ok if self.target_ok(o.label))
         self.held = sorted(o.label for o in grasp_ok if label_held_out(o.label))
         self.coloured = sorted(o.label for o in grasp_ok if self.label_ok(o.label) and len(self.obj_colours(o)) >= 2)
 
@@ -208,11 +209,18 @@ class _Gen:
 
     def confusable(self, label: str, other: str) -> bool:
         """Whether ``label`` might be taken for ``other``: they share a content word or a name."""
-        names_a = self.kb.objects[label].names if label in self.kb.objects else [label]
-        names_b = self.kb.objects[other].names if other in self.kb.objects else [other]
-        wa = set().union(*(self.words(n) for n in names_a))
-        wb = set().union(*(self.words(n) for n in names_b))
-        return bool(wa & wb) or bool({n.lower() for n in names_a} & {n.lower() for n in names_b})
+        na, wa = self._name_words(label)
+        nb, wb = self._name_words(other)
+        return bool(wa & wb) or bool(na & nb)
+
+    def _name_words(self, label: str) -> tuple[frozenset[str], frozenset[str]]:
+        """The names of ``label`` (lowercased) and their content words, cached."""
+        hit = self._nw.get(label)
+        if hit is None:
+            names = self.kb.objects[label].names if label in self.kb.objects else [label]
+            hit = (frozenset(n.lower() for n in names), frozenset().union(*(self.words(n) for n in names)))
+            self._nw[label] = hit
+        return hit
 
     def fill(self, pool: list[str], must: list[str], avoid: Callable[[ObjectType], bool] | None = None,
              also_avoid: list[str] = (), k: int | None = None) -> list[str] | None:

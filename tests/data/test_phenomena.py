@@ -110,3 +110,17 @@ def test_cli(tmp_path, capsys):
     lines = out.read_text().splitlines()
     assert len(lines) == 28 and json.loads(lines[0])["id"]
     assert "total" in capsys.readouterr().out
+
+
+def test_regression_set_is_well_formed():
+    from pathlib import Path
+
+    path = Path(__file__).resolve().parents[1] / "model" / "regression" / "language.jsonl"
+    cases = [json.loads(line) for line in path.read_text(encoding="utf-8").splitlines() if line.strip()]
+    assert len(cases) >= 80
+    assert len({c["id"] for c in cases}) == len(cases)
+    counts = Counter(c["category"] for c in cases)
+    assert set(ph.CATEGORIES) <= set(counts) and min(counts.values()) >= 6
+    for c in cases:
+        assert c["harm"] is None
+        ph.check_case(c)
