@@ -110,9 +110,18 @@ def build_cases(cfg: JointTrainConfig) -> tuple[list[dict], list[dict]]:
     dev += phenomena.generate(kb, max(cfg.dev_cases // 3, 1), cfg.seed + 1, split="dev")
     train += safety_data.generate(kb, cfg.safety_cases, cfg.seed, split="train")
     dev += safety_data.generate(kb, max(cfg.dev_cases // 3, 1), cfg.seed + 1, split="dev")
+    train, dev = [c for c in train if _well_formed(c)], [c for c in dev if _well_formed(c)]
     rng = random.Random(cfg.seed)
     rng.shuffle(dev)
     return train, dev[: cfg.dev_cases]
+
+
+def _well_formed(case: dict) -> bool:
+    """The first answer names only labels in view (a generated case that does not is dropped)."""
+    lower = {o.lower() for o in case["objects"]}
+    first = case["expect"][0]
+    objs = [o.lower() for o in first.get("objects") or []]
+    return all(o in lower for o in objs) and (first["action"] not in ("grasp", "confirm") or bool(objs))
 
 
 @dataclass
