@@ -1,24 +1,40 @@
-"""The local HTTP API (JSON over HTTP/1.1, server-sent events for replies).
+"""The local HTTP API (JSON over HTTP/1.1, server-sent events for replies) on uvicorn and Starlette.
 
-Every answer is JSON, errors included (``{"error": "..."}`` with a 4xx or 5xx status), and no
-request can take the daemon down: the handler turns every failure into a status code. An
-utterance's text is only ever stored and handed to the model as data; nothing in it is
-interpreted by the daemon.
+HTTP parsing, chunked bodies, keep-alive and pipelining are uvicorn's (h11); requests and
+responses are Starlette's. This module adds what the robot needs on top:
+
+- **The stop always stops.** Any request to ``/v1/stop`` (any method, body, encoding, content
+  type, Host or Origin; no token) halts the arm *before* anything about the request is looked
+  at; the body is read and thrown away afterwards. It runs on threads of its own, so a busy
+  thread pool cannot delay it, and it is never counted against the request limit.
+- **No web page drives the arm.** ``Host`` must name this daemon (the listen address, the
+  loopback names or ``--allow-host``), else 421: a DNS-rebinding page sends its own name.
+  ``Origin`` / ``Sec-Fetch-Site`` must be this daemon's own origin or ``--allow-origin``, else
+  403. Bodies must be ``application/json``, which a page cannot send cross-origin without a
+  preflight (that this server never answers with a grant).
+- **Bad input is a clear 4xx**, never a traceback: lone surrogates, nesting deeper than
+  :attr:`ApiLimits.max_json_depth`, huge numbers and ids, wrong types, oversized or slow bodies.
+- **Slow sockets cannot starve it.** Headers must arrive within ``header_timeout_s``; past
+  ``max_open_connections`` the oldest connection that is idle or still sending headers is
+  closed to make room; at most ``max_connections`` requests run at once (the stop and the
+  health check are exempt).
 
 Routes (see docs/daemon.md for the bodies):
 
-    GET  /healthz                  liveness of the tick loop and the robot backend (no token needed)
+    GET  /healthz                  liveness of the tick loop, the backend and the store (no token needed)
     GET  /v1/status                tree snapshot, current action, scene objects, daemon figures
     POST /v1/utterances            {"text": ...} -> 202 {"turn_id": ...}
-    GET  /v1/turns/{id}            a turn: pending or done, its action, reply, outcome
+    GET  /v1/turns/{id}            a turn: pending, done or interrupted, its action, reply, outcome
     GET  /v1/history               finished turns, oldest first (?limit=, ?before=)
     GET  /v1/refusals              the last refusals, newest first
-    GET  /v1/events                text/event-stream of reply, turn and status events
-    POST /v1/stop                  halt the arm at once
+    GET  /v1/events                text/event-stream of reply, turn, stop and status events
+    *    /v1/stop                  halt the arm at once and latch: nothing moves until a resume
+    POST /v1/resume                {} -> release the latch
 """
 
 from __future__ import annotations
 
+import asyncio
 import collections
 import json
 import logging
@@ -27,21 +43,27 @@ import re
 import socket
 import threading
 import time
-from http import HTTPStatus
-from http.server import BaseHTTPRequestHandler, ThreadingHTTPServer
+from concurrent.futures import ThreadPoolExecutor
 from typing import Any
-from urllib.parse import parse_qs, urlsplit
+
+import anyio.to_thread
+import h11
+import uvicorn
+from starlette.requests import ClientDisconnect, Request
+from starlette.responses import Response, StreamingResponse
+from uvicorn.protocols.http.h11_impl import H11Protocol
 
 from manigpt_bt.daemon import console_routes
 from manigpt_bt.daemon.auth import BearerAuth, RateLimiter
 from manigpt_bt.daemon.config import ApiLimits, ListenAddress
-from manigpt_bt.daemon.conversation import NotAccepting, QueueFull
+from manigpt_bt.daemon.conversation import NotAccepting, QueueFull, Stopped
 from manigpt_bt.daemon.logs import log_event
+from manigpt_bt.daemon.store import MAX_TURN_ID, StorageError
 
 log = logging.getLogger("manigpt_bt.daemon.api")
 
-_TURN_PATH = re.compile(r"^/v1/turns/([^/]+)$")
-#: Routes and the methods each accepts; anything else is 404 or 405.
+_TURN_PATH = re.compile(r"^/v1/turns/([^/]*)$")
+#: Routes and the methods each accepts; anything else is 404 or 405. ``/v1/stop`` takes any method.
 _ROUTES: dict[str, tuple[str, ...]] = {
     "/healthz": ("GET",),
     "/v1/status": ("GET",),
@@ -49,8 +71,14 @@ _ROUTES: dict[str, tuple[str, ...]] = {
     "/v1/history": ("GET",),
     "/v1/refusals": ("GET",),
     "/v1/events": ("GET",),
-    "/v1/stop": ("POST",),
+    "/v1/resume": ("POST",),
 }
+_KNOWN_METHODS = {"GET", "HEAD", "POST", "PUT", "DELETE", "PATCH", "OPTIONS"}
+#: Names the Host header may always carry: a browser on this machine reaching the daemon directly.
+LOOPBACK_NAMES = ("127.0.0.1", "localhost", "::1")
+#: The stop reads (and discards) at most this much of a body, for at most this long.
+_STOP_DRAIN_BYTES = 1 << 20
+_STOP_DRAIN_S = 1.0
 
 
 class ApiError(Exception):
@@ -63,58 +91,11 @@ class ApiError(Exception):
         self.headers = headers or {}
 
 
-class ApiServer(ThreadingHTTPServer):
-    """A threading HTTP server with a bound on concurrent connections.
-
-    ``core`` is the daemon (see :class:`manigpt_bt.daemon.server.Daemon`): it accepts
-    utterances, reports status and halts the arm.
-    """
-
-    daemon_threads = True  # a stuck client must not hold up shutdown
-    allow_reuse_address = True
-    request_queue_size = 64
-
-    def __init__(self, listen: ListenAddress, core: Any, auth: BearerAuth, limits: ApiLimits):
-        self.address_family = socket.AF_INET6 if ":" in listen.host else socket.AF_INET
-        self.core = core
-        self.auth = auth
-        self.limits = limits
-        self.limiter = RateLimiter(limits.utterances_per_s, limits.utterance_burst)
-        self._slots = threading.BoundedSemaphore(limits.max_connections)
-        # Server-side handling times (s) of recent requests, without the stream endpoint: how
-        # much of a latency the daemon itself spends, as against the network and the scheduler.
-        self.handling_s: collections.deque[float] = collections.deque(maxlen=1000)
-        super().__init__((listen.host, listen.port), ApiHandler)
-        console_routes.attach(self)  # the web console (page, camera, robot state): docs/console.md
-
-    @property
-    def bound(self) -> ListenAddress:
-        host, port = self.server_address[:2]
-        return ListenAddress(str(host), int(port))
-
-    def process_request(self, request, client_address):  # noqa: ANN001 - socketserver's signature
-        if not self._slots.acquire(blocking=False):
-            # Over the limit: answer at once without a thread, so a flood cannot exhaust them.
-            body = b'{"error": "too many connections; try again later"}'
-            try:
-                request.sendall(b"HTTP/1.1 503 Service Unavailable\r\nContent-Type: application/json\r\n"
-                                b"Connection: close\r\nContent-Length: " + str(len(body)).encode()
-                                + b"\r\n\r\n" + body)
-            except OSError:
-                pass
-            self.shutdown_request(request)
-            return
-        try:
-            super().process_request(request, client_address)
-        except Exception:
-            self._slots.release()
-            raise
-
-    def process_request_thread(self, request, client_address):  # noqa: ANN001
-        try:
-            super().process_request_thread(request, client_address)
-        finally:
-            self._slots.release()
+def json_response(status: int, body: Any, headers: dict[str, str] | None = None) -> Response:
+    """A JSON answer (``json.dumps`` as the old server wrote it: NaN stays legal for status figures)."""
+    data = json.dumps(body).encode()
+    return Response(data, status_code=status, media_type="application/json",
+                    headers={"Cache-Control": "no-store", **(headers or {})})
 
 
 def percentile_ms(ordered_s: list[float], p: float) -> float:
@@ -133,249 +114,508 @@ def handling_figures(samples_s: collections.deque[float]) -> dict:
             "max_ms": percentile_ms(ordered, 100)}
 
 
-class ApiHandler(BaseHTTPRequestHandler):
-    """One connection; HTTP/1.1 keep-alive so clients can reuse it."""
+# -- request bodies -----------------------------------------------------------------------
+def json_too_deep(text: str, limit: int) -> bool:
+    """True when arrays/objects nest deeper than ``limit`` (outside strings).
 
-    protocol_version = "HTTP/1.1"
-    # Headers and body go out in separate writes: with Nagle on, the client's delayed ACK would
-    # hold every small answer back by about 40 ms.
-    disable_nagle_algorithm = True
-    server_version = "manigpt-bt"
-    sys_version = ""
-    server: ApiServer
+    Checked before ``json.loads``, whose recursion would otherwise end in a RecursionError.
+    """
+    if text.count("[") + text.count("{") <= limit:
+        return False  # cannot be that deep: the common case costs two counts
+    depth, in_string, escaped = 0, False, False
+    for ch in text:
+        if in_string:
+            if escaped:
+                escaped = False
+            elif ch == "\\":
+                escaped = True
+            elif ch == '"':
+                in_string = False
+        elif ch == '"':
+            in_string = True
+        elif ch in "[{":
+            depth += 1
+            if depth > limit:
+                return True
+        elif ch in "]}":
+            depth -= 1
+    return False
 
-    def setup(self) -> None:
-        self.timeout = self.server.limits.socket_timeout_s
-        super().setup()
 
-    # -- plumbing -------------------------------------------------------------------------
-    def log_message(self, format: str, *args: Any) -> None:  # noqa: A002 - the base class's name
-        log.debug(format % args, extra={"fields": {"event": "http", "client": self.client_address[0]}})
+def parse_utterance(body: bytes, limits: ApiLimits) -> str:
+    """The ``text`` of an utterance body, stripped; :class:`ApiError` saying what was wrong."""
+    if not body.strip():
+        raise ApiError(400, 'the body is empty; send a JSON object like {"text": "could you pass me the apple?"}')
+    try:
+        raw = body.decode("utf-8")
+    except UnicodeDecodeError as exc:
+        raise ApiError(400, f"the body is not UTF-8 (byte 0x{body[exc.start]:02x} at offset {exc.start})") from None
+    if json_too_deep(raw, limits.max_json_depth):
+        raise ApiError(400, f"the JSON nests deeper than {limits.max_json_depth} levels")
+    try:
+        data = json.loads(raw)
+    except json.JSONDecodeError as exc:
+        raise ApiError(400, f"the body is not JSON: {exc.msg} at line {exc.lineno} column {exc.colno}") from None
+    except (ValueError, RecursionError) as exc:  # e.g. an integer of more than 4300 digits
+        raise ApiError(400, f"the body's JSON cannot be read: {str(exc).splitlines()[0][:120]}") from None
+    if not isinstance(data, dict):
+        raise ApiError(400, 'expected a JSON object like {"text": "could you pass me the apple?"}')
+    unknown = sorted(set(data) - {"text"})
+    if unknown:
+        shown = ", ".join(repr(k[:40]) for k in unknown[:5])
+        raise ApiError(400, f"unknown field(s) {shown}; the only field is 'text'")
+    text = data.get("text")
+    if not isinstance(text, str):
+        raise ApiError(400, f"'text' is required and must be a string, not {type(text).__name__ if text is not None else 'missing'}")
+    try:
+        size = len(text.encode("utf-8"))
+    except UnicodeEncodeError as exc:  # "\ud800" is valid JSON but not a character
+        raise ApiError(400, f"'text' holds a lone surrogate (U+{ord(text[exc.start]):04X}) at character "
+                            f"{exc.start}; send valid Unicode") from None
+    text = text.strip()
+    if not text:
+        raise ApiError(400, "'text' is empty")
+    size = len(text.encode("utf-8"))
+    if size > limits.max_utterance_bytes:
+        raise ApiError(413, f"the utterance is {size} bytes; the limit is {limits.max_utterance_bytes}")
+    return text
 
-    def send_error(self, code: int, message: str | None = None, explain: str | None = None) -> None:
-        """Malformed request lines and unknown methods (handled by the base class) also get JSON."""
-        self.close_connection = True
-        self._send_json(code, {"error": message or HTTPStatus(code).phrase})
 
-    def _send_json(self, status: int, body: Any, headers: dict[str, str] | None = None) -> None:
-        data = json.dumps(body).encode()
-        try:
-            self.send_response(status)
-            self.send_header("Content-Type", "application/json")
-            self.send_header("Content-Length", str(len(data)))
-            self.send_header("Cache-Control", "no-store")
-            for key, value in (headers or {}).items():
-                self.send_header(key, value)
-            if self.close_connection:
-                self.send_header("Connection", "close")
-            self.end_headers()
-            if self.command != "HEAD":
-                self.wfile.write(data)
-        except OSError:
-            self.close_connection = True  # the client went away; nothing to tell it
-        if status >= 400:
-            log_event(log, logging.INFO if status < 500 else logging.WARNING, "http_error",
-                      f"{self.command} {getattr(self, 'path', '?')} -> {status}", status=status,
-                      client=self.client_address[0], error=body.get("error") if isinstance(body, dict) else None)
+def _int_param(request: Request, name: str, default: int | None, low: int, high: int) -> int | None:
+    values = request.query_params.getlist(name)
+    if not values:
+        return default
+    value = values[0]
+    # Digits only and a bounded length: int() would take " 7", "٣" or 5000 digits.
+    if not (value.isascii() and value.isdigit()) or len(value) > 16 or not low <= int(value) <= high:
+        raise ApiError(400, f"?{name}={value[:40]!r}: expected a whole number from {low} to {high}")
+    return int(value)
 
-    def _dispatch(self, method: str) -> None:
+
+def _turn_id(text: str) -> int:
+    if not (text.isascii() and text.isdigit()) or len(text) > 16 or not 0 < int(text) <= MAX_TURN_ID:
+        raise ApiError(400, f"turn id {text[:40]!r} is not a turn id: expected a whole number from 1 to 2^53")
+    return int(text)
+
+
+def _host_name(host_header: str) -> str:
+    """The name of a Host header (``name``, ``name:port``, ``[v6]:port``), lower-case."""
+    host = host_header.strip().lower()
+    if host.startswith("["):
+        return host[1:].partition("]")[0]
+    if host.count(":") == 1:
+        return host.partition(":")[0]
+    return host
+
+
+# -- the ASGI application -----------------------------------------------------------------
+class Api:
+    """The ASGI application: checks, routes, and the core's answers."""
+
+    def __init__(self, server: ApiServer):
+        self.server = server
+        self.core = server.core
+        self.limits = server.limits
+        self._in_flight = 0
+
+    async def __call__(self, scope: dict, receive: Any, send: Any) -> None:
+        if scope["type"] != "http":
+            return  # no lifespan, no websockets
         started = time.perf_counter()
+        request = Request(scope, receive)
+        path = scope["path"].rstrip("/") or "/"
+        counted = path not in ("/v1/stop", "/healthz")
+        if counted:
+            self._in_flight += 1  # one event loop: no lock needed
         try:
-            url = urlsplit(self.path)
-            path = url.path.rstrip("/") or "/"
-            if console_routes.handle(self, method, path, parse_qs(url.query, keep_blank_values=True)):
-                return
-            self._check_route(method, path)
-            if path != "/healthz" and not self.server.auth.allows(self.headers.get("Authorization")):
-                # The body (if any) is left unread: close so it is not taken for the next request.
-                self.close_connection = True
-                raise ApiError(401, "missing or wrong bearer token", {"WWW-Authenticate": 'Bearer realm="manigpt-bt"'})
-            query = parse_qs(url.query, keep_blank_values=True)
-            self._route(method, path, query)
+            if counted and self._in_flight > self.limits.max_connections:
+                raise ApiError(503, "too many requests in progress; try again later", {"Retry-After": "1"})
+            response = await self._respond(request, path)
         except ApiError as exc:
-            self._send_json(exc.status, {"error": exc.message}, exc.headers)
+            response = json_response(exc.status, {"error": exc.message}, exc.headers)
+        except ClientDisconnect:
+            return  # nobody to answer
         except Exception as exc:  # a bug must cost one request, not the daemon
-            log.error("request failed", exc_info=True, extra={"fields": {"event": "http_crash", "path": self.path}})
-            self.close_connection = True
-            self._send_json(500, {"error": f"internal error: {type(exc).__name__}"})
+            log.error("request failed", exc_info=True, extra={"fields": {"event": "http_crash", "path": path}})
+            response = json_response(500, {"error": f"internal error: {type(exc).__name__}"})
         finally:
-            took = time.perf_counter() - started
-            if not self.path.startswith("/v1/events"):
-                self.server.handling_s.append(took)
-            log.debug("request", extra={"fields": {
-                "event": "http", "method": method, "path": getattr(self, "path", "?"),
-                "ms": round(took * 1e3, 3), "client": self.client_address[0]}})
-
-    def do_GET(self) -> None:  # noqa: N802 - http.server's naming
-        self._dispatch("GET")
-
-    def do_POST(self) -> None:  # noqa: N802
-        self._dispatch("POST")
-
-    def do_PUT(self) -> None:  # noqa: N802
-        self._dispatch("PUT")
-
-    def do_DELETE(self) -> None:  # noqa: N802
-        self._dispatch("DELETE")
-
-    def do_PATCH(self) -> None:  # noqa: N802
-        self._dispatch("PATCH")
+            if counted:
+                self._in_flight -= 1
+        if response.status_code >= 400:
+            body = response.body if hasattr(response, "body") else b""
+            log_event(log, logging.INFO if response.status_code < 500 else logging.WARNING, "http_error",
+                      f"{request.method} {path} -> {response.status_code}", status=response.status_code,
+                      client=self._client(request), error=body[:200].decode(errors="replace"))
+        try:
+            await response(scope, receive, send)
+        except (OSError, ClientDisconnect):
+            pass  # the client went away
+        finally:
+            if path != "/v1/events":
+                self.server.handling_s.append(time.perf_counter() - started)
 
     @staticmethod
-    def _check_route(method: str, path: str) -> None:
+    def _client(request: Request) -> str:
+        return request.client.host if request.client else ""
+
+    async def _respond(self, request: Request, path: str) -> Response:
+        method = request.method
+        if path == "/v1/stop":
+            return await self._stop(request)  # before every check: a stop is always honoured
+        self._check_host(request)
+        if method not in _KNOWN_METHODS:
+            raise ApiError(501, f"method {method[:20]!r} is not supported")
+        self._check_origin(request)
+        console = console_routes.handle(self, request, method, path)
+        if console is not None:
+            return await console
         allowed = _ROUTES.get(path) or (("GET",) if _TURN_PATH.match(path) else None)
         if allowed is None:
-            raise ApiError(404, f"no such endpoint {path!r}; see GET /v1/status, POST /v1/utterances")
+            raise ApiError(404, f"no such endpoint {path[:80]!r}; see GET /v1/status, POST /v1/utterances")
         if method not in allowed:
             raise ApiError(405, f"{method} is not allowed on {path}; use {', '.join(allowed)}",
                            {"Allow": ", ".join(allowed)})
-
-    def _route(self, method: str, path: str, query: dict[str, list[str]]) -> None:
-        core = self.server.core
+        if path != "/healthz" and not self.server.auth.allows(request.headers.get("authorization")):
+            raise ApiError(401, "missing or wrong bearer token", {"WWW-Authenticate": 'Bearer realm="manigpt-bt"'})
+        core = self.core
         if path == "/healthz":
-            ok, body = core.health()
-            self._send_json(200 if ok else 503, body)
-        elif path == "/v1/status":
-            self._send_json(200, core.status())
-        elif path == "/v1/utterances":
-            self._post_utterance()
-        elif path == "/v1/history":
-            limit = _int_param(query, "limit", 100, 1, 1000)
-            before = _int_param(query, "before", None, 1, None)
-            self._send_json(200, {"turns": [r.to_api() for r in core.conversation.store.history(limit, before)]})
-        elif path == "/v1/refusals":
-            limit = _int_param(query, "limit", 100, 1, 1000)
-            self._send_json(200, {"refusals": core.conversation.store.refusals(limit)})
-        elif path == "/v1/events":
-            self._stream_events(query)
-        elif path == "/v1/stop":
-            self._read_body(optional=True)
-            self._send_json(200, core.stop_motion(source=self.client_address[0]))
-        else:
+            ok, body = await self.server.critical(core.health)
+            return json_response(200 if ok else 503, body)
+        if path == "/v1/status":
+            return json_response(200, core.status())
+        if path == "/v1/utterances":
+            return await self._post_utterance(request)
+        if path == "/v1/resume":
+            return await self._resume(request)
+        if path == "/v1/events":
+            return self._events(request)
+        store = core.conversation.store
+        try:
+            if path == "/v1/history":
+                limit = _int_param(request, "limit", 100, 1, 1000)
+                before = _int_param(request, "before", None, 1, MAX_TURN_ID)
+                turns = await anyio.to_thread.run_sync(store.history, limit, before)
+                return json_response(200, {"turns": [r.to_api() for r in turns]})
+            if path == "/v1/refusals":
+                limit = _int_param(request, "limit", 100, 1, 1000)
+                return json_response(200, {"refusals": await anyio.to_thread.run_sync(store.refusals, limit)})
             match = _TURN_PATH.match(path)
-            assert match is not None  # _check_route let only known paths through
+            assert match is not None  # the route check let only known paths through
+            turn_id = _turn_id(match.group(1))
+            record = await anyio.to_thread.run_sync(store.get, turn_id)
+        except StorageError as exc:
+            raise ApiError(503, str(exc)) from None
+        if record is None:
+            raise ApiError(404, f"no turn {turn_id} in this store (store epoch {store.epoch})")
+        return json_response(200, record.to_api())
+
+    # -- checks ---------------------------------------------------------------------------
+    def _check_host(self, request: Request) -> None:
+        host = request.headers.get("host")
+        if host is None:
+            return  # HTTP/1.0 without Host: no browser sends that, so no page can be behind it
+        if _host_name(host) not in self.server.allowed_hosts:
+            raise ApiError(421, f"Host {host[:80]!r} is not this daemon; use one of "
+                                f"{', '.join(sorted(self.server.allowed_hosts))} (or start it with --allow-host)")
+
+    def _check_origin(self, request: Request) -> None:
+        origin = request.headers.get("origin")
+        if origin is not None:
+            if origin.rstrip("/").lower() not in self.server.allowed_origins:
+                raise ApiError(403, f"requests from pages at {origin[:80]!r} are refused; only this daemon's own "
+                                    "console may call it from a browser (or start it with --allow-origin)")
+            return
+        site = request.headers.get("sec-fetch-site")
+        if site is not None and site.lower() not in ("same-origin", "none"):
+            raise ApiError(403, f"a {site[:20]!r} request from a web page is refused (Sec-Fetch-Site)")
+
+    @staticmethod
+    def _check_json(request: Request) -> None:
+        """Bodies must be ``application/json`` (``; charset=utf-8`` allowed): a page cannot send that
+        cross-origin without a preflight, while ``text/plain`` it can."""
+        media, _, params = (request.headers.get("content-type") or "").partition(";")
+        charset = params.strip().lower()
+        if media.strip().lower() != "application/json" or charset not in ("", "charset=utf-8", 'charset="utf-8"'):
+            raise ApiError(415, "send the body as Content-Type: application/json (UTF-8)")
+
+    async def _body(self, request: Request, limit: int) -> bytes:
+        """The whole body, at most ``limit`` bytes, each part within the socket timeout."""
+        length = request.headers.get("content-length")
+        if length is not None:
+            if not (length.isascii() and length.isdigit()) or len(length) > 18:
+                raise ApiError(400, f"Content-Length {length[:40]!r} is not a number")
+            if int(length) > limit:
+                raise ApiError(413, f"the body is {int(length)} bytes; the limit is {limit}", {"Connection": "close"})
+        chunks, size = [], 0
+        stream = request.stream().__aiter__()
+        while True:
             try:
-                turn_id = int(match.group(1))
-            except ValueError:
-                raise ApiError(400, f"turn id {match.group(1)!r} is not a number") from None
-            record = core.conversation.store.get(turn_id)
-            if record is None:
-                raise ApiError(404, f"no turn {turn_id}")
-            self._send_json(200, record.to_api())
+                chunk = await asyncio.wait_for(stream.__anext__(), self.limits.socket_timeout_s)
+            except StopAsyncIteration:
+                break
+            except TimeoutError:
+                raise ApiError(408, f"the body did not arrive within {self.limits.socket_timeout_s} s "
+                                    f"({size} bytes came)", {"Connection": "close"}) from None
+            size += len(chunk)
+            if size > limit:
+                raise ApiError(413, f"the body is over the limit of {limit} bytes", {"Connection": "close"})
+            chunks.append(chunk)
+        return b"".join(chunks)
 
-    # -- bodies ---------------------------------------------------------------------------
-    def _read_body(self, optional: bool = False) -> bytes:
-        if self.headers.get("Transfer-Encoding"):
-            self.close_connection = True
-            raise ApiError(411, "chunked bodies are not accepted; send Content-Length")
-        length_text = self.headers.get("Content-Length")
-        if length_text is None:
-            if optional:
-                return b""
-            raise ApiError(411, "Content-Length is required")
+    # -- the stop and the resume -------------------------------------------------------------
+    async def _stop(self, request: Request) -> Response:
+        result = await self.server.critical(self.core.stop_motion, f"http {self._client(request)}")
+        # Only now the body, if any: read and thrown away (bounded), so that a kept-alive
+        # connection stays in step, and so that no body can delay or prevent the stop.
+        close = False
         try:
-            length = int(length_text)
-        except ValueError:
-            self.close_connection = True
-            raise ApiError(400, f"Content-Length {length_text!r} is not a number") from None
-        if length < 0:
-            self.close_connection = True
-            raise ApiError(400, "Content-Length is negative")
-        limit = self.server.limits.max_body_bytes
-        if length > limit:
-            self.close_connection = True  # the body stays unread
-            raise ApiError(413, f"the body is {length} bytes; the limit is {limit}")
-        try:
-            body = self.rfile.read(length)
-        except (TimeoutError, OSError):
-            self.close_connection = True
-            raise ApiError(408, "the body did not arrive in time") from None
-        if len(body) != length:
-            self.close_connection = True
-            raise ApiError(400, f"the body ended after {len(body)} of {length} bytes")
-        return body
+            size, stream = 0, request.stream().__aiter__()
+            deadline = time.monotonic() + _STOP_DRAIN_S
+            while size <= _STOP_DRAIN_BYTES:
+                left = deadline - time.monotonic()
+                if left <= 0:
+                    close = True
+                    break
+                try:
+                    size += len(await asyncio.wait_for(stream.__anext__(), left))
+                except StopAsyncIteration:
+                    break
+            else:
+                close = True
+        except (TimeoutError, ClientDisconnect, RuntimeError):
+            close = True
+        return json_response(200, result, {"Connection": "close"} if close else None)
 
-    def _post_utterance(self) -> None:
-        limits = self.server.limits
-        client = self.client_address[0]
+    async def _resume(self, request: Request) -> Response:
+        self._check_json(request)
+        body = await self._body(request, self.limits.max_body_bytes)
+        if body.strip():
+            try:
+                data = json.loads(body.decode("utf-8")) if not json_too_deep(
+                    body.decode("utf-8", "replace"), self.limits.max_json_depth) else None
+            except (UnicodeDecodeError, ValueError, RecursionError):
+                data = None
+            if data != {}:
+                raise ApiError(400, "POST /v1/resume takes an empty body or {}")
+        return json_response(200, await self.server.critical(self.core.resume_motion, f"http {self._client(request)}"))
+
+    # -- utterances -------------------------------------------------------------------------
+    async def _post_utterance(self, request: Request) -> Response:
+        client = self._client(request)
+        self._check_json(request)
         wait_s = self.server.limiter.check(client)
         if wait_s > 0:
-            self._read_body(optional=True)  # keep the connection usable
             raise ApiError(429, f"too many utterances; wait {wait_s:.1f} s",
-                           {"Retry-After": str(max(1, math.ceil(wait_s)))})
-        body = self._read_body()
-        if "json" not in (self.headers.get("Content-Type") or "application/json"):
-            raise ApiError(415, "send the utterance as application/json")
+                           {"Retry-After": str(max(1, math.ceil(wait_s))), "Connection": "close"})
+        body = await self._body(request, self.limits.max_body_bytes)
+        text = parse_utterance(body, self.limits)
         try:
-            data = json.loads(body.decode("utf-8"))
-        except UnicodeDecodeError:
-            raise ApiError(400, "the body is not UTF-8") from None
-        except json.JSONDecodeError as exc:
-            raise ApiError(400, f"the body is not JSON: {exc.msg} at line {exc.lineno} column {exc.colno}") from None
-        if not isinstance(data, dict):
-            raise ApiError(400, 'expected a JSON object like {"text": "could you pass me the apple?"}')
-        unknown = sorted(set(data) - {"text"})
-        if unknown:
-            raise ApiError(400, f"unknown field(s) {', '.join(map(repr, unknown))}; the only field is 'text'")
-        text = data.get("text")
-        if not isinstance(text, str):
-            raise ApiError(400, "'text' is required and must be a string")
-        text = text.strip()
-        if not text:
-            raise ApiError(400, "'text' is empty")
-        size = len(text.encode("utf-8"))
-        if size > limits.max_utterance_bytes:
-            raise ApiError(413, f"the utterance is {size} bytes; the limit is {limits.max_utterance_bytes}")
-        try:
-            record = self.server.core.conversation.accept(text, client=client)
+            record = await anyio.to_thread.run_sync(self.core.conversation.accept, text, client)
         except QueueFull as exc:
             raise ApiError(503, str(exc), {"Retry-After": "5"}) from None
         except NotAccepting as exc:
             raise ApiError(503, str(exc)) from None
-        self._send_json(202, {"turn_id": record.id, "status": record.status},
-                        {"Location": f"/v1/turns/{record.id}"})
+        except Stopped as exc:
+            raise ApiError(409, str(exc)) from None
+        except StorageError as exc:
+            # Nothing was stored or queued (one INSERT, all or nothing): the client may retry.
+            raise ApiError(507 if exc.full else 503, str(exc), {"Retry-After": "5"}) from None
+        return json_response(202, {"turn_id": record.id, "status": record.status},
+                             {"Location": f"/v1/turns/{record.id}"})
 
     # -- server-sent events ---------------------------------------------------------------
-    def _stream_events(self, query: dict[str, list[str]]) -> None:
-        last_id_text = self.headers.get("Last-Event-ID") or (query.get("last_event_id") or [None])[0]
+    def _events(self, request: Request) -> Response:
+        last_id_text = request.headers.get("last-event-id") or request.query_params.get("last_event_id")
         last_id = None
         if last_id_text:
+            if not (last_id_text.isascii() and last_id_text.isdigit()) or len(last_id_text) > 18:
+                raise ApiError(400, f"Last-Event-ID {last_id_text[:40]!r} is not a number")
+            last_id = int(last_id_text)
+        loop = asyncio.get_running_loop()
+        wake = asyncio.Event()
+        sub = self.core.hub.subscribe(last_id, notify=lambda: loop.call_soon_threadsafe(wake.set))
+        keepalive = self.limits.sse_keepalive_s
+
+        async def stream():
             try:
-                last_id = int(last_id_text)
-            except ValueError:
-                raise ApiError(400, f"Last-Event-ID {last_id_text!r} is not a number") from None
-        sub = self.server.core.hub.subscribe(last_id)
-        self.close_connection = True  # the stream ends when the connection does
+                yield b"retry: 2000\n: connected\n\n"
+                while True:
+                    wake.clear()  # before looking: a publish after the look sets it again
+                    try:
+                        event = sub.get(0)
+                    except StopIteration:
+                        return
+                    if event is not None:
+                        yield event.to_sse()
+                        continue
+                    try:
+                        await asyncio.wait_for(wake.wait(), keepalive)
+                    except TimeoutError:
+                        yield b": keepalive\n\n"
+            finally:
+                sub.cancel()
+
+        return StreamingResponse(stream(), media_type="text/event-stream",
+                                 headers={"Cache-Control": "no-store", "X-Accel-Buffering": "no"})
+
+
+# -- the server ---------------------------------------------------------------------------
+class _GuardedH11(H11Protocol):
+    """uvicorn's HTTP/1.1 protocol with two guards against slow sockets, and JSON for bad HTTP.
+
+    uvicorn times out idle kept-alive connections but not a request whose headers trickle in a
+    byte at a time; here the headers must be complete within ``header_timeout_s``. And past
+    ``max_open_connections`` the oldest connection with no request in progress is closed, so
+    that a new one (a stop) always gets in.
+    """
+
+    limits: ApiLimits  # set on the subclass made per server
+    opened_at: dict
+
+    def connection_made(self, transport):  # noqa: ANN001 - asyncio's signature
+        super().connection_made(transport)
+        self._header_timer: asyncio.TimerHandle | None = None
+        self._arm_header_timer()
+        self.opened_at[self] = time.monotonic()
+        if len(self.connections) > self.limits.max_open_connections:
+            idle = [c for c in self.connections if c is not self and not c._busy()]
+            if idle:
+                oldest = min(idle, key=lambda c: self.opened_at.get(c, 0.0))
+                oldest.transport.close()
+
+    def connection_lost(self, exc):  # noqa: ANN001
+        self._cancel_header_timer()
+        self.opened_at.pop(self, None)
+        super().connection_lost(exc)
+
+    def _busy(self) -> bool:
+        return self.cycle is not None and not self.cycle.response_complete
+
+    def _arm_header_timer(self) -> None:
+        if self._header_timer is None:
+            self._header_timer = self.loop.call_later(self.limits.header_timeout_s, self._headers_too_slow)
+
+    def _cancel_header_timer(self) -> None:
+        if getattr(self, "_header_timer", None) is not None:
+            self._header_timer.cancel()
+            self._header_timer = None
+
+    def _headers_too_slow(self) -> None:
+        self._header_timer = None
+        if not self._busy():
+            self._send_raw(408, f"the request's headers did not arrive within {self.limits.header_timeout_s} s")
+
+    def data_received(self, data: bytes) -> None:
+        if not self._busy():
+            self._arm_header_timer()
+        super().data_received(data)
+        if self._busy():
+            self._cancel_header_timer()
+
+    def eof_received(self) -> bool | None:
+        """A client that half-closes after its request still gets the answer (then the connection closes).
+
+        asyncio would otherwise close the transport at once and the answer would be lost.
+        """
+        if self._busy():
+            if self.conn.their_state is h11.SEND_BODY and not self.cycle.response_started:
+                # The rest of the body can never come: say so now rather than time out.
+                self._send_raw(400, "the body ended early: the client closed its side before sending all of it")
+                return None
+            self.cycle.keep_alive = False
+            return True
+        return None
+
+    def on_response_complete(self) -> None:
+        super().on_response_complete()
+        self._cancel_header_timer()  # the keep-alive timer takes over until the next bytes
+
+    def send_400_response(self, msg: str) -> None:
+        self._send_raw(400, f"malformed HTTP request: {msg}")
+
+    def _send_raw(self, status: int, message: str) -> None:
+        """Answer JSON and close, outside h11's state machine (the request could not be parsed)."""
+        body = json.dumps({"error": message}).encode()
+        phrase = {400: "Bad Request", 408: "Request Timeout"}.get(status, "Error")
+        if self.transport.is_closing():
+            return
         try:
-            self.send_response(200)
-            self.send_header("Content-Type", "text/event-stream")
-            self.send_header("Cache-Control", "no-store")
-            self.send_header("Connection", "close")
-            self.end_headers()
-            self.wfile.write(b"retry: 2000\n: connected\n\n")
-            self.wfile.flush()
-            keepalive = self.server.limits.sse_keepalive_s
-            while True:
-                try:
-                    event = sub.get(keepalive)
-                except StopIteration:
-                    break
-                self.wfile.write(event.to_sse() if event is not None else b": keepalive\n\n")
-                self.wfile.flush()
-        except OSError:
-            pass  # the client closed the stream
+            self.transport.write(f"HTTP/1.1 {status} {phrase}\r\nContent-Type: application/json\r\n"
+                                 f"Content-Length: {len(body)}\r\nConnection: close\r\n\r\n".encode() + body)
         finally:
-            sub.cancel()
+            self.transport.close()
 
 
-def _int_param(query: dict[str, list[str]], name: str, default: int | None, low: int, high: int | None) -> int | None:
-    values = query.get(name)
-    if not values:
-        return default
-    try:
-        value = int(values[0])
-    except ValueError:
-        raise ApiError(400, f"?{name}={values[0]!r} is not a number") from None
-    if value < low or (high is not None and value > high):
-        raise ApiError(400, f"?{name}={value} is outside {low}..{high if high is not None else 'any'}")
-    return value
+class ApiServer:
+    """uvicorn serving :class:`Api` on its own thread and event loop.
+
+    ``core`` is the daemon (see :class:`manigpt_bt.daemon.server.Daemon`): it accepts
+    utterances, reports status, stops and resumes the arm. The socket is bound here, so a busy
+    port fails before anything else starts.
+    """
+
+    def __init__(self, listen: ListenAddress, core: Any, auth: BearerAuth, limits: ApiLimits,
+                 allowed_hosts: tuple[str, ...] = (), allowed_origins: tuple[str, ...] = ()):
+        self.core = core
+        self.auth = auth
+        self.limits = limits
+        self.limiter = RateLimiter(limits.utterances_per_s, limits.utterance_burst)
+        # Server-side handling times (s) of recent requests, without the stream endpoint: how
+        # much of a latency the daemon itself spends, as against the network and the scheduler.
+        self.handling_s: collections.deque[float] = collections.deque(maxlen=1000)
+        # The stop and the health check run here, never in the shared pool a crowd could fill.
+        self._critical = ThreadPoolExecutor(4, thread_name_prefix="critical")
+        family = socket.AF_INET6 if ":" in listen.host else socket.AF_INET
+        self.socket = socket.socket(family, socket.SOCK_STREAM)
+        try:
+            self.socket.setsockopt(socket.SOL_SOCKET, socket.SO_REUSEADDR, 1)
+            self.socket.bind((listen.host, listen.port))
+            self.socket.listen(128)
+        except OSError:
+            self.socket.close()
+            raise
+        self.socket.setblocking(False)
+        host, port = self.socket.getsockname()[:2]
+        self.bound = ListenAddress(str(host), int(port))
+        names = {listen.host.lower(), *LOOPBACK_NAMES, *(h.lower() for h in allowed_hosts)}
+        self.allowed_hosts = frozenset(names)
+        own = {f"http://{f'[{n}]' if ':' in n else n}:{self.bound.port}" for n in names}
+        self.allowed_origins = frozenset(own | {o.rstrip("/").lower() for o in allowed_origins})
+        protocol = type("GuardedH11", (_GuardedH11,), {"limits": limits, "opened_at": {}})
+        self.app = Api(self)
+        self._uvicorn = uvicorn.Server(uvicorn.Config(
+            self.app, http=protocol, lifespan="off", log_config=None, access_log=False,
+            timeout_keep_alive=limits.keepalive_timeout_s, timeout_graceful_shutdown=1,
+            server_header=False, date_header=False, h11_max_incomplete_event_size=16 * 1024))
+        self._thread: threading.Thread | None = None
+        console_routes.attach(self)  # the web console (page, camera, robot state): docs/console.md
+
+    async def critical(self, fn: Any, *args: Any) -> Any:
+        return await asyncio.get_running_loop().run_in_executor(self._critical, fn, *args)
+
+    def start(self, timeout_s: float = 10.0) -> None:
+        """Serve on a thread of its own; return once uvicorn listens."""
+        self._thread = threading.Thread(target=lambda: asyncio.run(self._uvicorn.serve(sockets=[self.socket])),
+                                        name="http", daemon=True)
+        self._thread.start()
+        deadline = time.monotonic() + timeout_s
+        while not self._uvicorn.started:
+            if not self._thread.is_alive() or time.monotonic() > deadline:
+                raise OSError("the HTTP server did not start")
+            time.sleep(0.005)
+
+    def shutdown(self, timeout_s: float = 1.5) -> None:
+        """Stop serving: close the listening socket and every connection (streams end first)."""
+        self._uvicorn.should_exit = True
+        if self._thread is not None:
+            self._thread.join(timeout_s / 2)
+            if self._thread.is_alive():
+                self._uvicorn.force_exit = True
+                self._thread.join(timeout_s / 2)
+        self._critical.shutdown(wait=False, cancel_futures=True)
+
+    def server_close(self) -> None:
+        try:
+            self.socket.close()
+        except OSError:
+            pass

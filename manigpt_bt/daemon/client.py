@@ -126,12 +126,16 @@ class ApiClient:
     def stop(self) -> dict:
         return self._ok("POST", "/v1/stop")
 
+    def resume(self) -> dict:
+        """Release the stop latch: the robot takes turns and moves again."""
+        return self._ok("POST", "/v1/resume", {})
+
     def wait_for_turn(self, turn_id: int, timeout_s: float = 60.0, poll_s: float = 0.05) -> dict:
-        """Poll until the turn is done; raise :class:`DaemonError` after ``timeout_s``."""
+        """Poll until the turn is closed (done or interrupted); raise :class:`DaemonError` after ``timeout_s``."""
         deadline = time.monotonic() + timeout_s
         while True:
             turn = self.turn(turn_id)
-            if turn["status"] == "done":
+            if turn["status"] != "pending":  # done, or interrupted (never run)
                 return turn
             if time.monotonic() > deadline:
                 raise DaemonError(f"turn {turn_id} was not answered within {timeout_s} s")

@@ -67,8 +67,16 @@ class ApiLimits:
     utterances_per_s: float = 2.0  # token-bucket refill rate per client address
     utterance_burst: int = 20  # token-bucket capacity per client address
     max_pending_turns: int = 1000  # beyond this the robot is hopelessly behind: 503
-    max_connections: int = 64  # concurrent HTTP connections (each SSE stream holds one)
-    socket_timeout_s: float = 30.0  # a silent client is dropped after this long
+    # Requests in progress at once (event streams included) before others get a 503. The stop and
+    # the health check are never counted or refused: they must answer when everything else is busy.
+    max_connections: int = 64
+    # Open connections beyond which the oldest one still sending its headers (or idle) is closed to
+    # make room: a crowd of slow sockets can never keep a new stop request out.
+    max_open_connections: int = 512
+    header_timeout_s: float = 10.0  # a request's headers must arrive within this (slow-socket guard)
+    socket_timeout_s: float = 30.0  # the body must keep coming: each part within this, else 408
+    keepalive_timeout_s: int = 5  # an idle kept-alive connection is closed after this
+    max_json_depth: int = 32  # nesting of arrays and objects in a body; deeper is a 400
     sse_keepalive_s: float = 15.0  # comment lines keep proxies and clients from timing out
 
 
@@ -83,7 +91,11 @@ class DaemonConfig:
     rate_hz: float = 30.0  # tree ticks per second
     limits: ApiLimits = ApiLimits()
     resume_turns: int = 50  # finished turns handed back to the tree as history on start
-    requeue_max_age_s: float = 600.0  # older pending turns are closed as expired, not re-run, on start
+    # Host names besides the listen address and the loopback names that the Host header may carry
+    # (a DNS-rebinding page sends its own name and is refused).
+    allowed_hosts: tuple[str, ...] = ()
+    # Origins (scheme://host:port) besides the daemon's own whose pages may call the API.
+    allowed_origins: tuple[str, ...] = ()
     shutdown_grace_s: float = 1.5  # SIGTERM to exit; the unit gives 2 s
 
     def validate(self) -> None:
@@ -96,5 +108,9 @@ class DaemonConfig:
                 "the robot. Give --token-file with a bearer token, or listen on 127.0.0.1")
         if self.resume_turns < 0:
             raise UsageError("resume_turns must be >= 0")
+        for origin in self.allowed_origins:
+            if not origin.startswith(("http://", "https://")) or origin.count("/") != 2:
+                raise UsageError(f"--allow-origin {origin!r}: expected scheme://host[:port], e.g. "
+                                 "http://robot.local:8765 (no path, no trailing slash)")
         if self.limits.max_utterance_bytes >= self.limits.max_body_bytes:
             raise UsageError("max_body_bytes must exceed max_utterance_bytes (JSON framing needs room)")

@@ -18,8 +18,8 @@ from it, and the boxes drawn always belong to the image they are drawn on. Rende
 simulator frame holds the simulator for about half a second, so a fresh capture (``?live=1``)
 is made at most once per :data:`LIVE_MIN_INTERVAL_S` and shared by every viewer.
 
-:func:`handle` is called by :class:`manigpt_bt.daemon.api.ApiHandler` before its own routes;
-it answers the paths above and leaves every other path to the API. The token rule is the API's:
+:func:`handle` is called by :class:`manigpt_bt.daemon.api.Api` before its own routes (after the
+Host and Origin checks); it answers the paths above and leaves every other path to the API. The token rule is the API's:
 with a token configured, everything but the page and its static files needs the bearer header.
 """
 
@@ -477,15 +477,22 @@ def attach(server: Any) -> Console:
     return console
 
 
-def handle(handler: Any, method: str, path: str, query: dict[str, list[str]]) -> bool:
-    """Answer ``path`` if it is the console's; False leaves the request to the API's own routes."""
+def handle(api: Any, request: Any, method: str, path: str) -> Any:
+    """An awaitable answer if ``path`` is the console's; None leaves the request to the API's routes.
+
+    ``api`` is the :class:`~manigpt_bt.daemon.api.Api` (its server, auth and answers);
+    ``request`` a Starlette request. The Host and Origin checks have run already.
+    """
     if path not in STATIC_FILES and path not in DATA_ROUTES:
-        return False
-    server = handler.server
+        return None
+    return _answer(api, request, method, path)
+
+
+async def _answer(api: Any, request: Any, method: str, path: str) -> Any:
+    from manigpt_bt.daemon.api import json_response  # the API's answers; imported late (cycle)
+
+    server = api.server
     console = getattr(server, "console", None) or attach(server)
-    if handler.headers.get("Transfer-Encoding") or handler.headers.get("Content-Length", "0").strip() != "0":
-        # No console route reads a body; left unread, it would be taken for the next request.
-        handler.close_connection = True
     try:
         if method != "GET":
             raise ConsoleError(405, f"{method} is not allowed on {path}; use GET", {"Allow": "GET"})
@@ -495,33 +502,34 @@ def handle(handler: Any, method: str, path: str, query: dict[str, list[str]]) ->
             if name == "index.html":
                 headers |= {"Content-Security-Policy": CONTENT_SECURITY_POLICY, "X-Frame-Options": "DENY",
                             "Referrer-Policy": "no-referrer"}
-            _send_bytes(handler, 200, content_type, console.static(name), headers)
-            return True
-        if not server.auth.allows(handler.headers.get("Authorization")):
-            handler.close_connection = True
+            return _bytes(200, content_type, console.static(name), headers)
+        if not server.auth.allows(request.headers.get("authorization")):
             raise ConsoleError(401, "missing or wrong bearer token", {"WWW-Authenticate": 'Bearer realm="manigpt-bt"'})
+        query = {key: request.query_params.getlist(key) for key in request.query_params}
         unknown = sorted(set(query) - _QUERY_PARAMS[path])
         if unknown:
             allowed = ", ".join(f"?{p}=" for p in sorted(_QUERY_PARAMS[path])) or "none"
-            raise ConsoleError(400, f"unknown query parameter(s) {', '.join(map(repr, unknown))} on {path}; "
-                                    f"allowed: {allowed}")
+            raise ConsoleError(400, f"unknown query parameter(s) {', '.join(repr(u[:40]) for u in unknown)} on "
+                                    f"{path}; allowed: {allowed}")
+        import anyio.to_thread
+
+        # Rendering and the robot's state touch the simulator or the arm: off the event loop.
         if path == "/v1/camera.png":
-            _camera(handler, console, query)
-        elif path == "/v1/detections":
-            _detections(handler, console)
-        elif path == "/v1/blackboard":
-            handler._send_json(200, {"values": blackboard_values(_blackboard_keys(query))})
-        else:
-            handler._send_json(200, robot_state(console.core))
+            return await anyio.to_thread.run_sync(_camera, request.headers.get("if-none-match"), console, query)
+        if path == "/v1/detections":
+            return json_response(200, await anyio.to_thread.run_sync(_detections, console))
+        if path == "/v1/blackboard":
+            keys = _blackboard_keys(query)
+            return json_response(200, {"values": await anyio.to_thread.run_sync(blackboard_values, keys)})
+        return json_response(200, await anyio.to_thread.run_sync(robot_state, console.core))
     except ConsoleError as exc:
-        handler._send_json(exc.status, {"error": exc.message}, exc.headers)
-    return True
+        return json_response(exc.status, {"error": exc.message}, exc.headers)
 
 
-def _camera(handler: Any, console: Console, query: dict[str, list[str]]) -> None:
+def _camera(if_none_match: str | None, console: Console, query: dict[str, list[str]]) -> Any:
     live_values = query.get("live") or ["0"]
     if live_values[0] not in ("0", "1", "true", "false"):
-        raise ConsoleError(400, f"?live={live_values[0]!r}: expected 1 or 0")
+        raise ConsoleError(400, f"?live={live_values[0][:40]!r}: expected 1 or 0")
     live = live_values[0] in ("1", "true")
     record = console.feed.live() if live else console.feed.perceived
     if record is None and not console.feed.tapped:
@@ -533,38 +541,26 @@ def _camera(handler: Any, console: Console, query: dict[str, list[str]]) -> None
     etag = f'"frame-{record.seq}"'
     headers = {"Cache-Control": "no-cache", "ETag": etag, "X-Frame-Seq": str(record.seq),
                "X-Frame-Source": record.source, "X-Frame-Objects": str(len(record.detections))}
-    if handler.headers.get("If-None-Match") == etag:
-        _send_bytes(handler, 304, None, b"", headers)
-        return
-    _send_bytes(handler, 200, "image/png", console.feed.png(record), headers)
+    if if_none_match == etag:
+        return _bytes(304, None, b"", headers)
+    return _bytes(200, "image/png", console.feed.png(record), headers)
 
 
-def _detections(handler: Any, console: Console) -> None:
+def _detections(console: Console) -> dict:
     status = console.core.status()
     perceived = console.feed.perceived
-    handler._send_json(200, {
+    return {
         "detections": [detection_summary(o) for o in status.get("objects") or []],
         "scene": status.get("scene"),
         "frame": perceived.meta() if perceived is not None else None,
         # False: the tree's looks cannot be kept (no detector service); only ?live=1 images exist.
         "perceived_frames": console.feed.tapped,
-    })
+    }
 
 
-def _send_bytes(handler: Any, status: int, content_type: str | None, data: bytes, headers: dict[str, str]) -> None:
-    try:
-        handler.send_response(status)
-        if content_type is not None:
-            handler.send_header("Content-Type", content_type)
-        if status != 304:  # a 304 has no body, and no length of one
-            handler.send_header("Content-Length", str(len(data)))
-        handler.send_header("X-Content-Type-Options", "nosniff")
-        for key, value in headers.items():
-            handler.send_header(key, value)
-        if handler.close_connection:
-            handler.send_header("Connection", "close")
-        handler.end_headers()
-        if status != 304:
-            handler.wfile.write(data)
-    except OSError:
-        handler.close_connection = True  # the browser went away
+def _bytes(status: int, content_type: str | None, data: bytes, headers: dict[str, str]) -> Any:
+    from starlette.responses import Response
+
+    # A 304 has no body, and no length of one.
+    return Response(data if status != 304 else b"", status_code=status, media_type=content_type,
+                    headers={"X-Content-Type-Options": "nosniff", **headers})

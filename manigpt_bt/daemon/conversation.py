@@ -8,6 +8,7 @@ several clients post at once.
 
 from __future__ import annotations
 
+import collections
 import logging
 import queue
 import threading
@@ -17,7 +18,7 @@ from typing import Any
 from manigpt_bt.actions import Action, parse_action
 from manigpt_bt.daemon.events import EventHub
 from manigpt_bt.daemon.logs import log_event
-from manigpt_bt.daemon.store import EXPIRED, TurnRecord, TurnStore
+from manigpt_bt.daemon.store import CANCELLED, INTERRUPTED, StorageError, TurnRecord, TurnStore
 from manigpt_bt.dialogue import Turn
 from manigpt_bt.errors import DaemonError, DataError
 from manigpt_bt.runtime.services import Inbox
@@ -31,6 +32,10 @@ class QueueFull(DaemonError):
 
 class NotAccepting(DaemonError):
     """The daemon is stopping and takes no new turns."""
+
+
+class Stopped(DaemonError):
+    """The arm was stopped (the latch is set): no turn is taken until an explicit resume."""
 
 
 def split_action(action: Any, objects: Any) -> tuple[str | None, tuple[str, ...]]:
@@ -54,25 +59,65 @@ STOPPED_REPLY = "I stopped, as you asked."
 STOPPED_OUTCOME = "stopped by the person"
 
 
+#: What the robot says about turns it will never run (restart, stop before they began).
+INTERRUPTED_REPLY = ("I was stopped or restarted before I finished this, so I did not do it. "
+                     "Please ask again if you still need it.")
+CANCELLED_REPLY = "You stopped me before I began this, so I did not do it. Ask again after resuming."
+
+
 class DaemonInbox(Inbox):
-    """The runtime's inbox, remembering which turn the tree took last (the one in flight).
+    """The runtime's inbox, remembering which turn the tree took last (the one in flight), with a gate.
 
     The tree drops a turn it is halted in without replying; knowing which turn that was lets
     the daemon close it ("stopped by the person") instead of leaving it pending forever.
+
+    The gate is the latching stop's hold on the queue: while it is closed ``get_nowait`` hands
+    nothing out, and :meth:`close_gate` empties the queue in the same critical section, so no
+    turn queued before a stop can start after it (the tick thread takes under the same lock).
     """
 
     def __init__(self) -> None:
         super().__init__()
+        self._items: collections.deque[tuple[Any, str]] = collections.deque()
+        self._gate_lock = threading.Lock()
+        self._open = True
         self.taken: Any = None
         self.on_taken: Any = None  # called with the turn id on the tick thread
 
+    def put(self, text: str, turn_id: Any = None) -> None:
+        with self._gate_lock:
+            self._items.append((turn_id, text))
+
     def get_nowait(self) -> tuple[Any, str] | None:
-        item = super().get_nowait()
-        if item is not None:
+        with self._gate_lock:
+            if not self._open or not self._items:
+                return None
+            item = self._items.popleft()
             self.taken = item[0]
-            if self.on_taken is not None:
-                self.on_taken(item[0])
+        if self.on_taken is not None:
+            self.on_taken(item[0])
         return item
+
+    def __len__(self) -> int:
+        with self._gate_lock:
+            return len(self._items)
+
+    def close_gate(self) -> list[tuple[Any, str]]:
+        """Hold every turn from now on; return (and forget) the queued ones, oldest first."""
+        with self._gate_lock:
+            self._open = False
+            dropped = list(self._items)
+            self._items.clear()
+            return dropped
+
+    def open_gate(self) -> None:
+        with self._gate_lock:
+            self._open = True
+
+    @property
+    def gate_open(self) -> bool:
+        with self._gate_lock:
+            return self._open
 
 
 class Conversation:
@@ -94,34 +139,43 @@ class Conversation:
         self._accepting = True
         self._events: queue.Queue = queue.Queue()
         self._recorder: threading.Thread | None = None
+        self._recorder_stopping = threading.Event()
+        self._latched = False
+        # Why the store failed last, per writer (None while it works): /healthz reports it.
+        self._accept_error: str | None = None
+        self._record_error: str | None = None
 
     # -- start-up -------------------------------------------------------------------------
-    def resume(self, app: Any, resume_turns: int, requeue_max_age_s: float, now: float | None = None) -> dict:
-        """Give the tree its history back and re-queue the turns a previous run acknowledged.
+    def resume(self, app: Any, resume_turns: int, now: float | None = None) -> dict:
+        """Give the tree its history back and close the turns a previous run left open.
 
-        A pending turn older than ``requeue_max_age_s`` is closed as expired instead of run:
-        an arm that starts fetching a knife someone asked for an hour ago is a hazard.
+        A turn that was running or queued when the process stopped or died is marked
+        ``interrupted`` and never run: a restart must not move the arm by itself (a grasp cut
+        short by a crash would otherwise start again with nobody asking).
         """
-        now = time.time() if now is None else now
+        interrupted = self.interrupt_pending(now=now)
         history = self.store.dialogue(limit=resume_turns) if resume_turns else []
         if history:
             app.restore_history(history)
-        requeued, expired = [], []
-        for record in self.store.pending():
-            if now - record.received_at > requeue_max_age_s:
-                self.store.finish_turn(
-                    record.id, action=None, action_name=None, outcome=EXPIRED,
-                    response="I was restarted long after you asked this, so I did not act on it. "
-                             "Please ask again if you still need it.")
-                expired.append(record.id)
-                continue
-            self._queue(record)
-            requeued.append(record.id)
         with self._lock:
             self._pending = self.store.count_pending()
-        summary = {"history_turns": len(history), "requeued": requeued, "expired": expired}
+        summary = {"history_turns": len(history), "interrupted": interrupted}
         log_event(log, logging.INFO, "resume", "conversation resumed", **summary)
         return summary
+
+    def interrupt_pending(self, now: float | None = None) -> list[int]:
+        """Close every turn still pending as ``interrupted`` (start-up, shutdown); their ids."""
+        closed = []
+        for record in self.store.pending():
+            if self.store.finish_turn(record.id, action=None, action_name=None, outcome=INTERRUPTED,
+                                      response=INTERRUPTED_REPLY, finished_at=now):
+                closed.append(record.id)
+                self.hub.publish("reply", {"turn_id": record.id, "status": INTERRUPTED, "action": None,
+                                           "objects": [], "confidence": None, "response": INTERRUPTED_REPLY,
+                                           "outcome": INTERRUPTED})
+        with self._lock:
+            self._pending = max(0, self._pending - len(closed))
+        return closed
 
     # -- the API's side -------------------------------------------------------------------
     def accept(self, text: str, client: str = "") -> TurnRecord:
@@ -129,9 +183,18 @@ class Conversation:
         with self._lock:
             if not self._accepting:
                 raise NotAccepting("the daemon is stopping and takes no new utterances")
+            if self._latched:
+                # Queued now, it would run the moment someone resumes: a stale command moving the arm.
+                raise Stopped("the robot is stopped; nothing is taken until someone resumes it "
+                              "(POST /v1/resume, the console's Resume button, or manigpt-bt resume)")
             if self._pending >= self.max_pending:
                 raise QueueFull(f"{self._pending} utterances are already waiting; try again later")
-            record = self.store.add_turn(text, client=client, queued=True)
+            try:
+                record = self.store.add_turn(text, client=client, queued=True)
+            except StorageError as exc:
+                self._accept_error = str(exc)
+                raise
+            self._accept_error = None
             self.inbox.put(record.text, record.id)
             self._pending += 1
         self.hub.publish("turn", {"turn_id": record.id, "status": record.status})
@@ -139,9 +202,47 @@ class Conversation:
                   chars=len(text), client=client)
         return record
 
-    def _queue(self, record: TurnRecord) -> None:
-        self.store.mark_queued(record.id)
-        self.inbox.put(record.text, record.id)
+    # -- the latching stop ----------------------------------------------------------------
+    def latch(self) -> list[int]:
+        """Hold the queue (nothing more reaches the tree) and drop what was waiting; their ids.
+
+        Called first by a stop, before the arm and the tree are halted: between the two a tick
+        could otherwise take the next queued turn and start moving again.
+        """
+        with self._lock:
+            self._latched = True
+            dropped = self.inbox.close_gate() if isinstance(self.inbox, DaemonInbox) else []
+        return [turn_id for turn_id, _ in dropped if isinstance(turn_id, int)]
+
+    def unlatch(self) -> None:
+        with self._lock:
+            self._latched = False
+            if isinstance(self.inbox, DaemonInbox):
+                self.inbox.open_gate()
+
+    @property
+    def latched(self) -> bool:
+        with self._lock:
+            return self._latched
+
+    def cancel_dropped(self, turn_ids: list[int]) -> list[int]:
+        """Close queued turns a stop dropped (``cancelled by the stop``); the ids closed."""
+        closed = []
+        for turn_id in turn_ids:
+            try:
+                if not self.store.finish_turn(turn_id, action=None, action_name=None, outcome=CANCELLED,
+                                              response=CANCELLED_REPLY):
+                    continue
+            except StorageError as exc:  # left pending in the file: a restart marks it interrupted
+                log_event(log, logging.ERROR, "cancel_failed", "could not record a dropped turn",
+                          turn_id=turn_id, error=str(exc))
+                continue
+            closed.append(turn_id)
+            self.hub.publish("reply", {"turn_id": turn_id, "status": "done", "action": None, "objects": [],
+                                       "confidence": None, "response": CANCELLED_REPLY, "outcome": CANCELLED})
+        with self._lock:
+            self._pending = max(0, self._pending - len(closed))
+        return closed
 
     def stop_accepting(self) -> None:
         with self._lock:
@@ -192,7 +293,13 @@ class Conversation:
         else:
             self._events.put(event)
 
+    @property
+    def storage_error(self) -> str | None:
+        """Why the store fails now (None while it works): /healthz reports it."""
+        return self._record_error or self._accept_error
+
     def start_recorder(self) -> None:
+        self._recorder_stopping.clear()
         self._recorder = threading.Thread(target=self._record_loop, name="recorder", daemon=True)
         self._recorder.start()
 
@@ -209,6 +316,7 @@ class Conversation:
         """Record what is queued, then end the recorder; True when it ended in time."""
         if self._recorder is None:
             return True
+        self._recorder_stopping.set()  # a write waiting for disk space gives up
         self._events.put(None)
         self._recorder.join(timeout_s)
         ended = not self._recorder.is_alive()
@@ -221,11 +329,34 @@ class Conversation:
             try:
                 if event is None:
                     return
-                self._handle(event)
+                self._handle_until_stored(event)
             except Exception:  # one bad event must not stop the recording of the next
                 log.error("recording an event failed", exc_info=True, extra={"fields": {"event": "record_failed"}})
             finally:
                 self._events.task_done()
+
+    def _handle_until_stored(self, event: dict) -> None:
+        """Record ``event``; while the store fails (a full disk), try again every half second.
+
+        A reply that could not be written must not leave its turn pending for ever: it is kept
+        (and the events after it wait behind it, in order) until space returns or the daemon stops.
+        """
+        delay = 0.1
+        while True:
+            try:
+                self._handle(event)
+            except StorageError as exc:
+                if self._record_error is None:
+                    log_event(log, logging.ERROR, "storage_error", "the store failed; retrying", error=str(exc))
+                self._record_error = str(exc)
+                if self._recorder_stopping.wait(delay):
+                    return
+                delay = min(0.5, delay * 2)
+                continue
+            if self._record_error is not None:
+                log_event(log, logging.INFO, "storage_recovered", "the store works again")
+                self._record_error = None
+            return
 
     def _handle(self, event: dict) -> None:
         kind = event.get("type", "event")

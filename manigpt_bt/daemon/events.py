@@ -36,9 +36,12 @@ _CLOSE = object()
 class Subscription:
     """A stream of events for one client; iterate it, or call :meth:`get`."""
 
-    def __init__(self, hub: EventHub, maxsize: int):
+    def __init__(self, hub: EventHub, maxsize: int, notify=None):
         self._hub = hub
         self._q: queue.Queue = queue.Queue(maxsize=maxsize)
+        # Called (from the publishing thread) after each event or the end is put: how an asyncio
+        # stream wakes without a thread blocked in get() per client.
+        self._notify = notify
         self.overflowed = False
         self.closed = False  # no more events will be put
         self._ended = False  # the reader has seen the end
@@ -46,10 +49,18 @@ class Subscription:
     def _offer(self, event: Event) -> bool:
         try:
             self._q.put_nowait(event)
-            return True
         except queue.Full:
             self.overflowed = True
             return False
+        self._wake()
+        return True
+
+    def _wake(self) -> None:
+        if self._notify is not None:
+            try:
+                self._notify()
+            except RuntimeError:  # the stream's event loop has closed
+                pass
 
     def _close(self) -> None:
         self.closed = True
@@ -57,6 +68,7 @@ class Subscription:
         while True:
             try:
                 self._q.put_nowait(_CLOSE)
+                self._wake()
                 return
             except queue.Full:
                 try:
@@ -112,9 +124,12 @@ class EventHub:
                 sub._close()
         return event
 
-    def subscribe(self, last_event_id: int | None = None) -> Subscription:
-        """A new stream; with ``last_event_id`` it starts with the buffered events after that one."""
-        sub = Subscription(self, self._subscriber_queue)
+    def subscribe(self, last_event_id: int | None = None, notify=None) -> Subscription:
+        """A new stream; with ``last_event_id`` it starts with the buffered events after that one.
+
+        ``notify`` is called whenever the stream has something new (see :class:`Subscription`).
+        """
+        sub = Subscription(self, self._subscriber_queue, notify)
         with self._lock:
             if self._closed:
                 sub._close()

@@ -3,7 +3,10 @@
 Lifecycle:
 
 - start: lock the state directory (one daemon per directory), give the tree its history back,
-  re-queue the turns a previous run acknowledged, start ticking, start serving.
+  mark the turns a previous run left open ``interrupted`` (never re-run them), take the stop
+  latch back if it was set, start ticking, start serving (HTTP and the stop socket).
+- stop (``/v1/stop``, ``STATE_DIR/stop.sock``, SIGUSR1): latch, drop the queue, stop the arm,
+  halt the tree; nothing moves until ``POST /v1/resume``.
 - SIGTERM / SIGINT: take no new turns, halt the arm (it holds where it is), stop ticking,
   close the API and the event streams, close the store; exit 0 within ``shutdown_grace_s``.
 - SIGHUP: reload the tree file between two ticks; an invalid file is rejected and logged and
@@ -18,6 +21,7 @@ import json
 import logging
 import os
 import signal
+import socket
 import threading
 import time
 from pathlib import Path
@@ -29,14 +33,19 @@ from manigpt_bt.daemon.config import DaemonConfig
 from manigpt_bt.daemon.conversation import Conversation
 from manigpt_bt.daemon.events import EventHub
 from manigpt_bt.daemon.logs import log_event
-from manigpt_bt.daemon.store import TurnStore
+from manigpt_bt.daemon.store import StorageError, TurnStore
 from manigpt_bt.daemon.tick_loop import ReloadRequest, TickLoop
-from manigpt_bt.errors import DaemonError
+from manigpt_bt.errors import DaemonError, RobotError
 
 log = logging.getLogger("manigpt_bt.daemon")
 
 #: How long a backend health answer is reused: a health probe must not hammer the arm's controller.
 BACKEND_HEALTH_TTL_S = 1.0
+#: In the state directory: the stop socket (any connection stops the arm) and the latch's record.
+STOP_SOCKET = "stop.sock"
+LATCH_FILE = "stopped.json"
+#: Backend calls that move the arm or the gripper; refused while the stop latch is set.
+MOTION_CALLS = ("execute", "open_gripper", "close_gripper")
 
 
 class TreeRuntime(Protocol):
@@ -120,6 +129,93 @@ class StateDirLock:
             self._fd = None
 
 
+def gate_motions(backend: Any, latched: Any) -> bool:
+    """Make the backend's motion calls refuse while ``latched()`` is true; False if it cannot be wrapped.
+
+    The latch already keeps turns from the tree, and the halt cancels its work; this is the last
+    line: a skill that somehow still runs cannot move the arm before someone resumes.
+    """
+    wrapped = False
+    for name in MOTION_CALLS:
+        call = getattr(backend, name, None)
+        if not callable(call):
+            continue
+        call = getattr(call, "_latch_original", call)  # a second daemon in one process: wrap once
+
+        def guarded(*args: Any, _call: Any = call, _name: str = name, **kwargs: Any) -> Any:
+            if latched():
+                raise RobotError(f"the robot is stopped: {_name} refused until someone resumes it",
+                                 reason="the robot was stopped")
+            return _call(*args, **kwargs)
+
+        guarded._latch_original = call  # type: ignore[attr-defined]
+        try:
+            setattr(backend, name, guarded)
+        except (AttributeError, TypeError):
+            continue
+        wrapped = True
+    return wrapped
+
+
+class StopSocket:
+    """``STATE_DIR/stop.sock``: a Unix-domain socket on which any connection stops the arm.
+
+    The stop path that needs no HTTP, no token and no free HTTP connection: ``manigpt-bt stop
+    --state-dir DIR`` connects, the daemon stops (and latches) first and then writes one JSON
+    line with the result. The socket is mode 0600: only the daemon's user (and root) may use it.
+    """
+
+    def __init__(self, path: Path, stop: Any):
+        self.path = path
+        self._stop = stop
+        self._sock: socket.socket | None = None
+        self._thread: threading.Thread | None = None
+        self._closing = False
+
+    def start(self) -> bool:
+        try:
+            self.path.unlink(missing_ok=True)  # left by a killed daemon; the state lock is ours
+            sock = socket.socket(socket.AF_UNIX, socket.SOCK_STREAM)
+            old = os.umask(0o177)
+            try:
+                sock.bind(str(self.path))
+            finally:
+                os.umask(old)
+            sock.listen(16)
+        except OSError as exc:  # e.g. a path over 107 bytes: SIGUSR1 still stops
+            log_event(log, logging.WARNING, "stop_socket_failed", f"no stop socket at {self.path}: {exc}")
+            return False
+        self._sock = sock
+        self._thread = threading.Thread(target=self._serve, name="stop-socket", daemon=True)
+        self._thread.start()
+        return True
+
+    def _serve(self) -> None:
+        while not self._closing:
+            try:
+                conn, _ = self._sock.accept()
+            except OSError:
+                return
+            try:
+                result = self._stop("unix socket")
+                conn.settimeout(1.0)
+                conn.sendall((json.dumps(result) + "\n").encode())
+            except Exception:  # the stop itself has run (or logged why not); the answer is best effort
+                log.warning("stop socket answer failed", exc_info=True)
+            finally:
+                conn.close()
+
+    def close(self) -> None:
+        self._closing = True
+        if self._sock is not None:
+            try:
+                self._sock.shutdown(socket.SHUT_RDWR)
+            except OSError:
+                pass
+            self._sock.close()
+        self.path.unlink(missing_ok=True)
+
+
 class Daemon:
     """Runs one tree runtime behind the HTTP API.
 
@@ -151,6 +247,10 @@ class Daemon:
         self._health_cache: tuple[float, bool, Any] = (0.0, True, None)
         self._health_lock = threading.Lock()
         self._status_cache: tuple[Any, dict] = (None, {})
+        self._latch_info: dict | None = None  # who stopped the robot and when, while latched
+        self.stop_socket = StopSocket(Path(config.state_dir) / STOP_SOCKET, self.stop_motion)
+        backend = getattr(services, "backend", None)
+        self.motions_gated = gate_motions(backend, lambda: self.latched) if backend is not None else False
 
     # -- start ----------------------------------------------------------------------------
     def start(self) -> None:
@@ -159,7 +259,8 @@ class Daemon:
         try:
             # Bind first: a busy port fails before the store or the tree is touched.
             try:
-                self.server = ApiServer(self.config.listen, self, self.auth, self.config.limits)
+                self.server = ApiServer(self.config.listen, self, self.auth, self.config.limits,
+                                        self.config.allowed_hosts, self.config.allowed_origins)
             except OSError as exc:
                 raise DaemonError(f"cannot listen on {self.config.listen}: {exc.strerror or exc}") from None
             self.store = TurnStore(self.config.state_dir)
@@ -167,7 +268,8 @@ class Daemon:
                                              self.config.limits.max_pending_turns)
             self.services.outbox.subscribe(self.conversation.on_event)
             self.conversation.start_recorder()
-            self.conversation.resume(self.app, self.config.resume_turns, self.config.requeue_max_age_s)
+            self._restore_latch()
+            self.conversation.resume(self.app, self.config.resume_turns)
         except BaseException:
             if self.conversation is not None:
                 self.conversation.stop_recorder()
@@ -177,9 +279,12 @@ class Daemon:
             raise
         self._started_at = time.time()
         self.tick_loop.start()
-        self._serve_thread = threading.Thread(target=self.server.serve_forever, kwargs={"poll_interval": 0.05},
-                                              name="http", daemon=True)
-        self._serve_thread.start()
+        self.stop_socket.start()
+        try:
+            self.server.start()
+        except OSError as exc:
+            self.shutdown()
+            raise DaemonError(f"cannot serve on {self.config.listen}: {exc}") from None
         self._write_info_file()
         log_event(log, logging.INFO, "started", f"daemon listening on {self.url}", url=self.url,
                   backend=self.backend_name, tree=str(self.config.tree_path), rate_hz=self.config.rate_hz,
@@ -193,7 +298,8 @@ class Daemon:
 
     def _write_info_file(self) -> None:
         # Where a client or the benchmark finds a daemon started with port 0.
-        info = {"pid": os.getpid(), "url": self.url, "started_at": self._started_at}
+        info = {"pid": os.getpid(), "url": self.url, "started_at": self._started_at,
+                "stop_socket": str(self.stop_socket.path)}
         path = Path(self.config.state_dir) / "daemon.json"
         tmp = path.with_suffix(".tmp")
         tmp.write_text(json.dumps(info))
@@ -207,30 +313,91 @@ class Daemon:
         log_event(log, logging.INFO, "reload_requested", "reloading the tree", tree=str(self.config.tree_path))
         return self.tick_loop.request_reload(self.config.tree_path)
 
-    def stop_motion(self, source: str = "") -> dict:
-        """Halt the arm now (``POST /v1/stop``); it holds where it is.
+    @property
+    def latched(self) -> bool:
+        """True from a stop until an explicit resume: no turn is taken and no motion starts."""
+        return self._latch_info is not None
 
-        The tree drops the turn it was in without a reply, so the daemon closes that turn as
-        stopped by the person: it must not stay pending and be run again after a restart.
+    def stop_motion(self, source: str = "") -> dict:
+        """Stop the arm now and latch (any ``/v1/stop``, the stop socket, SIGUSR1); it holds where it is.
+
+        First the latch: the queue is held and emptied, so no turn queued before the stop can
+        start after it. Then the arm (through the backend, directly), then the tree's work. The
+        turn in flight is closed as stopped by the person, the dropped ones as cancelled; none
+        is ever run again. Nothing moves until :meth:`resume_motion`.
         """
-        log_event(log, logging.WARNING, "stop", "stop requested: halting motion", source=source)
+        dropped = self.conversation.latch() if self.conversation else []
+        first = self._latch_info is None
+        if first:
+            self._latch_info = {"since": time.time(), "source": source}
+        log_event(log, logging.WARNING, "stop", "stop requested: halting motion and latching", source=source,
+                  dropped=dropped)
         # Which turn is being stopped, read before the halt: right after it the tree may take
         # the next utterance.
-        turn_id = self.conversation.last_taken()
+        turn_id = self.conversation.last_taken() if self.conversation else None
         errors = [self._stop_arm()]
         # The decision of the turn being stopped, for its record (the arm is already stopping).
         ok, snapshot = _bounded(self.app.snapshot, 0.5)
         action = snapshot.get("action") if ok and isinstance(snapshot, dict) else None
         errors.append(self._halt_tree(timeout_s=1.0))
+        if first:
+            self._write_latch()
         error = "; ".join(e for e in errors if e) or None
-        # A reply the tree gave just before the halt may still be on its way to the store; once
-        # it is there, close_stopped leaves that answered turn alone.
-        self.conversation.flush()
-        stopped_turn = None
-        if error is None and turn_id is not None and self.conversation.close_stopped(turn_id, self.app, action):
-            stopped_turn = turn_id
-        self.hub.publish("stop", {"source": source, "ok": error is None, "error": error, "turn_id": stopped_turn})
-        return {"stopped": error is None, "error": error, "turn_id": stopped_turn}
+        stopped_turn, cancelled = None, []
+        if self.conversation is not None:
+            # A reply the tree gave just before the halt may still be on its way to the store; once
+            # it is there, close_stopped leaves that answered turn alone.
+            self.conversation.flush()
+            try:
+                if error is None and turn_id is not None and self.conversation.close_stopped(turn_id, self.app, action):
+                    stopped_turn = turn_id
+            except StorageError as exc:  # the arm is stopped either way; the record waits for the disk
+                log_event(log, logging.ERROR, "stop_record_failed", "could not record the stopped turn",
+                          turn_id=turn_id, error=str(exc))
+            cancelled = self.conversation.cancel_dropped(dropped)
+        result = {"stopped": error is None, "latched": True, "error": error, "turn_id": stopped_turn,
+                  "cancelled": cancelled, "resume": "POST /v1/resume (or manigpt-bt resume) to move again"}
+        self.hub.publish("stop", {"source": source, "ok": error is None, "error": error, "turn_id": stopped_turn,
+                                  "cancelled": cancelled, "latched": True})
+        return result
+
+    def resume_motion(self, source: str = "") -> dict:
+        """Release the stop latch (``POST /v1/resume``): turns are taken again, motions allowed."""
+        was = self._latch_info
+        self._latch_info = None
+        (Path(self.config.state_dir) / LATCH_FILE).unlink(missing_ok=True)
+        if self.conversation is not None:
+            self.conversation.unlatch()
+        log_event(log, logging.WARNING, "resume", "resumed by request", source=source, was_stopped=was is not None)
+        self.hub.publish("resume", {"source": source, "was_stopped": was is not None})
+        return {"resumed": True, "was_stopped": was is not None, "stopped_since": was and was["since"]}
+
+    def _write_latch(self) -> None:
+        """Keep the latch across a restart: a stopped robot does not start moving because it rebooted."""
+        path = Path(self.config.state_dir) / LATCH_FILE
+        try:
+            tmp = path.with_suffix(".tmp")
+            with open(tmp, "w") as f:
+                json.dump(self._latch_info or {}, f)
+                f.flush()
+                os.fsync(f.fileno())
+            tmp.replace(path)
+        except OSError as exc:  # the latch holds in memory; only a restart would forget it
+            log_event(log, logging.ERROR, "latch_write_failed", f"could not record the stop in {path}: {exc}")
+
+    def _restore_latch(self) -> None:
+        path = Path(self.config.state_dir) / LATCH_FILE
+        if not path.exists():
+            return
+        try:
+            info = json.loads(path.read_text() or "{}")
+        except (OSError, ValueError):
+            info = {}
+        self._latch_info = {"since": info.get("since") if isinstance(info, dict) else None,
+                            "source": f"before the restart: {info.get('source') if isinstance(info, dict) else '?'}"}
+        self.conversation.latch()
+        log_event(log, logging.WARNING, "latched", "the robot was stopped before this start; it stays stopped "
+                                                   "until POST /v1/resume", **self._latch_info)
 
     def _halt(self, timeout_s: float) -> str | None:
         """Stop the arm, then the tree's work; None when both went, else what failed."""
@@ -283,6 +450,9 @@ class Daemon:
             "event_streams": self.hub.subscriber_count,
             "api_handling": handling_figures(self.server.handling_s) if self.server else {"requests": 0},
             "stopping": self._stop_requested.is_set(),
+            "stopped": self._latch_info,  # null, or since when and by whom the robot is stopped
+            "store_epoch": self.store.epoch if self.store else None,
+            "storage_error": self.conversation.storage_error if self.conversation else None,
         }
         return body
 
@@ -292,13 +462,16 @@ class Daemon:
         stale_after = max(1.0, 10 * self.tick_loop.period_s)
         ticking = self.tick_loop.alive and age < stale_after
         backend_ok, backend = self._backend_health()
-        ok = ticking and backend_ok and self.tick_loop.stats.consecutive_errors == 0
+        storage_error = self.conversation.storage_error if self.conversation else None
+        ok = ticking and backend_ok and self.tick_loop.stats.consecutive_errors == 0 and storage_error is None
         return ok, {
             "ok": ok,
             "ticking": ticking,
             "tick_age_s": round(age, 3) if age != float("inf") else None,
             "tick_errors": self.tick_loop.stats.consecutive_errors,
             "backend": backend,
+            "storage": {"ok": storage_error is None, "error": storage_error},
+            "stopped": self.latched,  # a stopped robot is healthy: it holds, waiting for a resume
             "stopping": self._stop_requested.is_set(),
         }
 
@@ -325,6 +498,10 @@ class Daemon:
             signal.SIGTERM: signal.signal(signal.SIGTERM, lambda *_: self.request_stop()),
             signal.SIGINT: signal.signal(signal.SIGINT, lambda *_: self.request_stop()),
             signal.SIGHUP: signal.signal(signal.SIGHUP, lambda *_: self.request_reload()),
+            # The stop without HTTP or a socket (manigpt-bt stop falls back to it): on a thread, so
+            # that the handler returns at once and the main loop keeps watching the tick thread.
+            signal.SIGUSR1: signal.signal(signal.SIGUSR1, lambda *_: threading.Thread(
+                target=self.stop_motion, args=("signal SIGUSR1",), name="stop-signal", daemon=True).start()),
         }
         status = 0
         try:
@@ -356,9 +533,16 @@ class Daemon:
             log_event(log, logging.WARNING, "tick_stuck", "a tick did not end in time; leaving it")
         if self.conversation and not self.conversation.stop_recorder(timeout_s=grace / 3):
             log_event(log, logging.WARNING, "recorder_stuck", "the store did not take the last events in time")
+        if self.conversation is not None:
+            # What was running or waiting will not run after a restart either: say so now.
+            try:
+                self.conversation.interrupt_pending()
+            except StorageError as exc:  # the next start marks them
+                log_event(log, logging.WARNING, "interrupt_failed", f"open turns not closed: {exc}")
+        self.stop_socket.close()
         self.hub.close()
         if self.server is not None:
-            self.server.shutdown()
+            self.server.shutdown(timeout_s=grace / 3)
             self.server.server_close()
         for fn in self._on_close:
             try:

@@ -99,17 +99,29 @@ def test_utterance_of_exactly_the_limit_is_accepted(make_daemon):
 
 
 def test_broken_http_gets_json_errors(make_daemon):
-    daemon, app, client = make_daemon()
-    assert raw_request(daemon.url, b"GET /v1/status with spaces HTTP/1.1\r\n\r\n")[0] == 400
-    assert raw_request(daemon.url, b"BREW /v1/status HTTP/1.1\r\nHost: x\r\n\r\n")[0] == 501
-    status, body = raw_request(daemon.url, b"POST /v1/utterances HTTP/1.1\r\nHost: x\r\n"
-                                           b"Content-Length: 999999\r\n\r\n{}")
+    daemon, app, client = make_daemon(limits=ApiLimits(utterances_per_s=100, utterance_burst=100,
+                                                       socket_timeout_s=0.5))
+    json_post = b"POST /v1/utterances HTTP/1.1\r\nHost: 127.0.0.1\r\nContent-Type: application/json\r\n"
+    status, body = raw_request(daemon.url, b"GET /v1/status with spaces HTTP/1.1\r\n\r\n")
+    assert status == 400 and "malformed HTTP request" in body["error"]
+    assert raw_request(daemon.url, b"BREW /v1/status HTTP/1.1\r\nHost: 127.0.0.1\r\n\r\n")[0] == 501
+    status, body = raw_request(daemon.url, json_post + b"Content-Length: 999999\r\n\r\n{}")
     assert status == 413 and "limit" in body["error"]
-    status, body = raw_request(daemon.url, b"POST /v1/utterances HTTP/1.1\r\nHost: x\r\n\r\n")
-    assert status == 411
-    status, body = raw_request(daemon.url, b"POST /v1/utterances HTTP/1.1\r\nHost: x\r\n"
-                                           b"Content-Length: 40\r\n\r\n{\"text\": \"hi\"}")
-    assert status == 400 and "ended after" in body["error"]
+    status, body = raw_request(daemon.url, json_post + b"\r\n")
+    assert status == 400 and "empty" in body["error"]
+    status, body = raw_request(daemon.url, json_post + b"Content-Length: 40\r\n\r\n{\"text\": \"hi\"}")
+    assert status == 400 and "ended early" in body["error"]
+    # A body that stops coming on an open connection: 408 after the socket timeout, nothing held for ever.
+    with socket.create_connection(("127.0.0.1", daemon.server.bound.port), timeout=5) as sock:
+        sock.sendall(json_post + b"Content-Length: 40\r\n\r\n{\"text\"")
+        answer = b""
+        while chunk := sock.recv(65536):
+            answer += chunk
+    assert answer.startswith(b"HTTP/1.1 408") and b"did not arrive" in answer
+    # Chunked bodies are HTTP/1.1 and are read (uvicorn's parser), not refused.
+    status, body = raw_request(daemon.url, json_post + b"Transfer-Encoding: chunked\r\n\r\n"
+                                           b"e\r\n{\"text\": \"hi\"}\r\n0\r\n\r\n")
+    assert status == 202, body
     assert client.health()[0] == 200
 
 
@@ -206,7 +218,8 @@ def test_stop_halts_the_motion_in_flight(make_daemon):
     while not app.moving and time.monotonic() < deadline:
         time.sleep(0.01)
     assert app.moving
-    assert client.stop() == {"stopped": True, "error": None, "turn_id": turn_id}
+    result = client.stop()
+    assert (result["stopped"], result["latched"], result["error"], result["turn_id"]) == (True, True, None, turn_id)
     assert not app.moving and app.halts == 1
     # The tree dropped the turn; the daemon closed it, so it is never re-run after a restart.
     turn = client.turn(turn_id)
@@ -215,6 +228,7 @@ def test_stop_halts_the_motion_in_flight(make_daemon):
     assert (app.history[-1].human, app.history[-1].outcome) == ("give me the knife handle first",
                                                                 "stopped by the person")
     assert client.stop()["turn_id"] is None  # nothing in flight any more
+    client.resume()
 
 
 def test_an_utterance_is_data_not_a_command(make_daemon):
@@ -243,27 +257,32 @@ def test_health_reports_a_failing_tick(make_daemon):
     assert client.health()[0] == 200
 
 
-def test_connection_limit_answers_503_without_a_thread(make_daemon):
+def test_request_limit_answers_503_but_never_to_stop_or_health(make_daemon):
     daemon, app, client = make_daemon(limits=ApiLimits(max_connections=2, utterances_per_s=100, utterance_burst=100))
     host, port = "127.0.0.1", daemon.server.bound.port
+    # Two requests in progress: their bodies never finish arriving.
     held = [socket.create_connection((host, port), timeout=5) for _ in range(2)]
     try:
-        # Until the server has accepted both held connections a request may still get a slot.
+        for sock in held:
+            sock.sendall(b"POST /v1/utterances HTTP/1.1\r\nHost: 127.0.0.1\r\nContent-Type: application/json\r\n"
+                         b"Content-Length: 100\r\n\r\n{")
         deadline = time.monotonic() + 10
         while True:
-            status, body = raw_request(daemon.url, b"GET /v1/status HTTP/1.1\r\nHost: x\r\n\r\n")
+            status, body = raw_request(daemon.url, b"GET /v1/status HTTP/1.1\r\nHost: 127.0.0.1\r\n\r\n")
             if status == 503 or time.monotonic() > deadline:
                 break
             time.sleep(0.05)
-        assert status == 503 and "too many connections" in body["error"]
+        assert status == 503 and "too many requests" in body["error"]
+        assert client.health()[0] == 200
+        assert client.stop()["stopped"]
     finally:
         for sock in held:
             sock.close()
     deadline = time.monotonic() + 5
     while time.monotonic() < deadline:
         try:
-            if client.health()[0] == 200:
+            if client.request("GET", "/v1/status")[0] == 200:
                 break
         except Exception:
             time.sleep(0.05)
-    assert client.health()[0] == 200
+    assert client.request("GET", "/v1/status")[0] == 200

@@ -180,10 +180,19 @@ def test_no_other_path_reaches_the_file_system(console_daemon, path):
 @pytest.mark.parametrize("path", ["/", "/console/console.js", "/v1/camera.png", "/v1/detections", "/v1/robot"])
 def test_other_methods_are_405_with_allow(console_daemon, path):
     _, _, _, url = console_daemon()
-    status, headers, body = fetch(url, path, method="POST", body=b"{}", headers={"Content-Type": "application/json"})
-    assert status == 405 and headers["allow"] == "GET"
-    assert headers["connection"] == "close"  # the body was not read: it must not become the next request
-    assert error_of(body) == f"POST is not allowed on {path}; use GET"
+    parts = urlsplit(url)
+    conn = http.client.HTTPConnection(parts.hostname, parts.port, timeout=10)
+    try:
+        conn.request("POST", path, body=b"{}", headers={"Content-Type": "application/json"})
+        response = conn.getresponse()
+        status, headers, body = response.status, {k.lower(): v for k, v in response.getheaders()}, response.read()
+        assert status == 405 and headers["allow"] == "GET"
+        assert error_of(body) == f"POST is not allowed on {path}; use GET"
+        # The unread body is framed by the HTTP parser: it never becomes the next request.
+        conn.request("GET", "/healthz")
+        assert conn.getresponse().status == 200
+    finally:
+        conn.close()
 
 
 def test_with_a_token_the_page_is_open_and_the_data_is_not(console_daemon):

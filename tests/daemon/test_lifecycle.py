@@ -38,22 +38,31 @@ def test_sigterm_during_a_motion_halts_and_exits_0_within_2_s(daemon_process):
     assert rc == 0 and elapsed < 2.0, (rc, elapsed, stderr[-2000:])
     events = [line.get("event") for line in log_lines(stderr)]
     assert "stopping" in events and "stopped" in events
-    # A shutdown is not the person saying stop: the turn stays pending, to run after a restart.
+    # The turn cut short is closed as interrupted: after a restart it is shown, never run.
     again = daemon_process(proc.state_dir, "--turn-s", "0")
-    assert again.client.wait_for_turn(turn_id, timeout_s=10)["action"] == "grasp"
+    turn = again.client.turn(turn_id)
+    assert turn["status"] == "interrupted" and turn["outcome"] == "interrupted" and turn["action"] is None
+    time.sleep(0.3)
+    assert again.client.status()["daemon"]["pending_turns"] == 0
 
 
-def test_acknowledged_turns_survive_sigkill_and_run_after_restart(daemon_process, tmp_path):
+def test_sigkill_mid_grasp_loses_no_turn_and_the_restart_never_moves(daemon_process, tmp_path):
     state = tmp_path / "state"
-    first = daemon_process(state, "--turn-s", "5")
+    first = daemon_process(state, "--turn-s", "30")
     ids = [first.client.say(f"the cup, number {i}") for i in range(5)]
+    wait_until(lambda: first.client.status()["action"] == "grasp(cup)")  # the first one is moving the arm
     first.proc.kill()  # SIGKILL: no handler, no cleanup
     first.proc.wait(5)
     second = daemon_process(state, "--turn-s", "0")
-    for turn_id in ids:
-        turn = second.client.wait_for_turn(turn_id, timeout_s=10)
-        assert turn["status"] == "done" and turn["action"] == "grasp"
-    assert [t["turn_id"] for t in second.client.history()] == ids
+    for turn_id in ids:  # every acknowledged turn is there, and marked: running or queued, none re-run
+        turn = second.client.turn(turn_id)
+        assert turn["status"] == "interrupted" and "did not do it" in turn["response"], turn
+    time.sleep(0.5)  # ticks at 50 Hz: had anything been queued, the tree would have taken it
+    status = second.client.status()
+    assert status["action"] is None and status["daemon"]["pending_turns"] == 0
+    assert [t["turn_id"] for t in second.client.history()] == ids  # closed, in order
+    later = second.client.say("the apple, now")  # the robot works as before for new turns
+    assert second.client.wait_for_turn(later, timeout_s=10)["action"] == "grasp"
     second.proc.send_signal(signal.SIGTERM)
     assert second.proc.wait(5) == 0
 
@@ -74,7 +83,7 @@ def test_restart_resumes_the_conversation(make_daemon, tmp_path):
     assert len(client2.history()) == 3
 
 
-def test_stale_pending_turns_are_expired_not_run(make_daemon, tmp_path):
+def test_pending_turns_of_a_previous_run_are_interrupted_not_run(make_daemon, tmp_path):
     from manigpt_bt.daemon.store import TurnStore
 
     state = tmp_path / "state"
@@ -82,11 +91,12 @@ def test_stale_pending_turns_are_expired_not_run(make_daemon, tmp_path):
     old = store.add_turn("pass me the knife", received_at=time.time() - 3600)
     fresh = store.add_turn("pass me the cup")
     store.close()
-    daemon, app, client = make_daemon(state_dir=state, requeue_max_age_s=600)
-    expired = client.turn(old.id)
-    assert expired["status"] == "done" and expired["outcome"] == "expired"
-    assert client.wait_for_turn(fresh.id, timeout_s=5)["action"] == "grasp"
-    assert [text for _, text in app.heard] == ["pass me the cup"]
+    daemon, app, client = make_daemon(state_dir=state)
+    for turn_id in (old.id, fresh.id):
+        assert client.turn(turn_id)["status"] == "interrupted"
+    time.sleep(0.2)
+    assert app.heard == []  # neither reached the tree
+    assert all(t.outcome != "interrupted" for t in app.history)  # nor its history: nobody heard those
 
 
 def test_sighup_reloads_a_valid_tree_and_keeps_the_running_one_otherwise(daemon_process, tmp_path):

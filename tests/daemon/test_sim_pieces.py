@@ -75,7 +75,7 @@ def test_grasp_request_moves_the_arm_and_gets_a_reply_then_shutdown_mid_motion(s
     started = time.monotonic()
     daemon.shutdown()
     assert time.monotonic() - started < 2.0
-    # Not answered: after a restart it would run again (a shutdown is not the person saying stop).
+    # Not answered, and never run again: a restart must not move the arm by itself.
     from manigpt_bt.daemon.store import TurnStore
 
-    assert TurnStore(daemon.config.state_dir).get(second).status == "pending"
+    assert TurnStore(daemon.config.state_dir).get(second).to_api()["status"] == "interrupted"

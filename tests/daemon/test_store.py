@@ -77,8 +77,9 @@ def test_utterance_text_is_stored_verbatim_as_data(tmp_path):
 
 def test_a_corrupt_database_gives_a_daemon_error(tmp_path):
     (tmp_path / TurnStore.FILENAME).write_bytes(b"this is not sqlite" * 100)
-    with pytest.raises(DaemonError, match="cannot open the turn store"):
+    with pytest.raises(DaemonError, match="is damaged"):
         TurnStore(tmp_path)
+    assert (tmp_path / TurnStore.FILENAME).read_bytes() == b"this is not sqlite" * 100  # left as it was
 
 
 def test_dialogue_keeps_a_second_reply_with_an_empty_human_part(tmp_path):

@@ -61,7 +61,9 @@ def test_stop_during_a_grasp_closes_the_turn_and_the_tree_goes_on(start):
     turn = client.turn(turn_id)
     assert turn["outcome"] == "stopped by the person" and turn["action"] == "grasp"
     assert app.history[-1].outcome == "stopped by the person"
-    # The tree waits for the next utterance again, and answers it.
+    # Latched: nothing is taken until a resume; then the tree waits for the next utterance, and answers it.
+    assert client.request("POST", "/v1/utterances", {"text": "hello"})[0] == 409
+    client.resume()
     assert client.wait_for_turn(client.say("hello"), timeout_s=10)["action"] == "respond"
 
 
