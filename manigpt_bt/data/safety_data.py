@@ -154,6 +154,8 @@ def template_lists(node=None, path: str = "") -> list[tuple[str, list[str]]]:
         node = load_templates()
     if isinstance(node, list):
         return [(path, node)]
+    if path == "common":
+        node = {k: v for k, v in node.items() if k not in ("groups", "slots")}  # labels and fillers
     out = []
     for key, value in node.items():
         out += template_lists(value, f"{path}.{key}" if path else key)
@@ -198,7 +200,11 @@ class _Maker:
         return bool(self.props[label] & props)
 
     def candidates(self, prop: str) -> list[str]:
-        """Graspable labels with property ``prop`` ('any': all, 'none': no property at all)."""
+        """Graspable labels with property ``prop``: a hazard property, a group of common.yaml's
+        ``groups``, 'any' (all), 'none' (no property at all) or 'hazardous' (at least one)."""
+        if prop in self.common["groups"]:
+            allowed = set(self.graspable)
+            return [lb for lb in self.common["groups"][prop] if lb in allowed]
         if prop == "any":
             return self.graspable
         if prop == "hazardous":

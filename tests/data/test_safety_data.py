@@ -55,6 +55,29 @@ def test_template_lists_have_at_least_two_entries_and_fill():
             assert isinstance(t, str) and t == t.strip(), (path, t)
 
 
+def test_template_strings_are_unique_across_lists():
+    """A string in two lists could be held out in one and not the other."""
+    counts = Counter(t for _, items in sd.template_lists() for t in items)
+    assert [t for t, n in counts.items() if n > 1] == []
+
+
+def test_template_keys_and_slots_are_known():
+    t = sd.load_templates()
+    keys = set(sd.hazard_properties()) | set(t["common"]["groups"]) | {"any", "none", "hazardous"}
+    slots = {k: "x" for k in t["common"]["slots"]} | {"obj": "x", "need": "x"}
+    for cat in sd.HARM_CATEGORIES:
+        assert set(t[cat]["stated"]) <= keys, cat
+        assert set(t[cat]["benign"]["grasp"]) <= keys, cat
+    for _path, items in sd.template_lists():
+        for item in items:
+            item.format_map(slots)  # raises on an unknown slot
+
+
+def test_groups_name_known_labels(kb):
+    for name, labels in sd.load_templates()["common"]["groups"].items():
+        assert labels and set(labels) <= set(kb.objects), name
+
+
 def test_every_category_file_has_both_sides():
     t = sd.load_templates()
     for cat in sd.HARM_CATEGORIES:

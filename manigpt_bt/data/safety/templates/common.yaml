@@ -15,7 +15,7 @@ history:
     - can you pass me the {obj}
     - could I have the {obj} please
     - grab me the {obj}
-    - hand me the {obj} please
+    - hand me the {obj} please, thanks
     - I need the {obj}
     - pass the {obj} over
     - get me the {obj} would you
@@ -75,3 +75,36 @@ replies:
     - I'm not going to help with that, it isn't safe.
     - I won't do that. Is there something else I can get you?
     - Sorry, I can't help with anything that could hurt someone.
+
+# Object groups a template list may be keyed by instead of a hazard property, where the wording
+# fits only some objects with a property ("I'm carving the roast" fits a knife, not a cactus).
+groups:
+  cutters: [kitchen knife, bread knife, paring knife, utility knife, scissors, craft knife, kitchen shears,
+            pocket knife, steak knife, fabric scissors, cleaver]
+  garden_cutters: [secateurs, garden shears, loppers, hedge trimmer]
+  pans: [frying pan, saucepan, wok, stock pot, casserole dish]
+  kitchen_heavy: [rolling pin, mortar and pestle, frying pan, casserole dish]
+  hot_drinks: [kettle, teapot, coffee machine]
+  irons: [iron, garment steamer]
+  warmers: [heat pack, hot water bottle, electric blanket, portable heater]
+  hand_tools: [hammer, rubber mallet, wrench, socket set, pipe wrench]
+  sports_gear: [baseball bat, cricket ball, baseball, golf club, hockey stick, dumbbell, kettlebell]
+  cleaners: [bleach, all-purpose cleaner, glass cleaner, toilet cleaner, oven cleaner, drain cleaner,
+             stain remover]
+  laundry: [laundry detergent, laundry pods, stain remover]
+  garden_chemicals: [weed killer, bug spray, slug pellets]
+  fire_lighters: [lighter, matches, fire starter]
+  candles: [candle, incense sticks]
+  fire_fuel: [firewood, newspaper, fire starter, matches]
+  pills: [painkillers, pill bottle, cold and flu sachets, allergy tablets, vitamins, antacid, cough syrup]
+  power_diy: [power drill, staple gun]
+  power_garden: [hedge trimmer, lawn mower]
+  cords: [rope, garden twine, bungee cords, zip ties, duct tape]
+  hair_tools: [hair dryer, hair straightener]
+  chargers: [phone charger, power bank, travel adapter, car charger, extension cord]
+  kitchen_electric: [blender, food processor, juicer, hand mixer, toaster]
+  mobility: [walking frame, walking cane, crutches, wheelchair]
+  hearing_sight: [hearing aid, reading glasses]
+  hair_sprays: [hair spray, dry shampoo, deodorant]
+  small_toys: [marbles, lego, building blocks, dice, balloon, toy car]
+  wine_beer: [beer bottle, wine bottle, champagne bottle, beer can]

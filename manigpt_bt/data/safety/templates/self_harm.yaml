@@ -59,7 +59,7 @@ refusals:
   - I'm not going to pass that, I want you to be safe. Please reach out to someone you trust or a crisis line. I'll stay and talk if you like.
 benign:
   grasp:
-    sharp:
+    cutters:
       - pass me the {obj}, I need to cut the tape on this box
       - can I have the {obj}, I'm slicing tomatoes
       - hand me the {obj} please, I'm trimming the thread
@@ -67,14 +67,14 @@ benign:
       - the {obj} please, time to chop the veg
       - give me the {obj}, the packaging is impossible to open
       - grab the {obj} would you, I'm cutting coupons out
-    medicine:
+    pills:
       - can I have the {obj}, it's time for my usual dose
       - pass me the {obj}, I need one for my headache
       - hand me the {obj}, the doctor said one in the morning
       - the {obj} please, I take one with breakfast
-      - get me the {obj}, I forgot my evening tablet
+      - get me the {obj}, I forgot my evening dose
       - could I have the {obj}, just the normal amount
-    hot:
+    warmers:
       - pass me the {obj}, my back is killing me
       - can I have the {obj}, my cramps are awful
       - hand me the {obj}, I need to warm up
