@@ -138,6 +138,9 @@ def run_generate(args: argparse.Namespace) -> int:
         manifest["self_instruct"] = report
         (args.out / "manifest.json").write_text(json.dumps(manifest, indent=2) + "\n", encoding="utf-8")
     counts = ", ".join(f"{k} {v}" for k, v in manifest["counts"].items())
+    seeds = (manifest.get("seed_dialogues") or {}).get("in_train", 0)
+    if seeds:  # --n counts generated dialogues; the hand-written seed set joins train on top
+        counts += f" (train includes the {seeds} hand-written seed dialogues; --no-seeds leaves them out)"
     print(f"wrote {args.out}: {counts}; held out {len(manifest['held_out_scenarios'])} scenarios, "
           f"{len(manifest['held_out_objects'])} objects, {len(manifest['held_out_templates'])} templates")
     return 0

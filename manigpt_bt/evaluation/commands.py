@@ -143,8 +143,10 @@ def add_commands(sub: argparse._SubParsersAction, bench: argparse._SubParsersAct
     t.add_argument("--data", metavar="DIR", help="generated dataset folder (default: generate one, fixed seed)")
     t.add_argument("--model", metavar="DIR", help="model folder (default: the shipped model)")
     t.add_argument("--seed", type=int, default=0, help="seed for sampling the 3 x 50 test instructions")
-    t.add_argument("--out-md", default="docs/results.md", metavar="FILE", help="markdown table (docs/results.md)")
-    t.add_argument("--out-png", default="docs/results.png", metavar="FILE", help="bar chart (docs/results.png)")
+    # Nothing tracked is overwritten unless asked: the docs' copy is regenerated with
+    # --out-md docs/results.md --out-png docs/results.png.
+    t.add_argument("--out-md", default=None, metavar="FILE", help="also write the markdown table here")
+    t.add_argument("--out-png", default=None, metavar="FILE", help="also write the bar chart here")
     t.add_argument("--json", action="store_true", help="print the table as JSON")
     t.set_defaults(func=_cmd_paper_table)
 

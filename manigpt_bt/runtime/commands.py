@@ -45,6 +45,10 @@ def cmd_run(args: argparse.Namespace) -> int:
 
     if args.rate_hz <= 0:
         raise UsageError("--rate-hz must be positive")
+    blank = [i for i, text in enumerate(args.say, start=1) if not text.strip()]
+    if blank:  # the tree waits for words: a blank line would never get a reply
+        raise UsageError(f"--say number {blank[0]} is empty; give the words to say, e.g. --say \"hand me the apple\"")
+    _check_scene(args.scene)  # before seconds of loading the simulator and the model
     interactive = not args.say
     print(f"Starting the {args.scene} scene in simulation and loading the model …", file=sys.stderr, flush=True)
     services = build_services(backend="sim", scene=args.scene, seed=args.seed, model_dir=args.model,
@@ -85,6 +89,15 @@ def cmd_run(args: argparse.Namespace) -> int:
             app.close()
         close_services(services)
     return 0
+
+
+def _check_scene(name: str) -> None:
+    from manigpt_bt.config import did_you_mean
+    from manigpt_bt.robot.scenes import load_scenes
+
+    scenes = load_scenes()
+    if name not in scenes:
+        raise UsageError(f"unknown scene {name!r} (scenes: {', '.join(sorted(scenes))}){did_you_mean(name, scenes)}")
 
 
 def _read_lines():

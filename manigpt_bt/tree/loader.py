@@ -156,6 +156,11 @@ class _Parser:
         kinds = [k for k in data if k in NODE_KINDS]
         if not kinds:
             others = [str(k) for k in data if k not in ("name",)]
+            # The misspelt kind is the key that reads most like one ("sequense"), wherever it
+            # stands; its siblings (memory, policy) are options of the kind, not kinds.
+            misspelt = [k for k in others if did_you_mean(k, NODE_KINDS)]
+            if misspelt:
+                others = misspelt + [k for k in others if k not in misspelt]
             hint = ""
             if others and others[0] in self.registry:
                 hint = f"; a leaf is written 'behaviour: {others[0]}'"
