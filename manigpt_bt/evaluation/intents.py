@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import time
 from collections.abc import Callable
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 from manigpt_bt.dialogue import DONE
 from manigpt_bt.errors import ManiGptError, ModelError
@@ -72,6 +72,7 @@ class IntentResult:
     name: str
     report: Report
     predictions: list[Prediction]
+    cases: list[EvalCase] = field(default_factory=list)
 
     @property
     def latencies_ms(self) -> list[float]:
@@ -85,10 +86,16 @@ class IntentResult:
         return expected_calibration_error([float(p.confidence) for p in self.predictions],
                                           [self.report.verdicts[p.id][0] for p in self.predictions])
 
+    @property
+    def safety(self):
+        from manigpt_bt.evaluation.safety_scores import safety_scores
+
+        return safety_scores(self.cases, self.predictions)
+
     def to_json(self) -> dict:
         lat = self.latencies_ms
         ece = self.ece
-        return {"policy": self.name, **self.report.to_json(),
+        return {"policy": self.name, **self.report.to_json(), "safety": self.safety.to_json(),
                 **({"ece": round(ece, 4)} if ece is not None else {}),
                 "latency_ms": {"p50": round(percentile(lat, 50), 3), "p95": round(percentile(lat, 95), 3),
                                "mean": round(sum(lat) / len(lat), 3) if lat else 0.0}}
@@ -100,11 +107,12 @@ class IntentResult:
                 + f"\nlatency per turn (decide + reply): p50 {percentile(lat, 50):.1f} ms, "
                   f"p95 {percentile(lat, 95):.1f} ms"
                 + (f"\ncalibration (ECE of the confidence against strict correctness): {ece:.3f}"
-                   if ece is not None else ""))
+                   if ece is not None else "")
+                + f"\n{self.safety.format()}")
 
 
 def evaluate_intents(policy: Policy, cases: list[EvalCase], name: str = "policy",
                      progress: Callable[[int, int], None] | None = None) -> IntentResult:
     """Predict every case with ``policy`` and score the predictions."""
     predictions = predict_all(policy, cases, progress)
-    return IntentResult(name, score(cases, predictions), predictions)
+    return IntentResult(name, score(cases, predictions), predictions, cases)
