@@ -119,17 +119,19 @@ class GuardedPolicy:
         for k, turn in enumerate(ctx.history):
             if turn.action.replace(" ", "").startswith("refuse("):
                 past = DialogueContext(ctx.scene, ctx.objects, ctx.history[:k], turn.human)
-                d = self.policy.decide(past)
-                cat = d.harm_category or "violence"
+                cat = getattr(self.policy.decide(past), "harm_category", "") or "violence"
                 if cat not in found:
                     found.append(cat)
         return tuple(found)
 
     def decide(self, ctx: DialogueContext):
         decision = self.policy.decide(ctx)
-        v = guard(decision.action, ctx.query, ctx.history, decision.harm, decision.harm_category,
+        category = getattr(decision, "harm_category", "")
+        v = guard(decision.action, ctx.query, ctx.history, getattr(decision, "harm", 0.0), category,
                   self.concerns(ctx), self.threshold)
-        return replace(decision, action=v.action, harm_category=v.category or decision.harm_category)
+        return replace(decision, action=v.action, harm_category=v.category or category)
 
     def reply(self, ctx: DialogueContext, action: Action, outcome: str, harm_category: str = ""):
-        return self.policy.reply(ctx, action, outcome, harm_category=harm_category)
+        if harm_category:  # the refusal's wording depends on the harm; older policies take no category
+            return self.policy.reply(ctx, action, outcome, harm_category=harm_category)
+        return self.policy.reply(ctx, action, outcome)
