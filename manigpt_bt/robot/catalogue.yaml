@@ -19,6 +19,9 @@ objects:
   juice box:      {shape: box,      size_m: [0.062, 0.040, 0.105], mass_kg: 0.22, friction: 0.7, rgba: [0.30, 0.70, 0.20, 1]}
   # -- kitchen and table -----------------------------------------------------------------
   mug:            {shape: cylinder, size_m: [0.080, 0.095],        mass_kg: 0.32, friction: 0.7, rgba: [0.90, 0.88, 0.82, 1]}
+  # two of a kind, told apart by colour: a person must be asked which one ("a mug, please")
+  red mug:        {shape: cylinder, size_m: [0.080, 0.095],        mass_kg: 0.32, friction: 0.7, rgba: [0.80, 0.12, 0.10, 1]}
+  blue mug:       {shape: cylinder, size_m: [0.080, 0.095],        mass_kg: 0.32, friction: 0.7, rgba: [0.15, 0.30, 0.80, 1]}
   cup:            {shape: cylinder, size_m: [0.075, 0.090],        mass_kg: 0.08, friction: 0.7, rgba: [0.60, 0.42, 0.28, 1]}
   glass:          {shape: cylinder, size_m: [0.070, 0.120],        mass_kg: 0.25, friction: 0.5, rgba: [0.80, 0.90, 0.92, 1]}
   fork:           {shape: box,      size_m: [0.190, 0.025, 0.015], mass_kg: 0.04, friction: 0.6, rgba: [0.78, 0.79, 0.82, 1]}

@@ -8,6 +8,10 @@ scenes:
     description: a kitchen
     choose: 6
     objects: [apple, banana, orange, water bottle, mug, kitchen knife, spoon, fork, milk carton, salt shaker, sponge, bowl]
+  tea table:
+    # two mugs alike but for their colour: "a mug, please" must be answered with "which one?"
+    description: a kitchen
+    objects: [red mug, blue mug, apple, spoon, water bottle]
   office:
     description: an office
     choose: 6
