@@ -11,6 +11,7 @@ import argparse
 import sys
 import threading
 import time
+from pathlib import Path
 
 from manigpt_bt.errors import UsageError
 
@@ -40,15 +41,18 @@ def _print_event(event: dict, out=sys.stdout) -> None:
     print(f"robot> {event.get('response', '')}   {note}", file=out, flush=True)
 
 
+#: The answer to an empty line, given without a turn: nothing was said, so nothing is decided.
+NOTHING_HEARD = "I didn't hear anything. What would you like?"
+
+
 def cmd_run(args: argparse.Namespace) -> int:
     from manigpt_bt.runtime.app import DEFAULT_TREE, Application, build_services, close_services
 
     if args.rate_hz <= 0:
         raise UsageError("--rate-hz must be positive")
-    blank = [i for i, text in enumerate(args.say, start=1) if not text.strip()]
-    if blank:  # the tree waits for words: a blank line would never get a reply
-        raise UsageError(f"--say number {blank[0]} is empty; give the words to say, e.g. --say \"hand me the apple\"")
     _check_scene(args.scene)  # before seconds of loading the simulator and the model
+    if args.model and not (Path(args.model) / "config.json").is_file():
+        raise UsageError(f"no model at {args.model}: expected {Path(args.model) / 'config.json'}")
     interactive = not args.say
     print(f"Starting the {args.scene} scene in simulation and loading the model …", file=sys.stderr, flush=True)
     services = build_services(backend="sim", scene=args.scene, seed=args.seed, model_dir=args.model,
@@ -73,6 +77,9 @@ def cmd_run(args: argparse.Namespace) -> int:
                 break
             if not interactive:
                 print(f"you> {text}", flush=True)
+            if not text.strip():  # the tree waits for words; nothing said gets an answer at once
+                print(f"robot> {NOTHING_HEARD}", flush=True)
+                continue
             services.inbox.put(text, turn_id=n)
             # One turn at a time, as in a conversation: wait for this reply before the next line.
             deadline = time.monotonic() + args.turn_timeout
