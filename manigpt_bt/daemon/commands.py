@@ -1,4 +1,4 @@
-"""``manigpt-bt daemon``, ``manigpt-bt chat`` and ``manigpt-bt bench api``."""
+"""``manigpt-bt daemon``, ``stop``, ``resume``, ``chat`` and ``bench api``."""
 
 from __future__ import annotations
 
@@ -41,12 +41,31 @@ def add_commands(sub, bench) -> None:
                    help="file with 'user:password' for the arm (mode 600; default Kinova's admin/admin)")
     p.add_argument("--camera", choices=("none", "realsense"), default="none",
                    help="wrist camera of the kortex backend")
+    p.add_argument("--allow-host", action="append", default=[], metavar="NAME",
+                   help="a host name clients use besides the listen address and loopback (repeatable)")
+    p.add_argument("--allow-origin", action="append", default=[], metavar="ORIGIN",
+                   help="a web origin (scheme://host:port) whose pages may call the API (repeatable)")
     p.add_argument("--log-level", default="info", choices=("debug", "info", "warning", "error"))
     p.set_defaults(func=cmd_daemon)
 
+    s = sub.add_parser("stop", help="stop the arm now, without HTTP (the daemon's stop socket, or SIGUSR1)",
+                       description="Stop the arm of the daemon using STATE_DIR and latch: it takes no turn and "
+                                   "makes no motion until `manigpt-bt resume`. Needs no token and no free HTTP "
+                                   "connection: it connects to STATE_DIR/stop.sock, or signals the daemon's pid.")
+    s.add_argument("--state-dir", type=Path, default=Path("state"), help="the daemon's --state-dir")
+    s.add_argument("--timeout", type=float, default=5.0, help="seconds to wait for the daemon's answer")
+    s.set_defaults(func=cmd_stop)
+
+    r = sub.add_parser("resume", help="release the stop latch: the robot takes turns and moves again",
+                       description="POST /v1/resume to the daemon (its URL from --url or STATE_DIR/daemon.json).")
+    r.add_argument("--state-dir", type=Path, default=Path("state"), help="the daemon's --state-dir")
+    r.add_argument("--url", default=None, help="the daemon's URL (default: from STATE_DIR/daemon.json)")
+    r.add_argument("--token-file", type=Path, default=None, help="file holding the bearer token")
+    r.set_defaults(func=cmd_resume)
+
     c = sub.add_parser("chat", help="talk to a running daemon from the terminal",
                        description="Type to the robot; its replies appear as they come. "
-                                   "Lines starting with / are commands: /stop /status /history /quit "
+                                   "Lines starting with / are commands: /stop /resume /status /history /quit "
                                    "(start a line with // to say something that begins with /).")
     c.add_argument("--url", default=None, help="the daemon (default http://127.0.0.1:8765, or $MANIGPT_URL)")
     c.add_argument("--token-file", type=Path, default=None, help="file holding the bearer token")
@@ -74,7 +93,8 @@ def cmd_daemon(args: argparse.Namespace) -> int:
     config = DaemonConfig(
         listen=ListenAddress.parse(args.listen), state_dir=args.state_dir, token_file=args.token_file,
         tree_path=args.tree, rate_hz=args.rate_hz, resume_turns=args.resume_turns,
-        limits=ApiLimits(utterances_per_s=args.utterance_rate, utterance_burst=args.utterance_burst))
+        limits=ApiLimits(utterances_per_s=args.utterance_rate, utterance_burst=args.utterance_burst),
+        allowed_hosts=tuple(args.allow_host), allowed_origins=tuple(args.allow_origin))
     # Refuse bad settings before loading a model or connecting to an arm.
     config.validate()
     if not args.tree.is_file():
@@ -83,6 +103,9 @@ def cmd_daemon(args: argparse.Namespace) -> int:
         from manigpt_bt.daemon.auth import load_token
 
         load_token(args.token_file)
+    from manigpt_bt.daemon.store import TurnStore
+
+    TurnStore.check(args.state_dir)  # a damaged store: one clear line, exit 2, the file untouched
     configure_json_logging(args.log_level)
     services, app, closers = _build_runtime(args)
     daemon = Daemon(config, app, services, backend_name=args.backend, on_close=closers)
@@ -160,6 +183,64 @@ def _exit_without_waiting_for_workers(status: int) -> None:
     os._exit(status)
 
 
+# -- stop and resume ----------------------------------------------------------------------
+def cmd_stop(args: argparse.Namespace) -> int:
+    """Stop through the Unix socket; if there is none (or it does not answer), SIGUSR1 to the pid."""
+    import signal
+    import socket
+
+    from manigpt_bt.daemon.server import STOP_SOCKET
+
+    path = args.state_dir / STOP_SOCKET
+    socket_error = "no stop socket"
+    if path.exists():
+        try:
+            with socket.socket(socket.AF_UNIX, socket.SOCK_STREAM) as sock:
+                sock.settimeout(args.timeout)
+                sock.connect(str(path))  # the connection itself is the stop
+                answer = b""
+                while chunk := sock.recv(4096):
+                    answer += chunk
+            result = json.loads(answer.decode() or "{}")
+        except (OSError, ValueError) as exc:
+            socket_error = f"the stop socket {path} failed: {exc}"
+        else:
+            if result.get("stopped"):
+                print(f"stopped (latched; `manigpt-bt resume --state-dir {args.state_dir}` to move again)")
+                return 0
+            print(f"manigpt-bt: the daemon could not stop everything: {result.get('error')}", file=sys.stderr)
+            return 1
+    pid = _daemon_pid(args.state_dir)
+    if pid is None:
+        raise DaemonError(f"no daemon found in {args.state_dir} ({socket_error}, no pid in daemon.lock)")
+    try:
+        os.kill(pid, signal.SIGUSR1)
+    except OSError as exc:
+        raise DaemonError(f"cannot signal the daemon (pid {pid}): {exc.strerror or exc}") from None
+    print(f"sent SIGUSR1 (stop) to the daemon, pid {pid} ({socket_error}); check GET /v1/status")
+    return 0
+
+
+def _daemon_pid(state_dir: Path) -> int | None:
+    try:
+        text = (state_dir / "daemon.lock").read_text().strip()
+    except OSError:
+        return None
+    return int(text) if text.isdigit() else None
+
+
+def cmd_resume(args: argparse.Namespace) -> int:
+    url = args.url
+    if url is None:
+        try:
+            url = json.loads((args.state_dir / "daemon.json").read_text())["url"]
+        except (OSError, ValueError, KeyError):
+            raise DaemonError(f"no running daemon found in {args.state_dir} (no daemon.json); give --url") from None
+    result = _client(url, args.token_file).resume()
+    print("resumed" if result.get("was_stopped") else "resumed (it was not stopped)")
+    return 0
+
+
 # -- chat ---------------------------------------------------------------------------------
 def _client(url: str | None, token_file: Path | None):
     from manigpt_bt.daemon.auth import load_token
@@ -206,7 +287,9 @@ def _interactive_chat(client, health: dict) -> int:
                 if event.type == "reply":
                     print(f"\n{_describe(event.data)}\nyou> ", end="", flush=True)
                 elif event.type == "stop":
-                    print("\n[the arm was stopped]\nyou> ", end="", flush=True)
+                    print("\n[the arm was stopped; /resume to go on]\nyou> ", end="", flush=True)
+                elif event.type == "resume":
+                    print("\n[resumed]\nyou> ", end="", flush=True)
                 elif event.type == "daemon" and event.data.get("state") == "stopping":
                     print("\n[the daemon is stopping]", flush=True)
         except DaemonError as exc:
@@ -239,6 +322,9 @@ def _chat_command(client, line: str) -> str | None:
         return "quit"
     if command == "/stop":
         print(f"[{'stopped' if client.stop()['stopped'] else 'the halt failed'}]", flush=True)
+    elif command == "/resume":
+        client.resume()
+        print("[resumed]", flush=True)
     elif command == "/status":
         status = client.status()
         print(json.dumps({k: status.get(k) for k in ("action", "objects")} | {"daemon": status.get("daemon")},
@@ -247,7 +333,8 @@ def _chat_command(client, line: str) -> str | None:
         for turn in client.history(limit=20):
             print(f"you> {turn['text']}\n{_describe(turn)}", flush=True)
     else:
-        print("[commands: /stop /status /history /quit; start with // to say a line beginning with /]", flush=True)
+        print("[commands: /stop /resume /status /history /quit; start with // to say a line beginning with /]",
+              flush=True)
     return None
 
 

@@ -26,6 +26,10 @@ from manigpt_bt.runtime.services import Inbox
 log = logging.getLogger("manigpt_bt.daemon.conversation")
 
 
+#: How long (s) a failed utterance write keeps /healthz at 503 unless a later write succeeds.
+ACCEPT_ERROR_TTL_S = 60.0
+
+
 class QueueFull(DaemonError):
     """More turns are waiting than the daemon accepts; the client should retry later."""
 
@@ -143,6 +147,7 @@ class Conversation:
         self._latched = False
         # Why the store failed last, per writer (None while it works): /healthz reports it.
         self._accept_error: str | None = None
+        self._accept_error_at = 0.0
         self._record_error: str | None = None
 
     # -- start-up -------------------------------------------------------------------------
@@ -193,6 +198,7 @@ class Conversation:
                 record = self.store.add_turn(text, client=client, queued=True)
             except StorageError as exc:
                 self._accept_error = str(exc)
+                self._accept_error_at = time.monotonic()
                 raise
             self._accept_error = None
             self.inbox.put(record.text, record.id)
@@ -295,8 +301,16 @@ class Conversation:
 
     @property
     def storage_error(self) -> str | None:
-        """Why the store fails now (None while it works): /healthz reports it."""
-        return self._record_error or self._accept_error
+        """Why the store fails now (None while it works): /healthz reports it.
+
+        A failed utterance write counts until the next one succeeds, or for a minute: nobody may
+        post again, and the health check must not stay red for ever after space returned.
+        """
+        if self._record_error:
+            return self._record_error
+        if self._accept_error and time.monotonic() - self._accept_error_at < ACCEPT_ERROR_TTL_S:
+            return self._accept_error
+        return None
 
     def start_recorder(self) -> None:
         self._recorder_stopping.clear()

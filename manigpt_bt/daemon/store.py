@@ -190,6 +190,21 @@ class TurnStore:
         except OSError as exc:
             raise DaemonError(f"cannot open the turn store {self.path}: {exc}") from None
 
+    @classmethod
+    def check(cls, state_dir: Path | str) -> None:
+        """Refuse a damaged store before anything else starts (the model, the arm); writes nothing."""
+        store = cls.__new__(cls)
+        store.path = Path(state_dir) / cls.FILENAME
+        store._check_header()
+        if not store.path.exists() or store.path.stat().st_size == 0:
+            return
+        try:
+            store._db = sqlite3.connect(f"file:{store.path}?mode=ro", uri=True, timeout=5.0)
+        except sqlite3.Error as exc:
+            raise store._corrupt(str(exc)) from None
+        store._check_integrity()
+        store._db.close()
+
     def _corrupt(self, why: str) -> CorruptStore:
         return CorruptStore(
             f"the turn store {self.path} is damaged ({why}); it was left exactly as it is. Move it aside "
