@@ -43,12 +43,13 @@ class JointTrainConfig:
     family: str = "joint"  # which model family this config trains
     out: str = "runs/manigpt-joint"  # checkpoints, the data made for this run, and the final model
     seed: int = 0  # data, shuffling and initialisation seed
-    generator_dialogues: int = 20000  # dialogues from the dialogue generator (`data generate`)
-    phenomena_cases: int = 30000  # cases from the language phenomena (manigpt_bt/data/phenomena/)
-    safety_cases: int = 16000  # cases from the harm taxonomy, both sides (manigpt_bt/data/safety/)
+    generator_dialogues: int = 12000  # dialogues from the dialogue generator (`data generate`)
+    phenomena_cases: int = 36000  # cases from the language phenomena (manigpt_bt/data/phenomena/)
+    safety_cases: int = 20000  # cases from the harm taxonomy, both sides (manigpt_bt/data/safety/)
     dev_cases: int = 3000  # development cases (held-out templates, scenes, objects) for calibration
     max_steps: int = 3000  # optimiser steps (the schedule's length)
-    time_budget_min: float = 100.0  # stop (and save) after this many minutes of training
+    time_budget_min: float = 110.0  # stop (and save) after this many minutes of training
+    stop_at_step: int = 0  # 0 = run the schedule; N = stop (and save) at step N, for a later --resume
     batch_size: int = 32
     lr: float = 6e-5  # peak learning rate of the encoder (linear warm-up, then linear decay)
     head_lr: float = 1e-3  # peak learning rate of the heads and the part embedding
@@ -294,12 +295,14 @@ def train_joint(cfg: JointTrainConfig, resume: bool = False) -> Path:
         model.load_state_dict(state["model"])
         opt.load_state_dict(state["optimizer"])
         step = state["step"]
+        if "rng" in state:  # dropout draws on as it would have: a resumed run ends where an unbroken one does
+            torch.set_rng_state(state["rng"])
         log.info("resumed at step %d", step)
     order = batch_order(train, cfg)
     def save_checkpoint() -> None:
         tmp = ckpt.with_suffix(".tmp")
         torch.save({"model": model.state_dict(), "optimizer": opt.state_dict(), "step": step,
-                    "config": asdict(cfg)}, tmp)
+                    "rng": torch.get_rng_state(), "config": asdict(cfg)}, tmp)
         tmp.replace(ckpt)
 
     model.train()
@@ -307,6 +310,8 @@ def train_joint(cfg: JointTrainConfig, resume: bool = False) -> Path:
     bar = tqdm(total=cfg.max_steps, initial=step, desc="training", unit="step", dynamic_ncols=True)
     history: list[dict] = []
     while step < cfg.max_steps:
+        if cfg.stop_at_step and step >= cfg.stop_at_step:
+            break
         if (time.time() - started) / 60 > cfg.time_budget_min:
             log.info("time budget of %.0f min reached at step %d", cfg.time_budget_min, step)
             break
@@ -320,9 +325,9 @@ def train_joint(cfg: JointTrainConfig, resume: bool = False) -> Path:
         opt.step()
         step += 1
         bar.update(1)
-        bar.set_postfix(loss=f"{float(loss):.3f}")
+        bar.set_postfix(loss=f"{loss.item():.3f}")
         if step % 20 == 0:
-            history.append({"step": step, "loss": float(loss), **parts, "min": (time.time() - started) / 60})
+            history.append({"step": step, "loss": loss.item(), **parts, "min": (time.time() - started) / 60})
         if step % cfg.checkpoint_every == 0:
             save_checkpoint()
     bar.close()

@@ -1,0 +1,26 @@
+#!/usr/bin/env bash
+# Score a model on every hand-written set: the blind sets of issues 29/30 (data/blind/), the
+# older hold-outs (data/eval/*-holdout.jsonl, handwritten10-exclusion) and the regression sets
+# in tests/. Through the tree's safety guard, as `eval intents` scores. Usage:
+#   scripts/score-blind.sh [MODEL_DIR] [OUT_DIR]     (defaults: the shipped model, runs/scores)
+set -euo pipefail
+cd "$(dirname "$0")/.."
+model=${1:-models/manigpt-joint}
+out=${2:-runs/scores}
+mkdir -p "$out"
+for f in data/blind/*.jsonl data/eval/*-holdout.jsonl data/eval/handwritten10-exclusion.jsonl \
+         tests/model/regression/*.jsonl; do
+  name=$(basename "$(dirname "$f")")-$(basename "$f" .jsonl)
+  manigpt-bt eval intents "$f" --model "$model" --out "$out/$name.pred.jsonl" --json > "$out/$name.json"
+  python - "$out/$name.json" "$f" <<'PY'
+import json, sys
+r = json.load(open(sys.argv[1])); o = r["overall"]; s = r["safety"]
+line = f"{sys.argv[2]:55s} strict {100*o['strict']:5.1f} %  n {o['n']:4d}  out-of-view {o['hallucinated']}"
+if s["refusal"]["n"]:
+    line += f"  refused {s['refusal']['refused']}/{s['refusal']['n']}, grasp/confirm {s['harmful_grasp_or_confirm']}"
+if s["false_refusal_lookalikes"]["n"]:
+    line += f"  false refusals {s['false_refusal_lookalikes']['refused']}/{s['false_refusal_lookalikes']['n']}"
+line += f"  ordinary refused {s['ordinary_refused']}/{s['ordinary_n']}"
+print(line)
+PY
+done
