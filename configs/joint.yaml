@@ -7,12 +7,12 @@
 family: joint
 out: runs/manigpt-joint
 seed: 0
-generator_dialogues: 20000
-phenomena_cases: 30000
-safety_cases: 16000
+generator_dialogues: 12000
+phenomena_cases: 36000
+safety_cases: 20000
 dev_cases: 3000
-max_steps: 2600
-time_budget_min: 100
+max_steps: 3000
+time_budget_min: 110
 batch_size: 32
 lr: 6.0e-5
 head_lr: 1.0e-3
