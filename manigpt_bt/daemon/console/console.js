@@ -254,7 +254,7 @@ const chat = {
     const turns = data.turns || [];
     for (const turn of turns) {
       this.upsert(turn.turn_id, {text: turn.text, status: turn.status, at: turn.received_at});
-      if (turn.status === "done") this.addReply(turn.turn_id, turn);
+      if (closed(turn.status)) this.addReply(turn.turn_id, turn);
     }
     const oldest = turns.length ? turns[0].turn_id : null;
     this.showEarlierButton(turns.length === HISTORY_PAGE && oldest > 1 ? oldest : null);
@@ -303,7 +303,7 @@ const chat = {
       turn.replies.push({key, response: reply.response, action: reply.action, objects: reply.objects || [],
                          confidence: reply.confidence, outcome: reply.outcome, at: reply.finished_at || reply.ts});
     }
-    turn.status = "done";
+    turn.status = reply.status === "interrupted" ? "interrupted" : "done";
     this.render(turn);
   },
 
@@ -315,7 +315,7 @@ const chat = {
       el("span", {class: "who", text: `you · #${turn.id}` + (turn.at ? " · " + clockTime(turn.at) : "")}),
       el("p", {class: "text", text: turn.text === null ? "…" : turn.text})));
     for (const reply of turn.replies) node.append(this.replyNode(reply));
-    if (turn.status !== "done") {
+    if (!closed(turn.status)) {
       node.append(el("div", {class: "bubble robot working"},
         el("span", {class: "who", text: "robot"}),
         el("p", {class: "text subtle", text: turn.status === "started" ? "working on it…" : "waiting for its turn…"})));
@@ -386,7 +386,7 @@ const chat = {
     try {
       const turn = await api.request("GET", `/v1/turns/${id}`);
       this.upsert(id, {text: turn.text, at: turn.received_at});
-      if (turn.status === "done") this.addReply(id, turn);
+      if (closed(turn.status)) this.addReply(id, turn);
     } catch (err) {
       // Shown as "…": a turn we cannot read is still a turn.
     }
@@ -508,7 +508,7 @@ const events = {
     if (type === "turn") {
       const known = chat.turns.has(event.turn_id);
       const turn = chat.upsert(event.turn_id, {});
-      if (turn.status !== "done") {
+      if (!closed(turn.status)) {
         turn.status = event.status === "started" ? "started" : turn.status;
         chat.render(turn);
       }
@@ -521,10 +521,13 @@ const events = {
       chat.scroll();
       polls.status.now();
     } else if (type === "stop") {
-      chat.note(event.ok ? "Stopped: the arm holds where it is." : `The stop failed: ${event.error}`,
-                event.ok ? "stop" : "bad");
+      chat.note(event.ok ? "Stopped: the arm holds where it is, and takes nothing until someone resumes it."
+                         : `The stop failed: ${event.error}`, event.ok ? "stop" : "bad");
       polls.status.now();
       polls.robot.now();
+    } else if (type === "resume") {
+      chat.note("Resumed: the robot takes requests again.");
+      polls.status.now();
     } else if (type === "status") {
       if (event.event === "reloaded") chat.note("The tree was reloaded.");
       else if (event.event === "refusal") chat.note(`Turn #${event.turn_id} was refused and logged.`, "bad");
@@ -713,8 +716,15 @@ const tree = {
 
 /* ------------------------------------------------------------------ daemon figures (header) */
 
+/* A turn that will get no more replies: answered, or interrupted by a stop or a restart (never re-run). */
+function closed(status) {
+  return status === "done" || status === "interrupted";
+}
+
 function showDaemonInfo(daemon) {
   if (!daemon) return;
+  // The stop latch: shown until someone resumes, whoever stopped the robot (console, CLI, signal).
+  $("latched").hidden = !daemon.stopped;
   const tick = daemon.tick || {};
   const parts = [
     daemon.backend ? `backend ${daemon.backend}` : null,
@@ -892,6 +902,21 @@ const robot = {
       polls.status.now();
     }
   },
+
+  /* Release the stop latch: an explicit act, never automatic. */
+  async resume() {
+    const button = $("resume-button");
+    button.disabled = true;
+    try {
+      await api.request("POST", "/v1/resume", {body: {}});
+      showMessage($("stop-result"), `Resumed at ${new Date().toLocaleTimeString()}.`);
+    } catch (err) {
+      showMessage($("stop-result"), "The resume did not reach the robot: " + err.message);
+    } finally {
+      button.disabled = false;
+      polls.status.now();
+    }
+  },
 };
 
 /* ------------------------------------------------------------------ start */
@@ -916,6 +941,7 @@ async function start() {
   chat.initForm();
   camera.init();
   $("stop-button").addEventListener("click", () => robot.stop());
+  $("resume-button").addEventListener("click", () => robot.resume());
   // Ask for a token first if this daemon needs one: every other call would fail without it.
   for (;;) {
     try {
