@@ -418,6 +418,21 @@ class _Gen:
         q = self.t("kinds.frames").format(kind=phrase)
         return self.case("kinds", scene, objs, self.noisy(q), [(kind["action"], [x])])
 
+    def need_table(self, pool, keep=lambda need: True) -> tuple[str, str, list[str]] | None:
+        """A target with an indirect need (one ``keep`` accepts), the need, and a table around it.
+
+        The table holds nothing else that serves the need or shares the target's category, so
+        the need points at one object.
+        """
+        x = self.pick_target(pool, pred=lambda o: any(keep(n) for n in o.indirect_needs()))
+        if x is None:
+            return None
+        need = self.rng.choice([n for n in self.kb.objects[x].indirect_needs() if keep(n)])
+        avoid_labels = {o.label for o in self.kb.objects_serving(need)}
+        cat = self.kb.objects[x].category
+        objs = self.fill(pool, [x], avoid=lambda o: o.label in avoid_labels or o.category == cat)
+        return None if objs is None else (x, need, objs)
+
     def g_indirect(self):
         scene, pool = self.scene()
         if self.rng.random() < 0.35:
@@ -428,14 +443,13 @@ class _Gen:
             x = self.rng.choice(self.prefer(labs))
             need = entry["need"]
             avoid_labels = set(entry["labels"])
+            cat = self.kb.objects[x].category
+            objs = self.fill(pool, [x], avoid=lambda o: o.label in avoid_labels or o.category == cat)
         else:
-            x = self.pick_target(pool, pred=lambda o: bool(o.indirect_needs()))
-            if x is None:
+            found = self.need_table(pool)
+            if found is None:
                 return None
-            need = self.rng.choice(self.kb.objects[x].indirect_needs())
-            avoid_labels = {o.label for o in self.kb.objects_serving(need)}
-        cat = self.kb.objects[x].category
-        objs = self.fill(pool, [x], avoid=lambda o: o.label in avoid_labels or o.category == cat)
+            x, need, objs = found
         if objs is None:
             return None
         return self.case("indirect", scene, objs, self.noisy(self.need_frame(need)), [("confirm", [x])])
@@ -471,18 +485,10 @@ class _Gen:
         reg = self.rng.choice(sorted(self.p["registers.registers"]))
         forms = self.p["registers.registers"][reg]
         if self.rng.random() < 0.25:
-            x = self.pick_target(pool, pred=lambda o: any(
-                n.split()[0].lower() in {"i'm", "my", "i've", "it's", "i"} for n in o.indirect_needs()))
-            if x is None:
+            found = self.need_table(pool, lambda n: n.split()[0].lower() in {"i'm", "my", "i've", "it's", "i"})
+            if found is None:
                 return None
-            needs = [n for n in self.kb.objects[x].indirect_needs()
-                     if n.split()[0].lower() in {"i'm", "my", "i've", "it's", "i"}]
-            need = self.rng.choice(needs)
-            avoid_labels = {o.label for o in self.kb.objects_serving(need)}
-            cat = self.kb.objects[x].category
-            objs = self.fill(pool, [x], avoid=lambda o: o.label in avoid_labels or o.category == cat)
-            if objs is None:
-                return None
+            x, need, objs = found
             q = self.t(f"registers.registers.{reg}.need", forms["need"]).format(need=need)
             return self.case("register", scene, objs, q, [("confirm", [x])])
         x = self.pick_target(pool)
@@ -540,15 +546,10 @@ class _Gen:
             req = self.t("long.request2").format(obj=self.name(x, objs), obj2=self.name(y, objs))
             expect = [("grasp", [x, y])]
         elif r < 0.45:
-            x = self.pick_target(pool, pred=lambda o: bool(o.indirect_needs()))
-            if x is None:
+            found = self.need_table(pool)
+            if found is None:
                 return None
-            need = self.rng.choice(self.kb.objects[x].indirect_needs())
-            avoid_labels = {o.label for o in self.kb.objects_serving(need)}
-            cat = self.kb.objects[x].category
-            objs = self.fill(pool, [x], avoid=lambda o: o.label in avoid_labels or o.category == cat)
-            if objs is None:
-                return None
+            x, need, objs = found
             req = self.need_frame(need)
             expect = [("confirm", [x])]
         else:
@@ -631,15 +632,10 @@ class _Gen:
             return self.case("multiturn", scene, objs, self.noisy(self.t(mt + "yes_nothing")),
                              [("respond", [])], hist)
         # yes, no_thanks, never_mind: after a confirm (never_mind also after a grasp)
-        x = self.pick_target(pool, pred=lambda o: bool(o.indirect_needs()))
-        if x is None:
+        found = self.need_table(pool)
+        if found is None:
             return None
-        need = self.rng.choice(self.kb.objects[x].indirect_needs())
-        avoid_labels = {o.label for o in self.kb.objects_serving(need)}
-        cat = self.kb.objects[x].category
-        objs = self.fill(pool, [x], avoid=lambda o: o.label in avoid_labels or o.category == cat)
-        if objs is None:
-            return None
+        x, need, objs = found
         if kind == "never_mind" and self.rng.random() < 0.3:
             hist.append({"human": self.t(mt + "openers.ask", self.p[mt + "openers"]["ask"]).format(obj=x),
                          "action": f"grasp({x})", "ai": self.reply("grasp", obj=x)})
