@@ -1,6 +1,6 @@
 """Score trained embedded-model variants on eval-format files, decisions only.
 
-    python scripts/compare_designs.py runs/test_eval.jsonl runs/cmp-*  [--handwritten data/eval/handwritten.jsonl]
+    python scripts/compare_designs.py runs/test_eval.jsonl runs/cmp-*  [--handwritten evals/handwritten/handwritten.jsonl]
 
 Prints strict and intent accuracy per category for each model folder (the reply is not
 generated: the comparison is about the decision). Used for the design table in the model card.

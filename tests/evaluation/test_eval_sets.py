@@ -1,4 +1,4 @@
-"""The hand-written evaluation sets shipped in data/eval/ load, in the standard categories."""
+"""The hand-written evaluation sets shipped in evals/handwritten/ load, in the standard categories."""
 
 from __future__ import annotations
 
