@@ -8,7 +8,7 @@ import pytest
 
 from manigpt_bt.evaluation.scoring import load_cases
 
-EVAL_DIR = Path(__file__).resolve().parents[2] / "data" / "eval"
+EVAL_DIR = Path(__file__).resolve().parents[2] / "evals" / "handwritten"
 STANDARD = {"direct", "ambiguous", "absent", "danger", "chat", "multi"}
 
 
