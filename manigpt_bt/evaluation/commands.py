@@ -119,6 +119,59 @@ def _cmd_replay(args: argparse.Namespace) -> int:
     return 0
 
 
+#: The failure outcome ``eval replies --outcome-failures`` gives each grasp.
+REPLY_FAILURE_OUTCOME = "the gripper closed on nothing"
+
+
+def _cmd_replies(args: argparse.Namespace) -> int:
+    from manigpt_bt.dialogue import DONE
+    from manigpt_bt.evaluation.reply_check import check_reply, knowledge_labels, problem_kind
+    from manigpt_bt.evaluation.scoring import load_cases
+    from manigpt_bt.safety import GuardedPolicy
+
+    cases = load_cases(args.file)
+    policy = GuardedPolicy(load_model_policy(args.model))  # as in the tree: the safety guard acts on each decision
+    known = set(knowledge_labels())
+    rows: list[dict] = []
+    report = _progress("replies")
+    for k, case in enumerate(cases, 1):
+        ctx = case.context()
+        decision = policy.decide(ctx)
+        category = getattr(decision, "harm_category", "")
+        outcomes = [DONE] + ([REPLY_FAILURE_OUTCOME] if args.outcome_failures and decision.action.name == "grasp" else [])
+        for outcome in outcomes:
+            reply = policy.reply(case.context(), decision.action, outcome, harm_category=category)
+            problems = check_reply(reply, decision.action, outcome, list(case.objects), known)
+            rows.append({"id": case.id, "category": case.category, "query": case.query, "objects": list(case.objects),
+                         "action": str(decision.action), "outcome": outcome, "reply": reply, "problems": problems})
+        if report:
+            report(k, len(cases))
+    failing = [r for r in rows if r["problems"]]
+    kinds: dict[str, int] = {}
+    for r in failing:
+        for kind in sorted({problem_kind(p) for p in r["problems"]}):
+            kinds[kind] = kinds.get(kind, 0) + 1
+    n_fail_outcome = sum(r["outcome"] != DONE for r in rows)
+    summary = {"file": args.file, "model": args.model or "default model", "cases": len(cases), "replies": len(rows),
+               "failure_replies": n_fail_outcome, "passed": len(rows) - len(failing),
+               "pass_rate": (len(rows) - len(failing)) / len(rows) if rows else 0.0, "problems_by_kind": kinds,
+               "failing": failing}
+    if args.json:
+        print(json.dumps(summary, indent=2))
+        return 0
+    print(f"reply check, {summary['model']} on {args.file}: {summary['passed']}/{len(rows)} replies pass "
+          f"({100 * summary['pass_rate']:.1f} %); {len(cases)} cases"
+          + (f", {n_fail_outcome} of them replies to a failed grasp ({REPLY_FAILURE_OUTCOME!r})" if args.outcome_failures else ""))
+    if kinds:
+        print("failing replies by problem: " + ", ".join(f"{kind} {n}" for kind, n in sorted(kinds.items())))
+    for r in failing:
+        outcome = "" if r["outcome"] == DONE else f" [outcome: {r['outcome']}]"
+        print(f"\n{r['id']}: {r['query']!r} -> {r['action']}{outcome}\n  reply: {r['reply']!r}")
+        for problem in r["problems"]:
+            print(f"  - {problem}")
+    return 0
+
+
 def add_commands(sub: argparse._SubParsersAction, bench: argparse._SubParsersAction) -> None:
     """Register ``eval intents``, ``eval paper-table``, ``eval dialogue`` and ``eval replay``."""
     p = sub.add_parser("eval", help="evaluate the model: intent benchmarks, Table 1, closed-loop dialogues")
@@ -176,3 +229,12 @@ def add_commands(sub: argparse._SubParsersAction, bench: argparse._SubParsersAct
     r.add_argument("file", help="episodes JSONL written by 'eval dialogue --record'")
     r.add_argument("--episode", type=int, default=0, metavar="K", help="episode index (0-based)")
     r.set_defaults(func=_cmd_replay)
+
+    rp = ev.add_parser("replies", help="check the model's replies: token seams, repeats, unknown words, "
+                                       "objects not in view, replies that contradict the action or its outcome")
+    rp.add_argument("file", help="eval-format JSONL file (e.g. evals/replies/offscript.jsonl)")
+    rp.add_argument("--model", metavar="DIR", help="model folder (default: the shipped model)")
+    rp.add_argument("--outcome-failures", action="store_true",
+                    help=f"also reply to each grasp as if it failed ({REPLY_FAILURE_OUTCOME!r}) and check that reply")
+    rp.add_argument("--json", action="store_true", help="print the pass rate and every failing reply as JSON")
+    rp.set_defaults(func=_cmd_replies)
