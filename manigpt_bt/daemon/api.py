@@ -473,6 +473,11 @@ class _GuardedH11(H11Protocol):
     opened_at: dict
 
     def connection_made(self, transport):  # noqa: ANN001 - asyncio's signature
+        sock = transport.get_extra_info("socket")
+        if sock is not None and sock.family in (socket.AF_INET, socket.AF_INET6):
+            # uvicorn writes headers and body separately: with Nagle on, the client's delayed ACK
+            # would hold every small answer back by about 40 ms (measured: p50 44 ms, not 2 ms).
+            sock.setsockopt(socket.IPPROTO_TCP, socket.TCP_NODELAY, 1)
         super().connection_made(transport)
         self._header_timer: asyncio.TimerHandle | None = None
         self._arm_header_timer()
@@ -603,6 +608,10 @@ class ApiServer:
             if not self._thread.is_alive() or time.monotonic() > deadline:
                 raise OSError("the HTTP server did not start")
             time.sleep(0.005)
+
+    def request_exit(self) -> None:
+        """Let uvicorn start closing (it looks every 0.1 s) while the daemon halts the tree."""
+        self._uvicorn.should_exit = True
 
     def shutdown(self, timeout_s: float = 1.5) -> None:
         """Stop serving: close the listening socket and every connection (streams end first)."""

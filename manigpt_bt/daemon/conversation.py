@@ -170,14 +170,10 @@ class Conversation:
 
     def interrupt_pending(self, now: float | None = None) -> list[int]:
         """Close every turn still pending as ``interrupted`` (start-up, shutdown); their ids."""
-        closed = []
-        for record in self.store.pending():
-            if self.store.finish_turn(record.id, action=None, action_name=None, outcome=INTERRUPTED,
-                                      response=INTERRUPTED_REPLY, finished_at=now):
-                closed.append(record.id)
-                self.hub.publish("reply", {"turn_id": record.id, "status": INTERRUPTED, "action": None,
-                                           "objects": [], "confidence": None, "response": INTERRUPTED_REPLY,
-                                           "outcome": INTERRUPTED})
+        closed = self.store.close_pending(outcome=INTERRUPTED, response=INTERRUPTED_REPLY, finished_at=now)
+        for turn_id in closed:
+            self.hub.publish("reply", {"turn_id": turn_id, "status": INTERRUPTED, "action": None, "objects": [],
+                                       "confidence": None, "response": INTERRUPTED_REPLY, "outcome": INTERRUPTED})
         with self._lock:
             self._pending = max(0, self._pending - len(closed))
         return closed

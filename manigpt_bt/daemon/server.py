@@ -529,6 +529,8 @@ class Daemon:
         self.hub.publish("daemon", {"state": "stopping"})
         grace = self.config.shutdown_grace_s
         self._halt(timeout_s=grace / 3)
+        if self.server is not None:
+            self.server.request_exit()  # the arm is halted: the HTTP side closes while the rest winds down
         if not self.tick_loop.stop(timeout_s=grace / 3):
             log_event(log, logging.WARNING, "tick_stuck", "a tick did not end in time; leaving it")
         if self.conversation and not self.conversation.stop_recorder(timeout_s=grace / 3):

@@ -321,6 +321,30 @@ class TurnStore:
             except sqlite3.Error as exc:
                 raise self._fault(exc, f"recording the reply to turn {turn_id}") from None
 
+    def close_pending(self, *, outcome: str, response: str, finished_at: float | None = None) -> list[int]:
+        """Close every pending turn with ``outcome`` in one transaction (one fsync); their ids.
+
+        At shutdown after a benchmark hundreds may be waiting: one commit each took 0.6 s.
+        """
+        now = time.time() if finished_at is None else finished_at
+        with self._lock:
+            try:
+                with self._db:
+                    self._db.execute("BEGIN IMMEDIATE")
+                    ids = [r[0] for r in self._db.execute(
+                        "SELECT id FROM turns WHERE status = ? ORDER BY id", (PENDING,)).fetchall()]
+                    self._db.execute(
+                        "INSERT INTO replies (turn_id, at, action, action_name, objects, confidence, response, "
+                        "outcome) SELECT id, ?, NULL, NULL, '[]', NULL, ?, ? FROM turns WHERE status = ? ORDER BY id",
+                        (now, response, outcome, PENDING))
+                    self._db.execute(
+                        "UPDATE turns SET status = ?, finished_at = ?, action = NULL, action_name = NULL, "
+                        "objects = '[]', confidence = NULL, response = ?, outcome = ? WHERE status = ?",
+                        (DONE, now, response, outcome, PENDING))
+                    return ids
+            except sqlite3.Error as exc:
+                raise self._fault(exc, "closing the open turns") from None
+
     # -- reads ----------------------------------------------------------------------------
     def get(self, turn_id: int) -> TurnRecord | None:
         if not 0 < turn_id <= MAX_TURN_ID:

@@ -90,9 +90,15 @@ def test_interactive_chat_shows_replies_and_runs_client_commands(make_daemon):
         proc.stdin.write("the cup, please\n")
         proc.stdin.flush()
         assert "[grasp(cup) 0.90]" in read_until("robot> Here is the cup.")
-        proc.stdin.write("//stop is just words\n/stop\n")
+        proc.stdin.write("//stop is just words\n")
+        proc.stdin.flush()
+        read_until("robot> Happy to chat.")  # heard as words: a stop now would drop it if still queued
+        proc.stdin.write("/stop\n")
         proc.stdin.flush()
         read_until("[stopped]")
+        proc.stdin.write("/resume\n")
+        proc.stdin.flush()
+        read_until("[resumed]")
         proc.stdin.write("/quit\n")
         proc.stdin.flush()
         assert proc.wait(10) == 0
