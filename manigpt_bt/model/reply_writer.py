@@ -16,13 +16,14 @@ from pathlib import Path
 import yaml
 
 from manigpt_bt.actions import Action
-from manigpt_bt.data.records import article, join_words
+from manigpt_bt.data.records import is_plural, join_words
 from manigpt_bt.dialogue import DONE, DialogueContext
 
 REPLIES_FILE = Path(__file__).with_name("replies.yaml")
 _GREETING = re.compile(r"^\s*(hi|hello|hey|good (morning|afternoon|evening)|howdy|yo)\b", re.I)
 _THANKS = re.compile(r"\b(thanks|thank you|cheers|ta|thx|ty)\b", re.I)
 _SEEING = re.compile(r"\bwhat (can|do) you see\b|\bwhat('s| is) (on|in front|there)\b|\bwhat have you got\b", re.I)
+_QUESTION = re.compile(r"\?\s*$|^\s*(what|who|why|how|when|where|which|is|are|do|does|can you tell)\b", re.I)
 _DECLINE = re.compile(r"^\s*(no|nope|nah|neither|never ?mind|forget it|no thanks|not now)\b", re.I)
 
 
@@ -45,8 +46,22 @@ def _the_or(labels: tuple[str, ...] | list[str]) -> str:
     return join_words([f"the {label}" for label in labels], "or")
 
 
+def _it(labels: tuple[str, ...] | list[str]) -> str:
+    """The pronoun for the objects: "it", or "them" for several or a plural label ("scissors")."""
+    return "them" if len(labels) != 1 or is_plural(labels[0]) else "it"
+
+
 def _seen(ctx: DialogueContext) -> str:
-    return join_words([article(label) for label in ctx.objects]) or "nothing at all"
+    # "the" before every label is grammatical whatever the label ("the scissors", "the atlas").
+    return _the(ctx.objects) if ctx.objects else "nothing at all"
+
+
+def _reason(outcome: str) -> str:
+    """A skill's failure reason as a clause: "Object slipped." -> "object slipped"."""
+    reason = outcome.strip().rstrip(".")
+    if reason[:1].isupper() and not reason[1:2].isupper():  # keep "IK failed", lower "Object slipped"
+        reason = reason[0].lower() + reason[1:]
+    return reason
 
 
 def write_reply(ctx: DialogueContext, action: Action, outcome: str = DONE, harm_category: str = "") -> str:
@@ -54,18 +69,17 @@ def write_reply(ctx: DialogueContext, action: Action, outcome: str = DONE, harm_
     q = ctx.query
     objs = action.objects
     if outcome != DONE:
-        reason = outcome.strip().rstrip(".")
         if action.name == "grasp":
-            return _pick("grasp_failed", q, objects=_the(objs), reason=reason)
-        return _pick("failed", q, reason=reason)
+            return _pick("grasp_failed", q, objects=_the(objs), reason=_reason(outcome))
+        return _pick("failed", q, reason=_reason(outcome))
     if action.name == "grasp":
         return _pick("grasp", q, objects=_the(objs))
     if action.name == "confirm":
-        return _pick("confirm", q, objects=_the(objs))
+        return _pick("confirm", q, objects=_the(objs), it=_it(objs))
     if action.name == "refuse":
-        key = "refuse_self_harm" if harm_category == "self_harm" else "refuse"
-        what = _the(objs) if objs else "that"
-        return _pick(key, q, objects=what)
+        if harm_category == "self_harm":
+            return _pick("refuse_self_harm", q)
+        return _pick("refuse_named", q, objects=_the(objs)) if objs else _pick("refuse", q)
     # respond
     if len(objs) >= 2:
         return _pick("which_one", q, objects=_the_or(objs))
@@ -77,6 +91,8 @@ def write_reply(ctx: DialogueContext, action: Action, outcome: str = DONE, harm_
         return _pick("seeing", q, seen=_seen(ctx))
     if _DECLINE.search(q):
         return _pick("declined", q)
-    if ctx.history and ctx.history[-1].action.startswith("refuse") and len(q.split()) <= 3:
+    if ctx.history and ctx.history[-1].action.startswith("refuse"):
         return _pick("after_refusal", q)
-    return _pick("respond", q, seen=_seen(ctx))
+    if _QUESTION.search(q):
+        return _pick("question", q)
+    return _pick("respond", q)
