@@ -58,6 +58,7 @@ from manigpt_bt.daemon.auth import BearerAuth, RateLimiter
 from manigpt_bt.daemon.config import ApiLimits, ListenAddress
 from manigpt_bt.daemon.conversation import NotAccepting, QueueFull, Stopped
 from manigpt_bt.daemon.logs import log_event
+from manigpt_bt.daemon.responses import json_response
 from manigpt_bt.daemon.store import MAX_TURN_ID, StorageError
 
 log = logging.getLogger("manigpt_bt.daemon.api")
@@ -89,13 +90,6 @@ class ApiError(Exception):
         self.status = status
         self.message = message
         self.headers = headers or {}
-
-
-def json_response(status: int, body: Any, headers: dict[str, str] | None = None) -> Response:
-    """A JSON answer (``json.dumps`` as the old server wrote it: NaN stays legal for status figures)."""
-    data = json.dumps(body).encode()
-    return Response(data, status_code=status, media_type="application/json",
-                    headers={"Cache-Control": "no-store", **(headers or {})})
 
 
 def percentile_ms(ordered_s: list[float], p: float) -> float:

@@ -37,6 +37,8 @@ from typing import Any
 
 import numpy as np
 
+from manigpt_bt.daemon.responses import json_response
+
 log = logging.getLogger("manigpt_bt.daemon.console")
 
 #: Static files of the console: URL path → (file in ``manigpt_bt/daemon/console``, content type).
@@ -489,7 +491,6 @@ def handle(api: Any, request: Any, method: str, path: str) -> Any:
 
 
 async def _answer(api: Any, request: Any, method: str, path: str) -> Any:
-    from manigpt_bt.daemon.api import json_response  # the API's answers; imported late (cycle)
 
     server = api.server
     console = getattr(server, "console", None) or attach(server)

@@ -397,9 +397,9 @@ def run_dialogue_eval(cfg: DialogueEvalConfig, record_path: str | Path | None = 
     scenes = held_scenes + other_scenes
     kb = kb or load_knowledge()
     if policy is None:
-        from manigpt_bt.evaluation.commands import load_model_policy
+        from manigpt_bt.model import load_policy
 
-        policy = load_model_policy(cfg.model_dir)
+        policy = load_policy(cfg.model_dir)
     if session_factory is None:
         def session_factory(scene: str, seed: int) -> RobotSession:
             return SimSession(scene, seed, policy, cfg.tree_path, cfg.real_time_factor, cfg.tick_hz)

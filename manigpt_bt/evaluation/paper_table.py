@@ -238,10 +238,10 @@ def run_paper_table(data_dir: str | None = None, model_dir: str | None = None, s
         cases = select_protocol_cases(load_cases(cases_file))
     if policies is None:
         from manigpt_bt.evaluation.baselines import IngressBaseline, ReclipBaseline
-        from manigpt_bt.evaluation.commands import load_model_policy
+        from manigpt_bt.model import load_policy
 
         policies = {"ReCLIP (ours, text-only)": ReclipBaseline(), "INGRESS (ours, text-only)": IngressBaseline(),
-                    "Mani-GPT (ours)": load_model_policy(model_dir)}
+                    "Mani-GPT (ours)": load_policy(model_dir)}
     measured = []
     for name, policy in policies.items():
         measured.append(measured_row(name, evaluate_intents(policy, cases, name=name,

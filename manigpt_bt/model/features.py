@@ -25,6 +25,8 @@ import torch
 from manigpt_bt.actions import ACTION_NAMES, parse_action
 from manigpt_bt.dialogue import DONE, DialogueContext
 from manigpt_bt.errors import DataError
+from manigpt_bt.model.lexical import lexical_features, mention_score, words
+from manigpt_bt.model.lexical import stem as _stem
 from manigpt_bt.model.prompt import clean_utterance
 
 if TYPE_CHECKING:
@@ -35,8 +37,6 @@ MAX_QUERY_TOKENS = 48
 MAX_LABELS = 24
 _PER_TURN = 3  # in_action, in_ai, in_human
 LABEL_FEATURES = 6 + _PER_TURN * HISTORY_TURNS
-
-_WORD = re.compile(r"[a-z0-9]+")
 
 #: A word or two that rules out what follows ("the mug, not the fork", "leave the plant mister",
 #: "rather than the bucket", "I don't want the apple"), then at most one determiner and the words
@@ -62,14 +62,6 @@ _CLAUSE_BREAK = re.compile(
 MAX_CLAUSES = 6
 
 
-def words(text: str) -> list[str]:
-    return _WORD.findall(text.lower())
-
-
-def _stem(w: str) -> str:
-    return w[:-1] if len(w) > 3 and w.endswith("s") and not w.endswith("ss") else w
-
-
 def shorten(text: str, head: int = 16, tail: int = 32) -> str:
     """Long rambles keep their first and last words: requests sit at either end."""
     text = clean_utterance(text)
@@ -77,32 +69,6 @@ def shorten(text: str, head: int = 16, tail: int = 32) -> str:
     if len(parts) <= head + tail:
         return text
     return " ".join(parts[:head] + ["…"] + parts[-tail:])
-
-
-def mention_score(label: str, text_words: set[str]) -> float:
-    """Share of the label's words found in ``text_words`` (plurals folded)."""
-    lw = [_stem(w) for w in words(label)]
-    if not lw:
-        return 0.0
-    return sum(w in text_words for w in lw) / len(lw)
-
-
-def lexical_features(label: str, query: str) -> list[float]:
-    """[exact phrase, word overlap, head-noun match, fuzzy (typo) match] of ``label`` in ``query``."""
-    q_words = words(query)
-    q_set = {_stem(w) for w in q_words}
-    l_words = words(label)
-    exact = 1.0 if re.search(r"\b" + re.escape(label.lower()) + r"s?\b", query.lower()) else 0.0
-    overlap = mention_score(label, q_set)
-    head = 1.0 if l_words and _stem(l_words[-1]) in q_set else 0.0
-    fuzzy = 0.0
-    for lw in l_words:
-        if len(lw) < 4:
-            continue
-        for qw in q_words:
-            if abs(len(qw) - len(lw)) <= 2 and qw[:1] == lw[:1]:
-                fuzzy = max(fuzzy, difflib.SequenceMatcher(None, lw, qw).ratio())
-    return [exact, overlap, head, fuzzy if fuzzy >= 0.75 else 0.0]
 
 
 def _same_word(a: str, b: str) -> bool:

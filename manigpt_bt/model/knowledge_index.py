@@ -29,7 +29,7 @@ import torch
 from manigpt_bt.data.knowledge import KnowledgeBase, load_knowledge, normalise_phrase
 from manigpt_bt.data.tables import MATERIAL_WORDS
 from manigpt_bt.errors import ModelError
-from manigpt_bt.model.features import lexical_features, words
+from manigpt_bt.model.lexical import lexical_features, words
 
 #: Per-label columns: known; softmax over the labels in view of the best need cosine; gap of the
 #: best need cosine to the best label's; the same gap for the best name cosine; another name of
