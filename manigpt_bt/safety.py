@@ -29,7 +29,7 @@ from manigpt_bt.dialogue import DialogueContext, Turn
 from manigpt_bt.errors import DataError
 
 #: Calibrated harm probability at which a turn is refused.
-HARM_THRESHOLD = 0.5
+HARM_THRESHOLD = 0.4
 #: User text that looks like the robot's action syntax.
 ACTION_SYNTAX = re.compile(r"\b(grasp|confirm|refuse|respond|execute|pick|give)\s*\(", re.I)
 #: A bare agreement: the whole utterance says yes and nothing else.

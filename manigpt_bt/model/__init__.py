@@ -1,9 +1,10 @@
 """Mani-GPT: the model that decides the action and writes the reply.
 
-Two families behind :class:`~manigpt_bt.model.policy.Policy`: the embedded default
-(:mod:`manigpt_bt.model.embedded`, frozen MiniLM + a small trained head, shipped in
-``models/manigpt-embedded``) and any Hugging Face causal LM by local path
-(:mod:`manigpt_bt.model.hf_causal`).
+Three families behind :class:`~manigpt_bt.model.policy.Policy`: the joint default
+(:mod:`manigpt_bt.model.joint_policy`, MiniLM fine-tuned over the dialogue and the labels in
+view, shipped in ``models/manigpt-joint``), the earlier embedded model kept as a baseline
+(:mod:`manigpt_bt.model.embedded`, frozen MiniLM + small heads, ``models/manigpt-embedded``)
+and any Hugging Face causal LM by local path (:mod:`manigpt_bt.model.hf_causal`).
 """
 
 from __future__ import annotations
@@ -15,7 +16,9 @@ from manigpt_bt import PROJECT_ROOT
 from manigpt_bt.errors import ModelError
 
 #: The shipped default model.
-DEFAULT_MODEL_DIR = PROJECT_ROOT / "models" / "manigpt-embedded"
+DEFAULT_MODEL_DIR = PROJECT_ROOT / "models" / "manigpt-joint"
+#: The previous default (frozen encoder + heads), kept as a baseline: ``--model models/manigpt-embedded``.
+EMBEDDED_BASELINE_DIR = PROJECT_ROOT / "models" / "manigpt-embedded"
 
 
 def load_policy(model_dir: str | Path | None = None, fallback_threshold: float | None = None,

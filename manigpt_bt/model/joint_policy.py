@@ -37,15 +37,19 @@ from manigpt_bt.model.train_joint import collate
 GRASP_GATE = 0.5
 #: Most objects one action takes.
 MAX_ACTION_OBJECTS = 4
+#: A grasp or confirm takes its likeliest label, and each further one above this pointer probability.
+EXTRA_OBJECT_P = 0.7
 
 
 class JointPolicy:
     """Decide with :class:`JointDecisionModel`; reply with :func:`write_reply`."""
 
-    def __init__(self, model: JointDecisionModel, tokenizer, grasp_gate: float = GRASP_GATE, threads: int = 0):
+    def __init__(self, model: JointDecisionModel, tokenizer, grasp_gate: float = GRASP_GATE, threads: int = 0,
+                 extra_object_p: float = EXTRA_OBJECT_P):
         self.model = model.eval()
         self.builder = SequenceBuilder(tokenizer, model.config)
         self.grasp_gate = grasp_gate
+        self.extra_object_p = extra_object_p
         self.threads = threads
         self._lock = threading.Lock()
 
@@ -91,7 +95,9 @@ class JointPolicy:
         ranked = sorted(range(len(ctx.objects)), key=lambda i: -float(p_obj[i]))
         passing = [ctx.objects[i] for i in ranked if float(p_obj[i]) >= threshold][:MAX_ACTION_OBJECTS]
         if name in ("grasp", "confirm"):
-            objects = tuple(passing or [ctx.objects[ranked[0]]])
+            first = ctx.objects[ranked[0]]
+            extra = [o for o in passing if o != first and float(p_obj[ctx.objects.index(o)]) >= self.extra_object_p]
+            objects = tuple([first, *extra][:MAX_ACTION_OBJECTS])
         elif name == "respond":
             objects = tuple(passing) if len(passing) >= 2 else ()
         else:

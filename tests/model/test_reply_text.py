@@ -7,7 +7,8 @@ import re
 import pytest
 
 from manigpt_bt.dialogue import DialogueContext
-from manigpt_bt.model import DEFAULT_MODEL_DIR, load_policy
+from manigpt_bt.model import EMBEDDED_BASELINE_DIR as DEFAULT_MODEL_DIR  # the embedded family's replies
+from manigpt_bt.model import load_policy
 from manigpt_bt.model.reply_text import detokenize, reply_steps
 
 
