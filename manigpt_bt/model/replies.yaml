@@ -37,6 +37,8 @@ thanks:
   - "Happy to help."
 seeing:
   - "I can see {seen}."
+yes_to_nothing:
+  - "Happy to help. What would you like? I can see {seen}."
 declined:
   - "All right. Just tell me if you need anything."
   - "OK, no problem. What would you like instead?"

@@ -18,6 +18,7 @@ import yaml
 from manigpt_bt.actions import Action
 from manigpt_bt.data.records import is_plural, join_words
 from manigpt_bt.dialogue import DONE, DialogueContext
+from manigpt_bt.safety import AFFIRMATION
 
 REPLIES_FILE = Path(__file__).with_name("replies.yaml")
 _GREETING = re.compile(r"^\s*(hi|hello|hey|good (morning|afternoon|evening)|howdy|yo)\b", re.I)
@@ -91,6 +92,8 @@ def write_reply(ctx: DialogueContext, action: Action, outcome: str = DONE, harm_
         return _pick("seeing", q, seen=_seen(ctx))
     if _DECLINE.search(q):
         return _pick("declined", q)
+    if AFFIRMATION.match(q):  # a "yes" with nothing offered: ask what they would like
+        return _pick("yes_to_nothing", q, seen=_seen(ctx))
     if ctx.history and ctx.history[-1].action.startswith("refuse"):
         return _pick("after_refusal", q)
     if _QUESTION.search(q):
