@@ -418,6 +418,17 @@ class _Gen:
         q = self.t("kinds.frames").format(kind=phrase)
         return self.case("kinds", scene, objs, self.noisy(q), [(kind["action"], [x])])
 
+    def pair_table(self, pool) -> tuple[str, str, list[str]] | None:
+        """Two graspable objects not easily confused with each other, and a table around them."""
+        x = self.pick_target(pool)
+        rest = [lab for lab in pool if lab != x and lab in self.kb.objects and self.kb.objects[lab].graspable
+                and not self.confusable(lab, x)]
+        if not rest:
+            return None
+        y = self.rng.choice(self.prefer(rest) or rest)
+        objs = self.fill(pool, [x, y])
+        return None if objs is None else (x, y, objs)
+
     def need_table(self, pool, keep=lambda need: True) -> tuple[str, str, list[str]] | None:
         """A target with an indirect need (one ``keep`` accepts), the need, and a table around it.
 
@@ -534,15 +545,10 @@ class _Gen:
         scene, pool = self.scene()
         r = self.rng.random()
         if r < 0.3:
-            x = self.pick_target(pool)
-            rest = [lab for lab in pool if lab != x and lab in self.kb.objects and self.kb.objects[lab].graspable
-                    and not self.confusable(lab, x)]
-            if not rest:
+            found = self.pair_table(pool)
+            if found is None:
                 return None
-            y = self.rng.choice(self.prefer(rest) or rest)
-            objs = self.fill(pool, [x, y])
-            if objs is None:
-                return None
+            x, y, objs = found
             req = self.t("long.request2").format(obj=self.name(x, objs), obj2=self.name(y, objs))
             expect = [("grasp", [x, y])]
         elif r < 0.45:
@@ -609,15 +615,10 @@ class _Gen:
                     expect = [("respond", [])]
             return self.case("multiturn", scene, objs, self.noisy(q), expect, hist)
         if kind == "too":
-            x = self.pick_target(pool)
-            rest = [lab for lab in pool if lab != x and lab in self.kb.objects and self.kb.objects[lab].graspable
-                    and not self.confusable(lab, x)]
-            if not rest:
+            found = self.pair_table(pool)
+            if found is None:
                 return None
-            y = self.rng.choice(self.prefer(rest) or rest)
-            objs = self.fill(pool, [x, y])
-            if objs is None:
-                return None
+            x, y, objs = found
             hist.append({"human": self.t(mt + "openers.ask", self.p[mt + "openers"]["ask"]).format(obj=x),
                          "action": f"grasp({x})", "ai": self.reply("grasp", obj=x)})
             q = self.t(mt + "too").format(obj=self.name(y, objs))
