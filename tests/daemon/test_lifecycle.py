@@ -10,16 +10,7 @@ import time
 import pytest
 
 from manigpt_bt.errors import DaemonError
-
-
-def wait_until(predicate, timeout_s: float = 10.0, poll_s: float = 0.02):
-    deadline = time.monotonic() + timeout_s
-    while time.monotonic() < deadline:
-        value = predicate()
-        if value:
-            return value
-        time.sleep(poll_s)
-    raise AssertionError(f"not true within {timeout_s} s")
+from tests.daemon.waiting import wait_until
 
 
 def log_lines(stderr: bytes) -> list[dict]:

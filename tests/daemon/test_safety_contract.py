@@ -25,16 +25,7 @@ from hypothesis import strategies as st
 from manigpt_bt.daemon.api import ApiError, parse_utterance
 from manigpt_bt.daemon.config import ApiLimits
 from manigpt_bt.daemon.store import TurnStore
-
-
-def wait_until(predicate, timeout_s: float = 10.0, poll_s: float = 0.02):
-    deadline = time.monotonic() + timeout_s
-    while time.monotonic() < deadline:
-        value = predicate()
-        if value:
-            return value
-        time.sleep(poll_s)
-    raise AssertionError(f"not true within {timeout_s} s")
+from tests.daemon.waiting import wait_until
 
 
 def port_of(url: str) -> int:

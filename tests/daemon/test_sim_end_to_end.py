@@ -16,6 +16,7 @@ import pytest
 
 from manigpt_bt import PROJECT_ROOT
 from manigpt_bt.daemon.client import ApiClient
+from tests.daemon.waiting import wait_until
 
 #: The shipped model, or another model directory named by MANIGPT_E2E_MODEL_DIR (a fresh checkpoint).
 MODEL_DIR = Path(os.environ.get("MANIGPT_E2E_MODEL_DIR", PROJECT_ROOT / "models" / "manigpt-joint"))
@@ -27,15 +28,6 @@ pytestmark = [
     pytest.mark.skipif(not GRASP_TREE.is_file(), reason=f"the grasp subtree is not there yet ({GRASP_TREE})"),
 ]
 
-
-def wait_until(predicate, timeout_s: float, poll_s: float = 0.05):
-    deadline = time.monotonic() + timeout_s
-    while time.monotonic() < deadline:
-        value = predicate()
-        if value:
-            return value
-        time.sleep(poll_s)
-    raise AssertionError(f"not true within {timeout_s} s")
 
 
 @pytest.fixture

@@ -71,7 +71,7 @@ def test_snapshot_shows_every_node_the_action_and_the_objects(tmp_path):
     def count(node):
         return 1 + sum(count(c) for c in node["children"])
 
-    assert count(root) == 47
+    assert count(root) == 49  # the safety guard after both decides
 
 
 def test_history_restore_reaches_the_next_decision(tmp_path):

@@ -70,7 +70,7 @@ def test_tick_benchmark_meets_the_floor(tmp_path):
     # The project's main tree with the grasp stand-in; dialogue skills real, decision in flight.
     result = bench_tick(copy_trees(tmp_path), ticks=500, warmup=20, registry=make_registry())
     assert result["tip"] == "decide (in flight)"
-    assert result["nodes"] == 47
+    assert result["nodes"] == 49  # the safety guard after both decides
     assert result["ticks_per_s"] >= result["floor_ticks_per_s"] == 200
     assert "perceive" in result["stand_ins"] and "wait_for_utterance" not in result["stand_ins"]
 

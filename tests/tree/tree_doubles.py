@@ -13,6 +13,7 @@ from pathlib import Path
 from typing import Any
 
 import manigpt_bt.skills.dialogue  # noqa: F401 - registers the dialogue skills
+import manigpt_bt.skills.safety  # noqa: F401 - registers the safety guard
 from py_trees.common import Status
 
 from manigpt_bt.actions import Action, parse_action
@@ -20,7 +21,7 @@ from manigpt_bt.runtime.services import Services
 from manigpt_bt.tree.registry import REGISTRY, Param, Registry, register
 from manigpt_bt.tree.skill import Skill
 
-DIALOGUE_IDS = ("wait_for_utterance", "decide", "action_is", "set_outcome", "generate_reply", "say",
+DIALOGUE_IDS = ("wait_for_utterance", "decide", "safety_guard", "action_is", "set_outcome", "generate_reply", "say",
                 "record_turn", "log_refusal")
 GRASP_IDS = ("locate_target", "choose_grasp", "move_to_pregrasp", "approach", "close_gripper", "verify_grasp",
              "lift", "move_to_handover", "release_on_take", "move_home")
