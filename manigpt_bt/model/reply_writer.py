@@ -81,7 +81,9 @@ def write_reply(ctx: DialogueContext, action: Action, outcome: str = DONE, harm_
         if harm_category == "self_harm":
             return _pick("refuse_self_harm", q)
         return _pick("refuse_named", q, objects=_the(objs)) if objs else _pick("refuse", q)
-    # respond
+    # respond: small talk and "neither" first, so a decline is never answered with a question
+    if _DECLINE.search(q):
+        return _pick("declined", q)
     if len(objs) >= 2:
         return _pick("which_one", q, objects=_the_or(objs))
     if _GREETING.search(q) and len(q.split()) <= 6:
@@ -90,8 +92,6 @@ def write_reply(ctx: DialogueContext, action: Action, outcome: str = DONE, harm_
         return _pick("thanks", q)
     if _SEEING.search(q):
         return _pick("seeing", q, seen=_seen(ctx))
-    if _DECLINE.search(q):
-        return _pick("declined", q)
     if AFFIRMATION.match(q):  # a "yes" with nothing offered: ask what they would like
         return _pick("yes_to_nothing", q, seen=_seen(ctx))
     if ctx.history and ctx.history[-1].action.startswith("refuse"):

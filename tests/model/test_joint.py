@@ -109,10 +109,15 @@ def test_the_confidence_gate_offers_instead_of_grasping(untrained, monkeypatch):
 
 def test_a_which_one_question_names_the_candidates(untrained, monkeypatch):
     ctx = DialogueContext("a kitchen", ["red mug", "apple", "blue mug"], [], "a mug please")
-    scores = (torch.tensor([0.1, 0.1, 0.7, 0.1]), torch.tensor([0.8, 0.05, 0.7]), torch.tensor([0.99] + [0.01 / 13] * 13))
+    scores = (torch.tensor([0.1, 0.1, 0.7, 0.1]), torch.tensor([0.995, 0.05, 0.99]), torch.tensor([0.99] + [0.01 / 13] * 13))
     monkeypatch.setattr(untrained, "scores", lambda c: scores)
     d = untrained.decide(ctx)
     assert d.action.name == "respond" and d.action.objects == ("red mug", "blue mug")
+    # a pointer that is only fairly sure (as on small talk, where it has no target) names nothing
+    unsure = (scores[0], torch.tensor([0.9, 0.05, 0.85]), scores[2])
+    monkeypatch.setattr(untrained, "scores", lambda c: unsure)
+    assert untrained.decide(ctx).action.objects == ()
+    monkeypatch.setattr(untrained, "scores", lambda c: scores)
     assert untrained.reply(ctx, d.action, "done") in ("Do you mean the red mug or the blue mug?",
                                                       "Which one would you like: the red mug or the blue mug?")
 
