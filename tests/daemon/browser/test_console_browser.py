@@ -276,6 +276,11 @@ def test_stop_halts_the_arm_in_the_middle_of_a_grasp(console, sim):
     assert np.max(np.abs(later - joints)) < 0.01, later - joints
     wait_js(page, "() => document.getElementById('robot-moving').textContent === 'still'", timeout_ms=5_000)
     wait_js(page, "() => document.getElementById('robot-skill').textContent.includes('Wait for the person')")
+    # The stop latches: the page says so until Resume is pressed; then requests are taken again.
+    page.locator("#latched").wait_for(state="visible", timeout=5_000)
+    page.click("#resume-button")
+    page.locator(".note", has_text="Resumed").first.wait_for(timeout=10_000)
+    page.locator("#latched").wait_for(state="hidden", timeout=5_000)
     console.no_trace_shown()
 
 
