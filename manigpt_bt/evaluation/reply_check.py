@@ -81,20 +81,18 @@ _REPEATABLE = frozenset({"bye", "ha", "no", "very", "so", "really", "there", "th
 _REPEAT = re.compile(r"\b([A-Za-z]+(?:\s+[A-Za-z]+)?)\s+\1\b", re.I)
 
 
+#: Seams a regular expression finds on its own, in the order they are reported.
+_SEAM_PATTERNS = ((_SPECIAL, "special token"), (_SPACED_APOS, "an apostrophe between spaces"),
+                  (_SPLIT_CONTRACTION, "a split contraction"), (_SPACE_BEFORE_PUNCT, "a space before punctuation"),
+                  (_NO_SPACE_AFTER_PUNCT, "no space after punctuation"))
+
+
 def _seams(reply: str) -> list[str]:
     found: list[str] = []
     if "##" in reply:
         found.append(f"seam: a '##' word piece in {reply!r}")
-    for m in _SPECIAL.finditer(reply):
-        found.append(f"seam: special token {m.group(0)!r}")
-    for m in _SPACED_APOS.finditer(reply):
-        found.append(f"seam: an apostrophe between spaces {m.group(0)!r}")
-    for m in _SPLIT_CONTRACTION.finditer(reply):
-        found.append(f"seam: a split contraction {m.group(0)!r}")
-    for m in _SPACE_BEFORE_PUNCT.finditer(reply):
-        found.append(f"seam: a space before punctuation {m.group(0)!r}")
-    for m in _NO_SPACE_AFTER_PUNCT.finditer(reply):
-        found.append(f"seam: no space after punctuation {m.group(0)!r}")
+    for pattern, what in _SEAM_PATTERNS:
+        found += [f"seam: {what} {m.group(0)!r}" for m in pattern.finditer(reply)]
     for m in _CONTRACTION.finditer(reply):
         host, tail = m.group(1).lower(), m.group(2).lower()
         ok = host in _NT_WORDS if tail == "t" else host in _CONTRACTION_HOSTS[tail]
