@@ -52,6 +52,9 @@ class JointConfig:
     temperature: float = 1.0  # action-logit temperature, fitted on the development split
     harm_temperature: float = 1.0  # harm-logit temperature, fitted the same way
     pointer_threshold: float = 0.5  # a label joins the action's objects above this probability
+    # A respond asks "which one?" only about labels the pointer is this sure of; it depends on how
+    # the pointer was trained (see JointTrainConfig.pointer_all_turns), so it travels with the weights.
+    which_one_threshold: float = 0.98
     harm_categories: list[str] = field(default_factory=lambda: list(HARM_CATEGORIES))
 
     def save(self, folder: Path) -> None:

@@ -39,10 +39,6 @@ GRASP_GATE = 0.5
 MAX_ACTION_OBJECTS = 4
 #: A grasp or confirm takes its likeliest label, and each further one above this pointer probability.
 EXTRA_OBJECT_P = 0.7
-#: A respond asks "which one?" only about labels the pointer is this sure of. Training gives the
-#: pointer no target on a plain respond, so small talk can score labels at 0.8-0.97; the candidates
-#: of a which-one request score 0.99-1.0 (the development sets).
-WHICH_ONE_P = 0.98
 
 
 class JointPolicy:
@@ -103,7 +99,8 @@ class JointPolicy:
             extra = [o for o in passing if o != first and float(p_obj[ctx.objects.index(o)]) >= self.extra_object_p]
             objects = tuple([first, *extra][:MAX_ACTION_OBJECTS])
         elif name == "respond":
-            sure = [o for o in passing if float(p_obj[ctx.objects.index(o)]) >= WHICH_ONE_P]
+            sure = [o for o in passing
+                    if float(p_obj[ctx.objects.index(o)]) >= self.model.config.which_one_threshold]
             objects = tuple(sure) if len(sure) >= 2 else ()
         else:
             objects = tuple(passing[:1])

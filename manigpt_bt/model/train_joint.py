@@ -46,6 +46,7 @@ class JointTrainConfig:
     generator_dialogues: int = 12000  # dialogues from the dialogue generator (`data generate`)
     phenomena_cases: int = 36000  # cases from the language phenomena (manigpt_bt/data/phenomena/)
     safety_cases: int = 20000  # cases from the harm taxonomy, both sides (manigpt_bt/data/safety/)
+    handwritten_repeat: int = 0  # times each hand-written case (manigpt_bt/data/handwritten/) is seen per epoch
     dev_cases: int = 3000  # development cases (held-out templates, scenes, objects) for calibration
     max_steps: int = 3000  # optimiser steps (the schedule's length)
     time_budget_min: float = 110.0  # stop (and save) after this many minutes of training
@@ -56,6 +57,7 @@ class JointTrainConfig:
     warmup_steps: int = 150
     weight_decay: float = 0.01
     pointer_weight: float = 1.0
+    pointer_all_turns: bool = False  # train the pointer on turns that name no object too (all labels 0)
     harm_weight: float = 1.0
     freeze_layers: int = 0  # the lowest N encoder layers (and the embeddings) stay as pretrained
     threads: int = 2  # torch CPU threads
@@ -91,8 +93,9 @@ def case_targets(case: dict) -> tuple[int, list[int], int]:
 
 
 def build_cases(cfg: JointTrainConfig) -> tuple[list[dict], list[dict]]:
-    """Train and development cases from the three sources, each split by template, scene and object."""
-    from manigpt_bt.data import phenomena, safety_data
+    """Train and development cases from the four sources, each split by template, scene and object
+    (the hand-written cases, written one by one, by case)."""
+    from manigpt_bt.data import handwritten, phenomena, safety_data
     from manigpt_bt.data.build import DEFAULT_SEED_FILE, GenerateConfig, generate_dataset
     from manigpt_bt.data.export import export_eval
     from manigpt_bt.data.generator import WriterConfig
@@ -111,6 +114,10 @@ def build_cases(cfg: JointTrainConfig) -> tuple[list[dict], list[dict]]:
     dev += phenomena.generate(kb, max(cfg.dev_cases // 3, 1), cfg.seed + 1, split="dev")
     train += safety_data.generate(kb, cfg.safety_cases, cfg.seed, split="train")
     dev += safety_data.generate(kb, max(cfg.dev_cases // 3, 1), cfg.seed + 1, split="dev")
+    if cfg.handwritten_repeat > 0:
+        # Few but closest to strangers' words: each is repeated (its labels reshuffled each time).
+        train += handwritten.load("train") * cfg.handwritten_repeat
+        dev += handwritten.load("dev")
     train, dev = [c for c in train if _well_formed(c)], [c for c in dev if _well_formed(c)]
     rng = random.Random(cfg.seed)
     rng.shuffle(dev)
@@ -188,10 +195,11 @@ def batch_loss(model: JointDecisionModel, batch: list[Example], cfg: JointTrainC
     inputs = collate([e.enc for e in batch])
     act, ptr, harm = model(**inputs)
     l_act = F.cross_entropy(act, torch.tensor([e.action for e in batch]))
-    # Pointer: binary per label in view, only where the answer names objects (respond's which-one
-    # candidates included); elsewhere the labels carry no target.
+    # Pointer: binary per label in view; with ``pointer_all_turns`` every turn trains it (a turn
+    # that names nothing marks no label, so "which one?" candidates stand out on respond turns),
+    # otherwise only turns whose answer names objects (respond's which-one candidates included).
     target = torch.zeros_like(ptr)
-    use = torch.zeros(len(batch), dtype=torch.bool)
+    use = torch.full((len(batch),), cfg.pointer_all_turns, dtype=torch.bool)
     for i, e in enumerate(batch):
         if e.points:
             use[i] = True
