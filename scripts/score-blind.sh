@@ -1,14 +1,15 @@
 #!/usr/bin/env bash
-# Score a model on every hand-written set: the blind sets of issues 29/30 (evals/blind/), the
-# older hold-outs (evals/handwritten/*-holdout.jsonl, handwritten10-exclusion) and the regression sets
-# in tests/. Through the tree's safety guard, as `eval intents` scores. Usage:
+# Score a model on every hand-written set: the blind sets of issues 29/30 (evals/blind/, and the
+# second one, evals/blind-c/), the older hold-outs (evals/handwritten/*-holdout.jsonl,
+# handwritten10-exclusion) and the regression sets in tests/. Through the tree's safety guard, as
+# `eval intents` scores. Usage:
 #   scripts/score-blind.sh [MODEL_DIR] [OUT_DIR]     (defaults: the shipped model, runs/scores)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 model=${1:-models/manigpt-joint}
 out=${2:-runs/scores}
 mkdir -p "$out"
-for f in evals/blind/*.jsonl evals/handwritten/*-holdout.jsonl evals/handwritten/handwritten10-exclusion.jsonl \
+for f in evals/blind/*.jsonl evals/blind-c/*.jsonl evals/handwritten/*-holdout.jsonl evals/handwritten/handwritten10-exclusion.jsonl \
          tests/model/regression/*.jsonl; do
   name=$(basename "$(dirname "$f")")-$(basename "$f" .jsonl)
   manigpt-bt eval intents "$f" --model "$model" --out "$out/$name.pred.jsonl" --json > "$out/$name.json"
