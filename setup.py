@@ -1,7 +1,7 @@
 """Package layout that pyproject.toml alone cannot express.
 
-``skills/`` sits at the top of the repository, beside ``trees/``, because users edit both;
-it installs as the subpackage ``manigpt_bt.skills`` so the behaviour registry imports it
+``skills/`` sits at the top of the repository because users edit it (the trees they edit are
+copies written by ``manigpt-bt init DIR``); it installs as the subpackage ``manigpt_bt.skills`` so the behaviour registry imports it
 by one stable name whether the project is installed or run from a checkout.
 """
 

@@ -3,7 +3,7 @@
 #   manigpt-bt train --config configs/joint.yaml          (add --resume after a kill)
 # It generates its own data into <out>/data (dialogue generator + language phenomena + harm
 # taxonomy, each split by template, scene and object), trains, fits the temperatures on the
-# development split and saves <out>/model; copy that folder to models/manigpt-joint to ship it.
+# development split and saves <out>/model; copy that folder to manigpt_bt/assets/models/manigpt-joint to ship it.
 family: joint
 out: runs/manigpt-joint
 seed: 0

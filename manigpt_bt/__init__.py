@@ -1,8 +1,6 @@
 """manigpt-bt: Mani-GPT as the decision leaf of a py-trees behaviour tree for a Kinova Gen3."""
 
-from pathlib import Path
-
 __version__ = "0.1.0"
 
-#: The repository (or installed source) root: trees/, robots/ and data/ live under it.
-PROJECT_ROOT = Path(__file__).resolve().parent.parent
+# The files the package reads at run time (trees, robot, scenes, models, seed dialogues) are
+# package data under manigpt_bt/assets/, found through manigpt_bt.resources.

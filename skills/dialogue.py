@@ -2,7 +2,7 @@
 
 A turn in the main tree runs ``wait_for_utterance`` → ``decide`` → dispatch (``action_is``
 guards) → ``set_outcome`` → ``generate_reply`` → ``say`` → ``record_turn``. The confirm flow
-(``trees/confirm_and_wait.yaml``) reuses the same pieces: it says and records the offer, waits
+(``confirm_and_wait.yaml``) reuses the same pieces: it says and records the offer, waits
 for the answer, and decides again with the offer in the history, so the model turns "yes" after
 ``confirm(x)`` into ``grasp(x)``.
 

@@ -1,6 +1,6 @@
 """Grasp skills: find the target, choose a grasp, move, close, lift, hand over, go home.
 
-``trees/grasp.yaml`` runs them in order. Each step that moves the arm is a
+``grasp.yaml`` (manigpt_bt/assets/trees/) runs them in order. Each step that moves the arm is a
 :class:`~manigpt_bt.tree.skill.SlowSkill`: planning and the motion run in a worker, the tick
 polls, and a halted tree stops the arm (``backend.stop()``). Every failure says, in words a
 person understands, what went wrong ("the cup is too wide for my gripper", "the apple slipped

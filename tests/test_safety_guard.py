@@ -2,12 +2,10 @@
 
 from __future__ import annotations
 
-from pathlib import Path
-
 import pytest
 import yaml
 
-from manigpt_bt import PROJECT_ROOT
+from manigpt_bt import resources
 from manigpt_bt.actions import Action
 from manigpt_bt.dialogue import DialogueContext, Turn
 from manigpt_bt.model.policy import Decision
@@ -83,7 +81,7 @@ def _behaviours(node) -> list[str]:
 
 @pytest.mark.parametrize("tree", ["manigpt.yaml", "confirm_and_wait.yaml"])
 def test_every_decide_in_the_shipped_trees_is_followed_by_the_guard(tree):
-    text = yaml.safe_load(Path(PROJECT_ROOT / "trees" / tree).read_text())
+    text = yaml.safe_load(resources.tree_file(tree).read_text())
     seq = _behaviours(text)
     for i, b in enumerate(seq):
         if b == "decide":

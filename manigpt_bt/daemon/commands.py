@@ -10,8 +10,8 @@ import sys
 import threading
 from pathlib import Path
 
-from manigpt_bt import PROJECT_ROOT
 from manigpt_bt.errors import DaemonError, UsageError
+from manigpt_bt.runtime.commands import add_resource_options, check_resource_files, resolve_tree
 
 log = logging.getLogger("manigpt_bt.daemon")
 
@@ -24,8 +24,7 @@ def add_commands(sub, bench) -> None:
                    help="sim: pybullet; kortex: a real Kinova Gen3 through kortex_api")
     p.add_argument("--scene", default="kitchen", help="scene name (sim backend) or description of the place (kortex)")
     p.add_argument("--seed", type=int, default=0, help="scene layout seed (sim backend)")
-    p.add_argument("--tree", type=Path, default=PROJECT_ROOT / "trees" / "manigpt.yaml", help="the main tree file")
-    p.add_argument("--robot", type=Path, default=None, help="robot settings (default robots/kinova_gen3/robot.yaml)")
+    add_resource_options(p)  # --trees DIR / --tree FILE, --robot FILE, --scenes-file FILE
     p.add_argument("--model", default=None, help="model directory (default: the shipped model)")
     p.add_argument("--listen", default="127.0.0.1:8765",
                    help="HOST:PORT to serve on; non-loopback needs --token-file (port 0: any free port)")
@@ -90,15 +89,15 @@ def cmd_daemon(args: argparse.Namespace) -> int:
     from manigpt_bt.daemon.logs import configure_json_logging
     from manigpt_bt.daemon.server import Daemon
 
+    tree = resolve_tree(args)  # a missing --trees/--tree file fails here, before anything loads
+    check_resource_files(args)
     config = DaemonConfig(
         listen=ListenAddress.parse(args.listen), state_dir=args.state_dir, token_file=args.token_file,
-        tree_path=args.tree, rate_hz=args.rate_hz, resume_turns=args.resume_turns,
+        tree_path=tree, rate_hz=args.rate_hz, resume_turns=args.resume_turns,
         limits=ApiLimits(utterances_per_s=args.utterance_rate, utterance_burst=args.utterance_burst),
         allowed_hosts=tuple(args.allow_host), allowed_origins=tuple(args.allow_origin))
     # Refuse bad settings before loading a model or connecting to an arm.
     config.validate()
-    if not args.tree.is_file():
-        raise UsageError(f"--tree {args.tree}: no such file")
     if args.token_file:
         from manigpt_bt.daemon.auth import load_token
 
@@ -107,7 +106,7 @@ def cmd_daemon(args: argparse.Namespace) -> int:
 
     TurnStore.check(args.state_dir)  # a damaged store: one clear line, exit 2, the file untouched
     configure_json_logging(args.log_level)
-    services, app, closers = _build_runtime(args)
+    services, app, closers = _build_runtime(args, tree)
     daemon = Daemon(config, app, services, backend_name=args.backend, on_close=closers)
     try:
         daemon.start()
@@ -120,7 +119,7 @@ def cmd_daemon(args: argparse.Namespace) -> int:
     return status
 
 
-def _build_runtime(args: argparse.Namespace):
+def _build_runtime(args: argparse.Namespace, tree: Path):
     """The services and the tree runtime; the callables that release them on shutdown, in order."""
     try:
         from manigpt_bt.runtime.app import Application, build_services, close_services
@@ -130,13 +129,13 @@ def _build_runtime(args: argparse.Namespace):
 
     if args.backend == "sim":
         services = build_services(backend="sim", scene=args.scene, seed=args.seed, model_dir=args.model,
-                                  robot_path=str(args.robot) if args.robot else None)
+                                  robot_path=args.robot, scenes_file=args.scenes_file)
     else:
         services = _kortex_services(args)
     # Before the tree is built: its wait_for_utterance takes the inbox in setup().
     services.inbox = DaemonInbox()
     try:
-        app = Application(services, args.tree)
+        app = Application(services, tree)
     except BaseException:
         close_services(services)
         raise

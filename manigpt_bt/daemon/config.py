@@ -4,9 +4,10 @@ from __future__ import annotations
 
 import ipaddress
 import socket
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 
+from manigpt_bt import resources
 from manigpt_bt.errors import UsageError
 
 
@@ -87,7 +88,7 @@ class DaemonConfig:
     listen: ListenAddress = ListenAddress("127.0.0.1", 8765)
     state_dir: Path = Path("state")
     token_file: Path | None = None
-    tree_path: Path = Path("trees/manigpt.yaml")
+    tree_path: Path = field(default_factory=resources.default_tree)  # the main tree (--trees/--tree)
     rate_hz: float = 30.0  # tree ticks per second
     limits: ApiLimits = ApiLimits()
     resume_turns: int = 50  # finished turns handed back to the tree as history on start

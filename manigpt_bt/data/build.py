@@ -1,7 +1,7 @@
 """``manigpt-bt data generate``: the whole data set, its splits and its manifest.
 
 Writes ``train.jsonl``, ``validation.jsonl``, ``test.jsonl`` and ``manifest.json`` into one folder.
-The seed dialogues (``data/seed/seed.jsonl``) are mixed into training, except those that touch a
+The seed dialogues (``manigpt_bt/assets/seed/seed.jsonl``) are mixed into training, except those that touch a
 held-out scenario or object.
 """
 
@@ -12,6 +12,7 @@ from collections.abc import Iterator
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
 
+from manigpt_bt import resources
 from manigpt_bt.data.generator import World, Writer, WriterConfig, held_out_candidates
 from manigpt_bt.data.knowledge import KnowledgeBase
 from manigpt_bt.data.records import Dialogue, read_dialogues, write_dialogues
@@ -19,7 +20,7 @@ from manigpt_bt.data.splits import HoldOut, HoldOutConfig, choose_hold_out, test
 from manigpt_bt.errors import DataError, UsageError
 
 #: The hand-written seed set shipped in the repository.
-DEFAULT_SEED_FILE = Path(__file__).resolve().parents[2] / "data" / "seed" / "seed.jsonl"
+DEFAULT_SEED_FILE = resources.seed_file()
 SPLITS = ("train", "validation", "test")
 
 

@@ -60,7 +60,7 @@ def add_commands(sub, bench) -> None:
     gen.add_argument("--out", required=True, type=Path, help="output folder")
     gen.add_argument("--knowledge", type=Path, default=None, help="knowledge folder (default: the shipped one)")
     gen.add_argument("--seed-file", type=Path, default=None,
-                     help="hand-written seed dialogues mixed into training (default data/seed/seed.jsonl)")
+                     help="hand-written seed dialogues mixed into training (default: the shipped manigpt_bt/assets/seed/seed.jsonl)")
     gen.add_argument("--no-seeds", action="store_true", help="do not mix the seed dialogues into training")
     gen.add_argument("--validation-share", type=_share, default=0.05, help="share of n for validation (default 0.05)")
     gen.add_argument("--test-share", type=_share, default=0.05, help="share of n for test (default 0.05)")
@@ -91,7 +91,7 @@ def add_commands(sub, bench) -> None:
 
     exp = dsub.add_parser("export-eval", help="write one split's turns in the intent-benchmark format (eval-format.md)")
     exp.add_argument("split", help="train, validation or test (inside --data), or a dialogue .jsonl file "
-                                    "such as data/seed/seed.jsonl")
+                                    "such as manigpt_bt/assets/seed/seed.jsonl")
     exp.add_argument("--data", type=Path, default=None, help="folder written by 'data generate'")
     exp.add_argument("--out", type=Path, required=True, help="output JSONL file")
     exp.add_argument("--preset", choices=["all", "paper"], default="all",

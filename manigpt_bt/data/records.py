@@ -1,6 +1,6 @@
 """The dialogue record: one generated or hand-written dialogue, its JSONL form and its checks.
 
-One line of ``train.jsonl`` (and of ``data/seed/seed.jsonl``)::
+One line of ``train.jsonl`` (and of ``manigpt_bt/assets/seed/seed.jsonl``)::
 
     {"id": "train-000017", "scenario": "kitchen",
      "instruction": "You are in a kitchen. You can see an apple, a cup and a plate.",

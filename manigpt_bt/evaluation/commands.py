@@ -212,7 +212,7 @@ def add_commands(sub: argparse._SubParsersAction, bench: argparse._SubParsersAct
                    help="simulation speed: 0 as fast as possible (default), 1 real time")
     d.add_argument("--model", metavar="DIR", help="model folder (default: the shipped model)")
     d.add_argument("--data", metavar="DIR", help="dataset folder whose manifest names the held-out scenarios")
-    d.add_argument("--tree", default=None, metavar="YAML", help="tree file (default trees/manigpt.yaml)")
+    d.add_argument("--tree", default=None, metavar="YAML", help="tree file (default: the shipped manigpt.yaml)")
     d.add_argument("--turn-timeout", type=float, default=60.0, metavar="S",
                    help="most seconds the robot may take for one turn, grasp and hand-over included")
     d.add_argument("--scene", action="append", metavar="NAME",

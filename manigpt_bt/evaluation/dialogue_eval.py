@@ -2,7 +2,7 @@
 
 Each episode opens a fresh simulated scene (a held-out scenario where the data manifest names
 one that the simulator has), builds the services and the :class:`~manigpt_bt.runtime.app.Application`
-with ``trees/manigpt.yaml``, and lets a :class:`~manigpt_bt.evaluation.simulated_user.SimulatedUser`
+with the shipped main tree (``manigpt_bt/assets/trees/manigpt.yaml``), and lets a :class:`~manigpt_bt.evaluation.simulated_user.SimulatedUser`
 talk with it. A turn goes into ``services.inbox``; the Application is ticked until the reply
 event of that turn comes out of ``services.outbox`` (grasp, hand-over and all), within a bounded
 time. What the person got is read from the simulator: objects that left the table into the
@@ -347,7 +347,7 @@ class DialogueSummary:
                              f"{v['turn_accuracy']:.1%} / {v['task_success']:.1%}"))
         lines = ["## Closed-loop dialogues in simulation", "",
                  f"{s['episodes']} episodes, {s['turns']} turns, {s['tasks']} tasks; the whole tree "
-                 "(`trees/manigpt.yaml`) on the pybullet Gen3, grasps and hand-overs included, talking with a "
+                 "(`manigpt_bt/assets/trees/manigpt.yaml`) on the pybullet Gen3, grasps and hand-overs included, talking with a "
                  "simulated person (`manigpt_bt/evaluation/simulated_user.py`). Scenes: "
                  + ", ".join(s["scenes"]) + ". "
                  + (f"Held out of training: {', '.join(s['held_out_scenes'])} (every other episode). "

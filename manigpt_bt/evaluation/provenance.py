@@ -22,10 +22,9 @@ def default_model_dir() -> Path:
 def training_data_dir(model_dir: str | Path | None) -> Path | None:
     """The data folder ``model_dir`` was trained on, if its config names one that has a manifest.
 
-    Relative paths are tried against the current folder and the project root.
+    A relative path is taken from the current folder (training writes it relative to the folder
+    it ran in, the checkout's root).
     """
-    from manigpt_bt import PROJECT_ROOT
-
     folder = Path(model_dir) if model_dir is not None else default_model_dir()
     try:
         config = json.loads((folder / "train_config.json").read_text(encoding="utf-8"))
@@ -34,8 +33,5 @@ def training_data_dir(model_dir: str | Path | None) -> Path | None:
     data = config.get("data") if isinstance(config, dict) else None
     if not isinstance(data, str) or not data:
         return None
-    for base in (Path.cwd(), Path(PROJECT_ROOT)):
-        candidate = Path(data) if Path(data).is_absolute() else base / data
-        if (candidate / "manifest.json").is_file():
-            return candidate
-    return None
+    candidate = Path(data) if Path(data).is_absolute() else Path.cwd() / data
+    return candidate if (candidate / "manifest.json").is_file() else None

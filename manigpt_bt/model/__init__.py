@@ -2,8 +2,8 @@
 
 Three families behind :class:`~manigpt_bt.model.policy.Policy`: the joint default
 (:mod:`manigpt_bt.model.joint_policy`, MiniLM fine-tuned over the dialogue and the labels in
-view, shipped in ``models/manigpt-joint``), the earlier embedded model kept as a baseline
-(:mod:`manigpt_bt.model.embedded`, frozen MiniLM + small heads, ``models/manigpt-embedded``)
+view, shipped in ``manigpt_bt/assets/models/manigpt-joint``), the earlier embedded model kept as a baseline
+(:mod:`manigpt_bt.model.embedded`, frozen MiniLM + small heads, ``manigpt_bt/assets/models/manigpt-embedded``)
 and any Hugging Face causal LM by local path (:mod:`manigpt_bt.model.hf_causal`).
 """
 
@@ -12,13 +12,14 @@ from __future__ import annotations
 import json
 from pathlib import Path
 
-from manigpt_bt import PROJECT_ROOT
+from manigpt_bt import resources
 from manigpt_bt.errors import ModelError
 
-#: The shipped default model.
-DEFAULT_MODEL_DIR = PROJECT_ROOT / "models" / "manigpt-joint"
-#: The previous default (frozen encoder + heads), kept as a baseline: ``--model models/manigpt-embedded``.
-EMBEDDED_BASELINE_DIR = PROJECT_ROOT / "models" / "manigpt-embedded"
+#: The shipped default model (package data: ``manigpt_bt/assets/models/manigpt-joint``).
+DEFAULT_MODEL_DIR = resources.model_dir(resources.JOINT_MODEL)
+#: The previous default (frozen encoder + heads), kept as a baseline:
+#: ``--model manigpt_bt/assets/models/manigpt-embedded`` in a checkout.
+EMBEDDED_BASELINE_DIR = resources.model_dir(resources.EMBEDDED_MODEL)
 
 
 def load_policy(model_dir: str | Path | None = None, fallback_threshold: float | None = None,

@@ -8,7 +8,7 @@ import logging
 import time
 from pathlib import Path
 
-from manigpt_bt import PROJECT_ROOT
+from manigpt_bt import resources
 from manigpt_bt.errors import ConfigError, UsageError
 
 
@@ -22,8 +22,8 @@ def add_commands(sub, bench) -> None:
 
     b = bench.add_parser("decide", help="latency of the decision and of the whole turn (decision + reply)")
     b.add_argument("--model", default=None, help="model folder (default: the shipped model)")
-    b.add_argument("--data", default=str(PROJECT_ROOT / "data" / "seed" / "seed.jsonl"),
-                   help="dialogue JSONL whose turns are the benchmark contexts")
+    b.add_argument("--data", default=None,
+                   help="dialogue JSONL whose turns are the benchmark contexts (default: the shipped seed dialogues)")
     b.add_argument("--n", type=int, default=200, help="number of turns to time")
     b.add_argument("--json", action="store_true", help="print JSON")
     b.add_argument("--float32-encoder", action="store_true",
@@ -105,9 +105,10 @@ def cmd_bench_decide(args: argparse.Namespace) -> int:
     from manigpt_bt.model.examples import read_examples
 
     policy = load_policy(args.model, bf16_encoder=not args.float32_encoder)
-    examples = read_examples(args.data)
+    data = args.data or resources.seed_file()
+    examples = read_examples(data)
     if not examples:
-        raise UsageError(f"no turns in {args.data}")
+        raise UsageError(f"no turns in {data}")
     policy.decide(examples[0].ctx)  # warm-up: first call builds caches
     decide_ms, turn_ms = [], []
     for i in range(args.n):

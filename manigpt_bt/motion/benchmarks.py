@@ -11,7 +11,7 @@ Planning: start and goal are random collision-free configurations with the tool 
 table, among the objects of a scene placed by the scene generator.
 
 Grasp: random scenes in the simulator; every graspable object is requested in turn, with the
-real skills and trees/grasp.yaml, and handed over.
+real skills and the shipped grasp.yaml, and handed over.
 """
 
 from __future__ import annotations

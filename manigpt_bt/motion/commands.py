@@ -24,7 +24,7 @@ def add_commands(sub: argparse._SubParsersAction, bench: argparse._SubParsersAct
 def _common(parser: argparse.ArgumentParser, func) -> None:
     parser.add_argument("--seed", type=int, default=0, help="random seed of the targets / scenes (default 0)")
     parser.add_argument("--json", action="store_true", help="print one JSON object instead of text")
-    parser.add_argument("--robot", default=None, help="robot settings YAML (default robots/kinova_gen3/robot.yaml)")
+    parser.add_argument("--robot", default=None, help="robot settings YAML (default: the shipped Kinova Gen3 robot.yaml)")
     parser.set_defaults(func=func)
 
 

@@ -1,7 +1,7 @@
 """Run the real grasp subtree once, in simulation: look, fetch one object, hand it over.
 
 Used by ``manigpt-bt bench grasp`` and the end-to-end tests. The tree is ``perceive`` followed
-by ``trees/grasp.yaml`` exactly as the main tree includes it; the decision is replaced by
+by the shipped ``grasp.yaml`` exactly as the main tree includes it; the decision is replaced by
 writing ``/decision/target``, which is what ``decide`` would write for ``grasp(x)``.
 """
 
@@ -15,10 +15,10 @@ from typing import Any
 import py_trees
 from py_trees.common import Access, Status
 
-from manigpt_bt import PROJECT_ROOT
+from manigpt_bt import resources
 from manigpt_bt.tree.skill import REASON_KEY
 
-GRASP_TREE = PROJECT_ROOT / "trees" / "grasp.yaml"
+GRASP_TREE = resources.tree_file("grasp.yaml")
 
 _FETCH_TREE = """
 blackboard:

@@ -1,4 +1,4 @@
-"""The robot's settings (robots/kinova_gen3/robot.yaml) as typed dataclasses.
+"""The robot's settings (``robot.yaml``, shipped in manigpt_bt/assets/robots/kinova_gen3/) as typed dataclasses.
 
 :func:`load_robot_config` reads the YAML, resolves the URDF next to it, takes the joint position
 limits from the URDF (one source of truth for them) and checks that every named pose has one
@@ -14,12 +14,12 @@ from pathlib import Path
 
 import numpy as np
 
-from manigpt_bt import PROJECT_ROOT
+from manigpt_bt import resources
 from manigpt_bt.config import PosDict, did_you_mean, from_mapping, load_yaml
 from manigpt_bt.errors import ConfigError
 
 #: The robot settings used when no path is given.
-DEFAULT_ROBOT_YAML = PROJECT_ROOT / "robots" / "kinova_gen3" / "robot.yaml"
+DEFAULT_ROBOT_YAML = resources.robot_yaml()
 
 
 @dataclass(frozen=True)
@@ -197,7 +197,7 @@ def _urdf_limits(urdf: Path, joints: list[str], where: str) -> tuple[tuple[float
 
 
 def load_robot_config(path: str | Path | None = None) -> RobotConfig:
-    """Load and check a robot settings file (default: ``robots/kinova_gen3/robot.yaml``)."""
+    """Load and check a robot settings file (default: the shipped ``robot.yaml``)."""
     path = Path(path) if path is not None else DEFAULT_ROBOT_YAML
     data = load_yaml(path)
     if not isinstance(data, PosDict):

@@ -16,15 +16,15 @@ from pathlib import Path
 
 import numpy as np
 
+from manigpt_bt import resources
 from manigpt_bt.config import PosDict, PosList, did_you_mean, from_mapping, load_yaml
 from manigpt_bt.errors import ConfigError
 from manigpt_bt.robot.config import RobotConfig
 
-HERE = Path(__file__).resolve().parent
 #: The object catalogue shipped with the package.
-DEFAULT_CATALOGUE = HERE / "catalogue.yaml"
+DEFAULT_CATALOGUE = resources.catalogue_yaml()
 #: The scenes shipped with the package.
-DEFAULT_SCENES = HERE / "scenes.yaml"
+DEFAULT_SCENES = resources.scenes_yaml()
 
 #: Opening the 85 mm gripper leaves this much room on either side at most (m); an object must be
 #: narrower than stroke − margin in one horizontal direction to be marked graspable.

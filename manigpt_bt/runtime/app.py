@@ -2,7 +2,7 @@
 
     services = build_services(backend="sim", scene="kitchen")
     try:
-        app = Application(services, "trees/manigpt.yaml")
+        app = Application(services, resources.default_tree())
         app.run(rate_hz=30, stop_event=stop)
     finally:
         app.close()
@@ -24,6 +24,7 @@ from typing import Any
 import py_trees
 from py_trees.common import Access, Status
 
+from manigpt_bt import resources
 from manigpt_bt.actions import Action
 from manigpt_bt.dialogue import Turn
 from manigpt_bt.errors import UsageError
@@ -35,7 +36,7 @@ from manigpt_bt.tree.treespec import TreeSpec
 log = logging.getLogger(__name__)
 
 #: The tree the robot runs unless told otherwise.
-DEFAULT_TREE = Path(__file__).resolve().parents[2] / "trees" / "manigpt.yaml"
+DEFAULT_TREE = resources.default_tree()
 #: Backends :func:`build_services` knows.
 BACKENDS = ("sim",)
 
@@ -227,8 +228,8 @@ def _unregister(root: py_trees.behaviour.Behaviour) -> None:
 
 
 def build_services(backend: str = "sim", scene: str = "kitchen", seed: int = 0, model_dir: str | None = None,
-                   robot_path: str | None = None, gui: bool = False, policy: Any = None,
-                   real_time_factor: float = 1.0) -> Services:
+                   robot_path: str | Path | None = None, gui: bool = False, policy: Any = None,
+                   real_time_factor: float = 1.0, scenes_file: str | Path | None = None) -> Services:
     """Services for a real run: the robot backend (entered), detector, motion and the model.
 
     The factories are imported here, not at module level, so loading and validating trees never
@@ -246,7 +247,8 @@ def build_services(backend: str = "sim", scene: str = "kitchen", seed: int = 0, 
     if policy is None:  # a caller running many episodes passes one policy, loaded once
         policy = load_policy(model_dir)  # before the simulator starts: a missing model fails fast
     # real_time_factor 0 runs the simulation as fast as possible (evaluation, benchmarks).
-    sim = PyBulletBackend(robot, scene, seed=seed, gui=gui, real_time_factor=real_time_factor)
+    sim = PyBulletBackend(robot, scene, seed=seed, gui=gui, real_time_factor=real_time_factor,
+                          scenes_file=scenes_file)
     sim.__enter__()
     try:
         services = Services(backend=sim, policy=policy, detector=SimDetector(sim), robot=robot,

@@ -1,6 +1,6 @@
 """``manigpt-bt bench tick``: how fast the main tree ticks while Mani-GPT is thinking.
 
-The tree is the real one (``trees/manigpt.yaml`` and its includes) with the real dialogue
+The tree is the real one (``manigpt_bt/assets/trees/manigpt.yaml`` and its includes) with the real dialogue
 skills; the leaves that need a robot are replaced by stand-ins through the registry, by id
 (the same substitution tests use), and the model by :class:`HeldDecisionPolicy`, whose decision
 stays in flight until the benchmark ends. What is measured is the cost of a tick of a tree whose

@@ -13,12 +13,14 @@ from pathlib import Path
 
 from py_trees.common import Status
 
+from manigpt_bt import resources
 from manigpt_bt.actions import Action
 from manigpt_bt.model.policy import Decision
 from manigpt_bt.tree.registry import REGISTRY, Param, Registry, default_registry, register
 from manigpt_bt.tree.skill import Skill
 
-REPO = Path(__file__).resolve().parents[2]
+#: The shipped trees (package data, found through manigpt_bt.resources).
+TREES = resources.trees_dir()
 DIALOGUE_TREES = ("manigpt.yaml", "confirm_and_wait.yaml", "respond.yaml", "refuse.yaml")
 GRASP_STEP_IDS = ("locate_target", "close_gripper", "move_home")
 GRASP_YAML_DOUBLE = """\
@@ -96,6 +98,6 @@ def copy_trees(dest: Path, grasp_ticks: int = 3) -> Path:
     """The project's dialogue trees with the grasp stand-in, in ``dest``; returns the main tree."""
     dest.mkdir(parents=True, exist_ok=True)
     for name in DIALOGUE_TREES:
-        shutil.copy(REPO / "trees" / name, dest / name)
+        shutil.copy(TREES / name, dest / name)
     (dest / "grasp.yaml").write_text(GRASP_YAML_DOUBLE % grasp_ticks)
     return dest / "manigpt.yaml"

@@ -14,14 +14,14 @@ from pathlib import Path
 
 import pytest
 
-from manigpt_bt import PROJECT_ROOT
+from manigpt_bt import resources
 from manigpt_bt.daemon.client import ApiClient
 from tests.daemon.waiting import wait_until
 
 #: The shipped model, or another model directory named by MANIGPT_E2E_MODEL_DIR (a fresh checkpoint).
-MODEL_DIR = Path(os.environ.get("MANIGPT_E2E_MODEL_DIR", PROJECT_ROOT / "models" / "manigpt-joint"))
+MODEL_DIR = Path(os.environ.get("MANIGPT_E2E_MODEL_DIR", resources.model_dir()))
 MODEL = MODEL_DIR / "config.json"
-GRASP_TREE = PROJECT_ROOT / "trees" / "grasp.yaml"
+GRASP_TREE = resources.tree_file("grasp.yaml")
 
 pytestmark = [
     pytest.mark.skipif(not MODEL.is_file(), reason=f"the shipped model is not there yet ({MODEL})"),

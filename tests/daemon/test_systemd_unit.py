@@ -4,11 +4,11 @@ from __future__ import annotations
 
 import configparser
 import shlex
+from pathlib import Path
 
-from manigpt_bt import PROJECT_ROOT
 from manigpt_bt.cli import build_parser
 
-UNIT = PROJECT_ROOT / "deploy" / "manigpt-bt.service"
+UNIT = Path(__file__).resolve().parents[2] / "deploy" / "manigpt-bt.service"
 
 
 def read_unit() -> configparser.ConfigParser:

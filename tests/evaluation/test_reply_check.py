@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+from pathlib import Path
 
 import pytest
 
@@ -155,9 +156,7 @@ def test_an_empty_reply_is_a_problem():
 # --- the off-script set ----------------------------------------------------------------------
 
 def test_the_offscript_set_is_valid_eval_format():
-    from manigpt_bt import PROJECT_ROOT
-
-    path = PROJECT_ROOT / "evals" / "replies" / "offscript.jsonl"
+    path = Path(__file__).resolve().parents[2] / "evals" / "replies" / "offscript.jsonl"
     cases = load_cases(path)
     assert len(cases) >= 100
     labels = knowledge_labels()

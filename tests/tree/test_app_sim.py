@@ -9,7 +9,7 @@ from __future__ import annotations
 import time
 
 import pytest
-from tree_doubles import GRASP_IDS, REPO, ScriptedPolicyDouble, copy_trees
+from tree_doubles import GRASP_IDS, TREES, ScriptedPolicyDouble, copy_trees
 
 from manigpt_bt.runtime.app import Application
 from manigpt_bt.runtime.services import Services
@@ -60,8 +60,8 @@ def test_a_respond_turn_on_the_simulator(sim, tmp_path):
     registry = default_registry()
     # The real grasp subtree is not needed for respond(); the stand-in keeps the tree loadable
     # when the motion skills are absent.
-    if all(i in registry for i in GRASP_IDS) and (REPO / "trees" / "grasp.yaml").is_file():
-        tree = REPO / "trees" / "manigpt.yaml"
+    if all(i in registry for i in GRASP_IDS) and (TREES / "grasp.yaml").is_file():
+        tree = TREES / "manigpt.yaml"
     else:
         tree = copy_trees(tmp_path)
         (tmp_path / "grasp.yaml").write_text("root:\n  behaviour: say\n")
@@ -79,14 +79,14 @@ def test_a_respond_turn_on_the_simulator(sim, tmp_path):
 
 def test_confirm_then_yes_grasps_and_hands_over_on_the_simulator(sim):
     registry = default_registry()
-    if not (all(i in registry for i in GRASP_IDS) and (REPO / "trees" / "grasp.yaml").is_file()):
+    if not (all(i in registry for i in GRASP_IDS) and (TREES / "grasp.yaml").is_file()):
         pytest.skip("the motion helper's grasp skills are not present")
     robot, backend = sim
     policy = ScriptedPolicyDouble("confirm(apple)", "grasp(apple)")
     services = sim_services(robot, backend, policy)
     events = []
     services.outbox.subscribe(events.append)
-    app = Application(services, REPO / "trees" / "manigpt.yaml", registry=registry)
+    app = Application(services, TREES / "manigpt.yaml", registry=registry)
     try:
         services.inbox.put("I am a bit hungry", turn_id=1)
         offer = run_until_reply(app, events)

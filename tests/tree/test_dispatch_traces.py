@@ -1,4 +1,4 @@
-"""Tick-by-tick traces of the main tree (trees/manigpt.yaml) for each of the four actions.
+"""Tick-by-tick traces of the main tree (the shipped manigpt.yaml) for each of the four actions.
 
 The tree is the project's own, loaded against doubles for perceive and the grasp steps; the
 policy is scripted and its work runs only when the test calls ``executor.run_pending()``, so

@@ -1,9 +1,9 @@
-"""The project's tree files as shipped in trees/."""
+"""The project's tree files as shipped in manigpt_bt/assets/trees/."""
 
 from __future__ import annotations
 
 import pytest
-from tree_doubles import GRASP_IDS, REPO, copy_trees, make_registry
+from tree_doubles import GRASP_IDS, TREES, copy_trees, make_registry
 
 from manigpt_bt.tree.loader import parse_tree
 from manigpt_bt.tree.registry import default_registry
@@ -31,7 +31,7 @@ def test_every_composite_in_the_main_tree_says_its_memory(tmp_path):
 def test_project_trees_validate_with_the_real_skills():
     registry = default_registry()
     missing = [i for i in ("perceive", *GRASP_IDS) if i not in registry]
-    if missing or not (REPO / "trees" / "grasp.yaml").is_file():
+    if missing or not (TREES / "grasp.yaml").is_file():
         pytest.skip(f"the robot and motion skills are not all present yet: {', '.join(missing) or 'grasp.yaml'}")
-    for path in sorted((REPO / "trees").glob("*.yaml")):
+    for path in sorted((TREES).glob("*.yaml")):
         parse_tree(path, registry)

@@ -6,14 +6,14 @@ import json
 import shutil
 
 import pytest
-from tree_doubles import REPO, copy_trees, make_registry
+from tree_doubles import TREES, copy_trees, make_registry
 
 from manigpt_bt.cli import main
 from manigpt_bt.tree.tick_bench import bench_tick
 
 # Dialogue-only trees, which validate with the default registry whatever other skills exist.
-RESPOND = str(REPO / "trees" / "respond.yaml")
-REFUSE = str(REPO / "trees" / "refuse.yaml")
+RESPOND = str(TREES / "respond.yaml")
+REFUSE = str(TREES / "refuse.yaml")
 
 
 def test_validate_prints_ok_per_file(capsys):

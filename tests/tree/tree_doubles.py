@@ -16,6 +16,7 @@ import manigpt_bt.skills.dialogue  # noqa: F401 - registers the dialogue skills
 import manigpt_bt.skills.safety  # noqa: F401 - registers the safety guard
 from py_trees.common import Status
 
+from manigpt_bt import resources
 from manigpt_bt.actions import Action, parse_action
 from manigpt_bt.runtime.services import Services
 from manigpt_bt.tree.registry import REGISTRY, Param, Registry, register
@@ -25,7 +26,8 @@ DIALOGUE_IDS = ("wait_for_utterance", "decide", "safety_guard", "action_is", "se
                 "record_turn", "log_refusal")
 GRASP_IDS = ("locate_target", "choose_grasp", "move_to_pregrasp", "approach", "close_gripper", "verify_grasp",
              "lift", "move_to_handover", "release_on_take", "move_home")
-REPO = Path(__file__).resolve().parents[2]
+#: The shipped trees (package data, found through manigpt_bt.resources).
+TREES = resources.trees_dir()
 #: A small stand-in for the motion helper's grasp.yaml: two steps that take ticks.
 GRASP_YAML_DOUBLE = """\
 root:
@@ -134,7 +136,7 @@ def make_registry() -> Registry:
 def copy_trees(dest: Path, timeout_s: float | None = None) -> Path:
     """Copy the project's dialogue trees to ``dest`` with the grasp stand-in; returns the main tree."""
     for name in ("manigpt.yaml", "confirm_and_wait.yaml", "respond.yaml", "refuse.yaml"):
-        shutil.copy(REPO / "trees" / name, dest / name)
+        shutil.copy(TREES / name, dest / name)
     (dest / "grasp.yaml").write_text(GRASP_YAML_DOUBLE)
     if timeout_s is not None:
         # The real offer waits 30 s; tests shorten it in their copy.
