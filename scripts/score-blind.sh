@@ -6,7 +6,7 @@
 #   scripts/score-blind.sh [MODEL_DIR] [OUT_DIR]     (defaults: the shipped model, runs/scores)
 set -euo pipefail
 cd "$(dirname "$0")/.."
-model=${1:-models/manigpt-joint}
+model=${1:-manigpt_bt/assets/models/manigpt-joint}
 out=${2:-runs/scores}
 mkdir -p "$out"
 for f in evals/blind/*.jsonl evals/blind-c/*.jsonl evals/handwritten/*-holdout.jsonl evals/handwritten/handwritten10-exclusion.jsonl \
