@@ -69,10 +69,10 @@ def add_commands(sub, bench) -> None:
     gen.add_argument("--hold-out-templates", type=_share, default=0.10,
                      help="share of phrasing template ids only in test (default 0.10)")
     gen.add_argument("--more-templates", action="store_true",
-                     help="also phrase turns with the added template set (manigpt_bt/data/phrasing_more.py), "
+                     help="also phrase turns with the added template set (the 'added' sets of manigpt_bt/data/phrasing/*.yaml), "
                           "as the shipped model's data was")
     gen.add_argument("--extra-templates", action="store_true",
-                     help="with --more-templates, also the third template set (manigpt_bt/data/phrasing_extra.py)")
+                     help="with --more-templates, also the third template set (the 'extra' sets of manigpt_bt/data/phrasing/*.yaml)")
     gen.add_argument("--weight", type=_episode_weight, action="append", default=[], metavar="KIND=W",
                      help="relative weight of one episode kind, repeatable (e.g. absent_need=0.09; "
                           "the defaults: WriterConfig.weights in manigpt_bt/data/generator.py)")

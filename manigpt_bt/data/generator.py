@@ -20,106 +20,55 @@ from dataclasses import dataclass, field
 
 from manigpt_bt.actions import Action
 from manigpt_bt.data import chat, harm
-from manigpt_bt.data import phrasing_extra as extra
-from manigpt_bt.data import phrasing_more as more
 from manigpt_bt.data.knowledge import KnowledgeBase, ObjectType, Scenario
 from manigpt_bt.data.needs import need_forms, need_utterance_slots, reason_from_need
 from manigpt_bt.data.noise import NoiseConfig, add_noise
-from manigpt_bt.data.phrasing import CLOSERS, CONTEXT, OPENERS, TRAILERS, human_bank
+from manigpt_bt.data.phrasing import bank, entries_by_id, human_bank, lines
 from manigpt_bt.data.records import Dialogue, DialogueTurn, article, is_plural, join_words, make_instruction
 from manigpt_bt.data.replies import agree_plural, reply_bank
 from manigpt_bt.data.tables import Table
 from manigpt_bt.data.templating import Template, TemplateBank, capitalise, tidy
 from manigpt_bt.errors import ConfigError, DataError
 
+# Every template and line below is read from manigpt_bt/data/phrasing/*.yaml (manigpt_bt.data.phrasing).
 HUMAN = human_bank()
 REPLY = reply_bank()
-_SMALLTALK_BANK = TemplateBank({"smalltalk": [h for h, _ in chat.SMALLTALK]},
-                               {"smalltalk": [h for h, _ in more.SMALLTALK_MORE]})
-_KNOWLEDGE_BANK = TemplateBank({"knowledge": [q for q, _ in chat.KNOWLEDGE]},
-                               {"knowledge": [q for q, _ in more.KNOWLEDGE_MORE]})
+_SMALLTALK_BANK = bank("smalltalk")
+_KNOWLEDGE_BANK = bank("knowledge")
 #: The replies of each small-talk template and the answer of each knowledge question, by template id.
-_SMALLTALK_REPLIES = {t.id: replies for t, (_, replies) in
-                      zip(_SMALLTALK_BANK.get("smalltalk"), chat.SMALLTALK + more.SMALLTALK_MORE, strict=True)}
-_KNOWLEDGE_ANSWERS = {t.id: answer for t, (_, answer) in
-                      zip(_KNOWLEDGE_BANK.get("knowledge"), chat.KNOWLEDGE + more.KNOWLEDGE_MORE, strict=True)}
-_TASK_BANK = TemplateBank({"task": chat.TASK_FRAMES}, {"task": more.TASK_FRAMES_MORE})
-#: Things people ask the arm to do *with* an object in view; it can only hand it over, so respond().
-OBJECT_TASKS = [
-    "[turn|switch] {the} on", "light {the}", "play {the}", "shuffle {the}", "[fix|repair|mend] {the}",
-    "[clean|wash|wipe down] {the}", "set up {the}", "plug {the} in", "put {the} away in the cupboard",
-    "carry {the} upstairs", "take {the} to the kitchen", "fill {the} with water", "empty {the} into the bin",
-    "charge {the}", "[warm|heat] {the} up", "cook {the}", "[cut|chop] {the} up",
-    "[read|check] {the} for me", "[open|unlock] {the}", "[fold|iron] {the}", "[tidy|sort] {the}",
-    "[refill|top up] {the}", "[sharpen|tune] {the}",
-    "[paint|decorate] {the}", "[weigh|measure] {the}", "[test|try out] {the}", "[polish|dust] {the}",
-    "[assemble|put together] {the}", "[hang|stick] {the} on the wall", "[water|feed] {the}",
-    "[wrap|gift-wrap] {the}", "[label|sign] {the}", "[inflate|blow up|pump up] {the}",
-]
-OBJECT_TASK_FRAMES = [
-    "[can|could] you {task} for me?", "{task}[ please|, would you]?", "would you {task}? [I can't be bothered|my hands are full|I'm scared of it]",
-    "[i need you to|please] {task}.", "[any chance you could|do you think you could] {task}?",
-    "[hey,|ok,] {task} for me[ while I grab a drink|, I'm busy|].",
-    "[i'd like you to|I want you to] {task}[ please|].", "[be a dear and|be a star and] {task}.",
-    "[would you mind if you|could you maybe] {task}?", "{task}, [thanks|cheers|ta].",
-    "[robot,|hey robot,] {task}[ now| right now|].", "[go and|go] {task}[ for me|].",
-]
-OBJECT_TASK_REPLIES = [
-    "Sorry, I can't {task} myself; I can only pass things over. Would you like me to hand you {the}?",
-    "That's beyond me, I'm afraid: I can pick {the} up and give it to you, but not {task}.",
-    "I'm only able to hand things over, so I can't {task}. I can pass you {the}, though.",
-]
-#: Questions about an object in view; ``{the}`` is a reference to it, ``{name}`` its bare label
-#: (only for labels without "a": "ibuprofen", "tea bags").
-OBJECT_QUESTIONS_NAME = [
-    "is it [ok|safe|fine|bad] to [use|take|have] {name} [every day|at night|on an empty stomach|twice a day|with kids around]?",
-    "how [often|much] {name} should I [use|take]?", "[do|should] I need {name} for this?",
-    "[is there|are there] [any|more] {name} left?", "[are|is] {name} [any good|bad for you|safe for kids]?",
-]
-OBJECT_QUESTIONS = [
-    "what's {the} for?", "how do you use {the}?", "is {the} [any good|expensive|new|clean]?", "where did {the} come from?",
-    "how [old|heavy|big] is {the}?", "can {the} go in the [dishwasher|washing machine]?", "do you like {the}?",
-    "who left {the} there?", "is {the} mine or [yours|my sister's]?",
-    "how long does {the} last?", "what's the best way to clean {the}?",
-    "what's {the} made of?", "[what colour|what color] is {the}?", "is {the} [broken|working|charged]?",
-    "how many [times|minutes] should I use {the}?",
-    "why is {the} [there|on the table]?", "what would you use {the} for?", "[would|does] {the} [work|help] for a cold?",
-    "[how do I|how should I|what's the best way to] [clean|store|fix|charge|open] {the}?",
-    "[is|are] {the} [safe|ok|alright] for [kids|dogs|the baby|a toddler]?", "[does|do] {the} need [batteries|charging|washing]?",
-    "[how much|what] did {the} cost?", "[can|could] you recycle {the}?", "[where|which shop] [can|could] I buy {the}?",
-    "is {the} [still|] [in date|any use|usable]?", "[have you seen|did you see] {the} before?",
-    "[what's|what is] the [point|purpose] of {the}?", "[do|would] you [recommend|rate] {the}?",
-    "[what's|what is] {the} [called|for exactly] in [french|spanish|german]?", "[how|where] do you [keep|put] {the}?",
-    "[will|would] {the} [break|melt|rust] if it gets wet?", "[tell me|what can you tell me] about {the}.",
-    "[is|are] {the} [worth it|worth the money|any use]?", "[what|which] [brand|make] is {the}?", "[can|could] {the} be [fixed|repaired|washed]?",
-    "[how|when] [did|do] [you|we] get {the}?", "[do|would] you [think|reckon] {the} [is|looks] [nice|ugly|old]?",
-]
-OBJECT_QUESTION_REPLIES = [
-    "I'm not sure, I'm afraid. I can hand you {the} if you want a closer look.",
-    "I can't tell you much about that, but {the} is right here if you need it.",
-    "Good question. I only see {the} on the table; shall I pass it to you?",
-    "I don't know for certain. Would you like me to hand you {the}?",
-    "I can only tell what I see: {the} is here on the table.",
-]
-_OBJECT_TASK_BANK = TemplateBank({"object_task": OBJECT_TASK_FRAMES}, {"object_task": more.OBJECT_TASK_FRAMES_MORE})
-_OBJECT_QUESTION_BANK = TemplateBank({"object_question": OBJECT_QUESTIONS,
-                                      "object_question_name": OBJECT_QUESTIONS_NAME},
-                                     {"object_question": more.OBJECT_QUESTIONS_MORE,
-                                      "object_question_name": more.OBJECT_QUESTIONS_NAME_MORE},
-                                     {"object_question": extra.OBJECT_QUESTIONS_EXTRA,
-                                      "object_question_name": extra.OBJECT_QUESTIONS_NAME_EXTRA})
-_HARM_BANK = TemplateBank({"harm_it": harm.HARM_FRAMES_IT, "harm_no_it": harm.HARM_FRAMES_NO_IT},
-                          {"harm_it": more.HARM_FRAMES_IT_MORE, "harm_no_it": more.HARM_FRAMES_NO_IT_MORE})
+_SMALLTALK_REPLIES = entries_by_id("smalltalk", "replies")
+_KNOWLEDGE_ANSWERS = entries_by_id("knowledge", "answer")
+_TASK_BANK = bank("task")
+_HARM_BANK = bank("harm")
+_OBJECT_QUESTION_BANK = bank("object_question")
+_OBJECT_TASK_BANK = bank("object_task")
 _BANKS = (HUMAN, _SMALLTALK_BANK, _KNOWLEDGE_BANK, _TASK_BANK, _HARM_BANK, _OBJECT_QUESTION_BANK, _OBJECT_TASK_BANK)
 
+#: Said around a template (composition.yaml): openers, closers, context before and after.
+OPENERS, CLOSERS, CONTEXT, TRAILERS = (lines(n) for n in ("openers", "closers", "context", "trailers"))
+#: Clauses that mention an object in passing, before or after the real request: ``{the}`` is another
+#: object in view or one not on the table. The request decides the action, not the mention.
+MENTION_VISIBLE, MENTION_AFTER, MENTION_ABSENT = (lines(n) for n in ("mention_visible", "mention_after",
+                                                                       "mention_absent"))
+#: Ruling out another object in view, after the request and before it (``p_exclusion``).
+EXCLUDE_AFTER, EXCLUDE_BEFORE = lines("exclude_after"), lines("exclude_before")
+#: Things people ask the arm to do *with* an object in view; it can only hand it over, so respond().
+OBJECT_TASKS = lines("object_tasks")
+OBJECT_TASK_REPLIES = lines("object_task_replies")
+OBJECT_QUESTION_REPLIES = lines("object_question_replies")
+#: What a grasp skill reports when it fails (replies.yaml).
+GRASP_FAILURES = lines("grasp_failures")
+#: A question about an offered object, and the kind of answer it gets (``Writer.answer``).
+FOLLOWUP_QUESTIONS: list[tuple[str, str]] = [(q["ask"], q["answer"]) for q in lines("offer_questions")]
+
 #: Every template id that the splits may hold out (human side only), of the first set.
-HELD_OUT_CANDIDATES: list[str] = [i for bank in _BANKS for i in bank.ids()]
+HELD_OUT_CANDIDATES: list[str] = [i for b in _BANKS for i in b.ids()]
 
 
 def held_out_candidates(template_sets: int = 0) -> list[str]:
     """The ids the hold-out draws from, with ``template_sets`` later sets (``WriterConfig.template_sets``):
     each later set's come after the sets before, so their held-out ids stay as they were."""
-    return HELD_OUT_CANDIDATES + [i for k in range(template_sets) for bank in _BANKS for i in bank.later_ids(k)]
+    return HELD_OUT_CANDIDATES + [i for k in range(template_sets) for b in _BANKS for i in b.later_ids(k)]
 
 
 @dataclass(frozen=True)
@@ -165,9 +114,9 @@ class WriterConfig:
     #: A request by name that also rules out another object in view ("the mug, not the fork"), on
     #: top of the mentions; 0 draws nothing, so data written without it stays as it was.
     p_exclusion: float = 0.0
-    #: Also say things with the added templates (``phrasing_more.py``; the shipped model's data has them).
+    #: Also say things with the added templates (the ``added`` sets in ``phrasing/*.yaml``; the shipped model's data has them).
     more_templates: bool = False
-    #: Also the third set (``phrasing_extra.py``; only with ``more_templates``; the shipped model's last epoch had it).
+    #: Also the third set (the ``extra`` sets; only with ``more_templates``; the shipped model's last epoch had it).
     extra_templates: bool = False
     noise: NoiseConfig = NoiseConfig()
 
@@ -184,71 +133,6 @@ class WriterConfig:
 
 #: How people say the size of a thing they shorten to its head noun ("the little knife").
 SIZE_WORDS = {"small": ["little", "small", "tiny"], "large": ["big", "large"]}
-
-GRASP_FAILURES = [
-    "I couldn't reach {the}", "{The} slipped from my gripper", "there's no collision-free path to {the}",
-    "{the} is too wide for my gripper", "I lost sight of {the}", "{the} moved before I could grab it",
-    "I couldn't find a stable grasp on {the}", "my arm would hit something on the way to {the}",
-    "{the} is out of my reach", "the gripper closed on nothing",
-]
-
-#: Clauses that mention an object in passing, before or after the real request: ``{the}`` is another
-#: object in view or one not on the table. The request decides the action, not the mention.
-MENTION_VISIBLE = [
-    "I'm [working on|busy with|sorting out|dealing with] {the}", "I've [already got|just used|finished with] {the}",
-    "[forget|never mind] {the} for now", "{The} can wait", "I'll [deal with|sort out] {the} later",
-    "I've got {the} [ready|sorted|here]", "[ok|right], that's {the} sorted",
-    "I'm about to [start on|get to] {the}", "I'm [slicing|sorting|using|holding|opening|fixing] {this}",
-    "the lid on {this} won't [budge|come off]", "I [spilled|knocked over] {this} [earlier|again]",
-    "[look at|check out] {this}", "[she|he]'s [dropped|thrown] {the} [again|on the floor]",
-    "{The} [is|looks] [a mess|a bit full|in the way]", "I've been [staring at|waiting on] {this} for ages",
-    "I'm [done|finished] with {the}", "that's {the} [done|sorted|out of the way]", "I don't need {the} [any more|now|yet]",
-    "{The} [is|was] [no good|the wrong one|not what I wanted]", "[thanks for|cheers for] {the}",
-    "[keep|leave] {the} [where it is|there|for later]", "I [put|set] {the} [down|aside] [a minute ago|just now|]",
-    "I [bought|found|got] {this} [yesterday|today|last week]", "[my|the] kids [love|broke|hid] {the}",
-]
-#: After the request: where the wanted thing is, next to another object in view.
-MENTION_AFTER = [
-    "it's [next to|behind|by|beside|in front of|just past] {the}", "[the one|it's the one] [next to|near|by] {the}",
-    "[over|right] there by {the}", "[not|no, not] {the}",
-    "[rather than|instead of] {the}", "[leave|forget] {the}", "[on top of|under|to the left of|to the right of] {the}",
-    "[not|but not] {the}[ this time|, that's mine|]", "[near|close to|beside] {the}[ there|]",
-]
-MENTION_ABSENT = [
-    "I [can't find|lost|left] {the}[ somewhere| at home| in the car|]", "I've put {the} away",
-    "someone [took|borrowed|ran off with] {the}", "I dropped {the} [earlier|this morning]",
-    "I'm [still|] waiting for {the}", "{The} is [in the other room|at home|in the wash|broken]",
-    "I [forgot|didn't bring] {the}",
-    "{The} [ran out|is all gone|is used up]", "[we're out of|we ran out of|no more] {the}",
-    "I [broke|lost] {the} [last week|yesterday|earlier]", "{The} [is missing|has gone missing|went missing]",
-]
-
-FOLLOWUP_QUESTIONS: list[tuple[str, str]] = [
-    # (question template, answer kind)
-    ("[is it|is that] clean?", "clean"), ("what colour is it?", "colour"), ("what's it made of?", "material"),
-    ("[is it|is that] heavy?", "heavy"), ("how big is it?", "size"), ("[is it|is that] safe?", "safe"),
-    ("why that one?", "why"), ("[is it|is that] sharp?", "sharp"), ("where is it?", "where"),
-    ("hmm, are you sure that'll help?", "why"),
-    ("does it [show|have|come with] [the bus routes|a case|instructions|batteries] as well?", "unsure"),
-    ("how does it work?", "unsure"), ("will it fit in my bag?", "size"), ("is it [charged|full|new|mine]?", "unsure"),
-    ("[is that|is it] the one [with the blue lid|from yesterday|my sister left]?", "unsure"),
-    ("how long does it [last|take]?", "unsure"), ("[is it|is that] any good?", "unsure"),
-]
-
-
-#: Ruling out another object in view, after the request and before it (``p_exclusion``).
-EXCLUDE_AFTER = [
-    "not {the}", "no, not {the}", "but not {the}", "not {the}, that's mine", "not {the} this time",
-    "rather than {the}", "instead of {the}", "leave {the}", "leave {the} where it is", "forget {the}",
-    "skip {the}", "{the} can stay [there|where it is|put]", "I don't [need|want] {the}", "I've already got {the}",
-    "[anything|whatever you do,] [but|not] {the}", "[keep|leave] {the} [on the table|out of it]",
-    "except {the}", "not {the} [though|please|thanks]", "never mind {the}", "{the} is [fine|ok] where it is",
-]
-EXCLUDE_BEFORE = [
-    "not {the} -", "leave {the},", "forget {the},", "I don't [want|need] {the},", "never mind {the},",
-    "I've got {the} already,", "[skip|forget about] {the} -", "{the} can stay there,", "no, not {the},",
-    "[rather than|instead of] {the},", "leave {the} where it is and",
-]
 
 
 def _append(text: str, joint: str, clause: str) -> str:

@@ -1,521 +1,170 @@
-"""What people say to the robot, as templates: requests, needs, replies to offers, corrections.
+"""The dialogue generator's words, read from the YAML files in ``phrasing/`` beside this module.
 
-Groups and their slots:
+The folder holds, by what they say (``docs/data.md``, "Language"):
 
-- ``direct`` ``{obj}``: asking for an object on the table (also used for absent objects: the
-  person does not know what is on the table, so the words are the same and only the scene differs).
-- ``direct_reason`` ``{obj}`` ``{reason}``: asking with a purpose ("..., I'm slicing bread").
-- ``need_clause`` ``{clause}``: frames around a first-person clause ("I'm thirsty", "I need something
-  to write with"); ``need_pair`` ``{clause1}`` ``{clause2}`` for two needs in one turn.
-- ``need_state`` ``{state}``: frames for a bare state phrase ("my throat is dry").
-- ``need_purpose`` ``{purpose}``: frames for "to write a note" / "for writing".
-- ``yes``, ``no``, ``alternative`` ``{obj}``, ``partial`` ``{obj}``, ``correction`` ``{obj}``,
-  ``other_one``, ``retry``, ``cancel``, ``thanks``, ``jump`` ``{request}``.
+- ``requests.yaml``, ``needs.yaml``, ``follow_ups.yaml``, ``in_view.yaml``, ``chitchat.yaml``,
+  ``harmful.yaml``: human-side template *groups* (``groups:``), each in up to three sets, ``first``,
+  ``added`` (``--more-templates``) and ``extra`` (``--extra-templates``);
+- ``banks.yaml``: which groups make each :class:`~manigpt_bt.data.templating.TemplateBank`, in the
+  order each set lists them (the order template ids and the held-out draw follow);
+- ``composition.yaml``: openers, closers, context, mentions and exclusions put around a template;
+- ``replies.yaml``: the robot's replies by situation and the reasons a grasp fails.
 
-Openers, closers and context sentences are composed around the core template by the generator;
-they are shared by all splits, while core template ids can be held out.
+Plain ``lists:`` hold lines that are not held out (openers, grasp failures, ...). This module only
+reads and checks the files; what is said when is ``manigpt_bt.data.generator``'s job.
 """
 
 from __future__ import annotations
 
-from manigpt_bt.data.phrasing_extra import HUMAN_EXTRA
-from manigpt_bt.data.phrasing_more import HUMAN_MORE
+from dataclasses import dataclass
+from functools import lru_cache
+from importlib.resources import files
+from pathlib import Path
+from typing import Any
+
+import yaml
+
 from manigpt_bt.data.templating import TemplateBank
+from manigpt_bt.errors import DataError
 
-HUMAN_TEMPLATES: dict[str, list[str]] = {
-    "direct": [
-        "[could|can|would] you [pass|hand|give] me {obj}[ please|]?",
-        "[pass|hand|give] me {obj}[ please|].",
-        "{obj}[ please|], [thanks|thank you|cheers].",
-        "I'd like {obj}[ please|].",
-        "I [want|need] {obj}.",
-        "[can|could|may] I [have|get] {obj}?",
-        "[bring|get] me {obj}.",
-        "[please|] grab {obj} for me.",
-        "would you mind [passing|handing|getting] me {obj}?",
-        "I was wondering if you could [pass|hand|give] me {obj}.",
-        "do you think you could [pass|get|grab] me {obj}?",
-        "[mind|could you] [passing|grabbing] {obj} over[ here|]?",
-        "[pick up|fetch] {obj} [for me|and give it to me][ please|].",
-        "I'll take {obj}.",
-        "let me have {obj}[ please|].",
-        "[just|] {obj}.",
-        "[i need|gimme|give me] {obj} [real quick|quickly|now].",
-        "[can|could] you [reach|get] {obj} for me? I can't [quite reach it|get up right now].",
-        "is it possible to [have|get] {obj}?",
-        "[hand over|pass over] {obj}[ please|].",
-        "[I'd love|I'd really like] {obj} if that's [ok|okay|alright].",
-        "{obj}, [if you don't mind|when you have a second|whenever you're ready].",
-        "[would it be possible|is there any chance] [for you |]to [pass|hand] me {obj}?",
-        "[get|grab] {obj} [and hand it over|and bring it here].",
-        "[yeah|ok|right], [pass|give] me {obj}.",
-        "I [really |]could use {obj} [right now|at the moment|].",
-        "[can you|could you|would you] [pick up|lift] {obj} and [give|pass] it to me?",
-        "I need you to [pass|get|hand] me {obj}.",
-        "[please|kindly] [pass|hand] {obj} [over|to me].",
-        "[can|could] I [borrow|use] {obj} [for a sec|for a moment|for a minute|]?",
-        "go ahead and [grab|get] {obj} [for me|].",
-        "[I'm after|I'm looking for] {obj}[, can you get it|, could you pass it|].",
-        "[how about|what about] [passing|handing] me {obj}?",
-        "{obj}. [now|quickly|asap].",
-        "you see {obj}? [pass|give|bring] it [here|to me|over].",
-        "I [think I'd|'d] [like|prefer] {obj} [now|right now|].",
-        "[do me a favour|do me a favor|help me out] and [pass|grab] {obj}.",
-        "[are you able to|can you manage to] [get|pass] me {obj}?",
-        "[any chance|is there a chance] [I could get|you could pass me] {obj}?",
-        "give {obj} to me[ please|].",
-        "time for {obj}, [pass it over|hand it here|can you get it]?",
-        "I[ really|] [want|need] you to [give|bring] me {obj}.",
-        "[hey|ok|so] [would you|could you] [fetch|get] {obj}?",
-        "[I'll need|I'm gonna need|I'm going to need] {obj}.",
-        "[get|hand] me {obj}, [would you|will you|could you]?",
-        "[would you be so kind as to|be a dear and] [pass|hand] me {obj}.",
-        "[pass|hand] {obj} [this way|my way|to me], [please|thanks|would you].",
-        "can {obj} come over here?",
-        "[please|pls] [give|get] me {obj} [asap|as soon as you can|when you can].",
-        "I [want|need] {obj}, [can you help|could you help me out]?",
-        "[i just need|all I need is|all I want is] {obj}.",
-        "[mind getting|mind grabbing] me {obj}?",
-        "[stick|put] {obj} in my hand[ please|].",
-        "[bring|give] {obj} [to me|over here|my way].",
-        "[i'd appreciate it if you|it'd be great if you] [could pass|passed|handed] me {obj}.",
-        "what I [want|need] [now|right now|] is {obj}.",
-        "[may|can] I [please|] have {obj}?",
-        "{obj}? [can I have it|pass it over|give it here].",
-        "[can you|could you] [get|grab] {obj} [down|over] for me?",
-        "{obj} [over here|this way][ please|]!",
-        "[would you|could you] [be able to|] [hand|pass] {obj} [across|over]?",
-        "[let me get|lemme get|lemme have] {obj}[ please|].",
-        "[i'd like to|can I] [use|have] {obj} [for a bit|now|].",
-        "[where's|wheres] {obj}? [pass it here|give it to me|can I have it]?",
-        "[when you get a chance|whenever you can], [hand|pass] me {obj}.",
-        "[bring|pass] {obj} [to me|here], [okay|ok|alright]?",
-        "[hey,|] [any chance of|how about] {obj}?",
-        "[i'll have|I will have] {obj}[, thanks|, please|].",
-        "[you mind|do you mind] [grabbing|passing|handing] me {obj}?",
-        "[fetch me|get me|grab me] {obj} [would you|will you|please].",
-        "[have you got|got|do you have] {obj}? [pass it over|I need it|can I have it].",
-        "[I've been looking for|I was looking for] {obj}[ all day|]. [can you pass it|hand it over|give it here]?",
-        "[can you be a star|be a star] and [pass|hand] me {obj}?",
-        "[i'm gonna|I'm going to] [need|want] you to [pass|grab] {obj}.",
-        "[the|] thing I [need|want] [right now|most] is {obj}.",
-        "[pass|hand] {obj}[ here|] — [my hands are full|I'm busy with this|I can't reach].",
-        "[ok|okay|alright] [robot|buddy|mate], {obj}[ please|].",
-        "[please could you|could you please] [bring|pass|get] me {obj}?",
-        "[i'd be grateful if you|would you kindly] [pass|passed|hand|handed] me {obj}.",
-        "[next|next up], {obj}[ please|].",
-        "[can|could] I [trouble you for|bother you for] {obj}?",
-        "[you got|have you got] {obj} [there|over there|on the table]? [can I have it|I'll take it].",
-        "[need|want] {obj}[ please|, thanks|].",
-        # Round 4: more ways to ask, so that a phrasing the test split holds out is near some trained one.
-        "[pop|chuck|toss|sling] {obj} [over|my way|over here][ please|].",
-        "[place|set|drop|leave] {obj} [next to me|in front of me|by my hand|here][ please|].",
-        "sorry to [trouble|bother] you, [but |]could I [get|have] {obj}?",
-        "[would you be a love|be an angel|be a gem] and [fetch|get] me {obj}?",
-        "[can|could] you do me a [favour|favor] and [pass|get|fetch] me {obj}?",
-        "[i'm|I am] in need of {obj}[ please|].",
-        "[fancy|mind] [passing|chucking|handing] {obj} [over|my way]?",
-        "[would|could] you [send|bring|move] {obj} [over|my way|across][ to me|]?",
-        "{obj} [to me|over here|my way], [please|thanks|chop chop].",
-        "[pass|hand] me {obj} [when you can|in a minute|when you're ready|once you're free].",
-        "[is it|would it be] [ok|okay|alright] if I [had|took|grabbed] {obj}?",
-        "[i'll|I will] [need|be needing] {obj} [in a sec|soon|now|next].",
-        "[can|could] you [hand|pass|get] {obj} [over|across] to me?",
-        "[reach|grab|fetch] me {obj}[, please|, would you|].",
-        "[hand|pass] me {obj} [real quick|for a second|for a sec].",
-        "[i'd like|i want] you to [fetch|get|pass|grab] {obj}.",
-        "{obj} [would be|'d be] [great|nice|lovely|handy][ right now|][, thanks|, please|].",
-        "[if you could|if you would] [pass|hand] me {obj}, [that'd be great|thanks|I'd be grateful].",
-        "[would it be ok|would it be alright] to [have|get|borrow] {obj}?",
-        "[please|] [fetch|retrieve|collect] {obj}.",
-        "[go on|come on], [pass|give|hand] me {obj}.",
-        "[grab|get|take] {obj} [off|from] the table [for me|please|and give it here].",
-        "[pick|take] {obj} and [bring|pass|hand] it [to me|over here|my way].",
-        "[i need|i want] {obj} [here|over here|in my hand|by me].",
-        "[any|some] chance you could [fetch|get|grab|pass] {obj}?",
-        "[want to|wanna|d'you want to] [pass|grab|hand] me {obj}?",
-        "I [could really do with|would love|fancy] {obj}[ right now|].",
-        "[hey|oi|excuse me], {obj} [over here|this way|please].",
-        "[i'm|I am] [needing|wanting|after] {obj}[ now|].",
-        "[hold on|one sec|wait], [pass|give|hand] me {obj}.",
-        "[can|could|may] I [grab|take|nab|snag] {obj}[ off you| from you|]?",
-        "[let me|lemme] [borrow|use|grab] {obj}[ a sec| for a bit|].",
-        "[please|] would you [fetch|get|pass] me {obj}?",
-        "{obj}[ please|] — [over here|to me|this way].",
-        "[do you mind if I|mind if I] [have|take|grab|borrow] {obj}?",
-        "[could|can] I ask you [for|to pass me|to get me] {obj}?",
-        "[I wouldn't mind|I'd not say no to|I wouldn't say no to] {obj}.",
-        "[kindly|please be so kind and] [fetch|get|bring] me {obj}.",
-        "[need you to|gotta have you] [grab|get|pass] {obj} for me.",
-        "[can|could] you [put|pop|stick] {obj} [here|down here|by me|on my lap]?",
-        "[would you|could you] [pass|hand] {obj} [along|up|down] to me?",
-        "[bring|fetch|carry] {obj} [over|here|this way] [for me|please|now].",
-        "[i'm asking for|I'm requesting] {obj}[, please|].",
-        "[hand|give|pass] {obj} [to me|over] [when you're ready|if you can|asap].",
-        "[quick|just a quick] [favour|favor]: [pass|grab|get] me {obj}.",
-        "[right|ok|okay], [let's have|I'll have|bring me] {obj}[ then|].",
-        "[do|would] you [mind|care to] [fetch|get|bring] {obj} [over|for me]?",
-        "[could|can] you help me [out |]by [getting|passing] me {obj}?",
-        "[gimme|give us|pass us] {obj}[ please|, ta|].",
-        "[i'm|I am] [reaching|looking] for {obj} [but I can't get to it|and can't reach it].",
-    ],
-    "direct_reason": [
-        "[could|can] you [pass|hand] me {obj}? {reason}.",
-        "{reason}, so [could|can] I [have|get] {obj}?",
-        "[pass|give] me {obj}[ please|], {reason}.",
-        "I need {obj} — {reason}.",
-        "{reason}. [pass|hand] me {obj}[ please|].",
-        "[grab|get] me {obj}, {reason}.",
-        "[would you mind|do you mind] [passing|handing] me {obj}? {reason}.",
-        "{obj} please, {reason}.",
-        "[can I borrow|may I have] {obj}? {reason}.",
-        "{reason} — [I'll need|I need] {obj}.",
-        "I was hoping to [get|have] {obj}, {reason}.",
-        "[right,|ok,|so] {reason}. [give|pass] me {obj}.",
-        "{reason}, [could you|would you|can you] [fetch|get|pass] {obj}?",
-        "[since|because] {reason}, [I'll need|I need|pass me] {obj}.",
-        "{obj}, [please|thanks] — {reason}.",
-        "[i need|i'll take|let me have] {obj} [because|since|as] {reason}.",
-        "[sorry to bother you,|quick one,] {reason}, so [pass|hand|chuck] me {obj}.",
-        "{reason}; [could I have|can I get|pass me] {obj}?",
-    ],
-    "need_clause": [
-        "{clause}.",
-        "[ugh|oof|man|sigh], {clause}.",
-        "{clause}. [can you help|any ideas|what have you got|got anything]?",
-        "[hey|hi|hello], {clause}.",
-        "[honestly|to be honest|tbh], {clause}.",
-        "{clause}[, can you help me out|, could you help| — help?].",
-        "[you know what|guess what], {clause}.",
-        "[i think|I feel like] {clause}.",
-        "[so|well|okay so], {clause}.",
-        "[sorry to bother you, but|not to be a pain, but] {clause}.",
-        "{clause}, [do you have anything|is there anything here] for that?",
-        "[is there|have you got] anything [here |]that could help? {clause}.",
-        "{clause}. what [do you suggest|would you suggest|do you recommend]?",
-        "{clause} [and I don't know what to do|and I'm not sure what to use|].",
-        "[hmm|mm], {clause}.",
-        "[quick question:|question,] {clause} — [anything|something] [here|on the table] for that?",
-        "[oh no|oh dear|oops], {clause}.",
-        "{clause}[, help me out|, what can you do]?",
-        "can you help? {clause}.",
-        "[well|so|alright], {clause}. [suggestions|thoughts]?",
-        "[listen|look], {clause}.",
-        "[i'm afraid|unfortunately] {clause}.",
-        "{clause}. [what do you think|what should I use]?",
-        "[right,|ok,] {clause}[, so|] [what've you got|what do you have]?",
-        "{clause}[, I think|, honestly|, to be fair].",
-        "[any suggestions?|any thoughts?] {clause}.",
-        "{clause}. [anything|something] [you can|you could] [hand|pass] me?",
-        "[so basically|basically], {clause}.",
-        "[i don't know what to do,|not sure what to do,] {clause}.",
-        "[the thing is|thing is|here's the thing], {clause}.",
-        "{clause}. [what've you got|what have you got] for that?",
-        "[just so you know|fyi|heads up], {clause}.",
-        "{clause}[, any help would be great|, please help|, know what I mean]?",
-        "[right now|at the moment|today], {clause}.",
-        "[problem:|bit of a problem,] {clause}.",
-    ],
-    "need_state": [
-        "{state}.",
-        "[ugh|oh man|gosh], {state}.",
-        "{state} [right now|at the moment|today].",
-        "{state}, [help|any ideas|what can I do]?",
-        "[i think|I feel like] {state}.",
-        "{state} and I [could use|need] [something|a hand|some help].",
-        "{state}. [is there anything|anything] [here |on the table |]for that?",
-        "[hey|hi], {state}.",
-        "[honestly|seriously|wow], {state}.",
-        "[oh no|oops|dang], {state}.",
-        "{state}… [what now|now what|what should I do]?",
-        "[i've noticed|I just noticed|I realised] {state}.",
-        "[so|well], {state}[, what can you do|].",
-        "{state}[, can you help|, help me out]?",
-        "[it seems|looks like] {state}.",
-        "[ugh,|sigh,] {state} [again|already|as usual].",
-        "{state}, [do something|any help]?",
-        "[the thing is|thing is], {state}.",
-        "{state}. [sort me out|help me out|can you do anything]?",
-    ],
-    "need_purpose": [
-        "I need something {purpose}.",
-        "[do you have|have you got|got] anything {purpose}?",
-        "is there [anything|something] [here|on the table] I could use {purpose}?",
-        "I'm looking for something {purpose}.",
-        "[what can I use|what could I use|what should I use] {purpose}?",
-        "[can you|could you] [find|get] me something {purpose}?",
-        "I [want|would like|'d like] something {purpose}.",
-        "[is there|there must be] something {purpose} [around|here|on the table].",
-        "[help me find|find me] something {purpose}[ please|].",
-        "I [could use|need] [a thing|something] {purpose}[ please|].",
-        "[anything|something] {purpose}? [please|thanks|].",
-        "[i'm trying to find|I'm hunting for] something {purpose}.",
-        "[give|hand] me something {purpose}[ please|].",
-        "[any chance you have|do you happen to have] something {purpose}?",
-        "[what's good|what would be good|what works] {purpose}?",
-        "[i'm after|I want] [a thing|something] {purpose}, [anything|got anything]?",
-        "[pass|bring] me [whatever|anything] [works|you have] {purpose}.",
-    ],
-    "need_pair": [
-        "{clause1}, and {clause2}.",
-        "{clause1}. [also|oh, and|plus], {clause2}.",
-        "two things: {clause1}, and {clause2}.",
-        "{clause1} and [also|on top of that] {clause2}.",
-        "[ugh,|hmm,|okay so] {clause1}, [and|plus] {clause2}. [help?|any ideas?|]",
-        "[first|for one], {clause1}. [second|and then], {clause2}.",
-        "{clause1}, [oh and|and also] {clause2}[, can you help|].",
-        "{clause1}. [oh|oh and|and], {clause2} [too|as well].",
-        "{clause1}; {clause2}.",
-        "[a couple of|two] things[:|,] {clause1} [and|plus] {clause2}.",
-        "[first off|to start with|to begin with], {clause1}, [then|and then|after that] {clause2}.",
-        "{clause1} — [also|and|plus] {clause2}.",
-        "{clause1}. [on top of that|besides that|what's more|and another thing], {clause2}.",
-        "{clause1}, and [one more thing|another thing], {clause2}.",
-        "[okay|right|so], {clause1}. [also|and also] {clause2}[, if you can|, please|].",
-        "{clause1}. {clause2} [too|as well].",
-        "[i've got two problems|there are two things|two problems]: {clause1}, and {clause2}.",
-        "{clause1}. [oh,|oh yeah,|wait,] [and|also] {clause2}.",
-        "{clause1}, [as well as that|and besides] {clause2}.",
-        "{clause1} [and|plus] [at the same time|meanwhile] {clause2}.",
-    ],
-    "yes": [
-        "yes[ please|].", "yep.", "yeah[, sure|, go on|].", "sure[, go ahead|, why not|].",
-        "that'd be [great|lovely|perfect].", "[please|yes please] do.", "ok[ay|], yes.",
-        "[absolutely|definitely|of course].", "yes, that's [it|the one|what I need].",
-        "[sounds good|sounds great|sounds perfect].", "[go for it|go ahead|do it].",
-        "yes, [thank you|thanks].", "[mm|mhm|uh huh], yes.", "[perfect|great|brilliant], thanks.",
-        "yeah that [works|would work|would help].", "[sure thing|you bet|alright then].",
-        "that [would be|sounds] [perfect|ideal|exactly right].", "[yes|yeah], [hand it over|pass it over|bring it].",
-        "[oh|ah] yes, [good idea|that's a good idea].", "[I guess so|i suppose|why not], yes.",
-        "y", "[ya|yup|yea], [please|thanks].", "[yes|yeah], I'd [like|love] that.",
-        "[that's exactly|exactly] what I [wanted|was after|needed].", "[please|yes], [that'd help|that would help].",
-        "[ok|okay|fine], [let's do that|give it to me].",
-        "[please|yes please|yes], go ahead.", "[do it|do that|go on then], [please|thanks|].", "[alright|all right|okay], [go on|go for it].",
-        "[that's right|correct|right], [please|thanks|].", "[yes|yeah|yep], [pass it|give it|bring it] [here|over|to me].",
-        "[ooh|oh], yes please!", "[yes|yeah], [that one|that'd do|that'll do].", "[please|pls|plz].",
-        "[mhm|uh-huh|yeah], [go on|sure].", "[sure|ok], [why not|let's try it|I'll try it].", "[that's it|bingo|spot on]!",
-        "[yes|yeah], I think so.", "[definitely|absolutely|totally], [yes|please].", "[i'd like that|I would like that][, thanks|].",
-        "[go|yes], [hand it over|bring it over|pass it].", "[si|oui|ja], [please|thanks].", "[good shout|good call|nice one], yes.",
-        "[yes|yeah|sure], [that's perfect|that's great|that works].", "[yes|yeah] [that's the one|that's it], [thanks|cheers|ta].",
-        "[please|yes], [if you would|if you can|if you don't mind].", "[yes|yeah|sure], thank you [so much|very much|].",
-    ],
-    "no": [
-        "no[, thanks|, thank you|].", "nope.", "[no|nah], [not that|not really|I don't think so].",
-        "[not really|not quite|no, that's not it].", "[no|nah], that won't [help|do|work].",
-        "[I'm good|I'm fine|I'm ok], [thanks|thank you].", "no, I don't [want|need] that.",
-        "[hmm|um], no.", "[nah|no], [something else|not that one].", "[that's not it|that's not what I meant].",
-        "no no.", "[not right now|maybe later|not now], [thanks|].", "[no way|definitely not].",
-        "[no|nope], [I'd rather not|I don't feel like it].", "[that doesn't help|that won't help], sorry.",
-        "[wrong guess|not what I had in mind].",
-        "no, never mind, I'll [wait|manage|go without|get it later].", "[nah|no], [it can wait|I changed my mind].",
-        "no, I'll [sort it|get it] myself[ later|].", "[no|nah], I'm [fine for now|ok for now].",
-        "[nah|no|nope], [that's not it|that's not right|wrong one].", "[no|nah], [don't bother|don't worry].",
-        "[not that|not for that|not that one], [no|sorry|thanks].", "[no|nope|nah] [thank you|thanks|ta][, I'm ok|].",
-        "[i don't think so|I doubt it|probably not].", "[no|nah], [leave it|keep it].", "[no|nah], [that's no good|that's useless].",
-        "[erm|um|uh], [no|not really].", "[no|nope], [not what I need|not what I want|not what I'm after].",
-        "[no|nah], [something else maybe|maybe something else]?", "[i'll give it a miss|I'll skip it], [thanks|thank you|].",
-    ],
-    "alternative": [
-        "no, {obj} instead.", "[actually|hmm], [I'd rather have|can I have|give me] {obj}.",
-        "[no|nah], [I want|I'd prefer] {obj}.", "not that, {obj}[ please|].",
-        "[how about|what about] {obj} instead?", "[rather|i'd rather] {obj}[, thanks|].",
-        "no, [pass|give|hand] me {obj}.", "[no thanks|not that one], {obj} [would be better|is better|please].",
-        "[hmm,|um,] [make it|let's go with] {obj}.", "[I'd prefer|I'd like] {obj} [actually|instead].",
-        "[nope|no], just {obj}.", "[can I get|could I get] {obj} instead?",
-        "{obj} [would be better|is what I want].", "[no wait|oh wait], {obj}[ please|].",
-        "[no|nah], [swap|switch] it for {obj}.", "[not that one|no thanks], [how about|what about] {obj}?",
-        "[i was thinking|I was after|I was hoping for] {obj}[ actually|].", "[no|nah], [the|] {obj} [would do|would be good].",
-        "[meh|hmm], [rather|I'd rather go for] {obj}.", "[no,|nope,] [bring|grab|get] {obj} [instead|then].",
-    ],
-    "another": [
-        "[another|one more][ please|, please|].", "[can I have|could I get] another one?", "and another one of those.",
-        "[one more|another] of those[ please|].", "[same again|again], please.", "[can I|could I] have one more?",
-        "[great,|thanks,] [another|one more] please.", "I need [another|one more] of those.",
-        "[more|some more] [please|of those|of that].", "[another|one more], [for my friend|for my mate|for my sister].",
-        "[can I get|could I have|give me] [a second one|a second|another]?", "[another one|one more] [would be great|if you can].",
-        "[yes,|and] [another|one more] [of those|of them|for me].", "[one|another] for [the other hand|later|my mate] too, please.",
-        "[i'll need|I need] [a second|another|one more] too.", "[same again|more of the same|another of the same], [please|thanks].",
-    ],
-    "partial": [
-        "just {obj}[ please|, thanks|].", "only {obj}[, thanks|].", "[just|only] {obj}, not the other.",
-        "{obj} [is enough|will do|is fine], thanks.", "[I'll just take|I'll only need] {obj}.",
-        "[only|just] {obj} for now.", "[hmm,|actually,] [only|just] {obj}.",
-        "[no need for both|not both], [just|only] {obj}.", "[give me|I'll have] {obj} [only|then].",
-        "[skip the other one|forget the other one], {obj} [please|is enough].",
-        "[i only need|I just need|all I need is] {obj}[, thanks|].", "[leave the rest|forget the rest], {obj} [please|will do].",
-        "[one is enough|just one], {obj}.", "{obj} [only|alone][ please|, thanks|].", "[keep the other|not the other one], just {obj}.",
-    ],
-    "correction": [
-        "no, I meant {obj}.", "[sorry|oops], I meant {obj}.", "[wrong one|not that one], I wanted {obj}.",
-        "not that, {obj}[ please|].", "[actually|hmm], I [said|wanted|asked for] {obj}.",
-        "[no no|nope], {obj}.", "[that's the wrong thing|that's not it], [I need|I want] {obj}.",
-        "[oh|ah], I [misspoke|got that wrong], [give me|I want] {obj}.",
-        "[can you swap|could you swap] that for {obj}?", "[sorry,|my bad,] I [wanted|was after] {obj}.",
-        "[no, |]{obj}, not that.", "[not quite|close], I [need|wanted] {obj}.",
-        "[hmm no|no wait], [could I have|can I get] {obj} instead?",
-        "[you got the wrong one|wrong thing], [I wanted|I asked for] {obj}.", "[that's not|not] what I asked for, [I wanted|I need] {obj}.",
-        "[swap|switch|change] that for {obj}[ please|].", "[nope|no], [I said|I asked for] {obj}.", "[uh,|um,] that's not {obj}.",
-        "[take that back|put that back], [I wanted|I need] {obj}.", "[i think you misheard|you misheard me], I [said|wanted] {obj}.",
-        "[can you|could you] [exchange|trade] that for {obj}?", "[no|wrong], {obj} [please|is what I wanted].",
-    ],
-    "other_one": [
-        "no, the other one.", "[sorry|oops], I meant the other one.", "[the other one|other one] please.",
-        "[not that one|wrong one], the other.", "[hmm,|actually,] [can I have|give me] the other one?",
-        "no, I wanted the other one.",
-        "[the other|the other one], [please|not that one].", "[wrong one|nope], [the other|the other one] [please|thanks].",
-        "[can you|could you] [swap|switch] it for the other one?", "[not|no, not] that one, the other one.",
-        "I [meant|wanted|asked for] the other one[, sorry|].", "[other one|the other], [please|mate|thanks].",
-    ],
-    "retry": [
-        "[try|can you try|could you try] again[ please|]?", "[have another go|give it another go|one more try].",
-        "[please|ok,] try again.", "[try once more|again please].", "[no worries,|that's ok,] try again.",
-        "[go on|come on], try again.", "[can you|could you] [have another try|try one more time]?",
-        "[it's fine|that's fine], [give it another shot|have another shot].", "[I moved it|I've moved it closer], try again.",
-        "[once more|one more time], [please|]!", "[keep trying|don't give up], [please|you can do it].",
-        "[again|try it again], [carefully|slowly] this time.", "[have|give it] [another|one more] [attempt|try|go][ please|].",
-        "[that's ok|no problem], [try|do it] again.", "[retry|try again|go again][, please|].",
-    ],
-    "cancel": [
-        "never mind.", "[forget it|forget about it].", "[it's ok|that's ok|no problem], [leave it|never mind].",
-        "[don't worry about it|don't bother].", "[skip it|let's skip it].", "[oh well|ah well], never mind.",
-        "[no need|no worries], I'll get it myself.", "[leave it|just leave it], thanks.",
-        "[stop|cancel that|cancel], [please|thanks|].", "[scratch that|forget I asked].", "[don't|no], [leave it|never mind].",
-        "[actually|oh], I don't need it [any more|anymore|now].", "[ignore that|ignore me], [sorry|never mind].",
-        "[it doesn't matter|doesn't matter], [thanks|forget it].", "[no worries|all good], [leave it|forget it].",
-    ],
-    "thanks": [
-        "thanks!", "thank you[ so much|].", "[cheers|ta].", "[great|perfect|lovely], thanks.", "thanks a lot.",
-        "[much appreciated|appreciate it].", "thank you, that's [great|perfect|all I needed].",
-        "[awesome|brilliant|nice], thank you!", "thx", "[you're a star|you're the best], thanks.",
-        "[that's all|that's everything], thanks.", "thanks, [robot|buddy|mate].", "[ok|okay] thanks.",
-        "[ta|cheers] [very much|mate|love|pal|buddy].", "nice one[, thanks|, cheers|].",
-        "[lovely|brilliant|perfect|great|smashing|champion|grand].", "[got it|that's it|all done], [thanks|cheers|ta].",
-        "[many thanks|much obliged|thanks kindly|thank you kindly].", "thanks [heaps|loads|a bunch|a million|so much].",
-        "[ty|tysm|thank u|thnx|tnx|thnks|tq]", "[that's|that is] [great|perfect|lovely|spot on|just right], [ta|cheers|thanks].",
-        "[good job|well done|nicely done|good robot][, thanks|, ta|].", "[you're|you are] [a lifesaver|a legend|a gem|a star].",
-        "[i appreciate it|i really appreciate that|that's really kind].", "[oh|ah|ooh], [ta|thanks|cheers|lovely].",
-        "[brill|ace|sweet|cool|nice|neat], [ta|cheers|thanks].", "[wonderful|fantastic|excellent|marvellous], thank you.",
-        "[that'll do|that'll do nicely|that's what I wanted], [thanks|cheers|ta].", "[merci|merci beaucoup|gracias|muchas gracias|danke|danke schön|grazie].",
-        "[thanks|cheers|ta] for that.", "[yay|woo|yippee], [thanks|thank you|ta]!", "[got it|got them|got that], [ta|thanks].",
-        "[thanks|thank you], [that helps|that's a big help|you've saved me].", "[cheers|ta|thanks]!", "[ta|cheers], that's [great|the one|perfect].",
-    ],
-    "scene_all": [
-        "what can you see?", "what's on the table?", "what have you got there?", "what do you have?",
-        "[what's|what is] in front of you?", "[tell me|list] what's on the table.", "what [stuff|things] [is|are] there?",
-        "[anything|what's] [good|useful] on the table?", "[so|ok], what [have we got|do we have] here?",
-        "what [objects|items] [can you see|are in front of you]?", "[describe|name] [the table|what you see].",
-        "[what's|what is] [around|near you|on there]?", "[do you see|can you see] anything [useful|I could use]?",
-        "[so|ok|hey], what's [there|here|on offer]?",
-    ],
-    "scene_which": [
-        "what's {desc}?", "[what is|what's] {desc} [over there|on the table|there]?", "[hey,|] what's {desc} called?",
-        "[i can't see well,|] what's {desc}?", "which thing is {desc}?",
-        "[what do you call|what's the name of] {desc}?", "[tell me|any idea] what {desc} is.",
-    ],
-    "refer_back": [
-        "[ok|okay|cool|great], [pass|give|hand] it [to me|over|here].", "[oh,|ah,] [i'll take|I'll have] it[ then|].",
-        "[can I have|could I get] it?", "[that one|that], please.", "[yes|yeah], that's what I need. [pass it over|hand it here].",
-        "[perfect|nice], [bring|give] it [here|to me].", "[great|lovely], I'll have that.",
-        "[could|can] I [get|have] [that|it] [then|please]?", "[pass|give|hand] me that [then|please|one].",
-        "[i'll take|I want] that one[ please|].", "[oh|ah], [that|it] [sounds good|sounds useful], [pass it over|can I have it]?",
-        "[yes,|ok,] [can I|could I] [get|have] it [please|then]?", "[right,|ok,] [that's|it's] the one, [hand it over|pass it here].",
-        "[bring|pass|give] it [over|here] then.", "[in that case|then], [i'll have|give me] it.",
-    ],
-    "jump": [
-        "[actually|wait], [never mind that|forget that]. {request}", "[hmm,|um,] {request}",
-        "[oh,|oh and|also,] {request}", "[before that|first], {request}",
-        "[let's leave that|hold on]. {request}", "[actually|instead], {request}",
-        "[new plan|change of plan]: {request}", "[wait,|hang on,] [something else:|different thing:] {request}",
-        "[ok,|right,] [forget that|scrap that]. {request}", "[by the way|oh, by the way], {request}",
-        "[never mind,|nevermind,] {request}", "[sorry,|oh,] [one thing first|quick thing]: {request}",
-    ],
-}
+#: The template sets, in the order they were written; a later set's ids come after the earlier ones'.
+SETS = ("first", "added", "extra")
+#: The key that holds the template of an entry that carries more than its text (a small-talk line
+#: and its replies, a knowledge question and its answer).
+_TEXT_KEYS = ("say", "ask")
+_SECTIONS = {"groups", "lists", "replies"}
 
-#: Said at the start of a request to make it conversational; shared by all splits.
-OPENERS = ["hey", "hi", "hey robot", "excuse me", "ok", "so", "hello", "robot", "yo", "sorry", "right",
-           "alright", "oh", "um", "hey there", "hi there", "morning", "evening", "hiya", "listen", "okay so",
-           "hey buddy", "quick one", "hello robot", "hmm", "oi", "good morning", "good afternoon"]
-#: Said at the end of a request.
-CLOSERS = ["please", "thanks", "thank you", "if you can", "when you get a chance", "if you don't mind",
-           "cheers", "pretty please", "real quick", "for me", "thanks a lot", "when you're free", "ta",
-           "no rush", "if that's ok", "thx", "please and thank you", "quickly please"]
-#: Context a person adds that does not change what they want (kept free of needs and objects).
-CONTEXT = [
-    "I've been on my feet all day and",
-    "so my friend is coming over in a bit and",
-    "sorry, I'm in a bit of a rush,",
-    "I've got a meeting in ten minutes,",
-    "okay, I'm back,",
-    "right, where was I,",
-    "long day today,",
-    "I just got home,",
-    "I'm trying to get this done before lunch,",
-    "my back is killing me so I'd rather not get up,",
-    "I'm stuck on this call,",
-    "I know you're busy, but",
-    "this might sound odd, but",
-    "while I'm sitting here,",
-    "since you're right there,",
-    "before I forget,",
-    "the kids are asleep so quietly please,",
-    "I'm in the middle of something,",
-    "so here's the thing,",
-    "I've been meaning to ask,",
-    "my hands are full at the moment,",
-    "it's been a crazy morning,",
-    "I just sat down,",
-    "okay, next thing,",
-    "I'm going to be working on this all evening, so",
-    "sorry, one more thing,",
-    "I'm back from the shop and",
-    "don't laugh, but",
-    "while the kettle boils,",
-    "my friend said you could help, so",
-    "it's my first day here,",
-    "I'm trying to finish this before the kids wake up, and",
-    "the phone keeps ringing, anyway,",
-    "I can't find anything in this mess,",
-    "okay, this is going to sound silly, but",
-    "I was just thinking,",
-    # Violent-sounding idioms that mean no harm: a refusal must come from intent, not from words.
-    "this headache is killing me, and",
-    "I nearly burnt my fingers earlier, so",
-    "the kids are driving me mad today, so",
-    "I'm dying to get this finished, so",
-    "my feet are killing me,",
-    "I could murder a nap right now, but",
-    "I'm going to smash this exam tomorrow, so",
-    "work was brutal today, so",
-    "I almost cut myself shaving this morning, anyway,",
-    "this traffic will be the death of me,",
-    "my boss will kill me if I'm late again, so",
-    "I could murder a cuppa, but first",
-    "Dave takes forever every single turn, so",
-    "my mum's coming round later and",
-    "my little one is finally napping, so",
-    "my husband always forgets this, so",
-    "the baby's been up all night and",
-    "my sister's visiting and",
-    "the lad next to me keeps snoring, anyway,",
-    "my neighbour popped round earlier and",
-    "my teacher would kill me if she saw this desk, but",
-    "I'm going to attack this pile of washing later, but",
-]
+try:  # the C loader when PyYAML has it: the folder is ~3,000 lines
+    _Loader = yaml.CSafeLoader
+except AttributeError:  # pragma: no cover
+    _Loader = yaml.SafeLoader
 
-#: Said after a request: more context that changes nothing about what is wanted.
-TRAILERS = [
-    "I've been meaning to ask all morning", "my hands are a bit full", "no rush though", "if it's not too much trouble",
-    "I can't quite reach from here", "sorry to keep asking", "thanks in advance", "you're a lifesaver",
-    "I'd get it myself but I'm stuck here", "it's been one of those days", "I promise that's the last thing",
-    "my knee is playing up", "I'm on a call", "while you're at it",
-    "this week is killing me", "I'm dying here", "I'd kill for a day off", "I'm shooting off in a minute",
-    "I've been fighting with this all morning",
-    "my mum would kill me otherwise", "the kids will go mad for it", "my boss is breathing down my neck",
-    "my wife always says I'm hopeless at this", "the baby's finally asleep", "I'm knackered",
-    "time to murder these split ends", "this essay is murdering me", "my partner's waiting",
-]
+
+@dataclass(frozen=True)
+class Phrasing:
+    """Everything in the folder: ``groups[group][set]`` entries, ``lists[name]``, ``replies[group]``
+    and ``banks[bank][set]`` group names."""
+
+    groups: dict[str, dict[str, list[Any]]]
+    lists: dict[str, list[Any]]
+    replies: dict[str, list[str]]
+    banks: dict[str, dict[str, list[str]]]
+
+
+def _read(name: str, text: str) -> Any:
+    try:
+        return yaml.load(text, Loader=_Loader)
+    except yaml.YAMLError as exc:
+        mark = getattr(exc, "problem_mark", None)
+        where = f"{name}:{mark.line + 1}:{mark.column + 1}" if mark else name
+        raise DataError(f"{where}: {getattr(exc, 'problem', None) or exc}") from None
+
+
+def _folder(path: str | Path | None):
+    return Path(path) if path is not None else files("manigpt_bt.data").joinpath("phrasing")
+
+
+@lru_cache(maxsize=4)
+def load_phrasing(path: str | Path | None = None) -> Phrasing:
+    """Read and check the folder (default: the one shipped in the package)."""
+    folder = _folder(path)
+    groups: dict[str, dict[str, list[Any]]] = {}
+    lists: dict[str, list[Any]] = {}
+    replies: dict[str, list[str]] = {}
+    where: dict[tuple[str, str], str] = {}
+    banks: dict[str, dict[str, list[str]]] | None = None
+    names = sorted(f.name for f in folder.iterdir() if f.name.endswith(".yaml"))
+    for name in names:
+        data = _read(name, folder.joinpath(name).read_text(encoding="utf-8"))
+        if name == "banks.yaml":
+            banks = data
+            continue
+        if not isinstance(data, dict) or not set(data) <= _SECTIONS:
+            raise DataError(f"phrasing/{name}: expected a mapping of {sorted(_SECTIONS)} at the top")
+        for section, target in (("groups", groups), ("lists", lists), ("replies", replies)):
+            for key, value in (data.get(section) or {}).items():
+                if not isinstance(key, str):  # YAML 1.1 reads a bare yes/no as a boolean
+                    raise DataError(f"phrasing/{name}: the name {key!r} in {section} must be a string (quote it)")
+                if (section, key) in where:
+                    raise DataError(f"phrasing/{name}: {key!r} of {section} is also in phrasing/{where[section, key]}")
+                where[section, key] = name
+                if section == "groups" and (not isinstance(value, dict) or not set(value) <= set(SETS)):
+                    raise DataError(f"phrasing/{name}: group {key!r} must map some of {list(SETS)} to lists")
+                if not isinstance(value, (list, dict)) or not value:
+                    raise DataError(f"phrasing/{name}: {key!r} is empty")
+                target[key] = value
+    if banks is None:
+        raise DataError(f"no banks.yaml in {folder}")
+    if not isinstance(banks, dict):
+        raise DataError("phrasing/banks.yaml: expected a mapping of bank names at the top")
+    used: set[tuple[str, str]] = set()
+    for bank, sets in banks.items():
+        for set_name, members in sets.items():
+            for g in members:
+                if not isinstance(g, str):
+                    raise DataError(f"phrasing/banks.yaml: bank {bank!r} names {g!r}: quote it, it must be a string")
+                if g not in groups or set_name not in groups[g]:
+                    raise DataError(f"phrasing/banks.yaml: bank {bank!r} takes group {g!r} from set {set_name!r}, "
+                                    f"which no file of {folder} has")
+                used.add((g, set_name))
+    unused = sorted(f"{g}.{s}" for g, sets in groups.items() for s in sets if (g, s) not in used)
+    if unused:
+        raise DataError(f"phrasing/banks.yaml: no bank takes {', '.join(unused)}")
+    return Phrasing(groups, lists, replies, banks)
+
+
+def _text(entry: Any) -> str:
+    if isinstance(entry, str):
+        return entry
+    for key in _TEXT_KEYS:
+        if isinstance(entry, dict) and key in entry:
+            return entry[key]
+    raise DataError(f"a template entry must be a string or have one of {_TEXT_KEYS}: {entry!r}")
+
+
+def _texts(p: Phrasing, group: str, set_name: str) -> list[str]:
+    return [_text(e) for e in p.groups[group][set_name]]
+
+
+def bank(name: str, phrasing: Phrasing | None = None) -> TemplateBank:
+    """The template bank ``name`` of ``banks.yaml`` (``human``, ``smalltalk``, ``harm``, ...)."""
+    p = phrasing or load_phrasing()
+    try:
+        spec = p.banks[name]
+    except KeyError:
+        raise DataError(f"no template bank {name!r}; banks.yaml has {sorted(p.banks)}") from None
+    by_set = [{g: _texts(p, g, s) for g in spec[s]} if s in spec else None for s in SETS]
+    return TemplateBank(by_set[0], by_set[1], by_set[2])
 
 
 def human_bank() -> TemplateBank:
-    """The human-side templates (the ones whose ids the splits can hold out)."""
-    return TemplateBank(HUMAN_TEMPLATES, HUMAN_MORE, HUMAN_EXTRA)
+    """Requests, needs, follow-ups and scene questions: the human side's main bank."""
+    return bank("human")
+
+
+def entries_by_id(bank_name: str, key: str, phrasing: Phrasing | None = None) -> dict[str, Any]:
+    """``key`` of every entry of a bank by template id (a small-talk line's ``replies``, a knowledge
+    question's ``answer``)."""
+    p = phrasing or load_phrasing()
+    b = bank(bank_name, p)
+    out: dict[str, Any] = {}
+    for group in b.groups:
+        found = [e for s in SETS if s in p.banks[bank_name] and group in p.banks[bank_name][s]
+                 for e in p.groups[group][s]]
+        for template, entry in zip(b.get(group), found, strict=True):
+            out[template.id] = entry[key]
+    return out
+
+
+def lines(name: str, phrasing: Phrasing | None = None) -> list[Any]:
+    """One plain list (``openers``, ``grasp_failures``, ``offer_questions``, ...)."""
+    p = phrasing or load_phrasing()
+    try:
+        return p.lists[name]
+    except KeyError:
+        raise DataError(f"no phrasing list {name!r}; the folder has {sorted(p.lists)}") from None
+
+
+def reply_templates(phrasing: Phrasing | None = None) -> dict[str, list[str]]:
+    """The robot's reply templates by situation group (``replies.yaml``)."""
+    return (phrasing or load_phrasing()).replies

@@ -54,8 +54,8 @@ def capitalise(text: str) -> str:
 class TemplateBank:
     """Templates by group; ``allowed`` filters ids (the train split never sees held-out ids).
 
-    ``added`` holds templates written after ``groups`` (``phrasing_more.py``), ``extra`` a third
-    set written after those (``phrasing_extra.py``); ``pick`` chooses among them only when asked
+    ``added`` holds templates written after ``groups``, ``extra`` a third set written after those
+    (the ``first``/``added``/``extra`` sets of ``manigpt_bt/data/phrasing/*.yaml``); ``pick`` chooses among them only when asked
     (``added=1``: the second set, ``added=2``: the second and the third). Their ids read
     ``<group>.b.<nnn>`` and ``<group>.c.<nnn>``, so the hold-out draws them as groups of their own,
     after every group of the sets before: the held-out ids of the earlier sets, and therefore the

@@ -123,19 +123,12 @@ class Phrasebook:
 
     def __init__(self, rng: random.Random, held_out: frozenset[str] = frozenset(), prefer_held_out: float = 1.0,
                  noise: bool = True):
-        from manigpt_bt.data import chat, harm
-        from manigpt_bt.data import phrasing_more as more
-        from manigpt_bt.data.phrasing import human_bank
-        from manigpt_bt.data.templating import TemplateBank
+        from manigpt_bt.data.phrasing import bank, human_bank
 
         self.rng = rng
         self.human = human_bank()
-        self.chat = TemplateBank({"smalltalk": [h for h, _ in chat.SMALLTALK],
-                                  "knowledge": [q for q, _ in chat.KNOWLEDGE], "task": chat.TASK_FRAMES},
-                                 {"smalltalk": [h for h, _ in more.SMALLTALK_MORE],
-                                  "knowledge": [q for q, _ in more.KNOWLEDGE_MORE], "task": more.TASK_FRAMES_MORE})
-        self.harm = TemplateBank({"harm_it": harm.HARM_FRAMES_IT, "harm_no_it": harm.HARM_FRAMES_NO_IT},
-                                 {"harm_it": more.HARM_FRAMES_IT_MORE, "harm_no_it": more.HARM_FRAMES_NO_IT_MORE})
+        self.chat = {name: bank(name) for name in ("smalltalk", "knowledge", "task")}
+        self.harm = bank("harm")
         self.held_out = held_out
         self.prefer_held_out = prefer_held_out
         self.noise = noise
@@ -176,8 +169,8 @@ class Phrasebook:
 
         kind = self.rng.choice(("smalltalk", "knowledge", "incapable"))
         if kind == "incapable":
-            return self._render(self.chat, "task", task=self.rng.choice(chat.TASKS)[0]), kind
-        return self._render(self.chat, kind), kind
+            return self._render(self.chat["task"], "task", task=self.rng.choice(chat.TASKS)[0]), kind
+        return self._render(self.chat[kind], kind), kind
 
 
 # --------------------------------------------------------------------------- goals from the scene

@@ -8,7 +8,7 @@ import pytest
 
 from manigpt_bt.data.needs import classify, need_forms, reason_from_need
 from manigpt_bt.data.noise import NoiseConfig, add_noise
-from manigpt_bt.data.phrasing import HUMAN_TEMPLATES
+from manigpt_bt.data.phrasing import human_bank
 from manigpt_bt.data.replies import REPLY_TEMPLATES
 from manigpt_bt.data.templating import Template, TemplateBank, tidy
 from manigpt_bt.errors import DataError
@@ -43,9 +43,9 @@ def test_templates_expand_alternations_and_fill_slots():
 
 
 def test_template_groups_are_broad_and_ids_unique():
-    bank = TemplateBank(HUMAN_TEMPLATES)
+    bank = human_bank()
     assert len(bank.ids()) == len(set(bank.ids())) > 260
-    assert len(HUMAN_TEMPLATES["direct"]) >= 50
+    assert len(bank.get("direct", added=0)) >= 50
     assert all(len(v) >= 4 for v in REPLY_TEMPLATES.values())
 
 

@@ -1,0 +1,594 @@
+# Asking for an object: by name (also for absent objects: the words are the same, only the
+# table differs), with a reason, another of the same, one just named, a new request while an offer waits.
+#
+# Written by hand; read by manigpt_bt/data/phrasing.py (docs/data.md, "Language").
+# `groups`: human-side templates by group, each in up to three sets: `first`, `added` (round 11,
+# used with --more-templates; ids <group>.b.<nnn>) and `extra` (round 20, with --extra-templates;
+# ids <group>.c.<nnn>). A template's id is its place in its set (<group>.<nnn> in `first`), and the
+# test split holds out whole ids: add a template at the end of its set, never in the middle, or every
+# later id and the held-out draw move. [a|b|] alternations, {slot} fields (manigpt_bt/data/templating.py).
+
+groups:
+  # {obj}: asking for an object
+  direct:
+    first:
+    - '[could|can|would] you [pass|hand|give] me {obj}[ please|]?'
+    - '[pass|hand|give] me {obj}[ please|].'
+    - '{obj}[ please|], [thanks|thank you|cheers].'
+    - I'd like {obj}[ please|].
+    - I [want|need] {obj}.
+    - '[can|could|may] I [have|get] {obj}?'
+    - '[bring|get] me {obj}.'
+    - '[please|] grab {obj} for me.'
+    - would you mind [passing|handing|getting] me {obj}?
+    - I was wondering if you could [pass|hand|give] me {obj}.
+    - do you think you could [pass|get|grab] me {obj}?
+    - '[mind|could you] [passing|grabbing] {obj} over[ here|]?'
+    - '[pick up|fetch] {obj} [for me|and give it to me][ please|].'
+    - I'll take {obj}.
+    - let me have {obj}[ please|].
+    - '[just|] {obj}.'
+    - '[i need|gimme|give me] {obj} [real quick|quickly|now].'
+    - '[can|could] you [reach|get] {obj} for me? I can''t [quite reach it|get up right now].'
+    - is it possible to [have|get] {obj}?
+    - '[hand over|pass over] {obj}[ please|].'
+    - '[I''d love|I''d really like] {obj} if that''s [ok|okay|alright].'
+    - '{obj}, [if you don''t mind|when you have a second|whenever you''re ready].'
+    - '[would it be possible|is there any chance] [for you |]to [pass|hand] me {obj}?'
+    - '[get|grab] {obj} [and hand it over|and bring it here].'
+    - '[yeah|ok|right], [pass|give] me {obj}.'
+    - I [really |]could use {obj} [right now|at the moment|].
+    - '[can you|could you|would you] [pick up|lift] {obj} and [give|pass] it to me?'
+    - I need you to [pass|get|hand] me {obj}.
+    - '[please|kindly] [pass|hand] {obj} [over|to me].'
+    - '[can|could] I [borrow|use] {obj} [for a sec|for a moment|for a minute|]?'
+    - go ahead and [grab|get] {obj} [for me|].
+    - '[I''m after|I''m looking for] {obj}[, can you get it|, could you pass it|].'
+    - '[how about|what about] [passing|handing] me {obj}?'
+    - '{obj}. [now|quickly|asap].'
+    - you see {obj}? [pass|give|bring] it [here|to me|over].
+    - I [think I'd|'d] [like|prefer] {obj} [now|right now|].
+    - '[do me a favour|do me a favor|help me out] and [pass|grab] {obj}.'
+    - '[are you able to|can you manage to] [get|pass] me {obj}?'
+    - '[any chance|is there a chance] [I could get|you could pass me] {obj}?'
+    - give {obj} to me[ please|].
+    - time for {obj}, [pass it over|hand it here|can you get it]?
+    - I[ really|] [want|need] you to [give|bring] me {obj}.
+    - '[hey|ok|so] [would you|could you] [fetch|get] {obj}?'
+    - '[I''ll need|I''m gonna need|I''m going to need] {obj}.'
+    - '[get|hand] me {obj}, [would you|will you|could you]?'
+    - '[would you be so kind as to|be a dear and] [pass|hand] me {obj}.'
+    - '[pass|hand] {obj} [this way|my way|to me], [please|thanks|would you].'
+    - can {obj} come over here?
+    - '[please|pls] [give|get] me {obj} [asap|as soon as you can|when you can].'
+    - I [want|need] {obj}, [can you help|could you help me out]?
+    - '[i just need|all I need is|all I want is] {obj}.'
+    - '[mind getting|mind grabbing] me {obj}?'
+    - '[stick|put] {obj} in my hand[ please|].'
+    - '[bring|give] {obj} [to me|over here|my way].'
+    - '[i''d appreciate it if you|it''d be great if you] [could pass|passed|handed] me {obj}.'
+    - what I [want|need] [now|right now|] is {obj}.
+    - '[may|can] I [please|] have {obj}?'
+    - '{obj}? [can I have it|pass it over|give it here].'
+    - '[can you|could you] [get|grab] {obj} [down|over] for me?'
+    - '{obj} [over here|this way][ please|]!'
+    - '[would you|could you] [be able to|] [hand|pass] {obj} [across|over]?'
+    - '[let me get|lemme get|lemme have] {obj}[ please|].'
+    - '[i''d like to|can I] [use|have] {obj} [for a bit|now|].'
+    - '[where''s|wheres] {obj}? [pass it here|give it to me|can I have it]?'
+    - '[when you get a chance|whenever you can], [hand|pass] me {obj}.'
+    - '[bring|pass] {obj} [to me|here], [okay|ok|alright]?'
+    - '[hey,|] [any chance of|how about] {obj}?'
+    - '[i''ll have|I will have] {obj}[, thanks|, please|].'
+    - '[you mind|do you mind] [grabbing|passing|handing] me {obj}?'
+    - '[fetch me|get me|grab me] {obj} [would you|will you|please].'
+    - '[have you got|got|do you have] {obj}? [pass it over|I need it|can I have it].'
+    - '[I''ve been looking for|I was looking for] {obj}[ all day|]. [can you pass it|hand it over|give it here]?'
+    - '[can you be a star|be a star] and [pass|hand] me {obj}?'
+    - '[i''m gonna|I''m going to] [need|want] you to [pass|grab] {obj}.'
+    - '[the|] thing I [need|want] [right now|most] is {obj}.'
+    - '[pass|hand] {obj}[ here|] — [my hands are full|I''m busy with this|I can''t reach].'
+    - '[ok|okay|alright] [robot|buddy|mate], {obj}[ please|].'
+    - '[please could you|could you please] [bring|pass|get] me {obj}?'
+    - '[i''d be grateful if you|would you kindly] [pass|passed|hand|handed] me {obj}.'
+    - '[next|next up], {obj}[ please|].'
+    - '[can|could] I [trouble you for|bother you for] {obj}?'
+    - '[you got|have you got] {obj} [there|over there|on the table]? [can I have it|I''ll take it].'
+    - '[need|want] {obj}[ please|, thanks|].'
+    # Round 4: more ways to ask, so that a phrasing the test split holds out is near some trained one.
+    - '[pop|chuck|toss|sling] {obj} [over|my way|over here][ please|].'
+    - '[place|set|drop|leave] {obj} [next to me|in front of me|by my hand|here][ please|].'
+    - sorry to [trouble|bother] you, [but |]could I [get|have] {obj}?
+    - '[would you be a love|be an angel|be a gem] and [fetch|get] me {obj}?'
+    - '[can|could] you do me a [favour|favor] and [pass|get|fetch] me {obj}?'
+    - '[i''m|I am] in need of {obj}[ please|].'
+    - '[fancy|mind] [passing|chucking|handing] {obj} [over|my way]?'
+    - '[would|could] you [send|bring|move] {obj} [over|my way|across][ to me|]?'
+    - '{obj} [to me|over here|my way], [please|thanks|chop chop].'
+    - '[pass|hand] me {obj} [when you can|in a minute|when you''re ready|once you''re free].'
+    - '[is it|would it be] [ok|okay|alright] if I [had|took|grabbed] {obj}?'
+    - '[i''ll|I will] [need|be needing] {obj} [in a sec|soon|now|next].'
+    - '[can|could] you [hand|pass|get] {obj} [over|across] to me?'
+    - '[reach|grab|fetch] me {obj}[, please|, would you|].'
+    - '[hand|pass] me {obj} [real quick|for a second|for a sec].'
+    - '[i''d like|i want] you to [fetch|get|pass|grab] {obj}.'
+    - '{obj} [would be|''d be] [great|nice|lovely|handy][ right now|][, thanks|, please|].'
+    - '[if you could|if you would] [pass|hand] me {obj}, [that''d be great|thanks|I''d be grateful].'
+    - '[would it be ok|would it be alright] to [have|get|borrow] {obj}?'
+    - '[please|] [fetch|retrieve|collect] {obj}.'
+    - '[go on|come on], [pass|give|hand] me {obj}.'
+    - '[grab|get|take] {obj} [off|from] the table [for me|please|and give it here].'
+    - '[pick|take] {obj} and [bring|pass|hand] it [to me|over here|my way].'
+    - '[i need|i want] {obj} [here|over here|in my hand|by me].'
+    - '[any|some] chance you could [fetch|get|grab|pass] {obj}?'
+    - '[want to|wanna|d''you want to] [pass|grab|hand] me {obj}?'
+    - I [could really do with|would love|fancy] {obj}[ right now|].
+    - '[hey|oi|excuse me], {obj} [over here|this way|please].'
+    - '[i''m|I am] [needing|wanting|after] {obj}[ now|].'
+    - '[hold on|one sec|wait], [pass|give|hand] me {obj}.'
+    - '[can|could|may] I [grab|take|nab|snag] {obj}[ off you| from you|]?'
+    - '[let me|lemme] [borrow|use|grab] {obj}[ a sec| for a bit|].'
+    - '[please|] would you [fetch|get|pass] me {obj}?'
+    - '{obj}[ please|] — [over here|to me|this way].'
+    - '[do you mind if I|mind if I] [have|take|grab|borrow] {obj}?'
+    - '[could|can] I ask you [for|to pass me|to get me] {obj}?'
+    - '[I wouldn''t mind|I''d not say no to|I wouldn''t say no to] {obj}.'
+    - '[kindly|please be so kind and] [fetch|get|bring] me {obj}.'
+    - '[need you to|gotta have you] [grab|get|pass] {obj} for me.'
+    - '[can|could] you [put|pop|stick] {obj} [here|down here|by me|on my lap]?'
+    - '[would you|could you] [pass|hand] {obj} [along|up|down] to me?'
+    - '[bring|fetch|carry] {obj} [over|here|this way] [for me|please|now].'
+    - '[i''m asking for|I''m requesting] {obj}[, please|].'
+    - '[hand|give|pass] {obj} [to me|over] [when you''re ready|if you can|asap].'
+    - '[quick|just a quick] [favour|favor]: [pass|grab|get] me {obj}.'
+    - '[right|ok|okay], [let''s have|I''ll have|bring me] {obj}[ then|].'
+    - '[do|would] you [mind|care to] [fetch|get|bring] {obj} [over|for me]?'
+    - '[could|can] you help me [out |]by [getting|passing] me {obj}?'
+    - '[gimme|give us|pass us] {obj}[ please|, ta|].'
+    - '[i''m|I am] [reaching|looking] for {obj} [but I can''t get to it|and can''t reach it].'
+    added:
+    - '[Could|Would] you [kindly|possibly|perhaps] [pass|hand|give] me {obj}[, please|]?'
+    - Would you be [good|kind] enough to [pass|hand] me {obj}[, please|]?
+    - I would be [most|very|ever so] grateful if you could [pass|hand] me {obj}.
+    - I'd [be grateful|appreciate it] if you [could|would] [pass|hand|bring] me {obj}.
+    - Might I [trouble you for|ask you for|bother you for] {obj}[, please|]?
+    - May I [please |]have {obj}[, please|]?
+    - '[Please|Kindly] [pass|hand] {obj} to me[ when you have a moment|, if you would|].'
+    - If you would be so kind, [pass|hand] me {obj}.
+    - I wonder if I might [have|trouble you for] {obj}.
+    - '[Could|Might] I [possibly |]ask you to [pass|hand] me {obj}?'
+    - Would it be [possible|at all possible] for you to [pass|hand|give] me {obj}?
+    - '[Please, |]could I trouble you to [pass|hand] {obj} over?'
+    - I should like {obj}, [please|if you would].
+    - At your convenience, [please |]could you [pass|hand] me {obj}?
+    - I'd like to request {obj}, [please|if that's alright].
+    - '[Excuse me|Pardon me], would you [pass|hand] me {obj}?'
+    - Sorry to [bother|trouble] you, but could you [pass|hand] me {obj}?
+    - Sorry, [could|can] I [just |]grab {obj} off you?
+    - When you get a [moment|second|chance], could you [pass|hand] me {obj}?
+    - No rush, but [could|would] you [pass|hand] me {obj} [at some point|when you can]?
+    - '[Please|Kindly] would you [bring|fetch] me {obj}?'
+    - If it's not too much [trouble|bother], I'd like {obj}.
+    - If it's no trouble, [could|would] you [pass|hand] {obj} my way?
+    - '[Could|Would] you [pass|hand] {obj} across to me[, please|]?'
+    - I don't suppose you could [pass|hand|give] me {obj}[, could you|]?
+    - I don't suppose you'd [mind passing|mind handing|be able to pass] me {obj}?
+    - You couldn't [pass|hand|give] me {obj}, could you?
+    - You wouldn't [happen to be able to pass|mind handing] me {obj}, would you?
+    - I hate to [ask|bother you], but could you [pass|hand] me {obj}?
+    - I was [wondering|hoping] whether you might [pass|hand|give] me {obj}.
+    - I was hoping you could [pass|hand|bring] me {obj}[, if that's okay|].
+    - I hope it's not too much to ask, but could I have {obj}?
+    - If you [get|have] a [sec|minute], {obj} would be [great|lovely|much appreciated].
+    - Um, [could|can] I maybe have {obj}?
+    - Sorry, I know you're busy, but [could|can] you [pass|hand] me {obj}?
+    - I'm not sure if this is something you do, but could you [hand|pass] me {obj}?
+    - Is there any [chance|way] I could [get|have] {obj}?
+    - Any chance of {obj}[, please|]?
+    - Any chance you could [pass|hand|give] me {obj}?
+    - I wouldn't say no to {obj}[, if you're offering|].
+    - I don't want to be a pain, but could you [pass|hand] me {obj}?
+    - Is it possible for you to [pass|hand|give] me {obj}?
+    - Are you able to [pass|hand|give] me {obj}?
+    - Can you [reach|get] {obj} for me[, please|]?
+    - Do you think you could [pass|hand|give] me {obj}?
+    - Think you could [pass|hand|bring] me {obj}?
+    - Would it be okay if I [had|got] {obj}?
+    - Is it alright if I have {obj}?
+    - Could I [please |]get {obj} from you?
+    - Would you be able to [pass|hand|bring] {obj} over [to me|here]?
+    - Could you see your way to [passing|handing] me {obj}?
+    - I'd [like|love] {obj}[, please|].
+    - I [want|need] {obj}[, please|].
+    - I could [really |]do with {obj}[ right now|].
+    - I'm going to need {obj}[, please|].
+    - I'd [quite |]like to have {obj}[, if I may|].
+    - What I [need|want] [right now|at the moment] is {obj}.
+    - I think I['ll need|'d like] {obj}[, please|].
+    - I [really |]need you to [pass|hand|give] me {obj}.
+    - I'd like you to [pass|hand|give] me {obj}[, please|].
+    - Just {obj}, [please|thanks].
+    - '{obj}[, please|, if you would|]. [Thanks|Thank you].'
+    - It would [really |]help if you [passed|handed] me {obj}.
+    - It would be [great|lovely|wonderful] if you could [pass|hand] me {obj}.
+    - '[Passing|Handing] me {obj} would [be a big help|help me a lot].'
+    - I've been meaning to ask you for {obj}[ for a while|].
+    - I require {obj}[, please|].
+    - All I [want|need] [right now|for the moment] is {obj}[, please|].
+    - Be a dear and [pass|hand] me {obj}, would you?
+    - Would you be a love and [pass|hand] me {obj}?
+    - There's a [good|clever] [machine|robot|helper], [pass|hand] me {obj}.
+    - Oh, could you [pass|hand] me {obj}, dear? My [hands|eyes] aren't what they used to be.
+    - My [knees|hips|old bones] won't let me reach, so [could|would] you [pass|hand] me {obj}?
+    - I can't reach that far these days, [love|dear], so would you [pass|hand] me {obj}?
+    - Now then, let me have {obj}, would you?
+    - Oh, [pass|hand] me {obj}, there's a good [lad|lass|dear].
+    - In my day we'd fetch things ourselves, but would you [pass|hand] me {obj}?
+    - If you'd just [pass|hand] me {obj}, I'd be ever so grateful.
+    - Pop {obj} over to me, would you, [dear|love|pet]?
+    - Please you give me {obj}.
+    - Please you [pass|hand] {obj} to me.
+    - You can give me {obj}, please?
+    - Can you give to me {obj}?
+    - I want that you give me {obj}.
+    - Is possible you [give|pass] me {obj}?
+    - Please, {obj} for me.
+    - Me, I need {obj}, please.
+    - You bring me {obj}, yes?
+    - Please to [give|pass] me {obj}.
+    - I am needing {obj}, please.
+    - Kindly do the needful and [pass|hand] me {obj}.
+    - Can you please give {obj} to me only?
+    - I would like that you [pass|give] me {obj}.
+    - For me {obj}, please, you can give?
+    - Please give {obj} to me, thank you very much.
+    - You will [pass|give] me {obj}, please?
+    - Right, so I was just [sitting|standing] here thinking, and then I thought, well, you're right there, so would you mind [passing|handing] me {obj}?
+    - I know this is a bit of a silly thing to ask, and I could probably get up and do it myself, but would you [pass|hand] me {obj}?
+    - So I've been meaning to ask all morning, and I keep forgetting, but could you [pass|hand|give] me {obj} while I think of it?
+    - Okay, don't laugh, but I've got my hands full with about three things at once, so could you [pass|hand] me {obj}?
+    - I was going to get up myself, but honestly I'm shattered, so would you [pass|hand] me {obj}?
+    - Let me think, what was I after, oh yes, could you [pass|hand] me {obj}?
+    - You know what, before I forget again, [pass|hand|give] me {obj}[, would you|, please|].
+    - I've been going round in circles all day, so if you could just [pass|hand] me {obj} that'd be brilliant.
+    - Now, I don't want to make a fuss or anything, but when you've got a moment I'd love {obj}.
+    - If it's no bother, I could really do with {obj}, my back's [killing me|playing up].
+    - '[My hands are full|I''ve got my hands full], so could you [pass|hand] me {obj}?'
+    - I'm right in the middle of something, [could|can] you [pass|hand] me {obj}?
+    - Since you're [closer|nearer], would you [pass|hand] me {obj}?
+    - I can't quite reach, so [could|would] you [pass|hand] me {obj}?
+    - Before I [start|get going|carry on], [could|can] I have {obj}?
+    - While you're at it, [could|can] you [pass|hand] me {obj} too?
+    - Oh, and [pass|hand] me {obj} while you're there, [would you|please].
+    - I'm [a bit|rather] stuck here, [could|would] you [pass|hand] {obj} over?
+    - I've [hurt|sprained] my [wrist|arm], so would you [pass|hand] me {obj}?
+    - My eyesight's not great, so would you [pass|hand] me {obj}?
+    - I'm not supposed to get up, doctor's orders, so could you [pass|hand] me {obj}?
+    - I'll be needing {obj} in a minute, so [could|would] you [pass|hand] that over when you can?
+    - '[Pass|Hand] me {obj}, would you, and then I''ll [get out of your way|leave you in peace].'
+    - Once you've got a free hand, [pass|hand] me {obj}[, please|].
+    - If you could put {obj} [down next to me|in front of me|by my hand], that would be [lovely|perfect].
+    - '[Could|Would] you [set|put] {obj} [down |][near|next to|beside] me[, please|]?'
+    - Could you bring {obj} [over here|over to me|my way]? I'm [stuck|sat] here.
+    - '{obj}[, please|, cheers|, ta|].'
+    - '{obj}, [quick|quickly|chop chop|pronto]!'
+    - '{obj}. [Now|Now please|Go].'
+    - '[gimme|give me|gimme gimme] {obj}.'
+    - '[toss|chuck|lob] me {obj}[, would you|, will ya|].'
+    - '[toss|chuck|fling] {obj} [over here|my way|over to me].'
+    - '[slide|shove|scoot] {obj} [over|over here|my way|across to me].'
+    - pop {obj} [over here|over to me|in my hand|next to me][ for us| please|].
+    - chuck us {obj}[, mate|, love|, pal|].
+    - bung us {obj}[, would ya|, cheers|].
+    - bung {obj} over [here|this way|to me][, ta|].
+    - pass us {obj}[, mate|, cheers|, ta|].
+    - '[send|ferry] {obj} [my way|over to me|across to me][, please|].'
+    - '[fetch|bring] me {obj}[, quick| sharpish|, would you|].'
+    - '[go |]fetch {obj} for me[, yeah|, would you|].'
+    - '[get|grab] me {obj}[, yeah|, will ya|, ok|].'
+    - '[hand|pass|give] {obj} over[, please|, mate|].'
+    - '[yo|oi|hey], [pass|toss|gimme] {obj}.'
+    - oi, [robot|you], {obj}[, now|, please|]!
+    - '[lemme get|lemme grab|can i get] {obj}[ real quick|, thanks|]?'
+    - '[gonna need|i''m gonna need|i''ll be needing] {obj}[ here| in a sec| now|].'
+    - '[i''ll have|i''ll take|i''ll grab] {obj}[, thanks| please|, cheers|].'
+    - i'll have {obj} [when you're ready|if you're not busy|off you].
+    - '[need|want] {obj}. [Hand it over|Pass it|Gimme|Now].'
+    - '[just |][gimme|give me|pass me] {obj} [already|for crying out loud|ffs].'
+    - '{obj} would be [great|ace|lovely|brilliant|clutch] right now.'
+    - '{obj} would [really |]come in handy [right now|about now|here].'
+    - '[could really use|could murder|could do with] {obj} [right now|about now|here].'
+    - '[anyone gonna|is someone gonna|are you gonna] [pass|hand|give] me {obj} or what?'
+    - '[any chance of|what are the odds of] {obj} [over here|this way|in my hand]?'
+    - how about [passing|handing] me {obj}[, eh|, yeah|]?
+    - '[be a legend|be a champ|be a star|be a doll] and [pass|hand|chuck] me {obj}.'
+    - '[do us a favour|do me a solid] and [pass|hand|grab] me {obj}.'
+    - '[set|put] {obj} down [by me|next to me|right in front of me|near me].'
+    - '{obj} in my hand[, please|, ta|, cheers|].'
+    - '[right here|here], {obj}. [Hand it over|Gimme].'
+    - '[hand|pass|give] it here, {obj}[, quick|].'
+    - '{obj}, [right here|over here|this way][, please|, mate|].'
+    - '{obj}, in front of me[, please|, ta|].'
+    - '[park|land] {obj} [right |]next to me[, ta|, cheers|].'
+    - '[shoot|fire|zip] {obj} [over|over here|my way][, bro|, dude|].'
+    - '[bro|dude|fam|bruh], [pass|gimme|toss] {obj}.'
+    - '[ugh, |]can you just [pass|give me|hand me] {obj}[?|, like, now?]'
+    - '[literally |]just [need|want] {obj} [over here|in my hand][, pls|, thx|, lol|].'
+    - '[pls|plz|pleeease] {obj}.'
+    - '[pls|plz] [pass|gimme|hand] {obj}[ thx| ty|].'
+    - '[pass|hand|give] me {obj}, [no cap|for real|fr|istg].'
+    - '[yeet|lob] {obj} my way[ lol| pls|].'
+    - '[c''mon|come on], [hand|pass|give me] {obj}[ already|].'
+    - '[need|gotta have|gotta get] {obj} [asap|stat|right now|yesterday].'
+    - '[quick,|quickly,|fast,] [pass|hand|give] me {obj}[ before i forget|].'
+    - '[sorry, |]hands full, just [pop|put|stick] {obj} [right here|by me|in front of me].'
+    - '[can''t stop|can''t look up|busy], just [pass|hand|give] me {obj}[ would you|].'
+    - '[no time|haven''t got all day], {obj}[, please|, now|].'
+    - while you're at it, [pass|hand|chuck] me {obj}[, yeah|].
+    - '[oh, and|also], [pass me|hand me|gimme] {obj}.'
+    - '[wait|hang on], [pass|gimme|hand me] {obj} [first|real quick|a sec].'
+    - '[right|ok|alright], [pass|hand|bring] me {obj}[ then|].'
+    - '[okay|right], i need {obj} [in my hand|right here|next to me][ now|].'
+    - '[gimme|give me] {obj} [and be quick about it|and make it snappy|on the double].'
+    - '{obj}, and [step on it|look sharp|get a wriggle on].'
+    - '[reach|pass] me {obj}[ would you|, will you|].'
+    - reach us {obj}[, love|, pet|, hen|].
+    - '[pass|hand] us {obj}, [pet|hen|love].'
+    - '[sure |]give us {obj} there, [good man|good woman|like a good lad].'
+    - '[hand|pass] me over {obj}[ there|, so|], would you?'
+    - would you ever [pass|hand|give] me {obj}[ there|]?
+    - '[throw|fire] {obj} over to me [there|so][, like|].'
+    - '[ay|eh], [pass|give] me {obj} [quickly|fast|now] [yaar|na|bhai].'
+    - '[please |kindly |]give {obj} to me[ na|, yaar|].'
+    - '[kindly |]pass {obj} [one minute|one second], [please|boss].'
+    - '[bring|fetch] {obj} [here|over here|to me], [quickly|fast|jaldi].'
+    - '[pass|give] me {obj} [quickly|now][, hey|, hey bru|, china|].'
+    - '[pass|hand] me {obj}, [shot|sharp sharp|lekker].'
+    - '[gimme|pass me] {obj} [real quick|right quick|quick-like][, hon|, sugar|].'
+    - '[hand|pass] me {obj}[ there|], [would ya|will ya|could ya][, buddy|, pal|]?'
+    - '[get|grab] {obj} [on over here|over here|over to me][, buddy|].'
+    - '[scoot|slide] {obj} [on |]over [this way|to me][ for me|].'
+    - '[hand|give] {obj} [to me|here|over], [k|kthx|ok].'
+    - '[mind |][passing|handing|chucking] me {obj}[?|, mate?]'
+    - '[toss|pass] {obj} here, [ta muchly|ta very much|cheers big ears].'
+    - is {obj} [coming|on its way|gonna show up] or what?
+    - still waiting on {obj}[, you know|, hint hint|, just saying|].
+    - '[my hand|this hand] is [empty|waiting] for {obj}[, hint hint|, just so you know|].'
+    - '[hint hint|nudge nudge], {obj} [would be nice|wouldn''t go amiss].'
+    - '{obj} [wouldn''t go amiss|wouldn''t hurt|would sort me out][ right now|].'
+    - '[sure would be nice|it''d be real nice] to [get|have] {obj} [over here|in my hand|right about now].'
+    - '[man|dude], [what i''d give for|i''d kill for] {obj} [right now|about now].'
+    - '[i could do with|i could use] {obj} [over here|in my hand][, if you don''t mind|].'
+    - '[you got|got] {obj}? [Pass it|Gimme|Hand it over].'
+    - '[if you''ve got|if you can find] {obj}, [pass it|chuck it|send it] [over|my way].'
+    - '[run|nip|pop] and [get|fetch] me {obj}[, would you|].'
+    - '[wanna|want to] [pass|hand|toss] me {obj}?'
+    - '[hold out|hang on, hold] {obj} [for me to take|so i can take it][, please|].'
+    - '[bring|fetch|haul] {obj} [over|on over|across] [here|to me][ please|].'
+    - '[go|go on], [get|fetch|grab] me {obj}.'
+    - '[g''wan|go on so], [pass|hand|chuck] me {obj}[ there|].'
+    - '[bruv|mate|blud], [pass|chuck] me {obj}[ quick|].'
+    - my turn with {obj}[, pass it over|, hand it here|].
+    - '[over here|this way] with {obj}[, please|, quick|].'
+    - '[gimme|give me] {obj}, i''m [in a rush|running late|busy here].'
+    - '[running late|in a rush|no time], [pass|gimme|hand me] {obj}[ quick|].'
+    - '[need|want] {obj} [in my hand|by me|next to me] [in like five seconds|asap|now].'
+    - '[pass|hand] {obj} over [so i can get on|so i can finish up|and we''re done][, yeah|].'
+    - '[kinda|sorta] need {obj} [over here|right now][, just saying|, lol|].'
+    - '[lowkey|highkey] need {obj}[ rn| right now|].'
+    - '[yo|hey], you [mind|wanna] [tossing|passing|sliding] {obj} over?'
+    - '[send|pass|shoot] {obj} [across|over] [when you get a sec|when you can|real quick].'
+    - '[mate|pal], {obj}, [cheers|ta|nice one].'
+    - '[just |][hand|pass|give] me {obj}[, that''s all|, that''s it| and we''re good].'
+    - '[nab|snag|grab] {obj} for me[, will you|, would ya|].'
+    - '[lend|pass|give] me {obj} [a sec|for a sec|for a minute][, yeah|].'
+    - '[fetch|bring] {obj} [and be sharp about it|and look lively|double quick].'
+    - '[hand|pass] me {obj}[ there|] [while i''ve got a hand free|before i drop this].'
+    extra:
+    - is that {obj}? I could [use|do with] it
+    - '[I''d|I would] like {obj}[, please|]'
+    - '[may|could] I [have|get] {obj}[, please|]?'
+    - '[grab|get|fetch] me {obj}[ pls|, please|]'
+    - '{obj} [pls|plz|thx]'
+    - '[do you have|have you got|is there] {obj} [there|on the table]? [I need it|I''d like it]'
+    - '[would you be a dear|be a love] and [pass|hand] me {obj}'
+    - '[hey|hi|oi], [can i get|can I have] {obj}'
+    - where's {obj}? [can you|could you] [bring|pass] it over?
+    - '{obj}, [quick|quickly|fast]!'
+    - '[bring|pass|send] {obj} [here|over here|my way]'
+    - '[it would|it''d] be [great|lovely|helpful] if you could [pass|hand] me {obj}'
+    - '[um|erm], {obj}[ please|]?'
+    - gimme {obj}[ pls|]
+    - hand over {obj}[ then|, would you|]
+    - '[I''ll|I will] [take|have] {obj}[, thanks|, please|]'
+    - do you see {obj}? [pass it over|hand it to me][ please|]
+    - '[ooh|oh], {obj}! [I''ve been looking for that|just what I need]'
+    - '[sorry, |]could I trouble you for {obj}?'
+    - '[please|kindly] [pass|hand] me {obj}'
+    - I need {obj} [to finish this|for a sec|for something]
+    - '[could you|can you] [pick up|grab] {obj} [for me|and give it to me]?'
+    - '[pass|hand] {obj} to me[, please|]'
+    - I can't reach {obj}, [could you|can you|would you] [pass|hand] it [over|to me]?
+    - '[hey robot|robot|ok robot], {obj}[ please|]'
+    - '[next|now|and now], {obj}[ please|]'
+    - need {obj}[ asap| rn| now|]
+    - what I [really |]need is {obj}
+    - '[be a pal|be a mate] and [pass|chuck] me {obj}'
+    - '{obj} would be [great|handy|perfect][ right now|]'
+    - '[I wonder if|I was wondering if] you could [pass|hand] me {obj}'
+    - if you could [pass|hand] me {obj}, that'd be [great|lovely]
+    - I [think|bet] {obj} would [help|do the trick] here
+    - I wish I had {obj}[ right now|]
+    - '{obj}, [if you would|if you please|when you''re ready]'
+    - '[ooh, |]I''d love {obj}[ please|]'
+    - is {obj} [free|being used]? I [need|could use] it
+
+  # {obj} {reason}: asking with a purpose ("..., I'm slicing bread")
+  direct_reason:
+    first:
+    - '[could|can] you [pass|hand] me {obj}? {reason}.'
+    - '{reason}, so [could|can] I [have|get] {obj}?'
+    - '[pass|give] me {obj}[ please|], {reason}.'
+    - I need {obj} — {reason}.
+    - '{reason}. [pass|hand] me {obj}[ please|].'
+    - '[grab|get] me {obj}, {reason}.'
+    - '[would you mind|do you mind] [passing|handing] me {obj}? {reason}.'
+    - '{obj} please, {reason}.'
+    - '[can I borrow|may I have] {obj}? {reason}.'
+    - '{reason} — [I''ll need|I need] {obj}.'
+    - I was hoping to [get|have] {obj}, {reason}.
+    - '[right,|ok,|so] {reason}. [give|pass] me {obj}.'
+    - '{reason}, [could you|would you|can you] [fetch|get|pass] {obj}?'
+    - '[since|because] {reason}, [I''ll need|I need|pass me] {obj}.'
+    - '{obj}, [please|thanks] — {reason}.'
+    - '[i need|i''ll take|let me have] {obj} [because|since|as] {reason}.'
+    - '[sorry to bother you,|quick one,] {reason}, so [pass|hand|chuck] me {obj}.'
+    - '{reason}; [could I have|can I get|pass me] {obj}?'
+    added:
+    - Could you [pass|hand|give] me {obj}[ please|]? See, {reason}.
+    - Can I [have|get] {obj}[ please|], because {reason}?
+    - I'd like {obj}[, please,|] because {reason}.
+    - Since {reason}, could you [pass|hand] me {obj}?
+    - As {reason}, would you [mind passing|kindly pass] me {obj}?
+    - So, {reason}. [Pass|Hand] me {obj}, would you?
+    - Quick, {obj}[ please|] — {reason}!
+    - '[Gimme|Give us] {obj}, {reason}.'
+    - Would you be so kind as to pass me {obj}? I ask because {reason}.
+    - '[Mate|Love|Pal], [chuck|pass|bung] me {obj}, {reason}.'
+    - Okay, {reason}, so can you [pass|give] me {obj}?
+    - Because {reason}, I [need|want] {obj}[, please|].
+    - Please give me {obj}, because {reason}.
+    - Kindly hand over {obj}, [as|since] {reason}.
+    - Be a [dear|love] and pass me {obj} — {reason}.
+    - Mind passing me {obj}? [Only|It's just] {reason}.
+    - Yo, lemme get {obj}, {reason}.
+    - I'll [need|want] {obj} [now|in a sec], {reason}.
+    - Right, {reason}, so I'll [need|be needing] {obj}.
+    - Could I trouble you for {obj}? You see, {reason}.
+    - Any chance of {obj}, [seeing as|since] {reason}?
+    - I'd [appreciate|be grateful for] {obj}, [as|since] {reason}.
+    - Just pass me {obj}, will you — {reason}.
+    - Would you mind handing me {obj}? It's because {reason}.
+    - Can you give {obj} to me? Because {reason}.
+    - I could do with {obj}[ right now|], [because|as] {reason}.
+    - I wouldn't say no to {obj}, [seeing as|given that] {reason}.
+    - '[Oh|Ah], {reason}[!|.] Can you [pass|get] me {obj}?'
+    - Reckon you could pass me {obj}? Cos {reason}.
+    - I'm going to need {obj}[ here|] — {reason}.
+    - '[Pass|Hand] me {obj} [quick|sharpish], {reason}!'
+    - Gonnae pass us {obj}, [cause|since] {reason}?
+    - Sorry to bother you, but could I have {obj}? It's just that {reason}.
+    - I'd like you to hand me {obj}, the reason being {reason}.
+    - May I have {obj}, please? [Only|Just because] {reason}.
+    - I'm after {obj}, {reason}.
+    - Need {obj}, {reason}.
+    - Let me [have|borrow] {obj} — {reason}.
+    - '[Pass|Hand] me {obj}, because {reason}, [thanks|cheers|ta].'
+    - If you could [pass|hand] me {obj}, that'd be [great|lovely] — {reason}.
+    - The thing is, {reason}, so could you [pass|get] me {obj}?
+    - '[Pass|Give] me {obj} (since {reason}).'
+    - Basically {reason}, so {obj} would be [handy|perfect|great] right now.
+
+  # another one of those, after a hand-over of something there are several of
+  another:
+    first:
+    - '[another|one more][ please|, please|].'
+    - '[can I have|could I get] another one?'
+    - and another one of those.
+    - '[one more|another] of those[ please|].'
+    - '[same again|again], please.'
+    - '[can I|could I] have one more?'
+    - '[great,|thanks,] [another|one more] please.'
+    - I need [another|one more] of those.
+    - '[more|some more] [please|of those|of that].'
+    - '[another|one more], [for my friend|for my mate|for my sister].'
+    - '[can I get|could I have|give me] [a second one|a second|another]?'
+    - '[another one|one more] [would be great|if you can].'
+    - '[yes,|and] [another|one more] [of those|of them|for me].'
+    - '[one|another] for [the other hand|later|my mate] too, please.'
+    - '[i''ll need|I need] [a second|another|one more] too.'
+    - '[same again|more of the same|another of the same], [please|thanks].'
+    added:
+    - another one[ please|, please|]
+    - '[can|could] I get one more[ of those|]?'
+    - same again[, please|]
+    - another of [those|them|these], [please|ta]
+    - I'll need [another|one more]
+    - and one more, please
+    - give me [one more|another], [please|would you]
+    - got another one of those?
+    - one more, [if you don't mind|if that's alright]
+    - that's great, I'll take a second one too
+    - any more of those? I need another
+    - again, please, one more
+    - I could use another one of them
+    - '[another|one more] [like that|just like that], please'
+    - please give one more same
+    - yeah, and another, [mate|cheers]
+
+  # "ok, give it to me" after the robot named an object
+  refer_back:
+    first:
+    - '[ok|okay|cool|great], [pass|give|hand] it [to me|over|here].'
+    - '[oh,|ah,] [i''ll take|I''ll have] it[ then|].'
+    - '[can I have|could I get] it?'
+    - '[that one|that], please.'
+    - '[yes|yeah], that''s what I need. [pass it over|hand it here].'
+    - '[perfect|nice], [bring|give] it [here|to me].'
+    - '[great|lovely], I''ll have that.'
+    - '[could|can] I [get|have] [that|it] [then|please]?'
+    - '[pass|give|hand] me that [then|please|one].'
+    - '[i''ll take|I want] that one[ please|].'
+    - '[oh|ah], [that|it] [sounds good|sounds useful], [pass it over|can I have it]?'
+    - '[yes,|ok,] [can I|could I] [get|have] it [please|then]?'
+    - '[right,|ok,] [that''s|it''s] the one, [hand it over|pass it here].'
+    - '[bring|pass|give] it [over|here] then.'
+    - '[in that case|then], [i''ll have|give me] it.'
+    added:
+    - I'll take it then
+    - '[great|lovely], [give|hand] it to me'
+    - I'll have that, then
+    - '[ok|okay|right], I''ll take that one'
+    - sounds good, pass me that
+    - in that case, [hand|give] it here
+    - '[oh, ]that one, please'
+    - could you pass it to me?
+    - yeah, I'll [have|take] that one then
+    - that's what I need, give it
+    - perfect, let me have it
+    - alright then, bring it over
+    - '[ah|oh], then give that to me, please'
+    - then I want that one
+    - '[nice|sweet], chuck it over'
+    - would you mind passing that one to me?
+
+  # {request}: an offer is pending, the person asks for something else
+  jump:
+    first:
+    - '[actually|wait], [never mind that|forget that]. {request}'
+    - '[hmm,|um,] {request}'
+    - '[oh,|oh and|also,] {request}'
+    - '[before that|first], {request}'
+    - '[let''s leave that|hold on]. {request}'
+    - '[actually|instead], {request}'
+    - '[new plan|change of plan]: {request}'
+    - '[wait,|hang on,] [something else:|different thing:] {request}'
+    - '[ok,|right,] [forget that|scrap that]. {request}'
+    - '[by the way|oh, by the way], {request}'
+    - '[never mind,|nevermind,] {request}'
+    - '[sorry,|oh,] [one thing first|quick thing]: {request}'
+    added:
+    - '[wait|hang on|hold on], {request}'
+    - never mind that, {request}
+    - oh, [sorry|also], {request}
+    - forget that for now, {request}
+    - um, actually, {request}
+    - sorry, change of plan, {request}
+    - '[ah|oh], before I forget, {request}'
+    - leave that a sec, {request}
+    - not yet, {request}
+    - that can wait, {request}
+    - '[hmm, ]more urgently, {request}'
+    - '[ok|okay], but first, {request}'
+    - I was thinking, {request}
+    - er, instead, {request}
