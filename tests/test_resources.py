@@ -114,11 +114,12 @@ def recording_runtime(monkeypatch):
     import manigpt_bt.daemon.commands as daemon_commands
     import manigpt_bt.daemon.logs as daemon_logs
     import manigpt_bt.runtime.app as app
+    import manigpt_bt.runtime.factory as factory
 
     seen: dict = {}
 
-    def build_services(**kwargs):
-        seen["services"] = kwargs
+    def build_services(config, **kwargs):
+        seen["services"] = {"robot_path": config.robot_path, "scenes_file": config.scenes_file}
         return SimpleNamespace(outbox=SimpleNamespace(subscribe=lambda callback: None))
 
     def application(services, tree, *a, **k):
@@ -130,9 +131,9 @@ def recording_runtime(monkeypatch):
         seen["services"] = {"robot_path": args.robot, "scenes_file": args.scenes_file}
         raise _Recorded("recorded")
 
-    monkeypatch.setattr(app, "build_services", build_services)
+    monkeypatch.setattr(factory, "build_services", build_services)
     monkeypatch.setattr(app, "Application", application)
-    monkeypatch.setattr(app, "close_services", lambda services: None)
+    monkeypatch.setattr(factory, "close_services", lambda services: None)
     monkeypatch.setattr(daemon_commands, "_build_runtime", build_runtime)
     monkeypatch.setattr(daemon_logs, "configure_json_logging", lambda level: None)
     return seen

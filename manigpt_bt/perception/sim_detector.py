@@ -68,3 +68,9 @@ class SimDetector:
         if not keep:
             return None
         return np.isin(components, keep)
+
+
+# -- the runtime factory's entry point (manigpt_bt.runtime.factory, detector "sim") -------------
+def detector_from_config(config: Any, backend: Any) -> SimDetector:
+    """The segmentation detector of the simulator ``backend`` (it needs the sim backend's frames)."""
+    return SimDetector(backend)

@@ -48,9 +48,10 @@ def _scene_args(parser: argparse.ArgumentParser) -> None:
 
 
 def _detector_args(parser: argparse.ArgumentParser) -> None:
-    parser.add_argument("--detector", choices=("sim", "owlv2"), default="sim",
-                        help="sim: the simulator's segmentation; owlv2: an OWLv2 checkpoint on disk")
-    parser.add_argument("--model-path", type=Path, default=None, help="folder of the OWLv2 checkpoint (--detector owlv2)")
+    from manigpt_bt.runtime.commands import add_detector_options
+
+    # --model-path: this command's older name of --detector-model.
+    add_detector_options(parser, default="sim", model_aliases=("--model-path",))
 
 
 def _open(args: argparse.Namespace, **kwargs: Any):
@@ -108,12 +109,15 @@ def _look(sim: Any) -> Any:
 
 
 def run_perceive(args: argparse.Namespace) -> int:
-    from manigpt_bt.perception.owlv2 import OwlV2Config, make_detector
+    from manigpt_bt.runtime import factory
+    from manigpt_bt.runtime.commands import runtime_config
 
     if args.image is not None and not args.image.parent.exists():
         raise UsageError(f"--image: the folder {args.image.parent} does not exist")
+    # The simulated camera, any registered detector; names, scene and weights checked first.
+    config = factory.check(runtime_config(args, backend="sim", real_time_factor=0.0))
     with _open(args, real_time_factor=0.0) as sim:
-        detector = make_detector(args.detector, sim, OwlV2Config(model_path=args.model_path))
+        detector = factory.build_detector(config, sim)
         frame = _look(sim)
         detections = detector.detect(frame)
     if args.json:

@@ -25,7 +25,7 @@ import threading
 import time
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
@@ -33,6 +33,9 @@ from manigpt_bt.errors import PerceptionError, RobotError, UsageError
 from manigpt_bt.motion.trajectory import JointTrajectory
 from manigpt_bt.robot.backend import BackendHealth, CameraFrame, GripperState, MotionHandle, check_trajectory
 from manigpt_bt.robot.config import RobotConfig
+
+if TYPE_CHECKING:
+    from manigpt_bt.runtime.config import RuntimeConfig
 
 log = logging.getLogger(__name__)
 
@@ -485,3 +488,24 @@ class KortexBackend:
         if state == "ARMSTATE_IN_FAULT":
             return BackendHealth(ok=False, message="the arm is in fault", details=details)
         return BackendHealth(ok=True, details=details)
+
+
+# -- the runtime factory's entry points (manigpt_bt.runtime.factory, backend "kortex") ----------
+# This module is imported only when the kortex backend is asked for; kortex_api itself only on
+# connect(). The check says what is missing before the model loads or the arm is contacted.
+def check_backend_config(config: RuntimeConfig) -> None:
+    """kortex_api (and pyrealsense2 for the RealSense) installed, the credentials readable."""
+    import importlib.util
+
+    if importlib.util.find_spec("kortex_api") is None:
+        raise UsageError(f"--backend kortex: kortex_api is not installed; {KORTEX_INSTALL_HINT}")
+    settings = config.kortex
+    if settings.camera == "realsense" and importlib.util.find_spec("pyrealsense2") is None:
+        raise UsageError(f"--camera realsense: pyrealsense2 is not installed; {REALSENSE_INSTALL_HINT}")
+    KortexConfig.from_args(settings.address, settings.credentials_file, settings.camera)
+
+
+def backend_from_config(config: RuntimeConfig, robot: RobotConfig) -> KortexBackend:
+    """The arm at ``config.kortex.address`` (connects when entered)."""
+    settings = config.kortex
+    return KortexBackend(robot, KortexConfig.from_args(settings.address, settings.credentials_file, settings.camera))

@@ -3,6 +3,10 @@
 The main job on embedded defaults: the Gen3 in a pybullet kitchen, the shipped model, the
 main tree. Lines typed (or given with ``--say``) go to the tree's inbox; the tree ticks in
 this thread; replies are printed as the record-turn step emits them.
+
+:func:`add_backend_options` and :func:`runtime_config` are shared with ``manigpt-bt daemon``:
+both turn their flags into one :class:`~manigpt_bt.runtime.config.RuntimeConfig` and build the
+robot through :func:`manigpt_bt.runtime.factory.build_services`.
 """
 
 from __future__ import annotations
@@ -14,12 +18,16 @@ import time
 from pathlib import Path
 
 from manigpt_bt.errors import UsageError
+from manigpt_bt.runtime import factory
+from manigpt_bt.runtime.config import DetectorSettings, KortexSettings, RuntimeConfig
 
 
 def add_commands(sub, bench) -> None:
     p = sub.add_parser("run", help="chat with the robot in the terminal (simulation and the shipped model by default)")
-    p.add_argument("--scene", default="kitchen", help="scenario to load in the simulator (default: kitchen)")
-    p.add_argument("--seed", type=int, default=0, help="seed of the object placement")
+    add_backend_options(p)
+    p.add_argument("--scene", default="kitchen",
+                   help="sim: scenario to load in the simulator (default: kitchen); kortex: how the robot describes the place")
+    p.add_argument("--seed", type=int, default=0, help="seed of the object placement (sim)")
     p.add_argument("--model", default=None, help="model folder (default: the shipped joint model)")
     add_resource_options(p)
     p.add_argument("--gui", action="store_true", help="open the pybullet window (needs a display)")
@@ -37,6 +45,53 @@ def add_commands(sub, bench) -> None:
     i.add_argument("dir", type=Path, metavar="DIR", help="folder to write into (made if missing)")
     i.add_argument("--force", action="store_true", help="overwrite files that are already there")
     i.set_defaults(func=cmd_init)
+
+
+def add_backend_options(p: argparse.ArgumentParser) -> None:
+    """``--backend`` and its settings, and the detector options: the registry's names
+    (:mod:`manigpt_bt.runtime.factory`). Shared by ``run`` and ``daemon``; read them with
+    :func:`runtime_config`. An unknown name is an argparse error (exit 2) listing the valid ones."""
+    p.add_argument("--backend", choices=factory.backend_names(), default="sim",
+                   help="; ".join(f"{n}: {c.summary}" for n, c in factory.BACKENDS.items()) + " (default: sim)")
+    add_detector_options(p)
+    p.add_argument("--kortex-address", default=KortexSettings.address, help="the Gen3's IP address (kortex backend)")
+    p.add_argument("--kortex-credentials", type=Path, default=None,
+                   help="file with 'user:password' for the arm (mode 600; default Kinova's admin/admin)")
+    p.add_argument("--camera", choices=("none", "realsense"), default="none",
+                   help="wrist camera of the kortex backend")
+
+
+def add_detector_options(p: argparse.ArgumentParser, *, default: str | None = None,
+                         model_aliases: tuple[str, ...] = ()) -> None:
+    """``--detector NAME``, ``--detector-model DIR``, ``--detector-labels``, ``--detector-threshold``."""
+    default_text = f"default: {default}" if default else "default: the backend's own: sim for sim, none for kortex"
+    p.add_argument("--detector", choices=factory.detector_names(), default=default,
+                   help="; ".join(f"{n}: {c.summary}" for n, c in factory.DETECTORS.items()) + f" ({default_text})")
+    p.add_argument("--detector-model", *model_aliases, dest="detector_model", type=Path, default=None, metavar="DIR",
+                   help="local folder of the detector's weights (owlv2); nothing is downloaded")
+    p.add_argument("--detector-labels", default=DetectorSettings.labels, metavar="catalogue|knowledge|FILE",
+                   help="the detector's text queries: the scene catalogue's labels (default), every object "
+                        "type of the knowledge base, or a file with one label a line (owlv2)")
+    p.add_argument("--detector-threshold", type=float, default=DetectorSettings.score_threshold, metavar="SCORE",
+                   help=f"lowest detection score kept, in [0, 1] (owlv2; default {DetectorSettings.score_threshold})")
+
+
+def runtime_config(args: argparse.Namespace, **overrides) -> RuntimeConfig:
+    """The :class:`RuntimeConfig` of parsed ``run``/``daemon`` flags (``overrides`` win)."""
+    def get(name, default=None):
+        return getattr(args, name, default)
+
+    fields = dict(
+        backend=get("backend", "sim"), detector=get("detector"), scene=get("scene", "kitchen"), seed=get("seed", 0),
+        model_dir=Path(args.model) if get("model") else None, robot_path=get("robot"),
+        scenes_file=get("scenes_file"), gui=bool(get("gui", False)),
+        detector_settings=DetectorSettings(model_dir=get("detector_model"),
+                                           labels=get("detector_labels", DetectorSettings.labels),
+                                           score_threshold=get("detector_threshold", DetectorSettings.score_threshold)),
+        kortex=KortexSettings(address=get("kortex_address", KortexSettings.address),
+                              credentials_file=get("kortex_credentials"), camera=get("camera", "none")))
+    fields.update(overrides)
+    return RuntimeConfig(**fields)
 
 
 def add_resource_options(p: argparse.ArgumentParser) -> None:
@@ -104,19 +159,20 @@ NOTHING_HEARD = "I didn't hear anything. What would you like?"
 
 
 def cmd_run(args: argparse.Namespace) -> int:
-    from manigpt_bt.runtime.app import Application, build_services, close_services
+    from manigpt_bt.runtime.app import Application
 
     if args.rate_hz <= 0:
         raise UsageError("--rate-hz must be positive")
     tree = resolve_tree(args)
     check_resource_files(args)
-    _check_scene(args.scene, args.scenes_file)  # before seconds of loading the simulator and the model
     if args.model and not (Path(args.model) / "config.json").is_file():
         raise UsageError(f"no model at {args.model}: expected {Path(args.model) / 'config.json'}")
+    # Names, scene, weights, dependencies: before seconds of loading the simulator and the model.
+    config = factory.check(runtime_config(args))
     interactive = not args.say
-    print(f"Starting the {args.scene} scene in simulation and loading the model …", file=sys.stderr, flush=True)
-    services = build_services(backend="sim", scene=args.scene, seed=args.seed, model_dir=args.model,
-                              robot_path=args.robot, gui=args.gui, scenes_file=args.scenes_file)
+    where = f"the {args.scene} scene in simulation" if config.backend == "sim" else f"the {config.backend} backend"
+    print(f"Starting {where} (detector {config.detector}) and loading the model …", file=sys.stderr, flush=True)
+    services = factory.build_services(config)
     replies = threading.Semaphore(0)
     services.outbox.subscribe(lambda e: (_print_event(e), replies.release() if e.get("type") == "reply" else None))
     app = None
@@ -126,7 +182,7 @@ def cmd_run(args: argparse.Namespace) -> int:
         ticker = threading.Thread(target=app.run, args=(args.rate_hz, stop), name="tick", daemon=True)
         ticker.start()
         labels = ", ".join(getattr(services.backend, "scene_labels", lambda: [])())
-        print(f"You are in {services.scene}. On the table: {labels}.", flush=True)
+        print(f"You are in {services.scene}." + (f" On the table: {labels}." if labels else ""), flush=True)
         if interactive:
             print("Type to talk with the robot; Ctrl-D or 'quit' ends.", flush=True)
             lines = _read_lines()
@@ -154,17 +210,8 @@ def cmd_run(args: argparse.Namespace) -> int:
         if app is not None:
             app.halt()
             app.close()
-        close_services(services)
+        factory.close_services(services)
     return 0
-
-
-def _check_scene(name: str, scenes_file: Path | None = None) -> None:
-    from manigpt_bt.config import did_you_mean
-    from manigpt_bt.robot.scenes import load_scenes
-
-    scenes = load_scenes(scenes_file)
-    if name not in scenes:
-        raise UsageError(f"unknown scene {name!r} (scenes: {', '.join(sorted(scenes))}){did_you_mean(name, scenes)}")
 
 
 def _read_lines():

@@ -42,8 +42,8 @@ def test_errors_are_messages_not_tracebacks(capsys, tmp_path):
     assert "unknown scene 'kitchn'; did you mean 'kitchen'" in capsys.readouterr().err
     assert main(["perceive", "--image", str(tmp_path / "no" / "x.png")]) == 2
     assert "does not exist" in capsys.readouterr().err
-    assert main(["perceive", "--detector", "owlv2"]) == 1
-    assert "no model_path" in capsys.readouterr().err
+    assert main(["perceive", "--detector", "owlv2"]) == 2  # checked before the simulator starts
+    assert "no model folder (--detector-model DIR" in capsys.readouterr().err
     assert main(["bench", "perception", "--scenes", "0"]) == 2
 
 
