@@ -11,7 +11,13 @@ import threading
 from pathlib import Path
 
 from manigpt_bt.errors import DaemonError, UsageError
-from manigpt_bt.runtime.commands import add_resource_options, check_resource_files, resolve_tree
+from manigpt_bt.runtime.commands import (
+    add_backend_options,
+    add_resource_options,
+    check_resource_files,
+    resolve_tree,
+    runtime_config,
+)
 
 log = logging.getLogger("manigpt_bt.daemon")
 
@@ -20,8 +26,7 @@ def add_commands(sub, bench) -> None:
     p = sub.add_parser("daemon", help="run the robot: tick the tree and serve the local HTTP chat API",
                        description="Tick the behaviour tree at a fixed rate and serve the chat API "
                                    "(docs/daemon.md). SIGTERM stops safely, SIGHUP reloads the trees.")
-    p.add_argument("--backend", choices=("sim", "kortex"), default="sim",
-                   help="sim: pybullet; kortex: a real Kinova Gen3 through kortex_api")
+    add_backend_options(p)  # --backend, --detector/--detector-model/..., --kortex-address/-credentials, --camera
     p.add_argument("--scene", default="kitchen", help="scene name (sim backend) or description of the place (kortex)")
     p.add_argument("--seed", type=int, default=0, help="scene layout seed (sim backend)")
     add_resource_options(p)  # --trees DIR / --tree FILE, --robot FILE, --scenes-file FILE
@@ -35,11 +40,6 @@ def add_commands(sub, bench) -> None:
     p.add_argument("--utterance-rate", type=float, default=2.0, help="utterances per second per client (refill)")
     p.add_argument("--utterance-burst", type=int, default=20, help="utterances a client may send at once")
     p.add_argument("--resume-turns", type=int, default=50, help="finished turns given back to the tree on start")
-    p.add_argument("--kortex-address", default="192.168.1.10", help="the Gen3's IP address (kortex backend)")
-    p.add_argument("--kortex-credentials", type=Path, default=None,
-                   help="file with 'user:password' for the arm (mode 600; default Kinova's admin/admin)")
-    p.add_argument("--camera", choices=("none", "realsense"), default="none",
-                   help="wrist camera of the kortex backend")
     p.add_argument("--allow-host", action="append", default=[], metavar="NAME",
                    help="a host name clients use besides the listen address and loopback (repeatable)")
     p.add_argument("--allow-origin", action="append", default=[], metavar="ORIGIN",
@@ -98,6 +98,9 @@ def cmd_daemon(args: argparse.Namespace) -> int:
         allowed_hosts=tuple(args.allow_host), allowed_origins=tuple(args.allow_origin))
     # Refuse bad settings before loading a model or connecting to an arm.
     config.validate()
+    from manigpt_bt.runtime import factory
+
+    factory.check(runtime_config(args))  # backend and detector names, scene, weights, kortex_api
     if args.token_file:
         from manigpt_bt.daemon.auth import load_token
 
@@ -120,18 +123,16 @@ def cmd_daemon(args: argparse.Namespace) -> int:
 
 
 def _build_runtime(args: argparse.Namespace, tree: Path):
-    """The services and the tree runtime; the callables that release them on shutdown, in order."""
+    """The services (through the one factory every backend comes from) and the tree runtime; the
+    callables that release them on shutdown, in order."""
     try:
-        from manigpt_bt.runtime.app import Application, build_services, close_services
+        from manigpt_bt.runtime.app import Application
     except ImportError as exc:
         raise DaemonError(f"the tree runtime (manigpt_bt.runtime.app) is not available: {exc}") from None
     from manigpt_bt.daemon.conversation import DaemonInbox
+    from manigpt_bt.runtime.factory import build_services, close_services
 
-    if args.backend == "sim":
-        services = build_services(backend="sim", scene=args.scene, seed=args.seed, model_dir=args.model,
-                                  robot_path=args.robot, scenes_file=args.scenes_file)
-    else:
-        services = _kortex_services(args)
+    services = build_services(runtime_config(args))
     # Before the tree is built: its wait_for_utterance takes the inbox in setup().
     services.inbox = DaemonInbox()
     try:
@@ -140,29 +141,6 @@ def _build_runtime(args: argparse.Namespace, tree: Path):
         close_services(services)
         raise
     return services, app, [app.close, lambda: close_services(services)]
-
-
-def _kortex_services(args: argparse.Namespace):
-    """Services around a real Gen3: the shipped model, the arm through kortex_api, the motion facade."""
-    from manigpt_bt.model import load_policy
-    from manigpt_bt.robot.config import load_robot_config
-    from manigpt_bt.robot.kortex_backend import KortexBackend, KortexConfig
-    from manigpt_bt.runtime.services import Services
-
-    robot = load_robot_config(args.robot)
-    kortex = KortexConfig.from_args(args.kortex_address, args.kortex_credentials, args.camera)
-    policy = load_policy(args.model)  # before connecting: a missing model fails without touching the arm
-    backend = KortexBackend(robot, kortex).__enter__()
-    try:
-        from manigpt_bt.motion.facade import Motion
-
-        services = Services(backend=backend, policy=policy, robot=robot, motion=Motion(robot, backend),
-                            scene=args.scene)
-    except BaseException:
-        backend.close()
-        raise
-    services.settings.update({"backend": "kortex", "scene": args.scene})
-    return services
 
 
 def _exit_without_waiting_for_workers(status: int) -> None:

@@ -1,12 +1,12 @@
 """The robot application: a behaviour tree from YAML, ticked with the runtime's services.
 
-    services = build_services(backend="sim", scene="kitchen")
+    services = factory.build_services(RuntimeConfig(backend="sim", scene="kitchen"))
     try:
         app = Application(services, resources.default_tree())
         app.run(rate_hz=30, stop_event=stop)
     finally:
         app.close()
-        close_services(services)
+        factory.close_services(services)
 
 One thread ticks (``tick``/``run``); others may call ``snapshot``, ``reload``, ``halt`` and
 ``history`` — a lock keeps them from interleaving with a tick. Slow work (the model, the
@@ -28,6 +28,8 @@ from manigpt_bt import resources
 from manigpt_bt.actions import Action
 from manigpt_bt.dialogue import Turn
 from manigpt_bt.errors import UsageError
+from manigpt_bt.runtime import factory
+from manigpt_bt.runtime.config import RuntimeConfig
 from manigpt_bt.runtime.services import Services
 from manigpt_bt.tree.loader import build_tree, parse_tree
 from manigpt_bt.tree.registry import Registry, default_registry
@@ -37,8 +39,8 @@ log = logging.getLogger(__name__)
 
 #: The tree the robot runs unless told otherwise.
 DEFAULT_TREE = resources.default_tree()
-#: Backends :func:`build_services` knows.
-BACKENDS = ("sim",)
+#: Backends :func:`build_services` knows (the registry of :mod:`manigpt_bt.runtime.factory`).
+BACKENDS = tuple(factory.BACKENDS)
 
 _SCENE_KEY = "/scene/description"
 _OBJECTS_KEY = "/scene/objects"
@@ -229,41 +231,23 @@ def _unregister(root: py_trees.behaviour.Behaviour) -> None:
 
 def build_services(backend: str = "sim", scene: str = "kitchen", seed: int = 0, model_dir: str | None = None,
                    robot_path: str | Path | None = None, gui: bool = False, policy: Any = None,
-                   real_time_factor: float = 1.0, scenes_file: str | Path | None = None) -> Services:
-    """Services for a real run: the robot backend (entered), detector, motion and the model.
+                   real_time_factor: float = 1.0, scenes_file: str | Path | None = None,
+                   detector: str | None = None) -> Services:
+    """Services for a run, from keywords: a shorthand for
+    ``factory.build_services(RuntimeConfig(...), policy=policy)`` — the one path every backend
+    takes (see :mod:`manigpt_bt.runtime.factory`). Call :func:`close_services` when done.
 
-    The factories are imported here, not at module level, so loading and validating trees never
-    needs a simulator or a model. Call :func:`close_services` when done.
+    The factories are imported there, not at module level, so loading and validating trees never
+    needs a simulator or a model.
     """
-    if backend not in BACKENDS:
-        raise UsageError(f"unknown backend {backend!r}; available: {', '.join(BACKENDS)}")
-    from manigpt_bt.model import load_policy
-    from manigpt_bt.motion.facade import Motion
-    from manigpt_bt.perception.sim_detector import SimDetector
-    from manigpt_bt.robot.config import load_robot_config
-    from manigpt_bt.robot.pybullet_backend import PyBulletBackend
-
-    robot = load_robot_config(robot_path)
-    if policy is None:  # a caller running many episodes passes one policy, loaded once
-        policy = load_policy(model_dir)  # before the simulator starts: a missing model fails fast
-    # real_time_factor 0 runs the simulation as fast as possible (evaluation, benchmarks).
-    sim = PyBulletBackend(robot, scene, seed=seed, gui=gui, real_time_factor=real_time_factor,
-                          scenes_file=scenes_file)
-    sim.__enter__()
-    try:
-        services = Services(backend=sim, policy=policy, detector=SimDetector(sim), robot=robot,
-                            motion=Motion(robot, sim), scene=sim.scene_description)
-    except BaseException:
-        sim.__exit__(None, None, None)
-        raise
-    services.settings.update({"backend": backend, "scene": scene, "seed": seed})
-    return services
+    config = RuntimeConfig(backend=backend, detector=detector, scene=scene, seed=seed,
+                           model_dir=Path(model_dir) if model_dir else None,
+                           robot_path=Path(robot_path) if robot_path else None,
+                           scenes_file=Path(scenes_file) if scenes_file else None, gui=gui,
+                           real_time_factor=real_time_factor)
+    return factory.build_services(config, policy=policy)
 
 
 def close_services(services: Services) -> None:
     """Stop the worker pool and leave the backend's context (disconnects the simulator)."""
-    services.executor.shutdown(wait=False, cancel_futures=True)
-    exit_ = getattr(services.backend, "__exit__", None)
-    if callable(exit_):
-        exit_(None, None, None)
-
+    factory.close_services(services)

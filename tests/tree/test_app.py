@@ -148,7 +148,7 @@ def test_close_stops_the_tree(tmp_path):
 
 
 def test_build_services_rejects_an_unknown_backend():
-    with pytest.raises(UsageError, match="unknown backend 'mujoco'; available: sim"):
+    with pytest.raises(UsageError, match="unknown backend 'mujoco'; backends: sim, kortex"):
         build_services(backend="mujoco")
 
 
