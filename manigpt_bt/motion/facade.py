@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import contextlib
 import threading
+import time
 from collections.abc import Iterable, Iterator
 from dataclasses import dataclass, field
 from typing import Any
@@ -22,7 +23,7 @@ from manigpt_bt.motion.ik import IKOptions, IKResult, IKSolver
 from manigpt_bt.motion.kinematics import ArmModel
 from manigpt_bt.motion.planning import JointPlanner, PlannerOptions
 from manigpt_bt.motion.pose import Pose
-from manigpt_bt.motion.timing import time_parameterize, time_parameterize_curve
+from manigpt_bt.motion.timing import off_path_samples, time_optimal, time_parameterize_curve
 from manigpt_bt.motion.trajectory import JointTrajectory
 
 TABLE = "table"
@@ -48,6 +49,10 @@ class MotionOptions:
     collision: CollisionOptions = field(default_factory=CollisionOptions)
     cartesian: CartesianOptions = field(default_factory=CartesianOptions)
     velocity_scale: float = 1.0
+    # Free-space motions round the planned path's corners within this distance (joint-space L2, rad),
+    # then halve it until the timed trajectory is collision-free; 0 stops at every corner.
+    blend_radius_rad: float = 0.5
+    blend_attempts: int = 3
     contact_padding_m: float = 0.003  # objects' margin at the grasp itself: checked finely, no planner gaps to cover
     table_padding_m: float = 0.002  # the hand works close to the table top; objects get the larger default
 
@@ -68,9 +73,16 @@ class Motion:
         self.ik = IKSolver(self.arm, self.options.ik, is_collision_free=self.world.is_valid,
                            describe_collision=self.world.describe)
         self.planner = JointPlanner(self.world, self.options.planner)
-        self._rng = np.random.default_rng(seed)
         self._seed = seed
+        self._base_seed = seed
+        self._ik_queries = 0
         self._lock = threading.RLock()
+        #: Wall seconds spent inside the facade's solvers (IK, planning, timing, checks), for the benchmarks.
+        self.compute_s = 0.0
+        self._depth = 0
+        #: How the last :meth:`plan_to` was timed: the blend radius used (0: rest at each corner)
+        #: and how many samples of the timed trajectory off the planned segments were checked.
+        self.last_timing: dict[str, float] = {}
         self.world.set_obstacles([self._table_obstacle()])
         if backend is not None and hasattr(backend, "scene_objects"):
             self.sync_world()
@@ -127,6 +139,19 @@ class Motion:
         with self._lock, self.world.allowing(labels):
             yield
 
+    @contextlib.contextmanager
+    def _computing(self) -> Iterator[None]:
+        """Count the wall time of the outermost solver call in :attr:`compute_s` (takes the lock)."""
+        with self._lock:
+            self._depth += 1
+            t0 = time.perf_counter()
+            try:
+                yield
+            finally:
+                self._depth -= 1
+                if self._depth == 0:
+                    self.compute_s += time.perf_counter() - t0
+
     # -- queries ---------------------------------------------------------------------------
     def current_q(self) -> np.ndarray:
         if self.backend is None:
@@ -139,9 +164,12 @@ class Motion:
 
     def solve_ik(self, base_T_tool: Pose, q_seed: np.ndarray | None = None) -> IKResult:
         """A collision-free configuration for ``base_T_tool``, nearest ``q_seed`` (default: the arm now)."""
-        with self._lock:
+        with self._computing():
             q_seed = self.current_q() if q_seed is None else np.asarray(q_seed, dtype=float)
-            return self.ik.solve(base_T_tool, q_seed, self._rng)
+            # One random stream per query, from the seed and the query's number: a query's random
+            # restarts do not depend on how many earlier ones drew (reproducible runs).
+            self._ik_queries += 1
+            return self.ik.solve(base_T_tool, q_seed, np.random.default_rng([self._base_seed, self._ik_queries]))
 
     def plan_path(self, q_goal: np.ndarray, q_start: np.ndarray | None = None) -> list[np.ndarray]:
         """A collision-free joint path (waypoints, rad).
@@ -151,7 +179,7 @@ class Motion:
         it (``escape_distance_m``, against the tool axis, with those objects allowed), then plans
         as usual: the arm is where it is, and refusing to move would strand it.
         """
-        with self._lock:
+        with self._computing():
             q_start = self.current_q() if q_start is None else np.asarray(q_start, dtype=float)
             q_goal = np.asarray(q_goal, dtype=float)
             self._seed += 1
@@ -187,15 +215,44 @@ class Motion:
                             reason=f"my hand is stuck at the {touching[0]}")
 
     def plan_to(self, q_goal: np.ndarray, q_start: np.ndarray | None = None,
-                velocity_scale: float | None = None) -> JointTrajectory:
+                velocity_scale: float | None = None, acceleration_scale: float | None = None) -> JointTrajectory:
         """A timed collision-free trajectory to joint configuration ``q_goal`` (rad).
 
-        ``velocity_scale`` (fraction of the limits) overrides the options' for this motion.
+        ``velocity_scale`` (fraction of the limits) overrides the options' for this motion;
+        ``acceleration_scale`` (default: the velocity scale) the fraction of the acceleration limits.
         """
-        path = self.plan_path(q_goal, q_start)
-        scale = self.options.velocity_scale if velocity_scale is None else velocity_scale
-        return time_parameterize(path, self.robot.max_velocity_rad_s, self.robot.max_acceleration_rad_s2,
-                                 velocity_scale=scale)
+        with self._computing():
+            path = self.plan_path(q_goal, q_start)
+            scale = self.options.velocity_scale if velocity_scale is None else velocity_scale
+            return self.time_path(path, velocity_scale=scale, acceleration_scale=acceleration_scale)
+
+    def time_path(self, path: list[np.ndarray], velocity_scale: float = 1.0,
+                  acceleration_scale: float | None = None) -> JointTrajectory:
+        """The time-optimal trajectory (TOPP-RA) along a checked ``path``, blended through its corners.
+
+        The rounded corners leave the segments the planner checked, so every sample of the
+        timed trajectory off them (beyond 1 mm-rad) is checked, one per ``validity_resolution_rad``
+        of joint motion, as the backend will execute it; when one collides, the blend radius is
+        halved, and at last the trajectory stops at each corner (exactly on the checked segments).
+        """
+        with self._computing():
+            limits = (self.robot.max_velocity_rad_s, self.robot.max_acceleration_rad_s2)
+            radius = self.options.blend_radius_rad if len(path) > 2 else 0.0
+            resolution = self.options.planner.validity_resolution_rad
+            checked = 0
+            for _ in range(max(1, self.options.blend_attempts)):
+                if radius <= 0.0:
+                    break
+                trajectory = time_optimal(path, *limits, velocity_scale=velocity_scale, blend_radius_rad=radius,
+                                          acceleration_scale=acceleration_scale)
+                samples = off_path_samples(trajectory, path, resolution_rad=resolution)
+                checked += len(samples)
+                if all(self.world.is_valid(q) for q in samples):
+                    self.last_timing = {"blend_radius_rad": radius, "checked_samples": checked}
+                    return trajectory
+                radius /= 2.0
+            self.last_timing = {"blend_radius_rad": 0.0, "checked_samples": checked}
+            return time_optimal(path, *limits, velocity_scale=velocity_scale, acceleration_scale=acceleration_scale)
 
     def plan_to_joints(self, q_start: np.ndarray, q_goal: np.ndarray) -> JointTrajectory:
         """:meth:`plan_to` with the start first (the signature ``perceive`` calls)."""
@@ -233,15 +290,21 @@ class Motion:
 
     def plan_to_pose(self, base_T_tool: Pose, q_start: np.ndarray | None = None) -> JointTrajectory:
         """IK then :meth:`plan_to`; raises IKError or PlanningError with the reason."""
-        with self._lock:
+        with self._computing():
             q_start = self.current_q() if q_start is None else np.asarray(q_start, dtype=float)
             goal = self.solve_ik(base_T_tool, q_start).q
             return self.plan_to(goal, q_start)
 
-    def plan_line(self, base_T_goal: Pose, q_start: np.ndarray | None = None) -> JointTrajectory:
-        """A straight tool-frame line from the tool's pose at ``q_start`` to ``base_T_goal``, checked for collisions."""
+    def plan_line(self, base_T_goal: Pose, q_start: np.ndarray | None = None, max_speed_m_s: float | None = None,
+                  velocity_scale: float | None = None) -> JointTrajectory:
+        """A straight tool-frame line from the tool's pose at ``q_start`` to ``base_T_goal``, checked for collisions.
+
+        ``max_speed_m_s`` (tool speed) and ``velocity_scale`` (fraction of the joint limits)
+        override the Cartesian options' for this line.
+        """
         opts = self.options.cartesian
-        with self._lock:
+        max_speed = opts.max_speed_m_s if max_speed_m_s is None else max_speed_m_s
+        with self._computing():
             q = self.current_q() if q_start is None else np.asarray(q_start, dtype=float)
             base_T_start = self.arm.forward_kinematics(q)
             distance = float(np.linalg.norm(base_T_goal.translation - base_T_start.translation))
@@ -264,11 +327,11 @@ class Motion:
                                         reason=f"my hand would hit {hit}")
                 path.append(q_next)
                 q = q_next
-            scale = min(opts.velocity_scale, 1.0)
+            scale = min(opts.velocity_scale if velocity_scale is None else velocity_scale, 1.0)
             trajectory = time_parameterize_curve(path, self.robot.max_velocity_rad_s,
                                                  self.robot.max_acceleration_rad_s2, velocity_scale=scale)
             # Keep the tool below its speed limit along the line (the joint limits alone allow more).
-            min_duration = distance / opts.max_speed_m_s
+            min_duration = distance / max_speed
             if trajectory.duration_s < min_duration:
                 trajectory = time_parameterize_curve(path, self.robot.max_velocity_rad_s,
                                                      self.robot.max_acceleration_rad_s2,

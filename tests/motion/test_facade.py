@@ -83,3 +83,30 @@ def test_backing_away_goes_farther_when_the_first_distance_is_not_enough(robot):
     away = motion.forward_kinematics(path[1]).translation
     assert np.linalg.norm(away - tool_at_home) > 0.1
     assert all(motion.world.is_valid(q) for q in path[1:])
+
+
+def test_planned_corners_are_blended_and_the_timed_trajectory_is_checked(robot):
+    from manigpt_bt.motion.timing import off_path_samples, time_optimal
+
+    motion = Motion(robot)
+    home, handover = robot.pose("home"), robot.pose("handover")
+    corner = (home + handover) / 2 + np.array([0.4, -0.3, 0.0, 0.3, 0.0, 0.0, 0.0])
+    path = [home, corner, handover]
+    assert all(motion.world.is_valid(q) for q in path)
+    blended = motion.time_path(path)
+    stops = time_optimal(path, robot.max_velocity_rad_s, robot.max_acceleration_rad_s2)
+    assert motion.last_timing["blend_radius_rad"] > 0 and motion.last_timing["checked_samples"] > 0
+    assert blended.duration_s < stops.duration_s
+    # Every sample off the checked segments was checked: make them all collide, and the
+    # trajectory falls back to stopping at the corner, exactly on the segments.
+    checked = []
+    real = motion.world.is_valid
+    motion.world.is_valid = lambda q: checked.append(q) or False
+    try:
+        fallback = motion.time_path(path)
+    finally:
+        motion.world.is_valid = real
+    assert motion.last_timing["blend_radius_rad"] == 0.0
+    assert len(checked) == motion.options.blend_attempts  # one failing sample per radius tried
+    assert len(off_path_samples(fallback, path, tolerance_rad=1e-9)) == 0
+    assert fallback.duration_s == pytest.approx(stops.duration_s)
