@@ -2,10 +2,16 @@
 
 The OMPL objects are built inside :func:`plan_joint_path` and only plain numpy arrays leave
 it: OMPL's nanobind bindings warn about leaked instances when its objects outlive a call.
+
+Reproducible: every query reseeds OMPL's seed generator from its own seed before it builds
+its planner, so its samples do not depend on the queries before it; the search and the
+shortcutting stop on budgets of validity checks (a count, not the clock), with the time
+limits only as outer caps, so a loaded machine gives the same paths as a quiet one.
 """
 
 from __future__ import annotations
 
+import time
 from collections.abc import Callable
 from dataclasses import dataclass
 
@@ -23,9 +29,8 @@ class PlannerOptions:
     validity_resolution_rad: float = 0.04  # edge checks every this much joint motion (L2); obstacles are padded to match
     simplify_time_s: float = 0.02  # budget of OMPL's shortcutting after a solution is found
     attempts: int = 3  # fresh RRTConnect runs, each with time_limit_s / attempts, before giving up
-
-
-_OMPL_SEEDED = False
+    max_checks: int = 30000  # validity checks per RRTConnect run (the budget that normally ends a failing run)
+    simplify_max_checks: int = 1500  # validity checks for shortcutting (normally it converges before)
 
 
 def plan_joint_path(start: np.ndarray, goal: np.ndarray, is_valid: Callable[[np.ndarray], bool],
@@ -44,13 +49,13 @@ def plan_joint_path(start: np.ndarray, goal: np.ndarray, is_valid: Callable[[np.
     start = np.asarray(start, dtype=float)
     goal = np.asarray(goal, dtype=float)
     dof = len(start)
-    global _OMPL_SEEDED
+    if seed is not None:
+        # Reseeds OMPL's seed generator: the sampler and the simplifier built below draw the same
+        # numbers whatever ran before. OMPL logs an error for a reseed after its first sample (the
+        # "not deterministic" warning is about sampling already started, which this restarts).
+        ou.setLogLevel(ou.LOG_NONE)
+        ou.RNG.setSeed(int(seed) % 2_000_000_000 + 1)  # OMPL rejects seed 0
     ou.setLogLevel(ou.LOG_ERROR)
-    if seed is not None and not _OMPL_SEEDED:
-        # OMPL takes one seed per process, before its first sample; later seeds are ignored (and
-        # warned about), so a process's runs are reproducible from the first seed given.
-        ou.RNG.setSeed(int(seed) + 1)  # OMPL rejects seed 0
-        _OMPL_SEEDED = True
     if _segment_valid(start, goal, is_valid, opts.validity_resolution_rad):
         return [start.copy(), goal.copy()]  # the straight line is free: no search needed
 
@@ -62,10 +67,17 @@ def plan_joint_path(start: np.ndarray, goal: np.ndarray, is_valid: Callable[[np.
     space.setBounds(bounds)
     setup = og.SimpleSetup(space)
     buffer = np.empty(dof)
+    checks = [0]
 
     def valid(state) -> bool:
+        checks[0] += 1
         buffer[:] = state[0:dof]
         return bool(is_valid(buffer))
+
+    def budget(max_checks: int, seconds: float) -> ob.PlannerTerminationCondition:
+        first, deadline = checks[0], time.perf_counter() + seconds
+        return ob.PlannerTerminationCondition(
+            lambda: checks[0] - first >= max_checks or time.perf_counter() > deadline)
 
     setup.setStateValidityChecker(valid)
     si = setup.getSpaceInformation()
@@ -80,9 +92,10 @@ def plan_joint_path(start: np.ndarray, goal: np.ndarray, is_valid: Callable[[np.
     setup.setStartAndGoalStates(s, g)
     for _ in range(max(1, opts.attempts)):
         setup.clear()
-        setup.solve(opts.time_limit_s / max(1, opts.attempts))
+        setup.solve(budget(opts.max_checks, opts.time_limit_s / max(1, opts.attempts)))
         if setup.haveExactSolutionPath():  # an approximate solution stops short of the goal
-            setup.simplifySolution(opts.simplify_time_s)
+            # Shortcutting within a budget of checks; the time is a cap for a machine far slower than this one.
+            setup.simplifySolution(budget(opts.simplify_max_checks, 10 * opts.simplify_time_s))
             path = setup.getSolutionPath()
             return [np.array(path.getState(i)[0:dof]) for i in range(path.getStateCount())]
     raise PlanningError(f"RRTConnect found no collision-free path in {opts.time_limit_s:.2f} s "

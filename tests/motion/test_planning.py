@@ -74,3 +74,15 @@ def test_goal_outside_the_joint_limits_names_the_joint(world, robot):
     goal[1] = 3.0  # joint_2 is limited to +-2.24 rad
     with pytest.raises(PlanningError, match=r"limits of joints \[2\]"):
         JointPlanner(world).plan(robot.pose("home"), goal)
+
+
+def test_a_query_plans_the_same_path_whatever_ran_before(blocked):
+    # OMPL's seed generator is reseeded from the query's seed: history does not change the path.
+    world, _, start, goal = blocked
+    planner = JointPlanner(world)
+    first = planner.plan(start, goal, seed=11)
+    planner.plan(goal, start, seed=12)  # another query in between draws other numbers
+    again = planner.plan(start, goal, seed=11)
+    assert len(first) == len(again)
+    for a, b in zip(first, again, strict=True):
+        np.testing.assert_array_equal(a, b)
