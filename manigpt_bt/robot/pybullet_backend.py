@@ -6,6 +6,13 @@ from skill workers, the camera and the stepping thread never interleave. ``real_
 paces the thread: 1 is real time (GUI, daemon), 0 is as fast as the CPU allows (tests,
 benchmarks) — and then the thread idles while nothing moves, so an idle simulator costs nothing.
 
+At 0 the simulator is also lock-step and reproducible: simulated time passes only while a
+command runs (a trajectory, the gripper, :meth:`advance`) and while the world settles after it
+(until the arm and every object are at rest, at most ``SETTLE_AFTER_S``), and every call that
+reads or commands waits for that settling to end first. So the controller's computing takes no
+simulated time, each command starts at a simulated instant that does not depend on the CPU,
+and the same seed and the same commands give the same run.
+
 Trajectories are tracked with pybullet's position control (target position and velocity from
 the trajectory each step, torque capped at the URDF efforts). The gripper closes by physics —
 both pads driven to the commanded width with the configured force, stopping on whatever is between
@@ -25,7 +32,7 @@ import os
 import sys
 import threading
 import time
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
@@ -56,8 +63,19 @@ PATH_TOLERANCE_RAD = 0.25
 GOAL_TIMEOUT_S = 1.0
 #: A held object this far (m) from where it was grasped has slipped out of the fingers.
 SLIP_DISTANCE_M = 0.02
-#: Simulated time the thread keeps stepping after the last command, so objects come to rest (s).
-SETTLE_AFTER_S = 0.5
+#: Longest simulated time the thread keeps stepping after a command so objects come to rest (s);
+#: it stops earlier, once the arm and every object are at rest (below), but not before SETTLE_MIN_S.
+SETTLE_AFTER_S = 0.3
+#: A gripper command ends when the opening has changed less than GRIPPER_STALL_M over the last
+#: GRIPPER_STALL_STEPS steps (closed on an object: the soft pads keep the fingers trembling by
+#: ~0.1 mm, so their speed never settles to zero), or at the commanded width.
+GRIPPER_STALL_STEPS = 12
+GRIPPER_STALL_M = 5e-4
+SETTLE_MIN_S = 0.02
+#: At rest: arm joints slower than this (rad/s), objects slower than these (m/s, rad/s).
+REST_JOINT_RAD_S = 0.02
+REST_LINEAR_M_S = 0.005
+REST_ANGULAR_RAD_S = 0.05
 
 
 @dataclass
@@ -74,6 +92,7 @@ class _GripperCommand:
     done: threading.Event
     closing: bool = False
     still_steps: int = 0
+    widths: list[float] = field(default_factory=list)  # the opening over the last GRIPPER_STALL_STEPS steps (m)
 
 
 def _yaw_quaternion(yaw_rad: float) -> tuple[float, float, float, float]:
@@ -127,7 +146,9 @@ class PyBulletBackend:
         self._closing = threading.Event()
         self._closed = False
         self._sim_time_s = 0.0
-        self._settle_until_s = 0.0
+        self._settle_until_s = 0.0  # settling after a command: stepping until at rest, at most until then
+        self._settle_min_s = 0.0  # ... and at least until then
+        self._advance_until_s = 0.0  # advance(): stepping until then, at rest or not
         self._motion: _ActiveMotion | None = None
         self._gripper: _GripperCommand | None = None
         self._grasp: tuple[str, int, np.ndarray] | None = None  # (label, constraint id, tool_T_object) held
@@ -252,7 +273,46 @@ class PyBulletBackend:
 
     # -- stepping ---------------------------------------------------------------------------
     def _busy(self) -> bool:
-        return self._motion is not None or self._gripper is not None or self._sim_time_s < self._settle_until_s
+        return (self._motion is not None or self._gripper is not None or self._sim_time_s < self._settle_until_s
+                or self._sim_time_s < self._advance_until_s - 1e-9)
+
+    def _open_settle(self) -> None:
+        """Keep stepping after a command until the world is at rest (at least SETTLE_MIN_S, at most SETTLE_AFTER_S)."""
+        self._settle_min_s = self._sim_time_s + SETTLE_MIN_S
+        self._settle_until_s = max(self._settle_until_s, self._sim_time_s + SETTLE_AFTER_S)
+
+    def _at_rest(self) -> bool:
+        c = self._client
+        states = pb.getJointStates(self._robot, self._arm, physicsClientId=c)
+        if max(abs(s[1]) for s in states) > REST_JOINT_RAD_S:
+            return False
+        for uid in self._objects.values():
+            linear, angular = pb.getBaseVelocity(uid, physicsClientId=c)
+            if max(abs(v) for v in linear) > REST_LINEAR_M_S or max(abs(v) for v in angular) > REST_ANGULAR_RAD_S:
+                return False
+        return True
+
+    def _end_settle_at_rest(self) -> None:
+        if (self._motion is None and self._gripper is None and self._settle_min_s <= self._sim_time_s
+                < self._settle_until_s and self._at_rest()):
+            self._settle_until_s = self._sim_time_s
+
+    def _wait_quiet(self, timeout_s: float = 30.0) -> None:
+        """As fast as possible (lock-step): wait until settling after the last command has ended.
+
+        Not while a command runs (reading the arm mid-motion is allowed); not in real time.
+        Never called with the lock held, nor from the stepping thread.
+        """
+        if self.real_time_factor != 0.0 or threading.current_thread() is self._thread:
+            return
+        deadline = time.monotonic() + timeout_s
+        while not self._closed and self._error is None and time.monotonic() < deadline:
+            with self._lock:
+                settling = self._motion is None and self._gripper is None and (
+                    self._sim_time_s < self._settle_until_s or self._sim_time_s < self._advance_until_s - 1e-9)
+            if not settling:
+                return
+            time.sleep(0.0005)
 
     def _run(self) -> None:
         next_wall = time.monotonic()
@@ -269,6 +329,7 @@ class PyBulletBackend:
                     self._control_step()
                     pb.stepSimulation(physicsClientId=self._client)
                     self._sim_time_s += self.time_step_s
+                    self._end_settle_at_rest()
                 if self.real_time_factor > 0.0:
                     next_wall += self.time_step_s / self.real_time_factor
                     delay = next_wall - time.monotonic()
@@ -318,17 +379,19 @@ class PyBulletBackend:
             width = self._width()
             elapsed = self._sim_time_s - grip.start_s
             grip.still_steps = grip.still_steps + 1 if max(abs(v) for v in velocities) < 1e-3 else 0
+            grip.widths = [*grip.widths[-(GRIPPER_STALL_STEPS - 1):], width]
+            stalled = len(grip.widths) == GRIPPER_STALL_STEPS and max(grip.widths) - min(grip.widths) < GRIPPER_STALL_M
             reached = abs(width - grip.target_width_m) < 5e-4
-            if elapsed > 0.05 and (reached or grip.still_steps >= 12) or elapsed > 3.0:
+            if elapsed > 0.05 and (reached or grip.still_steps >= 12 or stalled) or elapsed > 3.0:
                 self._gripper = None
-                self._settle_until_s = self._sim_time_s + SETTLE_AFTER_S
+                self._open_settle()
                 if grip.closing:
                     self._attach_held()
                 grip.done.set()
 
     def _end_motion(self, error: str | None) -> None:
         motion, self._motion = self._motion, None
-        self._settle_until_s = self._sim_time_s + SETTLE_AFTER_S
+        self._open_settle()
         if motion is not None:
             motion.handle.finish(error)
 
@@ -394,18 +457,21 @@ class PyBulletBackend:
         return self._sim_time_s
 
     def joint_positions(self) -> np.ndarray:
+        self._wait_quiet()
         with self._lock:
             self._check_open()
             return self._arm_positions()
 
     def joint_velocities(self) -> np.ndarray:
         """Current arm joint velocities, shape (7,), rad/s."""
+        self._wait_quiet()
         with self._lock:
             self._check_open()
             states = pb.getJointStates(self._robot, self._arm, physicsClientId=self._client)
             return np.array([s[1] for s in states])
 
     def execute(self, trajectory: JointTrajectory) -> MotionHandle:
+        self._wait_quiet()
         with self._lock:
             self._check_open()
             check_trajectory(trajectory, self.robot, start_rad=self._arm_positions())
@@ -421,7 +487,7 @@ class PyBulletBackend:
             if self._motion is not None and self._motion.handle is handle and not self._closed:
                 self._hold_arm(self._arm_positions())
                 self._motion = None
-                self._settle_until_s = self._sim_time_s + SETTLE_AFTER_S
+                self._open_settle()
                 self._wake.set()
         handle.finish("cancelled")
 
@@ -437,6 +503,7 @@ class PyBulletBackend:
         g = self.robot.gripper
         if not g.stroke_m[0] <= width_m <= g.stroke_m[1]:
             raise RobotError(f"gripper width {width_m:.4f} m is outside the stroke [{g.stroke_m[0]}, {g.stroke_m[1]}] m")
+        self._wait_quiet()
         with self._lock:
             self._check_open()
             if self._gripper is not None:
@@ -457,6 +524,7 @@ class PyBulletBackend:
         return self._move_gripper(width_m, timeout_s)
 
     def gripper_state(self) -> GripperState:
+        self._wait_quiet()
         with self._lock:
             self._check_open()
             width = self._width()
@@ -514,6 +582,7 @@ class PyBulletBackend:
 
     def capture(self) -> CameraFrame:
         cam = self.robot.camera
+        self._wait_quiet()
         with self._lock:
             self._check_open()
             c = self._client
@@ -575,6 +644,7 @@ class PyBulletBackend:
 
     def object_pose(self, label: str) -> np.ndarray:
         """Ground truth: the 4×4 pose of ``label``'s centre in the base frame."""
+        self._wait_quiet()
         with self._lock:
             self._check_open()
             uid = self._require(label)
@@ -596,6 +666,7 @@ class PyBulletBackend:
 
     def remove_object(self, label: str) -> None:
         """Take ``label`` off the table (a person took it; a test needs it gone)."""
+        self._wait_quiet()
         with self._lock:
             self._check_open()
             uid = self._require(label)
@@ -605,13 +676,14 @@ class PyBulletBackend:
             del self._objects[label]
             del self._object_specs[label]
             del self._labels_by_id[uid]
-            self._settle_until_s = self._sim_time_s + SETTLE_AFTER_S
+            self._open_settle()
         self._wake.set()
 
     def add_object(self, label: str, xy_m: tuple[float, float], yaw_rad: float = 0.0) -> None:
         """Put catalogue object ``label`` on the table at ``xy_m`` (base frame, m), resting."""
         spec = self.catalogue.get(label)
         placed = PlacedObject(label, spec, (float(xy_m[0]), float(xy_m[1])), float(yaw_rad))
+        self._wait_quiet()
         with self._lock:
             self._check_open()
             if label in self._objects:
@@ -620,11 +692,12 @@ class PyBulletBackend:
             self._objects[label] = uid
             self._object_specs[label] = placed
             self._labels_by_id[uid] = label
-            self._settle_until_s = self._sim_time_s + SETTLE_AFTER_S
+            self._open_settle()
         self._wake.set()
 
     def tool_pose(self) -> np.ndarray:
         """The 4×4 pose of the tool frame in the base frame, as the simulator has it."""
+        self._wait_quiet()
         with self._lock:
             self._check_open()
             state = pb.getLinkState(self._robot, self._tool_link, computeForwardKinematics=True,
@@ -633,10 +706,11 @@ class PyBulletBackend:
 
     def advance(self, duration_s: float, timeout_s: float = 60.0) -> None:
         """Block until ``duration_s`` of simulated time has passed (stepping even when idle)."""
+        self._wait_quiet()
         with self._lock:
             self._check_open()
             until = self._sim_time_s + duration_s
-            self._settle_until_s = max(self._settle_until_s, until)
+            self._advance_until_s = max(self._advance_until_s, until)
         self._wake.set()
         deadline = time.monotonic() + timeout_s
         while self._sim_time_s < until - 1e-9:

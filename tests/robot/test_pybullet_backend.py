@@ -202,3 +202,38 @@ def test_close_is_idempotent_and_later_calls_fail_clearly(make_sim):
     assert not sim.health().ok
     with pytest.raises(RobotError, match="closed"):
         sim.joint_positions()
+
+
+def _run_and_record(sim, robot) -> tuple[float, np.ndarray, float]:
+    """One arm move, a close on nothing, an open: the simulated time, the arm and the width after."""
+    handle = sim.execute(joint_interpolation(sim.joint_positions(), robot.pose("observe"), robot))
+    assert handle.wait(60.0) and handle.error is None
+    sim.close_gripper(0.0)
+    state = sim.open_gripper()
+    return sim.sim_time_s, sim.joint_positions(), state.width_m
+
+
+def test_as_fast_as_possible_runs_are_lock_step_and_reproducible(make_sim, robot):
+    # The controller's computing takes no simulated time and each command starts at an instant
+    # that does not depend on the CPU: two runs of the same commands end in the same state.
+    runs = [_run_and_record(make_sim("kitchen", seed=5), robot) for _ in range(2)]
+    assert runs[0][0] == runs[1][0]
+    np.testing.assert_array_equal(runs[0][1], runs[1][1])
+    assert runs[0][2] == runs[1][2]
+    sim = make_sim("kitchen", seed=5)
+    before = sim.sim_time_s
+    import time
+
+    time.sleep(0.2)  # idle: nothing moves, so no simulated time passes
+    assert sim.sim_time_s == before
+
+
+def test_settling_after_a_command_ends_once_everything_is_at_rest(make_sim, robot):
+    from manigpt_bt.robot.pybullet_backend import SETTLE_AFTER_S
+
+    sim = make_sim("kitchen", seed=5)
+    handle = sim.execute(joint_interpolation(sim.joint_positions(), robot.pose("observe"), robot))
+    assert handle.wait(60.0)
+    end = sim.sim_time_s
+    sim.joint_positions()  # waits for the settling
+    assert sim.sim_time_s - end < SETTLE_AFTER_S
