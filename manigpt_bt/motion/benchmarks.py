@@ -224,8 +224,25 @@ def _random_above_table(motion: Any, rng: np.random.Generator) -> np.ndarray:
             return q
 
 
-def bench_grasp(robot: Any, scenes: int, seed: int = 0, progress: Any = None) -> dict[str, Any]:
-    """Fetch every graspable object of ``scenes`` random simulated scenes; success rate and failures by reason."""
+def bench_grasp(robot: Any, scenes: int, seed: int = 0, progress: Any = None, repeats: int = 1) -> dict[str, Any]:
+    """Fetch every graspable object of ``scenes`` random simulated scenes; success rate, failures, phases.
+
+    The simulator runs lock-step (``real_time_factor=0``) and every random choice is seeded from
+    ``seed`` and the scene, so one run is reproducible; ``repeats`` > 1 runs the whole benchmark
+    again that many times (same seed) and reports the spread of the figures besides the first run.
+    """
+    runs = [_grasp_run(robot, scenes, seed, progress) for _ in range(max(1, repeats))]
+    out = runs[0]
+    if len(runs) > 1:
+        keys = ("success_rate", "median_sim_s", "median_wall_s", "grasps")
+        out["repeats"] = {k: [r[k] for r in runs] for k in keys}
+        out["repeats"]["identical_outcomes"] = all(r["outcomes"] == runs[0]["outcomes"] for r in runs)
+        out["repeats"]["identical_sim_s"] = all(r["sim_s"] == runs[0]["sim_s"] for r in runs)
+    del out["outcomes"], out["sim_s"]
+    return out
+
+
+def _grasp_run(robot: Any, scenes: int, seed: int, progress: Any) -> dict[str, Any]:
     from manigpt_bt.motion.facade import Motion
     from manigpt_bt.motion.fetch import fetch
     from manigpt_bt.perception.sim_detector import SimDetector
@@ -253,10 +270,29 @@ def bench_grasp(robot: Any, scenes: int, seed: int = 0, progress: Any = None) ->
             finally:
                 services.executor.shutdown(wait=True)
     ok = [o for _, _, o in outcomes if o.ok]
+    phases = sorted({k for o in ok for k in o.phase_sim_s} | {k for o in ok for k in o.phase_wall_s})
+
+    def median(values: list[float]) -> float | None:
+        return round(float(np.median(values)), 3) if values else None
+
+    def mean(values: list[float]) -> float | None:
+        return round(float(np.mean(values)), 3) if values else None
+
     return {"scenes": scenes, "seed": seed, "grasps": len(outcomes),
             "success_rate": round(len(ok) / max(1, len(outcomes)), 4),
             "failures_by_reason": dict(failures.most_common()),
-            "median_wall_s": round(float(np.median([o.wall_s for o in ok])), 3) if ok else None,
-            "median_sim_s": round(float(np.median([o.sim_s for o in ok])), 3) if ok else None,
+            "median_wall_s": median([o.wall_s for o in ok]),
+            "median_sim_s": median([o.sim_s for o in ok]),
+            "p90_sim_s": round(float(np.percentile([o.sim_s for o in ok], 90)), 3) if ok else None,
+            "median_compute_s": median([o.compute_s for o in ok]),
+            # Where a successful fetch's seconds go, by phase (mean over the successful fetches, so
+            # the phases add up to the mean fetch): simulated seconds (the arm, the gripper, the
+            # person), and wall seconds, which add the computing (IK, planning: see median_compute_s).
+            "mean_sim_s": mean([o.sim_s for o in ok]),
+            "phase_mean_sim_s": {k: mean([o.phase_sim_s.get(k, 0.0) for o in ok]) for k in phases},
+            "phase_mean_wall_s": {k: mean([o.phase_wall_s.get(k, 0.0) for o in ok]) for k in phases},
+            "load_average_1min": _load_average(),
             "failed": [{"scene": s, "seed": sd, "label": o.label, "node": o.failed_node, "reason": o.reason}
-                       for s, sd, o in outcomes if not o.ok]}
+                       for s, sd, o in outcomes if not o.ok],
+            "outcomes": [(s, sd, o.label, o.ok, o.failed_node, o.reason) for s, sd, o in outcomes],
+            "sim_s": [round(o.sim_s, 6) for _, _, o in outcomes]}

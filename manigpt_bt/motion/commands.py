@@ -18,6 +18,8 @@ def add_commands(sub: argparse._SubParsersAction, bench: argparse._SubParsersAct
     _common(plan, _cmd_plan)
     grasp = bench.add_parser("grasp", help="fetch every graspable object of random simulated scenes")
     grasp.add_argument("--scenes", type=int, default=20, help="number of random scenes (default 20)")
+    grasp.add_argument("--repeats", type=int, default=1,
+                       help="run the benchmark this many times with the same seed and report the spread (default 1)")
     _common(grasp, _cmd_grasp)
 
 
@@ -78,11 +80,12 @@ def _cmd_grasp(args) -> int:
     from manigpt_bt.motion.benchmarks import bench_grasp
 
     _positive(args.scenes, "--scenes")
+    _positive(args.repeats, "--repeats")
 
     def progress(scene, seed, outcome):
         mark = "ok" if outcome.ok else f"FAILED at {outcome.failed_node}: {outcome.reason}"
         print(f"[{scene} seed {seed}] {outcome.label}: {mark} ({outcome.wall_s:.1f} s wall, "
               f"{outcome.sim_s:.1f} s simulated)", file=sys.stderr, flush=True)
 
-    _emit(bench_grasp(_robot(args), args.scenes, args.seed, progress=progress), args.json)
+    _emit(bench_grasp(_robot(args), args.scenes, args.seed, progress=progress, repeats=args.repeats), args.json)
     return 0

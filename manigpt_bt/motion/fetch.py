@@ -8,7 +8,7 @@ writing ``/decision/target``, which is what ``decide`` would write for ``grasp(x
 from __future__ import annotations
 
 import time
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
@@ -43,6 +43,21 @@ class FetchOutcome:
     sim_s: float
     ticks: int
     failed_node: str = ""
+    #: Simulated and wall-clock seconds by phase (:data:`PHASES`); the simulator stands still while
+    #: the skills compute (lock-step), so planning shows in the wall column and in ``compute_s``.
+    phase_sim_s: dict[str, float] = field(default_factory=dict)
+    phase_wall_s: dict[str, float] = field(default_factory=dict)
+    compute_s: float = 0.0  # wall seconds inside the motion facade (IK, planning, timing, checks)
+
+
+#: The phase of a fetch each grasp-tree behaviour (by class) belongs to.
+PHASES = {"Perceive": "perceive", "LocateTarget": "plan", "ChooseGrasp": "plan", "MoveToPregrasp": "pregrasp",
+          "Approach": "approach", "CloseGripper": "close", "Lift": "lift", "VerifyGrasp": "verify",
+          "MoveToHandover": "carry", "ReleaseOnTake": "handover", "MoveHome": "home", "Recover": "recover"}
+
+
+def _phase(node: Any) -> str:
+    return PHASES.get(type(node).__name__, "other")
 
 
 def build_fetch_tree(services: Any, grasp_tree: Path = GRASP_TREE) -> py_trees.behaviour.Behaviour:
@@ -68,13 +83,25 @@ def fetch(services: Any, label: str, *, timeout_s: float = 300.0, tick_period_s:
     client.set(REASON_KEY, "", overwrite=True)
     backend = services.backend
     sim0 = float(getattr(backend, "sim_time_s", 0.0))
+    motion = getattr(services, "motion", None)
+    compute0 = float(getattr(motion, "compute_s", 0.0))
     start = time.perf_counter()
     ticks = 0
     failed = ""
+    phase_sim: dict[str, float] = {}
+    phase_wall: dict[str, float] = {}
+    running = "other"  # the phase of the leaf that ran since the last tick
+    last_sim, last_wall = sim0, start
     try:
         while True:
             tree.tick()
             ticks += 1
+            now_sim, now_wall = float(getattr(backend, "sim_time_s", 0.0)), time.perf_counter()
+            phase_sim[running] = phase_sim.get(running, 0.0) + now_sim - last_sim
+            phase_wall[running] = phase_wall.get(running, 0.0) + now_wall - last_wall
+            last_sim, last_wall = now_sim, now_wall
+            active = next((n for n in root.iterate() if n.status == Status.RUNNING and not n.children), None)
+            running = _phase(active) if active is not None else "other"
             if not failed:
                 # The first leaf seen failing is the cause; the recovery that follows fails too.
                 failed = next((n.name for n in root.iterate() if n.status == Status.FAILURE and not n.children
@@ -96,4 +123,7 @@ def fetch(services: Any, label: str, *, timeout_s: float = 300.0, tick_period_s:
     else:
         failed = ""
     return FetchOutcome(label, root.status == Status.SUCCESS, reason, time.perf_counter() - start,
-                        float(getattr(backend, "sim_time_s", 0.0)) - sim0, ticks, failed)
+                        float(getattr(backend, "sim_time_s", 0.0)) - sim0, ticks, failed,
+                        {k: round(v, 4) for k, v in phase_sim.items()},
+                        {k: round(v, 4) for k, v in phase_wall.items()},
+                        round(float(getattr(motion, "compute_s", 0.0)) - compute0, 4))
