@@ -41,6 +41,11 @@ from manigpt_bt.tree.skill import Skill, SlowSkill
 
 #: How often a worker checks for cancellation while the arm moves (s).
 POLL_S = 0.02
+#: Carrying: fractions of the joint speed and acceleration limits (a friction grasp holds better
+#: through small accelerations), and both for thin objects held by a narrow band of the pads.
+CARRY_VELOCITY_SCALE = 1.0
+CARRY_ACCELERATION_SCALE = 1.0
+CARRY_DELICATE_ACCELERATION_SCALE = 0.3
 
 _TARGET = {"target": "/decision/target"}
 _DETECTION = {"detection": "/grasp/detection"}
@@ -405,7 +410,11 @@ class VerifyGrasp(Skill):
 
 
 @register("lift", doc="Lift the held object straight up.",
-          params=[Param("height_m", float, default=0.12, min=0.02, max=0.4, unit="m", doc="how far up")],
+          params=[Param("height_m", float, default=0.12, min=0.02, max=0.4, unit="m", doc="how far up"),
+                  Param("speed_m_s", float, default=0.2, min=0.01, max=0.5, unit="m/s",
+                        doc="tool speed along the line (the approach keeps the motion options' 0.1 m/s)"),
+                  Param("velocity_scale", float, default=0.5, min=0.05, max=1.0,
+                        doc="fraction of the joint speed and acceleration limits along the line")],
           reads=_PLAN)
 class Lift(_GraspSkill):
     """A straight vertical tool line; the table under the object is allowed as the object leaves it."""
@@ -415,6 +424,8 @@ class Lift(_GraspSkill):
         if plan is None:
             raise GraspError("no grasp plan on the blackboard", reason="I have no grasp for it")
         height = self.params.get("height_m", 0.12)
+        speed = self.params.get("speed_m_s", 0.2)
+        scale = self.params.get("velocity_scale", 0.5)
 
         def work(cancel: threading.Event) -> None:
             q = self.motion.current_q()
@@ -425,7 +436,7 @@ class Lift(_GraspSkill):
             allowed = [TABLE, *self.motion.touching(q)]
             try:
                 with self.motion.allowing(allowed), self.motion.close_to_objects():
-                    trajectory = self.motion.plan_line(base_T_lifted, q)
+                    trajectory = self.motion.plan_line(base_T_lifted, q, max_speed_m_s=speed, velocity_scale=scale)
             except MotionError as exc:
                 raise GraspError(str(exc), reason=f"I cannot lift the {plan.label}") from None
             self._execute(trajectory, cancel, f"lifting the {plan.label}")
@@ -435,10 +446,12 @@ class Lift(_GraspSkill):
 
 @register("move_to_handover", doc="Carry the held object to the hand-over pose, around the obstacles.",
           params=[Param("pose", str, default="handover", doc="named robot pose where the person takes it"),
-                  Param("velocity_scale", float, default=0.3, min=0.05, max=1.0,
-                        doc="fraction of the joint speed and acceleration limits while carrying"),
-                  Param("delicate_velocity_scale", float, default=0.15, min=0.05, max=1.0,
-                        doc="the same for objects held by a narrow band of the pads (thin ones)"),
+                  Param("velocity_scale", float, default=CARRY_VELOCITY_SCALE, min=0.05, max=1.0,
+                        doc="fraction of the joint speed limits while carrying"),
+                  Param("acceleration_scale", float, default=CARRY_ACCELERATION_SCALE, min=0.05, max=1.0,
+                        doc="fraction of the joint acceleration limits while carrying"),
+                  Param("delicate_acceleration_scale", float, default=CARRY_DELICATE_ACCELERATION_SCALE, min=0.05,
+                        max=1.0, doc="the acceleration fraction for objects held by a narrow band of the pads (thin ones)"),
                   Param("delicate_contact_m", float, default=0.02, min=0.0, max=0.1, unit="m",
                         doc="a contact band lower than this counts as delicate")],
           reads=_PLAN)
@@ -451,15 +464,17 @@ class MoveToHandover(_GraspSkill):
         plan: GraspPlan | None = self.read("plan")
         label = plan.label if plan is not None else "object"
         goal = self.robot.pose(self.params.get("pose", "handover"))
-        scale = self.params.get("velocity_scale", 0.3)
+        scale = self.params.get("velocity_scale", CARRY_VELOCITY_SCALE)
+        acceleration = self.params.get("acceleration_scale", CARRY_ACCELERATION_SCALE)
         if plan is not None and plan.contact_height_m < self.params.get("delicate_contact_m", 0.02):
             # A narrow band of pad resists little torque: a spoon held by 13 mm slipped at 0.5 in simulation.
-            scale = self.params.get("delicate_velocity_scale", 0.15)
+            acceleration = min(acceleration, self.params.get("delicate_acceleration_scale",
+                                                             CARRY_DELICATE_ACCELERATION_SCALE))
 
         def work(cancel: threading.Event) -> None:
             try:
                 # Gently: a friction grasp holds better through smaller accelerations.
-                trajectory = self.motion.plan_to(goal, velocity_scale=scale)
+                trajectory = self.motion.plan_to(goal, velocity_scale=scale, acceleration_scale=acceleration)
             except MotionError as exc:
                 raise GraspError(str(exc), reason=f"I found no safe way to bring you the {label}") from None
             self._execute(trajectory, cancel, f"bringing you the {label}")
