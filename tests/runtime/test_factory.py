@@ -173,3 +173,19 @@ def test_the_command_line_fails_with_exit_2_naming_the_choices(argv, expected, t
     assert result.returncode == 2, result.stderr
     assert expected in result.stderr
     assert "Traceback" not in result.stderr
+
+
+def test_run_and_daemon_flags_make_the_same_config(tmp_path):
+    from manigpt_bt.cli import build_parser
+    from manigpt_bt.runtime.commands import runtime_config
+
+    flags = ["--backend", "kortex", "--detector", "owlv2", "--detector-model", str(tmp_path),
+             "--detector-labels", "knowledge", "--detector-threshold", "0.3", "--kortex-address", "10.0.0.9",
+             "--camera", "realsense", "--scene", "a kitchen", "--model", str(tmp_path)]
+    daemon = runtime_config(build_parser().parse_args(["daemon", *flags]))
+    run = runtime_config(build_parser().parse_args(["run", *flags]))
+    assert daemon == run
+    assert daemon == RuntimeConfig(
+        backend="kortex", detector="owlv2", scene="a kitchen", model_dir=tmp_path,
+        detector_settings=DetectorSettings(model_dir=tmp_path, labels="knowledge", score_threshold=0.3),
+        kortex=KortexSettings(address="10.0.0.9", camera="realsense"))
