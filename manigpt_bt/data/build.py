@@ -13,10 +13,11 @@ from dataclasses import asdict, dataclass, field
 from pathlib import Path
 
 from manigpt_bt import resources
-from manigpt_bt.data.generator import World, Writer, WriterConfig, held_out_candidates
+from manigpt_bt.data.generator import World, Writer, WriterConfig
 from manigpt_bt.data.knowledge import KnowledgeBase
 from manigpt_bt.data.records import Dialogue, read_dialogues, write_dialogues
 from manigpt_bt.data.splits import HoldOut, HoldOutConfig, choose_hold_out, test_world, train_world
+from manigpt_bt.data.wording import held_out_candidates
 from manigpt_bt.errors import DataError, UsageError
 
 #: The hand-written seed set shipped in the repository.

@@ -140,7 +140,8 @@ def run_self_instruct(model_dir: str | Path, kb: KnowledgeBase, out_dir: str | P
     """
     import torch
 
-    from manigpt_bt.data.generator import Writer, held_out_candidates
+    from manigpt_bt.data.generator import Writer
+    from manigpt_bt.data.wording import held_out_candidates
 
     gen_cfg = gen_cfg or GenerateConfig(seed=cfg.seed)
     seeds = load_seeds(seed_file)
@@ -157,9 +158,9 @@ def run_self_instruct(model_dir: str | Path, kb: KnowledgeBase, out_dir: str | P
     rejected: Counter[str] = Counter()
     seen: set[str] = set()
     for i in range(cfg.attempts):
-        writer.rng = random.Random(f"self-instruct:{cfg.seed}:{i}")
-        table = writer._table()
-        instruction = make_instruction(writer.scenario.description, table.labels)
+        scene = writer.tables.draw(random.Random(f"self-instruct:{cfg.seed}:{i}"))
+        table = scene.table
+        instruction = make_instruction(scene.scenario.description, table.labels)
         prompt = build_prompt(rng.sample(seeds, min(cfg.shots, len(seeds))), instruction)
         ids = tok(prompt, return_tensors="pt").input_ids[:, -limit:]  # keep the new scene when too long
         with torch.no_grad():
@@ -168,7 +169,7 @@ def run_self_instruct(model_dir: str | Path, kb: KnowledgeBase, out_dir: str | P
                                  pad_token_id=tok.pad_token_id if tok.pad_token_id is not None else tok.eos_token_id)
         text = tok.decode(out[0, ids.shape[1]:], skip_special_tokens=True)
         try:
-            d = parse_completion(text, rid=f"selfinstruct-{i:05d}", scenario=writer.scenario.name,
+            d = parse_completion(text, rid=f"selfinstruct-{i:05d}", scenario=scene.scenario.name,
                                  instruction=instruction, objects=table.labels)
         except DataError as exc:
             rejected[_reason(exc)] += 1

@@ -7,8 +7,8 @@ import re
 import pytest
 
 from manigpt_bt.data.build import DatasetBuilder, GenerateConfig
-from manigpt_bt.data.generator import HELD_OUT_CANDIDATES
 from manigpt_bt.data.splits import HoldOutConfig, choose_hold_out
+from manigpt_bt.data.wording import HELD_OUT_CANDIDATES
 from manigpt_bt.errors import UsageError
 
 

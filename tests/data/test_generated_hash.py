@@ -16,7 +16,7 @@ from pathlib import Path
 import pytest
 
 from manigpt_bt import cli
-from manigpt_bt.data import generator
+from manigpt_bt.data import wording
 from manigpt_bt.data.build import DEFAULT_SEED_FILE, GenerateConfig, generate_dataset
 from manigpt_bt.data.generator import WriterConfig
 from manigpt_bt.data.knowledge import load_knowledge
@@ -99,9 +99,9 @@ def test_every_template_is_where_it_was():
     uses it."""
     inventory = {
         "banks": [[[t.id, t.group, t.text] for ts in bank.groups.values() for t in ts]
-                  + [bank.ids()] + [bank.later_ids(k) for k in range(2)] for bank in generator._BANKS],
-        "compose": [generator.OPENERS, generator.CLOSERS, generator.CONTEXT, generator.TRAILERS],
-        "held_out_candidates": [generator.held_out_candidates(k) for k in range(3)],
+                  + [bank.ids()] + [bank.later_ids(k) for k in range(2)] for bank in wording.BANKS],
+        "compose": [wording.OPENERS, wording.CLOSERS, wording.CONTEXT, wording.TRAILERS],
+        "held_out_candidates": [wording.held_out_candidates(k) for k in range(3)],
     }
     data = json.dumps(inventory, ensure_ascii=False, sort_keys=True).encode()
     assert hashlib.sha256(data).hexdigest() == INVENTORY

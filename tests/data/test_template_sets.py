@@ -9,7 +9,7 @@ import re
 
 import pytest
 
-from manigpt_bt.data import generator
+from manigpt_bt.data import wording
 from manigpt_bt.data.build import DatasetBuilder, GenerateConfig
 from manigpt_bt.data.generator import WriterConfig
 from manigpt_bt.data.knowledge import load_knowledge
@@ -37,7 +37,7 @@ def test_surface_forms_expands_every_alternation():
 
 
 def _added_by_group():
-    for bank in generator._BANKS:
+    for bank in wording.BANKS:
         added = set(bank.later_ids(0))
         for group, templates in bank.groups.items():
             first = [t for t in templates if t.id not in added]
@@ -69,9 +69,9 @@ def assert_later_set_leaves_the_hold_out(kb, earlier: list[str], with_later: lis
 
 
 def test_added_templates_leave_the_first_sets_hold_out_as_it_was(kb):
-    assert_later_set_leaves_the_hold_out(kb, generator.held_out_candidates(0),
-                                         generator.held_out_candidates(1),
-                                         {i for bank in generator._BANKS for i in bank.later_ids(0)})
+    assert_later_set_leaves_the_hold_out(kb, wording.held_out_candidates(0),
+                                         wording.held_out_candidates(1),
+                                         {i for bank in wording.BANKS for i in bank.later_ids(0)})
 
 
 @pytest.mark.parametrize("more", [False, True])
@@ -96,7 +96,7 @@ def test_no_added_template_says_what_a_held_out_one_of_the_shipped_data_says():
 
 
 def _extra_by_group():
-    for bank in generator._BANKS:
+    for bank in wording.BANKS:
         extra = set(bank.later_ids(1))
         for group, templates in bank.groups.items():
             yield group, bank.get(group, added=1), [t for t in templates if t.id in extra]
@@ -115,9 +115,9 @@ def test_every_extra_template_has_its_groups_slots_and_renders():
 
 
 def test_the_extra_set_leaves_the_earlier_sets_hold_out_as_it_was(kb):
-    assert_later_set_leaves_the_hold_out(kb, generator.held_out_candidates(1),
-                                         generator.held_out_candidates(2),
-                                         {i for bank in generator._BANKS for i in bank.later_ids(1)})
+    assert_later_set_leaves_the_hold_out(kb, wording.held_out_candidates(1),
+                                         wording.held_out_candidates(2),
+                                         {i for bank in wording.BANKS for i in bank.later_ids(1)})
 
 
 @pytest.mark.parametrize("extra", [False, True])
