@@ -43,17 +43,20 @@ def _path_limits(u: np.ndarray, v_max: np.ndarray, a_max: np.ndarray) -> tuple[f
     return float(np.min(s_dot)), float(np.min(s_ddot))
 
 
-#: TOPP-RA enforces the limits at its grid points; between them the constant-acceleration
-#: interpolation can exceed them slightly, so it is given this fraction of them.
-LIMIT_MARGIN = 0.98
+#: TOPP-RA enforces the limits at its grid points. Along a straight segment the constant-
+#: acceleration interpolation between them stays within them exactly; where a blend curves, the
+#: acceleration between grid points can exceed them slightly. So it is given these fractions.
+LIMIT_MARGIN = 0.995
+BLEND_ACCELERATION_MARGIN = 0.97
 #: Spacing of the points laid along a segment for the blended spline (rad, joint-space L2).
 DENSE_STEP_RAD = 0.1
 #: TOPP-RA's grid: a point every GRID_STEP_RAD of path (at least MIN_GRID, at most MAX_GRID
-#: intervals), and every FINE_GRID_STEP_RAD inside the blends.
-GRID_STEP_RAD = 0.05
-MIN_GRID = 30
+#: intervals), and FINE_GRID_POINTS across each blend (at most FINE_GRID_STEP_RAD apart).
+GRID_STEP_RAD = 0.1
+MIN_GRID = 20
 MAX_GRID = 300
-FINE_GRID_STEP_RAD = 0.005
+FINE_GRID_STEP_RAD = 0.01
+FINE_GRID_POINTS = 120
 
 
 def time_optimal(path: list[np.ndarray], max_velocity_rad_s: np.ndarray, max_acceleration_rad_s2: np.ndarray,
@@ -80,7 +83,7 @@ def time_optimal(path: list[np.ndarray], max_velocity_rad_s: np.ndarray, max_acc
         pieces = [_toppra(np.array([a, b]), v_max, a_max, sample_period_s) for a, b in zip(q[:-1], q[1:], strict=False)]
         return _concatenate(pieces)
     points, blends = _blended_points(q, blend_radius_rad)
-    return _toppra(points, v_max, a_max, sample_period_s, blends)
+    return _toppra(points, v_max, a_max * BLEND_ACCELERATION_MARGIN / LIMIT_MARGIN, sample_period_s, blends)
 
 
 def _blended_points(q: np.ndarray, radius: float) -> tuple[np.ndarray, list[tuple[float, float]]]:
@@ -111,7 +114,7 @@ def _blended_points(q: np.ndarray, radius: float) -> tuple[np.ndarray, list[tupl
         if radii[i] > 0:
             # The chord length runs a little short of the polyline's inside a blend: scale.
             at = along[i] * chord[-1] / along[-1]
-            spans.append((at - 2.0 * radii[i], at + 2.0 * radii[i]))
+            spans.append((at - 2.5 * radii[i], at + 2.5 * radii[i]))
     return points, spans
 
 
@@ -119,8 +122,8 @@ def _toppra(points: np.ndarray, v_max: np.ndarray, a_max: np.ndarray, sample_per
             fine: list[tuple[float, float]] = ()) -> JointTrajectory:
     """TOPP-RA along the cubic spline (chord-length parameter) through ``points``, rest to rest.
 
-    The grid has a point every GRID_STEP_RAD of chord length, and every FINE_GRID_STEP_RAD
-    in the ``fine`` spans (the blends: TOPP-RA holds the limits at grid points, and where the
+    The grid has a point every GRID_STEP_RAD of chord length, and FINE_GRID_POINTS across
+    each of the ``fine`` spans (the blends: TOPP-RA holds the limits at grid points, and where the
     path curves the acceleration between them would stray beyond them on a coarse grid).
     """
     import toppra
@@ -136,9 +139,11 @@ def _toppra(points: np.ndarray, v_max: np.ndarray, a_max: np.ndarray, sample_per
     length = float(chord[-1])
     grid = [np.linspace(0.0, length, int(np.clip(np.ceil(length / GRID_STEP_RAD), MIN_GRID, MAX_GRID)) + 1)]
     for lo, hi in fine:
+        # As fine as the blend is tight: FINE_GRID_POINTS across it, never coarser than FINE_GRID_STEP_RAD.
+        step = min(FINE_GRID_STEP_RAD, (hi - lo) / FINE_GRID_POINTS)
         lo, hi = max(lo, 0.0), min(hi, length)
         if hi > lo:
-            grid.append(np.linspace(lo, hi, int(np.ceil((hi - lo) / FINE_GRID_STEP_RAD)) + 1))
+            grid.append(np.linspace(lo, hi, int(np.ceil((hi - lo) / step)) + 1))
     gridpoints = np.unique(np.concatenate(grid))
     gridpoints = gridpoints[np.concatenate([[True], np.diff(gridpoints) > 1e-7])]
     gridpoints[0], gridpoints[-1] = spline.path_interval
