@@ -173,18 +173,17 @@ def clutter_obstacles(robot: Any, seed: int) -> tuple[str, list[Obstacle]]:
 
 
 def bench_plan(robot: Any, n: int, seed: int = 0, options: Any = None) -> dict[str, Any]:
-    """RRTConnect + simplification + timing between ``n`` random start/goal pairs among a scene's objects.
+    """RRTConnect + simplification + timing (TOPP-RA, blended, checked) between ``n`` random pairs among a scene's objects.
 
     ``options`` is a :class:`~manigpt_bt.motion.facade.MotionOptions` (default: the defaults).
     """
     from manigpt_bt.errors import PlanningError
     from manigpt_bt.motion.facade import Motion
     from manigpt_bt.motion.planning import path_length_rad
-    from manigpt_bt.motion.timing import time_parameterize
-
     motion = Motion(robot, None, options, seed=seed)
+    motion.time_path([np.zeros(robot.dof), np.full(robot.dof, 0.1)])  # imports TOPP-RA outside the clock
     rng = np.random.default_rng(seed)
-    ok, times, cpu, timing_s, lengths, durations, waypoints = 0, [], [], [], [], [], []
+    ok, times, cpu, timing_s, lengths, durations, waypoints, blends = 0, [], [], [], [], [], [], []
     scenes: Counter[str] = Counter()
     for i in range(n):
         if i % 10 == 0:  # a new table every ten queries
@@ -197,8 +196,11 @@ def bench_plan(robot: Any, n: int, seed: int = 0, options: Any = None) -> dict[s
             try:
                 path = motion.plan_path(goal, start)
                 t1 = time.perf_counter()
-                trajectory = time_parameterize(path, robot.max_velocity_rad_s, robot.max_acceleration_rad_s2)
+                # TOPP-RA along the path blended through its corners, the blends checked as timed.
+                trajectory = motion.time_path(path)
                 timing_s.append(time.perf_counter() - t1)
+                if len(path) > 2:
+                    blends.append(motion.last_timing["blend_radius_rad"])
             except PlanningError:
                 path = None
         times.append(clock.wall_s)
@@ -213,7 +215,9 @@ def bench_plan(robot: Any, n: int, seed: int = 0, options: Any = None) -> dict[s
             "timing_median_ms": round(float(np.median(timing_s)) * 1e3, 4) if timing_s else None,
             "median_path_length_rad": round(float(np.median(lengths)), 4) if lengths else None,
             "median_waypoints": float(np.median(waypoints)) if waypoints else None,
-            "median_duration_s": round(float(np.median(durations)), 3) if durations else None}
+            "median_duration_s": round(float(np.median(durations)), 3) if durations else None,
+            "paths_with_corners": len(blends),
+            "corners_blended": round(float(np.mean(np.asarray(blends) > 0)), 4) if blends else None}
 
 
 def _random_above_table(motion: Any, rng: np.random.Generator) -> np.ndarray:
