@@ -232,3 +232,25 @@ def test_boxes_become_detections_in_the_base_frame(tiny_owlv2_double, robot):
         # Masks hold only things standing on the table, never the gripper in the bottom of the view.
         assert 0.0 < det.position[2] < 0.4
         assert np.all(np.isfinite(det.position)) and np.all(det.extent > 0)
+
+
+def test_decode_matches_transformers_post_processing(tiny_owlv2_double):
+    """Our post-processing gives transformers' boxes, scores and labels for the same raw outputs."""
+    import torch
+
+    model = OwlV2Model(tiny_owlv2_double)
+    rgb = np.random.default_rng(0).integers(0, 255, (H, W, 3), dtype=np.uint8)
+    queries = owl_queries(LABELS)
+    inputs = model.processor(text=[queries], images=rgb, return_tensors="pt", padding="max_length",
+                             truncation=True, max_length=16)
+    with torch.no_grad():
+        outputs = model.model(**inputs)
+    side = max(H, W)
+    theirs = model.processor.post_process_grounded_object_detection(
+        outputs, threshold=0.3, target_sizes=[(side, side)], text_labels=[LABELS])[0]
+    logits, pred_boxes = model(rgb, queries)
+    boxes, scores, label_ids = decode_predictions(logits, pred_boxes, H, W, threshold=0.3)
+    assert len(boxes) == len(theirs["boxes"]) > 0
+    np.testing.assert_allclose(boxes, theirs["boxes"].numpy(), atol=1e-3)
+    np.testing.assert_allclose(scores, theirs["scores"].numpy(), atol=1e-6)
+    assert label_ids.tolist() == theirs["labels"].tolist()
