@@ -453,7 +453,8 @@ class PyBulletBackend:
 
     @property
     def sim_time_s(self) -> float:
-        """Simulated time since the scene came to rest (s)."""
+        """Simulated time since the scene came to rest (s); lock-step: once settling after the last command ended."""
+        self._wait_quiet()
         return self._sim_time_s
 
     def joint_positions(self) -> np.ndarray:

@@ -232,8 +232,7 @@ def test_settling_after_a_command_ends_once_everything_is_at_rest(make_sim, robo
     from manigpt_bt.robot.pybullet_backend import SETTLE_AFTER_S
 
     sim = make_sim("kitchen", seed=5)
-    handle = sim.execute(joint_interpolation(sim.joint_positions(), robot.pose("observe"), robot))
-    assert handle.wait(60.0)
-    end = sim.sim_time_s
-    sim.joint_positions()  # waits for the settling
-    assert sim.sim_time_s - end < SETTLE_AFTER_S
+    trajectory = joint_interpolation(sim.joint_positions(), robot.pose("observe"), robot)
+    assert sim.execute(trajectory).wait(60.0)
+    # Read once the settling has ended: well before its cap, the arm and the objects being at rest.
+    assert trajectory.duration_s < sim.sim_time_s < trajectory.duration_s + SETTLE_AFTER_S
