@@ -60,6 +60,30 @@ def _phase(node: Any) -> str:
     return PHASES.get(type(node).__name__, "other")
 
 
+def _time_work(node: Any, backend: Any, phase_sim: dict[str, float]) -> None:
+    """Add the simulated seconds of each run of ``node``'s worker to ``phase_sim`` under its phase.
+
+    Read in the worker, before and after its work: the lock-step simulator advances only for the
+    worker's own commands, so the figure is exact (a tick-by-tick split would depend on when the
+    ticks fall).
+    """
+    begin, phase = node.begin, _phase(node)
+
+    def timed_begin() -> Any:
+        work = begin()
+
+        def timed(cancel: Any) -> Any:
+            t0 = float(getattr(backend, "sim_time_s", 0.0))
+            try:
+                return work(cancel)
+            finally:
+                phase_sim[phase] = phase_sim.get(phase, 0.0) + float(getattr(backend, "sim_time_s", 0.0)) - t0
+
+        return timed
+
+    node.begin = timed_begin
+
+
 def build_fetch_tree(services: Any, grasp_tree: Path = GRASP_TREE) -> py_trees.behaviour.Behaviour:
     """``perceive`` then the grasp subtree, built with ``services``."""
     from manigpt_bt.tree.loader import build_tree, parse_tree_text
@@ -74,6 +98,11 @@ def fetch(services: Any, label: str, *, timeout_s: float = 300.0, tick_period_s:
           grasp_tree: Path = GRASP_TREE, on_tick: Any = None) -> FetchOutcome:
     """Fetch ``label`` with the real skills on ``services.backend``; never raises for a failed grasp."""
     root = build_fetch_tree(services, grasp_tree)
+    backend = services.backend
+    phase_sim: dict[str, float] = {}
+    for node in root.iterate():
+        if hasattr(node, "begin"):  # a SlowSkill: its worker is what moves the arm
+            _time_work(node, backend, phase_sim)
     tree = py_trees.trees.BehaviourTree(root)
     tree.setup(timeout=15.0)
     client = py_trees.blackboard.Client(name="fetch-driver")
@@ -81,25 +110,22 @@ def fetch(services: Any, label: str, *, timeout_s: float = 300.0, tick_period_s:
         client.register_key(key=key, access=Access.WRITE)
     client.set("/decision/target", label, overwrite=True)
     client.set(REASON_KEY, "", overwrite=True)
-    backend = services.backend
     sim0 = float(getattr(backend, "sim_time_s", 0.0))
     motion = getattr(services, "motion", None)
     compute0 = float(getattr(motion, "compute_s", 0.0))
     start = time.perf_counter()
     ticks = 0
     failed = ""
-    phase_sim: dict[str, float] = {}
     phase_wall: dict[str, float] = {}
     running = "other"  # the phase of the leaf that ran since the last tick
-    last_sim, last_wall = sim0, start
+    last_wall = start
     try:
         while True:
             tree.tick()
             ticks += 1
-            now_sim, now_wall = float(getattr(backend, "sim_time_s", 0.0)), time.perf_counter()
-            phase_sim[running] = phase_sim.get(running, 0.0) + now_sim - last_sim
+            now_wall = time.perf_counter()
             phase_wall[running] = phase_wall.get(running, 0.0) + now_wall - last_wall
-            last_sim, last_wall = now_sim, now_wall
+            last_wall = now_wall
             active = next((n for n in root.iterate() if n.status == Status.RUNNING and not n.children), None)
             running = _phase(active) if active is not None else "other"
             if not failed:
