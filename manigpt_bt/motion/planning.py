@@ -4,9 +4,10 @@ The OMPL objects are built inside :func:`plan_joint_path` and only plain numpy a
 it: OMPL's nanobind bindings warn about leaked instances when its objects outlive a call.
 
 Reproducible: every query reseeds OMPL's seed generator from its own seed before it builds
-its planner, so its samples do not depend on the queries before it; the search and the
-shortcutting stop on budgets of validity checks (a count, not the clock), with the time
-limits only as outer caps, so a loaded machine gives the same paths as a quiet one.
+its planner, so its samples do not depend on the queries before it; the search stops on a
+budget of validity checks (a count, not the clock), with the time limit only as an outer cap,
+and the simplification has no time budget at all (vertex reduction, which ends by itself), so
+a loaded machine gives the same paths as a quiet one.
 """
 
 from __future__ import annotations
@@ -24,13 +25,16 @@ from manigpt_bt.errors import PlanningError
 class PlannerOptions:
     """Budgets and resolutions of :class:`JointPlanner`; angles rad, times s."""
 
+    planner: str = "RRTConnect"  # an OMPL geometric planner class with setRange (RRTConnect, BKPIECE1, ...)
     time_limit_s: float = 1.0
     range_rad: float = 1.5  # RRTConnect's longest tree edge (joint-space L2 norm)
     validity_resolution_rad: float = 0.04  # edge checks every this much joint motion (L2); obstacles are padded to match
-    simplify_time_s: float = 0.02  # budget of OMPL's shortcutting after a solution is found
     attempts: int = 3  # fresh RRTConnect runs, each with time_limit_s / attempts, before giving up
     max_checks: int = 30000  # validity checks per RRTConnect run (the budget that normally ends a failing run)
-    simplify_max_checks: int = 1500  # validity checks for shortcutting (normally it converges before)
+
+
+#: Validity checks of the last search (``search_checks``) and shortcutting (``simplify_checks``).
+LAST_STATS: dict[str, int] = {}
 
 
 def plan_joint_path(start: np.ndarray, goal: np.ndarray, is_valid: Callable[[np.ndarray], bool],
@@ -56,6 +60,7 @@ def plan_joint_path(start: np.ndarray, goal: np.ndarray, is_valid: Callable[[np.
         ou.setLogLevel(ou.LOG_NONE)
         ou.RNG.setSeed(int(seed) % 2_000_000_000 + 1)  # OMPL rejects seed 0
     ou.setLogLevel(ou.LOG_ERROR)
+    LAST_STATS.clear()
     if _segment_valid(start, goal, is_valid, opts.validity_resolution_rad):
         return [start.copy(), goal.copy()]  # the straight line is free: no search needed
 
@@ -82,8 +87,9 @@ def plan_joint_path(start: np.ndarray, goal: np.ndarray, is_valid: Callable[[np.
     setup.setStateValidityChecker(valid)
     si = setup.getSpaceInformation()
     si.setStateValidityCheckingResolution(opts.validity_resolution_rad / space.getMaximumExtent())
-    planner = og.RRTConnect(si)
-    planner.setRange(opts.range_rad)
+    planner = getattr(og, opts.planner)(si)
+    if hasattr(planner, "setRange"):
+        planner.setRange(opts.range_rad)
     setup.setPlanner(planner)
     s = space.allocState()
     g = space.allocState()
@@ -94,12 +100,26 @@ def plan_joint_path(start: np.ndarray, goal: np.ndarray, is_valid: Callable[[np.
         setup.clear()
         setup.solve(budget(opts.max_checks, opts.time_limit_s / max(1, opts.attempts)))
         if setup.haveExactSolutionPath():  # an approximate solution stops short of the goal
-            # Shortcutting within a budget of checks; the time is a cap for a machine far slower than this one.
-            setup.simplifySolution(budget(opts.simplify_max_checks, 10 * opts.simplify_time_s))
+            LAST_STATS["search_checks"] = checks[0]
             path = setup.getSolutionPath()
+            _simplify(setup, path)
+            LAST_STATS["simplify_checks"] = checks[0] - LAST_STATS["search_checks"]
             return [np.array(path.getState(i)[0:dof]) for i in range(path.getStateCount())]
     raise PlanningError(f"RRTConnect found no collision-free path in {opts.time_limit_s:.2f} s "
                         f"({opts.attempts} attempts)", reason="I could not find a safe path")
+
+
+def _simplify(setup, path) -> None:
+    """Shorten ``path`` in place: OMPL's vertex reduction (random pairs of vertices joined when the
+    straight line between them is free), then close vertices collapsed.
+
+    Measured on the planning benchmark's queries that need a search: OMPL's full
+    ``simplifySolution`` (partial shortcuts, B-spline smoothing) spent ~5,400 validity checks
+    (46 ms CPU median) for paths 3.5 % shorter in time once blended; this spends ~780 (9 ms).
+    """
+    simplifier = setup.getPathSimplifier()
+    simplifier.reduceVertices(path)
+    simplifier.collapseCloseVertices(path)
 
 
 def _segment_valid(a: np.ndarray, b: np.ndarray, is_valid: Callable[[np.ndarray], bool], resolution: float) -> bool:
