@@ -14,7 +14,12 @@ Measured (the paper reports 70 % correct actions and replies in free multi-round
   ``eval-format.md`` asks for (``turn_intent_accuracy``: with grasp ≡ confirm);
 - ``task_success``: goals that ended right — the wanted object in the person's hand, or a
   correct "not here" / refusal / "no thanks";
-- turns per task, and failures by kind (per wrong turn and per failed task).
+- turns per task, and failures by kind (per wrong turn and per failed task);
+- ``replies``: every reply the robot gave, checked by the reply checker
+  (:func:`manigpt_bt.evaluation.reply_check.check_reply`, the one ``eval replies`` uses) against
+  the executed action, its outcome (``done`` or the failure reason the tree gave, the first step
+  that failed) and what the simulator says reached the person's hand: the pass rate, failing
+  replies by kind of problem, and a few of them.
 """
 
 from __future__ import annotations
@@ -30,6 +35,7 @@ from typing import Any
 
 from manigpt_bt.errors import DataError, ManiGptError, UsageError
 from manigpt_bt.evaluation.provenance import training_data_dir
+from manigpt_bt.evaluation.reply_check import check_reply, knowledge_labels, problem_kind
 from manigpt_bt.evaluation.scoring import Expectation, Prediction, intent_correct, strict_correct
 from manigpt_bt.evaluation.sim_session import OraclePolicy, RobotSession, SimSession
 from manigpt_bt.evaluation.simulated_user import (
@@ -44,6 +50,8 @@ from manigpt_bt.evaluation.simulated_user import (
 
 #: The paper's figure for free multi-round dialogue (correct actions and replies).
 PAPER_MULTI_ROUND = 0.70
+#: How many failing replies the summary lists (all of them are in the ``--record`` file).
+FAILING_REPLIES_SHOWN = 5
 #: What the project must reach over at least :data:`FLOOR_EPISODES` episodes.
 FLOORS = {"turn_accuracy": 0.90, "task_success": 0.90}
 FLOOR_EPISODES = 20
@@ -103,6 +111,8 @@ class TurnRecord:
     strict: bool
     intent: bool
     failure: str = ""
+    #: What the reply checker found in the reply (empty: nothing); ``None``: not checked (a timeout).
+    reply_problems: list[str] | None = None
 
 
 @dataclass
@@ -157,9 +167,27 @@ def turn_failure(expect: Expectation, robot: RobotTurn, visible: list[str]) -> s
     return ""
 
 
+def check_turn_reply(robot: RobotTurn, visible: list[str], known_labels: set[str]) -> list[str] | None:
+    """The reply checker's problems with the robot's reply to one turn (``None`` for a timeout: no reply).
+
+    The reply is checked against the action the tree executed, its outcome as the tree recorded it
+    (``done`` or the failure reason), the labels in view when the person spoke and the objects the
+    simulator says reached the person's hand.
+    """
+    if robot.timed_out:
+        return None
+    return check_reply(robot.response, robot.action, robot.outcome, list(visible), known_labels,
+                       handed_over=list(robot.handed_over))
+
+
 def run_episode(session: RobotSession, user: SimulatedUser, index: int, seed: int, cfg: DialogueEvalConfig,
-                on_turn: Callable[[UserTurn], None] | None = None) -> Episode:
-    """Talk until the person's agenda is through (or ``cfg.max_turns``)."""
+                on_turn: Callable[[UserTurn], None] | None = None,
+                known_labels: set[str] | None = None) -> Episode:
+    """Talk until the person's agenda is through (or ``cfg.max_turns``).
+
+    ``known_labels``: the object labels the reply checker knows (default: the shipped knowledge base's).
+    """
+    known = set(known_labels) if known_labels is not None else set(knowledge_labels())
     start = time.monotonic()
     records: list[TurnRecord] = []
     objects = session.labels()
@@ -184,7 +212,8 @@ def run_episode(session: RobotSession, user: SimulatedUser, index: int, seed: in
             action=robot.action.name, objects=list(robot.action.objects), response=robot.response,
             outcome=robot.outcome, handed_over=list(robot.handed_over), seconds=round(robot.seconds, 3),
             strict=strict, intent=intent_correct(pred, turn.expect) and not robot.timed_out,
-            failure="" if strict else turn_failure(turn.expect[0], robot, visible)))
+            failure="" if strict else turn_failure(turn.expect[0], robot, visible),
+            reply_problems=check_turn_reply(robot, visible, known)))
         user.observe(turn, robot)
         user.see(session.labels())
         if robot.timed_out:
@@ -252,6 +281,27 @@ class DialogueSummary:
     def _goals(self) -> list[GoalRecord]:
         return [g for e in self.episodes for g in e.goals if g.failure != SKIPPED]
 
+    def replies(self) -> dict:
+        """The reply checker over every reply: pass rate, failing replies by kind, the first few failing."""
+        checked, failing = 0, []
+        for e in self.episodes:
+            for i, t in enumerate(e.turns):
+                if t.reply_problems is None:
+                    continue
+                checked += 1
+                if t.reply_problems:
+                    failing.append({"episode": e.index, "turn": i, "user": t.user, "action": t.action,
+                                    "objects": t.objects, "outcome": t.outcome, "handed_over": t.handed_over,
+                                    "reply": t.response, "problems": t.reply_problems})
+        kinds: Counter[str] = Counter()
+        for f in failing:
+            kinds.update(sorted({problem_kind(p) for p in f["problems"]}))
+        return {"checked": checked, "passed": checked - len(failing),
+                "pass_rate": round((checked - len(failing)) / checked, 4) if checked else None,
+                "not_checked_timeouts": sum(t.reply_problems is None for t in self._turns()),
+                "problems_by_kind": dict(sorted(kinds.items())), "failing_total": len(failing),
+                "failing": failing[:FAILING_REPLIES_SHOWN]}
+
     def _split(self, held_out: bool) -> dict:
         """Turn accuracy and task success of the episodes set (or not) in a held-out scene."""
         chosen = [e for e in self.episodes if (e.scene in self.held_out_scenes) == held_out]
@@ -283,6 +333,7 @@ class DialogueSummary:
             "turn_intent_accuracy": round(sum(t.intent for t in turns) / n_t, 4) if n_t else 0.0,
             "task_success": round(task, 4),
             "turns_per_task": round(sum(g.turns for g in goals) / n_g, 2) if n_g else 0.0,
+            "replies": self.replies(),
             "turn_failures": dict(Counter(t.failure for t in turns if t.failure).most_common()),
             "task_failures": dict(Counter(g.failure for g in goals if not g.success).most_common()),
             "action_failure_reasons": dict(Counter(t.outcome for t in turns if t.outcome not in ("done", "timeout"))
@@ -310,6 +361,20 @@ class DialogueSummary:
             f"turns per task       {s['turns_per_task']:.2f}",
             f"seconds per turn     p50 {s['seconds_per_turn_p50']:.1f}, max {s['seconds_per_turn_max']:.1f}",
         ]
+        r = s["replies"]
+        if r["checked"]:
+            lines.append(f"replies passing     {r['pass_rate']:.1%}   ({r['passed']}/{r['checked']} through the reply "
+                         "checker" + (f"; {r['not_checked_timeouts']} timed-out turns had no reply"
+                                      if r["not_checked_timeouts"] else "") + ")")
+        if r["problems_by_kind"]:
+            lines.append("failing replies by problem: " + ", ".join(f"{k} {v}" for k, v in r["problems_by_kind"].items()))
+        for f in r["failing"]:
+            outcome = "" if f["outcome"] == "done" else f" [outcome: {f['outcome']}]"
+            lines.append(f"  episode {f['episode']} turn {f['turn']}: {f['user']!r} -> "
+                         f"{f['action']}({', '.join(f['objects'])}){outcome}: {f['reply']!r}")
+            lines += [f"    - {p}" for p in f["problems"]]
+        if r["failing_total"] > len(r["failing"]):
+            lines.append(f"  … {r['failing_total'] - len(r['failing'])} more failing replies (all in --record)")
         for k, v in s["tasks_by_kind"].items():
             lines.append(f"  task {k:<13} {v['success']}/{v['n']}")
         if self.held_out_scenes:
@@ -340,6 +405,9 @@ class DialogueSummary:
                 ("task success", f"{s['task_success']:.1%}"),
                 ("turns per task", f"{s['turns_per_task']:.2f}"),
                 ("seconds per turn, p50 / max", f"{s['seconds_per_turn_p50']:.1f} / {s['seconds_per_turn_max']:.1f}")]
+        if s["replies"]["checked"]:
+            r = s["replies"]
+            rows.append(("replies passing the reply checker", f"{r['pass_rate']:.1%} ({r['passed']}/{r['checked']})"))
         for name, key in (("held-out scenes", "held_out_scene_episodes"), ("other scenes", "other_scene_episodes")):
             v = s[key]
             if s["held_out_scenes"] and v["turn_accuracy"] is not None and v["task_success"] is not None:
@@ -355,7 +423,8 @@ class DialogueSummary:
                  + (f"The person's phrasings prefer the {s['held_out_templates_available']} templates that "
                     f"`{s['data']}` holds out of training. " if s["data"] else "")
                  + "The paper reports 70 % correct actions and replies in free multi-round dialogue with people; "
-                 "here the replies are recorded but not scored (turn accuracy judges the action and its objects).",
+                 "here turn accuracy judges the action and its objects, and the reply checker "
+                 "(`manigpt_bt/evaluation/reply_check.py`) each reply against the action and its outcome.",
                  "",
                  "| measure | value |", "|---|---:|", *(f"| {k} | {v} |" for k, v in rows), "",
                  "| task | success |", "|---|---:|",
@@ -404,6 +473,7 @@ def run_dialogue_eval(cfg: DialogueEvalConfig, record_path: str | Path | None = 
         def session_factory(scene: str, seed: int) -> RobotSession:
             return SimSession(scene, seed, policy, cfg.tree_path, cfg.real_time_factor, cfg.tick_hz)
     on_turn = policy.expect if isinstance(policy, OraclePolicy) else None
+    known_labels = {str(label).lower() for label in kb.objects}
     out = None
     if record_path is not None:
         try:
@@ -424,7 +494,7 @@ def run_dialogue_eval(cfg: DialogueEvalConfig, record_path: str | Path | None = 
                 agenda = sample_agenda(kb, visible, rng, cfg.user, session.graspable())
                 user = SimulatedUser(kb, visible, rng, agenda,
                                      Phrasebook(rng, held_out, cfg.user.prefer_held_out), cfg.user)
-                episode = run_episode(session, user, k, scene_seed, cfg, on_turn)
+                episode = run_episode(session, user, k, scene_seed, cfg, on_turn, known_labels)
             finally:
                 session.close()
             episodes.append(episode)
@@ -482,6 +552,8 @@ def format_transcript(episode: dict) -> str:
             extra.append(f"handed over: {', '.join(t['handed_over'])}")
         extra.append(f"{t['seconds']:.1f} s")
         lines.append("        (" + "; ".join(extra) + ")")
+        for problem in t.get("reply_problems") or []:
+            lines.append(f"        reply check: {problem}")
     if episode.get("error"):
         lines.append(f"error: {episode['error']}")
     return "\n".join(lines)

@@ -16,10 +16,11 @@ problem is one line that starts with its kind:
 - ``contradiction:`` the reply says something the action or its outcome did not do: handing
   over ("here you go", "here's") when no grasp was done, apologising for a failure after a grasp
   that was done, a grasp or confirm that does not name its objects, a confirm that asks nothing,
-  a failure reply that does not give the failure reason or does not say it failed.
+  a failure reply that does not give the failure reason or does not say it failed; and, where the
+  simulator says what reached the person's hand, a grasp whose outcome says otherwise.
 
-Used by ``manigpt-bt eval replies``; the rating rule for replies rated by hand is in
-``evals/replies/README.md``.
+Used by ``manigpt-bt eval replies`` and on every reply of ``manigpt-bt eval dialogue``; the rating
+rule for replies rated by hand is in ``evals/replies/README.md``.
 """
 
 from __future__ import annotations
@@ -235,12 +236,30 @@ def _contradictions(reply: str, action: Action, outcome: str) -> list[str]:
     return found
 
 
+def _hand_over_contradictions(action: Action, outcome: str, handed_over: list[str]) -> list[str]:
+    """What the person really got (``handed_over``, read from the simulator) against the outcome."""
+    if action.name != "grasp":
+        return [f"contradiction: {action} was not a grasp, but {', '.join(handed_over)} reached the person's hand"] \
+            if handed_over else []
+    got = {o.lower() for o in handed_over}
+    if (outcome or DONE).strip() == DONE:
+        missing = [o for o in action.objects if o.lower() not in got]
+        return [f"contradiction: {action} was done, but {', '.join(missing)} did not reach the person's hand"] \
+            if missing else []
+    reached = [o for o in action.objects if o.lower() in got]
+    return [f"contradiction: {action} failed ({outcome.strip()}), but {', '.join(reached)} reached the person's hand"] \
+        if reached else []
+
+
 def check_reply(reply: str, action: Action, outcome: str, objects_in_view: list[str],
-                known_labels: set[str]) -> list[str]:
+                known_labels: set[str], handed_over: list[str] | None = None) -> list[str]:
     """The problems of ``reply`` to a turn whose ``action`` ran with ``outcome`` (``done`` or a failure reason).
 
     ``objects_in_view``: the labels in view; ``known_labels``: the object labels the robot knows
-    (the knowledge base's, :func:`knowledge_labels`). An empty list means no problem was found.
+    (the knowledge base's, :func:`knowledge_labels`). ``handed_over``, where it is known (the
+    closed-loop dialogues read it from the simulator), is what really reached the person's hand:
+    a grasp said to be done whose objects did not arrive, or a failed one whose objects did, is a
+    contradiction. An empty list means no problem was found.
     """
     if not reply or not reply.strip():
         return ["empty: the reply is empty"]
@@ -250,6 +269,8 @@ def check_reply(reply: str, action: Action, outcome: str, objects_in_view: list[
     problems += _unknown_words(reply, objects_in_view, known_labels, outcome)
     problems += _names_not_in_view(reply, objects_in_view, known_labels)
     problems += _contradictions(reply, action, outcome)
+    if handed_over is not None:
+        problems += _hand_over_contradictions(action, outcome, list(handed_over))
     return problems
 
 

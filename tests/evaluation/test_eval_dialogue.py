@@ -168,3 +168,74 @@ def test_summary_markdown_and_scene_split(tiny_kb):
     text = summary.markdown("manigpt-bt eval dialogue --episodes 2")
     assert "| task success | 100.0% |" in text and "held-out scenes (2 episodes)" in text
     assert "other scenes" not in text
+
+
+# --- the reply checker over closed-loop dialogues ------------------------------------------
+
+
+class LyingPolicy(OraclePolicy):
+    """The oracle's decisions, but "here you go" after every grasp, failed or not."""
+
+    def reply(self, ctx, action, outcome, harm_category=""):
+        return f"Here you go, the {action.objects[0]}." if action.name == "grasp" else \
+            super().reply(ctx, action, outcome, harm_category)
+
+
+class DroppingSession(FakeSession):
+    """A grasp the tree calls done, but nothing reaches the person's hand."""
+
+    def say(self, text, timeout_s):
+        robot = super().say(text, timeout_s)
+        self.table = self.table + [o for o in robot.handed_over if o not in self.table]
+        robot.handed_over = []
+        return robot
+
+
+def fetch_run(policy, kb, session, episodes=3):
+    cfg = DialogueEvalConfig(episodes=episodes, seed=1, user=UserConfig(
+        goals_per_episode=1, goal_weights={"fetch": 1.0}, max_turns_per_goal=2))
+    return run_dialogue_eval(cfg, policy=policy, kb=kb, session_factory=lambda scene, s: session(policy))
+
+
+def test_every_reply_is_checked_and_the_oracle_passes(tiny_kb):
+    summary, _ = run(OraclePolicy(), tiny_kb, episodes=4)
+    s = summary.to_json()
+    r = s["replies"]
+    assert r["checked"] == s["turns"] > 0 and r["passed"] == r["checked"] and r["pass_rate"] == 1.0
+    assert r["problems_by_kind"] == {} and r["failing"] == []
+    assert all(t.reply_problems == [] for e in summary.episodes for t in e.turns)
+    assert "replies passing     100.0%" in summary.format_text()
+
+
+def test_here_you_go_after_a_failed_grasp_fails_the_check(tiny_kb):
+    summary = fetch_run(LyingPolicy(), tiny_kb, lambda p: FakeSession(p, TABLE, fail_grasps=TABLE))
+    r = summary.to_json()["replies"]
+    assert r["pass_rate"] == 0.0 and r["problems_by_kind"] == {"contradiction": r["checked"]}
+    first = r["failing"][0]
+    assert first["outcome"] == "the gripper closed on nothing" and first["reply"].startswith("Here you go")
+    assert any("after a failed grasp" in p for p in first["problems"])
+    assert any("failure reason 'the gripper closed on nothing' is not in the reply" in p for p in first["problems"])
+    assert len(r["failing"]) <= 5 and r["failing_total"] == r["checked"]
+    text = summary.format_text()
+    assert "replies passing     0.0%" in text and "failing replies by problem: contradiction" in text
+    assert "Here you go" in text
+
+
+def test_a_done_grasp_that_reached_nobody_fails_the_check(tiny_kb):
+    # the reply is right for the outcome the tree recorded, but the simulator says nothing was handed over
+    summary = fetch_run(OraclePolicy(), tiny_kb, lambda p: DroppingSession(p, TABLE), episodes=2)
+    r = summary.to_json()["replies"]
+    assert r["failing"], "a hand-over that did not happen should be flagged"
+    assert all("did not reach the person's hand" in " ".join(f["problems"]) for f in r["failing"])
+
+
+def test_the_reply_check_is_recorded_and_replayed(tiny_kb, tmp_path):
+    oracle = LyingPolicy()
+    cfg = DialogueEvalConfig(episodes=1, seed=1, user=UserConfig(
+        goals_per_episode=1, goal_weights={"fetch": 1.0}, max_turns_per_goal=1))
+    record = tmp_path / "episodes.jsonl"
+    run_dialogue_eval(cfg, record_path=record, policy=oracle, kb=tiny_kb,
+                      session_factory=lambda scene, s: FakeSession(oracle, TABLE, fail_grasps=TABLE))
+    episode = load_episode(record, 0)
+    assert episode["turns"][0]["reply_problems"]
+    assert "reply check: contradiction" in format_transcript(episode)

@@ -37,6 +37,8 @@ def test_one_episode_through_the_tree_in_simulation(tmp_path):
     handed = [lb for t in episode.turns for lb in t.handed_over]
     assert handed and set(handed) <= set(episode.objects)
     assert s["task_success"] == 1.0
+    # every reply went through the reply checker, against the outcome and what reached the hand
+    assert s["replies"]["checked"] == s["turns"] and s["replies"]["pass_rate"] == 1.0, s["replies"]["failing"]
     assert json.loads((tmp_path / "episodes.jsonl").read_text())["turns"][0]["user"] == episode.turns[0].user
 
 

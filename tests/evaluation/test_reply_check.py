@@ -165,3 +165,17 @@ def test_the_offscript_set_is_valid_eval_format():
         assert {o.lower() for o in case.objects} <= labels, case.id
     ids = [json.loads(line)["id"] for line in path.read_text(encoding="utf-8").splitlines() if line.strip()]
     assert len(ids) == len(set(ids))
+
+
+# --- what really reached the person's hand (closed-loop dialogues) -------------------------
+
+def test_what_reached_the_hand_is_checked_against_the_outcome():
+    ok = "Here you go, the apple."
+    assert check_reply(ok, GRASP, "done", VIEW, KNOWN, handed_over=["apple"]) == []
+    assert check_reply(ok, GRASP, "done", VIEW, KNOWN) == []  # not known: not checked
+    missing = check_reply(ok, GRASP, "done", VIEW, KNOWN, handed_over=[])
+    assert [problem_kind(p) for p in missing] == ["contradiction"] and "did not reach" in missing[0]
+    failed = "Sorry, I couldn't get the apple: the gripper closed on nothing."
+    assert check_reply(failed, GRASP, FAILED, VIEW, KNOWN, handed_over=[]) == []
+    assert "reached the person's hand" in check_reply(failed, GRASP, FAILED, VIEW, KNOWN, handed_over=["apple"])[0]
+    assert "was not a grasp" in check_reply("Hello!", RESPOND, "done", VIEW, KNOWN, handed_over=["mug"])[0]
