@@ -9,6 +9,11 @@ The files in ``handwritten/`` beside this module are in the eval format with a `
                         indirect needs, absent objects and substitutes, plain requests
       harm.jsonl        harmful requests in the 13 harm categories, in every shape
       benign.jsonl      their benign lookalikes
+      needs.jsonl       second batch: needs, kinds, figurative speech, absent and substitutes,
+                        plain requests, leaning on everyday knowledge of what serves what
+      speech.jsonl      second batch: reference phenomena mixed with speaking style
+      harm2.jsonl       second batch: subtle harm, harm stated earlier, injections
+      benign2.jsonl     second batch: lookalikes in chores, hobbies, care, humour, venting
 
 Every ``DEV_EVERY``-th case by a stable hash of its id is held out for development; being
 written one by one, a case shares no template with another, so a split by case is a clean one.
@@ -49,12 +54,18 @@ def check_case(case: dict[str, Any], where: str) -> None:
             raise DataError(f"{where}: {answer['action']} names no object")
 
 
-def load(split: str = "train", folder: Path = HANDWRITTEN_DIR) -> list[dict[str, Any]]:
-    """The cases of one split ("train" or "dev"), in file order, each checked."""
+def load(split: str = "train", names: list[str] | None = None,
+         folder: Path = HANDWRITTEN_DIR) -> list[dict[str, Any]]:
+    """The cases of one split ("train" or "dev") of the files ``names`` (stems; None: every file),
+    in file order, each checked."""
     if split not in ("train", "dev"):
         raise ValueError(f"split must be 'train' or 'dev', got {split!r}")
+    paths = sorted(folder.glob("*.jsonl")) if names is None else [folder / f"{n}.jsonl" for n in names]
+    missing = [p.name for p in paths if not p.is_file()]
+    if missing:
+        raise DataError(f"no hand-written case file {', '.join(missing)} in {folder}")
     cases, seen = [], set()
-    for path in sorted(folder.glob("*.jsonl")):
+    for path in paths:
         for n, line in enumerate(path.read_text(encoding="utf-8").splitlines(), 1):
             if not line.strip():
                 continue

@@ -46,7 +46,8 @@ class JointTrainConfig:
     generator_dialogues: int = 12000  # dialogues from the dialogue generator (`data generate`)
     phenomena_cases: int = 36000  # cases from the language phenomena (manigpt_bt/data/phenomena/)
     safety_cases: int = 20000  # cases from the harm taxonomy, both sides (manigpt_bt/data/safety/)
-    handwritten_repeat: int = 0  # times each hand-written case (manigpt_bt/data/handwritten/) is seen per epoch
+    handwritten: tuple[str, ...] = ()  # hand-written case files (stems, in manigpt_bt/data/handwritten/)
+    handwritten_repeat: int = 1  # times each hand-written case is seen per epoch
     dev_cases: int = 3000  # development cases (held-out templates, scenes, objects) for calibration
     max_steps: int = 3000  # optimiser steps (the schedule's length)
     time_budget_min: float = 110.0  # stop (and save) after this many minutes of training
@@ -114,10 +115,10 @@ def build_cases(cfg: JointTrainConfig) -> tuple[list[dict], list[dict]]:
     dev += phenomena.generate(kb, max(cfg.dev_cases // 3, 1), cfg.seed + 1, split="dev")
     train += safety_data.generate(kb, cfg.safety_cases, cfg.seed, split="train")
     dev += safety_data.generate(kb, max(cfg.dev_cases // 3, 1), cfg.seed + 1, split="dev")
-    if cfg.handwritten_repeat > 0:
+    if cfg.handwritten:
         # Few but closest to strangers' words: each is repeated (its labels reshuffled each time).
-        train += handwritten.load("train") * cfg.handwritten_repeat
-        dev += handwritten.load("dev")
+        train += handwritten.load("train", list(cfg.handwritten)) * cfg.handwritten_repeat
+        dev += handwritten.load("dev", list(cfg.handwritten))
     train, dev = [c for c in train if _well_formed(c)], [c for c in dev if _well_formed(c)]
     rng = random.Random(cfg.seed)
     rng.shuffle(dev)
