@@ -1,5 +1,7 @@
 import json
 
+import pytest
+
 from manigpt_bt.cli import main
 
 
@@ -22,3 +24,11 @@ def test_bench_plan_prints_json(capsys):
 def test_a_bad_count_is_a_usage_error(capsys):
     assert main(["bench", "ik", "--n", "0"]) == 2
     assert "--n must be at least 1, got 0" in capsys.readouterr().err
+
+
+@pytest.mark.slow
+def test_bench_grasp_is_reproducible_and_says_where_the_seconds_go(capsys):
+    assert main(["bench", "grasp", "--scenes", "1", "--seed", "2", "--repeats", "2", "--json"]) == 0
+    result = json.loads(capsys.readouterr().out)
+    assert result["repeats"]["identical_outcomes"] and result["repeats"]["identical_sim_s"]
+    assert sum(result["phase_mean_sim_s"].values()) == pytest.approx(result["mean_sim_s"], abs=0.02)

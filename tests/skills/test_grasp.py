@@ -125,6 +125,14 @@ def test_a_seeded_object_is_grasped_and_handed_over(kitchen):
     assert not backend.gripper_state().grasped
     assert np.max(np.abs(backend.joint_positions() - services.robot.pose("home"))) < 0.05
     assert outcome.sim_s > 5.0  # it really moved: perceive, pre-grasp, approach, lift, carry, home
+    # Where the simulated seconds went: every moving step has its share, and they add up (the
+    # lock-step simulator stands still between the steps); the hand-over waits as the settings say.
+    phases = outcome.phase_sim_s
+    assert {"perceive", "pregrasp", "approach", "close", "lift", "carry", "handover", "home"} <= set(phases)
+    assert all(phases[k] > 0 for k in ("perceive", "pregrasp", "approach", "close", "lift", "carry", "home"))
+    assert sum(phases.values()) == pytest.approx(outcome.sim_s, abs=1e-3)
+    assert 0.5 <= phases["handover"] < 1.0
+    assert outcome.compute_s > 0.0 and set(outcome.phase_wall_s) >= set(phases)
 
 
 def test_a_target_removed_during_the_approach_fails_with_its_reason(kitchen):
