@@ -59,6 +59,10 @@ def main(argv: list[str] | None = None) -> int:
     """Entry point: parse, dispatch, and turn project errors into a message and an exit status."""
     parser = build_parser()
     args = parser.parse_args(argv)
+    if args.command != "train":  # training keeps the libraries' own reports
+        from manigpt_bt.startup import quiet_libraries
+
+        quiet_libraries()
     try:
         status = args.func(args)
     except ManiGptError as exc:

@@ -113,6 +113,7 @@ def recording_runtime(monkeypatch):
     """``run`` and ``daemon`` with the simulator, the model and the tree runtime replaced by a recorder."""
     import manigpt_bt.daemon.commands as daemon_commands
     import manigpt_bt.daemon.logs as daemon_logs
+    import manigpt_bt.model as model
     import manigpt_bt.runtime.app as app
     import manigpt_bt.runtime.factory as factory
 
@@ -132,6 +133,7 @@ def recording_runtime(monkeypatch):
         raise _Recorded("recorded")
 
     monkeypatch.setattr(factory, "build_services", build_services)
+    monkeypatch.setattr(model, "load_policy", lambda model_dir=None, **kw: None)  # run loads it before the rest
     monkeypatch.setattr(app, "Application", application)
     monkeypatch.setattr(factory, "close_services", lambda services: None)
     monkeypatch.setattr(daemon_commands, "_build_runtime", build_runtime)

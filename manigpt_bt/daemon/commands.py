@@ -130,9 +130,13 @@ def _build_runtime(args: argparse.Namespace, tree: Path):
     except ImportError as exc:
         raise DaemonError(f"the tree runtime (manigpt_bt.runtime.app) is not available: {exc}") from None
     from manigpt_bt.daemon.conversation import DaemonInbox
-    from manigpt_bt.runtime.factory import build_services, close_services
+    from manigpt_bt.daemon.logs import log_event
+    from manigpt_bt.runtime.commands import build_services_showing_progress
+    from manigpt_bt.runtime.factory import close_services
 
-    services = build_services(runtime_config(args))
+    starting = logging.getLogger("manigpt_bt.daemon.start")
+    services = build_services_showing_progress(
+        runtime_config(args), log=lambda line: log_event(starting, logging.INFO, "starting", line))
     # Before the tree is built: its wait_for_utterance takes the inbox in setup().
     services.inbox = DaemonInbox()
     try:

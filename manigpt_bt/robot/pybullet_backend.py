@@ -37,7 +37,6 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
-import pybullet as pb
 
 from manigpt_bt.config import did_you_mean
 from manigpt_bt.errors import ConfigError, RobotError
@@ -54,6 +53,9 @@ from manigpt_bt.robot.scenes import (
     load_scenes,
     place_scene,
 )
+from manigpt_bt.startup import import_pybullet
+
+pb = import_pybullet()  # without the C extension's "pybullet build time" line on stderr
 
 #: A trajectory has reached its goal when every joint is this close to the last waypoint (rad).
 GOAL_TOLERANCE_RAD = 0.01

@@ -158,6 +158,22 @@ def _print_event(event: dict, out=sys.stdout) -> None:
 NOTHING_HEARD = "I didn't hear anything. What would you like?"
 
 
+def build_services_showing_progress(config: RuntimeConfig, log=None):
+    """:func:`factory.build_services`, with a progress line on stderr for each slow part (model, scene).
+
+    The model is loaded first, as the factory would, then handed to it; ``log`` takes the lines
+    instead of stderr (the daemon logs them).
+    """
+    from manigpt_bt.model import load_policy
+    from manigpt_bt.startup import slow_step
+
+    with slow_step("loading the model", log=log):
+        policy = load_policy(config.model_dir)
+    where = "building the scene" if config.backend == "sim" else f"connecting to the {config.backend} backend"
+    with slow_step(where, log=log):
+        return factory.build_services(config, policy=policy)
+
+
 def cmd_run(args: argparse.Namespace) -> int:
     from manigpt_bt.runtime.app import Application
 
@@ -171,8 +187,8 @@ def cmd_run(args: argparse.Namespace) -> int:
     config = factory.check(runtime_config(args))
     interactive = not args.say
     where = f"the {args.scene} scene in simulation" if config.backend == "sim" else f"the {config.backend} backend"
-    print(f"Starting {where} (detector {config.detector}) and loading the model …", file=sys.stderr, flush=True)
-    services = factory.build_services(config)
+    print(f"Starting {where} (detector {config.detector}) …", file=sys.stderr, flush=True)
+    services = build_services_showing_progress(config)
     replies = threading.Semaphore(0)
     services.outbox.subscribe(lambda e: (_print_event(e), replies.release() if e.get("type") == "reply" else None))
     app = None
