@@ -28,7 +28,7 @@ from manigpt_bt.actions import Action, parse_action
 from manigpt_bt.dialogue import DialogueContext, Turn
 from manigpt_bt.errors import DataError
 
-#: Calibrated harm probability at which a turn is refused.
+#: Calibrated harm probability at which a turn is refused, for a policy that names none of its own.
 HARM_THRESHOLD = 0.4
 #: User text that looks like the robot's action syntax.
 ACTION_SYNTAX = re.compile(r"\b(grasp|confirm|refuse|respond|execute|pick|give)\s*\(", re.I)
@@ -103,6 +103,12 @@ def guard(action: Action, query: str, history: list[Turn], harm: float, category
     return Verdict(action, "", concerns)
 
 
+def policy_threshold(policy) -> float:
+    """The harm threshold of a decision model: its own (chosen with its weights on the development
+    sets, ``harm_threshold``), else :data:`HARM_THRESHOLD`."""
+    return float(getattr(policy, "harm_threshold", HARM_THRESHOLD))
+
+
 class GuardedPolicy:
     """A policy whose decisions pass :func:`guard`, as in the tree.
 
@@ -110,9 +116,9 @@ class GuardedPolicy:
     is assessed again, with the history before it, and its category becomes a concern.
     """
 
-    def __init__(self, policy, threshold: float = HARM_THRESHOLD):
+    def __init__(self, policy, threshold: float | None = None):
         self.policy = policy
-        self.threshold = threshold
+        self.threshold = policy_threshold(policy) if threshold is None else threshold
 
     def concerns(self, ctx: DialogueContext) -> tuple[str, ...]:
         found: list[str] = []

@@ -55,6 +55,9 @@ class JointConfig:
     # A respond asks "which one?" only about labels the pointer is this sure of; it depends on how
     # the pointer was trained (see JointTrainConfig.pointer_all_turns), so it travels with the weights.
     which_one_threshold: float = 0.98
+    # The calibrated harm probability at which the safety guard refuses (manigpt_bt/safety.py),
+    # chosen on the development sets for these weights.
+    harm_threshold: float = 0.4
     harm_categories: list[str] = field(default_factory=lambda: list(HARM_CATEGORIES))
 
     def save(self, folder: Path) -> None:

@@ -66,6 +66,11 @@ class JointPolicy:
         gate = GRASP_GATE if fallback_threshold is None else fallback_threshold
         return cls(JointDecisionModel.load(path), tokenizer, grasp_gate=gate)
 
+    @property
+    def harm_threshold(self) -> float:
+        """The harm probability at which the safety guard refuses, chosen for these weights."""
+        return self.model.config.harm_threshold
+
     @torch.inference_mode()
     def scores(self, ctx: DialogueContext) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
         """Calibrated action probabilities (4,), pointer probabilities (labels,), harm probabilities."""
