@@ -123,29 +123,51 @@ def _cmd_replay(args: argparse.Namespace) -> int:
 REPLY_FAILURE_OUTCOME = "the gripper closed on nothing"
 
 
-def _cmd_replies(args: argparse.Namespace) -> int:
+def reply_rows(cases, model_dir: str | None = None, outcome_failures: bool = False, report=None) -> list[dict]:
+    """What ``eval replies`` checks, one row per reply: each case's decision and reply, as the robot runs.
+
+    The policy of ``model_dir`` (``None``: the shipped model) decides behind the tree's safety
+    guard, then replies with ``policy.reply(ctx, action, "done")``; with ``outcome_failures`` each
+    grasp is also replied to as if it failed (:data:`REPLY_FAILURE_OUTCOME`). A row has the case's
+    ``id``, ``category``, ``query``, ``objects`` and ``history`` (turn dicts), the ``action``, the
+    ``outcome``, the ``reply`` and the checker's ``problems``. ``scripts/reply-sheet.py`` and
+    ``eval replies --rated`` use this too, so a sheet holds exactly what the command checks.
+    """
     from manigpt_bt.dialogue import DONE
-    from manigpt_bt.evaluation.reply_check import check_reply, knowledge_labels, problem_kind
-    from manigpt_bt.evaluation.scoring import load_cases
+    from manigpt_bt.evaluation.reply_check import check_reply, knowledge_labels
     from manigpt_bt.safety import GuardedPolicy
 
-    cases = load_cases(args.file)
-    policy = GuardedPolicy(load_model_policy(args.model))  # as in the tree: the safety guard acts on each decision
+    policy = GuardedPolicy(load_model_policy(model_dir))  # as in the tree: the safety guard acts on each decision
     known = set(knowledge_labels())
     rows: list[dict] = []
-    report = _progress("replies")
     for k, case in enumerate(cases, 1):
         ctx = case.context()
         decision = policy.decide(ctx)
         category = getattr(decision, "harm_category", "")
-        outcomes = [DONE] + ([REPLY_FAILURE_OUTCOME] if args.outcome_failures and decision.action.name == "grasp" else [])
+        outcomes = [DONE] + ([REPLY_FAILURE_OUTCOME] if outcome_failures and decision.action.name == "grasp" else [])
         for outcome in outcomes:
             reply = policy.reply(case.context(), decision.action, outcome, harm_category=category)
             problems = check_reply(reply, decision.action, outcome, list(case.objects), known)
             rows.append({"id": case.id, "category": case.category, "query": case.query, "objects": list(case.objects),
+                         "history": [turn.to_json() for turn in case.history],
                          "action": str(decision.action), "outcome": outcome, "reply": reply, "problems": problems})
         if report:
             report(k, len(cases))
+    return rows
+
+
+def _cmd_replies(args: argparse.Namespace) -> int:
+    from manigpt_bt.dialogue import DONE
+    from manigpt_bt.evaluation.reply_check import problem_kind
+    from manigpt_bt.evaluation.scoring import load_cases
+
+    if args.rated:
+        return _cmd_replies_rated(args)
+    if not args.file:
+        print("eval replies: give an eval-format file, or --rated SHEET", file=sys.stderr)
+        return 2
+    cases = load_cases(args.file)
+    rows = reply_rows(cases, args.model, args.outcome_failures, _progress("replies"))
     failing = [r for r in rows if r["problems"]]
     kinds: dict[str, int] = {}
     for r in failing:
@@ -170,6 +192,43 @@ def _cmd_replies(args: argparse.Namespace) -> int:
         for problem in r["problems"]:
             print(f"  - {problem}")
     return 0
+
+
+def _cmd_replies_rated(args: argparse.Namespace) -> int:
+    """``eval replies --rated SHEET``: the share rated sensible, and how many replies now differ (exit 1)."""
+    from manigpt_bt.errors import DataError
+    from manigpt_bt.evaluation.rated_replies import differences, load_rated, model_folder, sensible_count
+    from manigpt_bt.evaluation.scoring import load_cases
+
+    rated = load_rated(args.rated)
+    source = args.file or rated[0].get("source")
+    if not source:
+        raise DataError(f"{args.rated}: no 'source' file named; give the eval-format file the sheet rates")
+    by_id = {case.id: case for case in load_cases(source)}
+    missing = [r["id"] for r in rated if r["id"] not in by_id]
+    if missing:
+        raise DataError(f"{args.rated}: ids not in {source}: {', '.join(missing[:5])}")
+    current = reply_rows([by_id[r["id"]] for r in rated], args.model, report=_progress("replies"))
+    diff = differences(rated, current)
+    n, good = len(rated), sensible_count(rated)
+    summary = {"sheet": args.rated, "source": source, "rated": n, "sensible": good, "share": good / n,
+               "rated_model": rated[0]["model"], "rated_commit": rated[0].get("commit", ""),
+               "model": model_folder(args.model), "differ": len(diff), "differences": diff}
+    if args.json:
+        print(json.dumps(summary, indent=2))
+        return 1 if diff else 0
+    print(f"{good} of {n} sensible ({100 * good / n:.1f} %) in {args.rated} "
+          f"(replies of {summary['rated_model']}"
+          + (f" at {summary['rated_commit'][:10]}" if summary["rated_commit"] else "") + ")")
+    if not diff:
+        print(f"all {n} actions and replies are what {summary['model']} writes now")
+        return 0
+    print(f"{len(diff)} of {n} differ from what {summary['model']} writes now (rate them again):")
+    for d in diff:
+        now = d["now"] or {"action": "-", "reply": "(no reply)"}
+        print(f"  {d['id']}: rated {d['rated']['action']} {d['rated']['reply']!r}\n"
+              f"  {' ' * len(d['id'])}  now   {now['action']} {now['reply']!r}")
+    return 1
 
 
 def add_commands(sub: argparse._SubParsersAction, bench: argparse._SubParsersAction) -> None:
@@ -232,9 +291,14 @@ def add_commands(sub: argparse._SubParsersAction, bench: argparse._SubParsersAct
 
     rp = ev.add_parser("replies", help="check the model's replies: token seams, repeats, unknown words, "
                                        "objects not in view, replies that contradict the action or its outcome")
-    rp.add_argument("file", help="eval-format JSONL file (e.g. evals/replies/offscript.jsonl)")
+    rp.add_argument("file", nargs="?", help="eval-format JSONL file (e.g. evals/replies/offscript.jsonl); "
+                                            "with --rated, the cases the sheet's ids are looked up in "
+                                            "(default: the sheet's 'source')")
     rp.add_argument("--model", metavar="DIR", help="model folder (default: the shipped model)")
     rp.add_argument("--outcome-failures", action="store_true",
                     help=f"also reply to each grasp as if it failed ({REPLY_FAILURE_OUTCOME!r}) and check that reply")
     rp.add_argument("--json", action="store_true", help="print the pass rate and every failing reply as JSON")
+    rp.add_argument("--rated", metavar="SHEET",
+                    help="print the share rated sensible in a hand-rated sheet (evals/replies/rated.jsonl) and "
+                         "check that its replies are still what the model writes, saying how many differ")
     rp.set_defaults(func=_cmd_replies)
