@@ -38,7 +38,7 @@ from manigpt_bt.data.wording import (
 )
 
 if TYPE_CHECKING:
-    from manigpt_bt.data.generator import World, WriterConfig
+    from manigpt_bt.data.world import World, WriterConfig
 
 
 class Episodes:

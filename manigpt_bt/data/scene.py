@@ -17,7 +17,7 @@ from manigpt_bt.data.tables import Table
 from manigpt_bt.errors import DataError
 
 if TYPE_CHECKING:
-    from manigpt_bt.data.generator import World, WriterConfig
+    from manigpt_bt.data.world import World, WriterConfig
 
 
 @dataclass

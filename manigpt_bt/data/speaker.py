@@ -30,7 +30,7 @@ from manigpt_bt.data.wording import (
 )
 
 if TYPE_CHECKING:
-    from manigpt_bt.data.generator import World, WriterConfig
+    from manigpt_bt.data.world import World, WriterConfig
 
 #: How people say the size of a thing they shorten to its head noun ("the little knife").
 SIZE_WORDS = {"small": ["little", "small", "tiny"], "large": ["big", "large"]}
