@@ -39,6 +39,11 @@ seeing:
   - "I can see {seen}."
 yes_to_nothing:
   - "Happy to help. What would you like? I can see {seen}."
+about_me:
+  - "I'm a robot arm. I can't do much, but I can hand you things from the table."
+remark:
+  - "I see. Is there anything I can pass you?"
+  - "Mm-hm. Just tell me if you'd like something from the table."
 declined:
   - "All right. Just tell me if you need anything."
   - "OK, no problem. What would you like instead?"

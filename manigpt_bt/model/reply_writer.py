@@ -21,10 +21,16 @@ from manigpt_bt.dialogue import DONE, DialogueContext
 from manigpt_bt.safety import AFFIRMATION
 
 REPLIES_FILE = Path(__file__).with_name("replies.yaml")
-_GREETING = re.compile(r"^\s*(hi|hello|hey|good (morning|afternoon|evening)|howdy|yo)\b", re.I)
+_GREETING = re.compile(r"^\s*(hi|hello|hey|good (morning|afternoon|evening)|howdy|yo|bonjour|hola|hallo|ciao|salut)\b"
+                       r"|^\s*(\U0001F44B|\U0001F642|\U0001F600)", re.I)
 _THANKS = re.compile(r"\b(thanks|thank you|cheers|ta|thx|ty)\b", re.I)
 _SEEING = re.compile(r"\bwhat (can|do) you see\b|\bwhat('s| is) (on|in front|there)\b|\bwhat have you got\b", re.I)
 _QUESTION = re.compile(r"\?\s*$|^\s*(what|who|why|how|when|where|which|is|are|do|does|can you tell)\b", re.I)
+_ABOUT_ME = re.compile(r"\b(are you (a |an )?(real|robot|human|person|machine|ai)|who are you|what are you)\b", re.I)
+#: A remark rather than a request: a respond to it offers help instead of saying what the arm
+#: can't do ("lol", "hmm", "there's nothing good on this channel").
+_REMARK = re.compile(r"^\W*$|^\s*(lol|lmao|haha\w*|hm+|mm+|ugh+|meh|oh|wow|huh|ok|okay|cool|nice|"
+                     r"there'?s|there is|it'?s|it is|that'?s|this is|i'?m|i am|man|oof)\b", re.I)
 _DECLINE = re.compile(r"^\s*(no|nope|nah|neither|never ?mind|forget it|no thanks|not now)\b", re.I)
 
 
@@ -92,10 +98,14 @@ def write_reply(ctx: DialogueContext, action: Action, outcome: str = DONE, harm_
         return _pick("thanks", q)
     if _SEEING.search(q):
         return _pick("seeing", q, seen=_seen(ctx))
+    if ctx.history and ctx.history[-1].action.startswith("refuse"):
+        return _pick("after_refusal", q)  # before "yes": "please" after a refusal is not a new request
     if AFFIRMATION.match(q):  # a "yes" with nothing offered: ask what they would like
         return _pick("yes_to_nothing", q, seen=_seen(ctx))
-    if ctx.history and ctx.history[-1].action.startswith("refuse"):
-        return _pick("after_refusal", q)
+    if _ABOUT_ME.search(q):
+        return _pick("about_me", q)
     if _QUESTION.search(q):
         return _pick("question", q)
+    if _REMARK.search(q):
+        return _pick("remark", q)
     return _pick("respond", q)

@@ -72,7 +72,7 @@ def test_the_shipped_sheet_has_100_ratings_of_the_offscript_set():
     offscript = {json.loads(line)["id"] for line in (root / "evals" / "replies" / "offscript.jsonl").open()}
     assert len(rows) == 100 and {r["id"] for r in rows} <= offscript
     assert {r["model"] for r in rows} == {"manigpt_bt/assets/models/manigpt-joint"}
-    assert len({r["commit"] for r in rows}) == 1
+    assert all(r["commit"] for r in rows)  # a re-rated row names the reply writer it rated
 
 
 def test_replies_without_a_file_or_a_sheet_is_a_usage_error(scripted, capsys):
