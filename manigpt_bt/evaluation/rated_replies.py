@@ -83,23 +83,22 @@ def differences(rated: list[dict], current: list[dict]) -> list[dict]:
 
 
 def model_folder(model_dir: str | Path | None) -> str:
-    """``model_dir`` (``None``: the shipped model) as a path from the checkout's root where it is inside it."""
+    """``model_dir`` (``None``: the shipped model) as a path from the working folder where it is inside it
+    (the checkout's root when run from there; an installed package reads no checkout)."""
     from manigpt_bt.evaluation.provenance import default_model_dir
 
     folder = Path(model_dir) if model_dir is not None else default_model_dir()
     folder = folder.resolve()
-    root = Path(__file__).resolve().parents[2]
     try:
-        return str(folder.relative_to(root))
+        return str(folder.relative_to(Path.cwd().resolve()))
     except ValueError:
         return str(folder)
 
 
 def checkout_commit() -> str:
-    """The checkout's commit (``git rev-parse HEAD``), or ``"unknown"`` outside a git checkout."""
+    """The commit of the checkout the command runs in (``git rev-parse HEAD``), or ``"unknown"``."""
     try:
-        out = subprocess.run(["git", "rev-parse", "HEAD"], capture_output=True, text=True, timeout=10,
-                             cwd=Path(__file__).resolve().parents[2])
+        out = subprocess.run(["git", "rev-parse", "HEAD"], capture_output=True, text=True, timeout=10)
     except (OSError, subprocess.SubprocessError):
         return "unknown"
     return out.stdout.strip() if out.returncode == 0 and out.stdout.strip() else "unknown"
