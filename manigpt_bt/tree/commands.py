@@ -34,6 +34,8 @@ def add_commands(sub: argparse._SubParsersAction, bench: argparse._SubParsersAct
     show.add_argument("--format", choices=FORMATS, default="unicode",
                       help="unicode/ascii text, graphviz dot source, png (needs graphviz's 'dot'), "
                            "or keys: every blackboard key with the nodes that write and read it")
+    show.add_argument("--keys", action="store_true",
+                      help="text drawing only: each node with the blackboard keys it reads and writes")
     show.add_argument("--out", metavar="PATH", help="write here instead of stdout (png: default FILE.png)")
     show.set_defaults(func=cmd_show)
 
@@ -74,6 +76,9 @@ def cmd_show(args: argparse.Namespace) -> int:
     from manigpt_bt.tree.loader import build_tree, parse_tree
     from manigpt_bt.tree.registry import default_registry
 
+    if args.keys and args.format not in ("unicode", "ascii"):
+        raise UsageError(f"--keys annotates the text drawing; use it with --format unicode or ascii, "
+                         f"not {args.format}")
     spec = parse_tree(args.file, default_registry())
     if args.format == "keys":
         return _print_or_write(_keys_table(spec), args.out)
@@ -89,6 +94,8 @@ def cmd_show(args: argparse.Namespace) -> int:
         text = py_trees.display.ascii_tree(root)
     else:
         text = py_trees.display.unicode_tree(root)
+    if args.keys:
+        text = _with_ports(text, spec)
     return _print_or_write(text, args.out)
 
 
@@ -109,6 +116,38 @@ def _keys_table(spec) -> str:
         lines.append(f"    written by: {', '.join(sorted(set(users['writers']))) or '-'}")
         lines.append(f"    read by:    {', '.join(sorted(set(users['readers']))) or '-'}")
     return "\n".join(lines)
+
+
+def _with_ports(text: str, spec) -> str:
+    """The text drawing with each node's blackboard ports after its name.
+
+    py_trees draws one line per behaviour, parents before children, which is the order of
+    ``spec.nodes()`` (``build_tree`` makes one behaviour per node). A leaf named apart from its
+    behaviour id gets the id in brackets. The reason key every behaviour may write on failure is
+    left out unless the tree remaps it.
+    """
+    from manigpt_bt.tree.skill import REASON_KEY
+    from manigpt_bt.tree.treespec import LeafSpec
+
+    lines = text.rstrip("\n").split("\n")
+    nodes = list(spec.nodes())
+    if len(lines) != len(nodes):  # a drawing that is not one line per node: never annotate the wrong line
+        raise ManiGptError(f"cannot line up the drawing ({len(lines)} lines) with the tree ({len(nodes)} nodes)")
+    out = []
+    for line, node in zip(lines, nodes, strict=True):
+        reads, writes = node.reads(), node.writes()
+        if isinstance(node, LeafSpec):
+            if node.name != node.behaviour.id:
+                line += f" [{node.behaviour.id}]"
+            writes = [node.keys[p] for p in node.behaviour.writes]
+            if node.keys.get("reason", REASON_KEY) != REASON_KEY:
+                writes.append(node.keys["reason"])
+        if reads:
+            line += "  reads: " + ", ".join(dict.fromkeys(reads))
+        if writes:
+            line += "  writes: " + ", ".join(dict.fromkeys(writes))
+        out.append(line)
+    return "\n".join(out) + "\n"
 
 
 def _render_png(dot_source: str, out: Path) -> None:

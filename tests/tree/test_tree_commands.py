@@ -79,3 +79,29 @@ def test_show_keys_lists_writers_and_readers(capsys):
     assert main(["tree", "show", REFUSE, "--format", "keys"]) == 0
     out = capsys.readouterr().out
     assert "/dialogue/query (provided)\n    written by: -\n    read by:    Refuse" in out
+
+
+def test_show_keys_draws_each_node_with_its_ports(capsys):
+    tree = str(TREES / "manigpt.yaml")
+    assert main(["tree", "show", tree]) == 0
+    plain = capsys.readouterr().out.splitlines()
+    assert main(["tree", "show", tree, "--keys"]) == 0
+    drawn = capsys.readouterr().out.splitlines()
+    # The same drawing, line for line; each line only gains text after the node's name.
+    assert len(drawn) == len(plain) and all(d.startswith(p) for d, p in zip(drawn, plain, strict=True))
+    guard = next(line for line in drawn if "[safety_guard]" in line)
+    assert guard.lstrip().startswith("--> Safety check [safety_guard]  reads: /decision/action, ")
+    reads, writes = guard.split("  reads: ")[1].split("  writes: ")
+    assert {"/decision/action", "/decision/harm", "/dialogue/query", "/safety/concerns"} <= set(reads.split(", "))
+    assert {"/decision/action", "/decision/target", "/safety/concerns"} <= set(writes.split(", "))
+    # Included subtrees too; composites draw as before; the implicit reason key stays out.
+    assert any(line.strip() == "--> locate_target  reads: /decision/target, /scene/objects  writes: /grasp/detection"
+               for line in drawn)
+    assert plain[0] in drawn[0] and "reads:" not in drawn[0] and "writes:" not in drawn[0]
+    decide = next(line for line in drawn if line.strip().startswith("--> decide  "))
+    assert "writes: /decision/action" in decide and "/outcome/reason" not in decide
+
+
+def test_show_keys_only_with_the_text_drawing(capsys):
+    assert main(["tree", "show", REFUSE, "--format", "dot", "--keys"]) == 2
+    assert "--keys annotates the text drawing" in capsys.readouterr().err
