@@ -14,10 +14,14 @@ from manigpt_bt.errors import ConfigError, UsageError
 
 def add_commands(sub, bench) -> None:
     p = sub.add_parser("train", help="train a Mani-GPT model from a YAML config")
-    p.add_argument("--config", required=True, help="YAML training config (family: joint, embedded or hf_causal)")
+    p.add_argument("--config", help="YAML training config (family: joint, embedded or hf_causal); a trained "
+                                    "joint model's own <model>/train_config.yaml rebuilds it")
     p.add_argument("--resume", action="store_true", help="continue from the checkpoint in the output folder")
     p.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
-                   help="override a config field (YAML value syntax), e.g. --set epochs=1")
+                   help="override a config field (YAML value syntax); a joint config's fields are "
+                        "SECTION.KEY, e.g. --set training.max_steps=10 (embedded: --set epochs=1)")
+    p.add_argument("--help-config", action="store_true",
+                   help="print every option of the joint model's config (sections, types, defaults, meanings)")
     p.set_defaults(func=cmd_train)
 
     b = bench.add_parser("decide", help="latency of the decision and of the whole turn (decision + reply)")
@@ -43,16 +47,22 @@ def load_train_config(path: str, overrides: list[str]):
         if "=" not in item:
             raise UsageError(f"--set expects KEY=VALUE, got {item!r}")
         key, value = item.split("=", 1)
-        data[key.strip()] = load_yaml_text(value, "--set")
+        *parents, leaf = key.strip().split(".")
+        node = data
+        for part in parents:  # SECTION.KEY of a nested config
+            if not isinstance(node.get(part), dict):
+                node[part] = {}
+            node = node[part]
+        node[leaf] = load_yaml_text(value, "--set")
     family = data.get("family", "embedded")
     if family == "embedded":
         from manigpt_bt.model.train import EmbeddedTrainConfig
 
         return from_mapping(EmbeddedTrainConfig, data, name=Path(path).name)
     if family == "joint":
-        from manigpt_bt.model.train_joint import JointTrainConfig
+        from manigpt_bt.model.train_joint import recipe_from_mapping
 
-        return from_mapping(JointTrainConfig, data, name=Path(path).name)
+        return recipe_from_mapping(data, name=Path(path).name)
     if family == "hf_causal":
         from manigpt_bt.model.train_hf import HFTrainConfig
 
@@ -64,6 +74,13 @@ def load_train_config(path: str, overrides: list[str]):
 def cmd_train(args: argparse.Namespace) -> int:
     import dataclasses
 
+    if args.help_config:
+        from manigpt_bt.model.train_joint import config_help
+
+        print(config_help())
+        return 0
+    if not args.config:
+        raise UsageError("train needs --config FILE (or --help-config)")
     logging.basicConfig(level=logging.INFO, format="%(asctime)s %(name)s: %(message)s")
     cfg = load_train_config(args.config, args.set)
     logging.getLogger("manigpt_bt.train").info("resolved config: %s", json.dumps(dataclasses.asdict(cfg)))

@@ -6,7 +6,8 @@
     → temperatures fitted on the development split → ``save`` (fp16) with the tokenizer
 
 ``manigpt-bt train --config configs/joint.yaml``; every option is a field of
-:class:`JointTrainConfig`. The loss is ``L_action + pointer_weight·L_pointer + harm_weight·L_harm``.
+:class:`JointRecipe` (sections data, model, training, export; ``manigpt-bt train --help-config``
+prints them), and the resolved recipe is saved as ``train_config.yaml`` next to the weights. The loss is ``L_action + pointer_weight·L_pointer + harm_weight·L_harm``.
 """
 
 from __future__ import annotations
@@ -17,7 +18,7 @@ import math
 import random
 import shutil
 import time
-from dataclasses import asdict, dataclass
+from dataclasses import MISSING, asdict, dataclass, field, fields, is_dataclass
 from pathlib import Path
 
 import torch
@@ -36,35 +37,151 @@ HARM_UNKNOWN = -2
 TOKENIZER_FILES = ("tokenizer.json", "tokenizer_config.json", "vocab.txt", "special_tokens_map.json")
 
 
-@dataclass
-class JointTrainConfig:
-    """Options of joint-model training (YAML keys; ``family: joint``)."""
+def _opt(default, doc: str):
+    """A config field whose meaning is ``doc`` (printed by ``manigpt-bt train --help-config``)."""
+    if isinstance(default, list | dict):
+        return field(default_factory=lambda: type(default)(default), metadata={"doc": doc})
+    return field(default=default, metadata={"doc": doc})
 
-    family: str = "joint"  # which model family this config trains
-    out: str = "runs/manigpt-joint"  # checkpoints, the data made for this run, and the final model
-    seed: int = 0  # data, shuffling and initialisation seed
-    generator_dialogues: int = 12000  # dialogues from the dialogue generator (`data generate`)
-    phenomena_cases: int = 36000  # cases from the language phenomena (manigpt_bt/data/phenomena/)
-    safety_cases: int = 20000  # cases from the harm taxonomy, both sides (manigpt_bt/data/safety/)
-    handwritten: tuple[str, ...] = ()  # hand-written case files (stems, in manigpt_bt/data/handwritten/)
-    handwritten_repeat: int = 1  # times each hand-written case is seen per epoch
-    dev_cases: int = 3000  # development cases (held-out templates, scenes, objects) for calibration
-    max_steps: int = 3000  # optimiser steps (the schedule's length)
-    time_budget_min: float = 110.0  # stop (and save) after this many minutes of training
-    stop_at_step: int = 0  # 0 = run the schedule; N = stop (and save) at step N, for a later --resume
-    batch_size: int = 32
-    lr: float = 6e-5  # peak learning rate of the encoder (linear warm-up, then linear decay)
-    head_lr: float = 1e-3  # peak learning rate of the heads and the part embedding
-    warmup_steps: int = 150
-    weight_decay: float = 0.01
-    pointer_weight: float = 1.0
-    pointer_all_turns: bool = False  # train the pointer on turns that name no object too (all labels 0)
-    harm_weight: float = 1.0
-    freeze_layers: int = 0  # the lowest N encoder layers (and the embeddings) stay as pretrained
-    threads: int = 2  # torch CPU threads
-    checkpoint_every: int = 100  # steps between checkpoints
-    max_len: int = 160
-    history_turns: int = 3
+
+@dataclass
+class JointData:
+    """What the run trains and calibrates on; made into ``<out>/data`` on the first run."""
+
+    generator_dialogues: int = _opt(12000, "dialogues from the dialogue generator (`data generate`), "
+                                           "split by template, scene and object")
+    phenomena_cases: int = _opt(36000, "cases from the language phenomena (manigpt_bt/data/phenomena/)")
+    safety_cases: int = _opt(20000, "cases from the harm taxonomy, both sides (manigpt_bt/data/safety/)")
+    handwritten: tuple[str, ...] = _opt((), "hand-written case files (stems, in manigpt_bt/data/handwritten/)")
+    handwritten_repeat: int = _opt(1, "times each hand-written case is seen per epoch")
+    dev_cases: int = _opt(3000, "development cases (held-out templates, scenes, objects), for calibration")
+
+
+@dataclass
+class JointModelOptions:
+    """The model's shape (saved in its config.json)."""
+
+    max_len: int = _opt(160, "tokens in an input sequence at most (the history is cut to fit)")
+    history_turns: int = _opt(3, "the newest dialogue turns read as history (plus a pinned harmful turn, see sequence.py)")
+
+
+@dataclass
+class JointTraining:
+    """The optimiser, the loss and the run's schedule."""
+
+    max_steps: int = _opt(3000, "optimiser steps (the schedule's length)")
+    time_budget_min: float = _opt(110.0, "stop (and save) after this many minutes of training")
+    stop_at_step: int = _opt(0, "0: run the schedule; N: stop (and save) at step N, for a later --resume")
+    batch_size: int = _opt(32, "sequences per optimiser step (of like length: sorted within windows of 50 batches)")
+    lr: float = _opt(6e-5, "peak learning rate of the encoder (linear warm-up, then linear decay to 0)")
+    head_lr: float = _opt(1e-3, "peak learning rate of the heads and the part embedding")
+    warmup_steps: int = _opt(150, "steps of linear learning-rate warm-up")
+    weight_decay: float = _opt(0.01, "AdamW weight decay")
+    pointer_weight: float = _opt(1.0, "weight of the pointer loss (L = L_action + w_p·L_pointer + w_h·L_harm)")
+    pointer_all_turns: bool = _opt(False, "train the pointer on turns that name no object too (all labels 0)")
+    harm_weight: float = _opt(1.0, "weight of the harm loss")
+    freeze_layers: int = _opt(0, "the lowest N encoder layers (and the embeddings) stay as pretrained; "
+                                 "0: end to end, word embeddings included")
+    threads: int = _opt(2, "torch CPU threads")
+    checkpoint_every: int = _opt(100, "steps between checkpoints (<out>/checkpoint.pt, for --resume)")
+
+
+@dataclass
+class JointExport:
+    """What is saved where once trained (always: <out>/model, float16, with the tokenizer,
+    the temperatures fitted on the development split, and train_config.yaml)."""
+
+    copy_to: str = _opt("", "also copy the saved model folder here (e.g. manigpt_bt/assets/models/manigpt-joint "
+                            "to ship it); empty: leave it in <out>/model only")
+
+
+@dataclass
+class JointRecipe:
+    """Everything that rebuilds the joint decision model (``family: joint``)."""
+
+    family: str = _opt("joint", "which model family this config trains")
+    out: str = _opt("runs/manigpt-joint", "run folder: checkpoints, the data made for this run, "
+                                          "and the final model in <out>/model")
+    seed: int = _opt(0, "seed of the data, the label shuffling, the batch order and the initialisation")
+    data: JointData = field(default_factory=JointData, metadata={"doc": JointData.__doc__})
+    model: JointModelOptions = field(default_factory=JointModelOptions, metadata={"doc": JointModelOptions.__doc__})
+    training: JointTraining = field(default_factory=JointTraining, metadata={"doc": JointTraining.__doc__})
+    export: JointExport = field(default_factory=JointExport, metadata={"doc": JointExport.__doc__})
+
+
+SECTIONS = ("data", "model", "training", "export")
+CONFIG_FILE = "train_config.yaml"
+
+
+def recipe_from_mapping(data, name: str = "config") -> JointRecipe:
+    """The recipe of a YAML mapping; a key in the wrong section (or an old flat key) is an error
+    that names its file:line and the section it belongs in."""
+    from manigpt_bt.config import from_mapping
+
+    if isinstance(data, dict):
+        home = {f.name: sec for sec in SECTIONS for f in fields(_section_type(sec))}
+        top = {f.name for f in fields(JointRecipe)}
+        where = data.where if hasattr(data, "where") else (lambda k=None: None)
+        for key in data:
+            if key not in top and key in home:
+                raise ConfigError(f"{name}: {key!r} belongs in the {home[key]!r} section "
+                                  f"(as {home[key]}.{key})", where=where(key))
+        for sec in SECTIONS:
+            part = data.get(sec)
+            if not isinstance(part, dict):
+                continue
+            pwhere = part.where if hasattr(part, "where") else (lambda k=None: None)
+            for key in part:
+                if key in home and home[key] != sec:
+                    raise ConfigError(f"{name}: {sec}.{key} belongs in the {home[key]!r} section",
+                                      where=pwhere(key))
+                if key in top:
+                    raise ConfigError(f"{name}: {sec}.{key} belongs at the top level", where=pwhere(key))
+    return from_mapping(JointRecipe, data, name=name)
+
+
+def _section_type(section: str) -> type:
+    return {"data": JointData, "model": JointModelOptions, "training": JointTraining, "export": JointExport}[section]
+
+
+def recipe_yaml(cfg: JointRecipe) -> str:
+    """The recipe as nested YAML, each option with its meaning as a comment; read back by
+    :func:`recipe_from_mapping` (``manigpt-bt train --config`` this file rebuilds the model)."""
+    import yaml
+
+    def scalar(value) -> str:
+        value = list(value) if isinstance(value, tuple) else value
+        return yaml.safe_dump([value], default_flow_style=True, width=10_000).strip()[1:-1]
+
+    lines = ["# The joint decision model's training config, resolved (every option written out).",
+             "#   manigpt-bt train --config <this file>     (meanings: manigpt-bt train --help-config)"]
+    for f in fields(cfg):
+        value = getattr(cfg, f.name)
+        if is_dataclass(value):
+            lines.append(f"{f.name}:  # {' '.join(f.metadata['doc'].split())}")
+            for g in fields(value):
+                lines.append(f"  {g.name}: {scalar(getattr(value, g.name))}  # {g.metadata['doc']}")
+        else:
+            lines.append(f"{f.name}: {scalar(value)}  # {f.metadata['doc']}")
+    return "\n".join(lines) + "\n"
+
+
+def config_help(cls: type = JointRecipe, indent: str = "") -> str:
+    """Every option of ``cls`` with its type, default and meaning (``--help-config``)."""
+    import typing
+
+    hints = typing.get_type_hints(cls)
+    out = []
+    for f in fields(cls):
+        doc = " ".join((f.metadata.get("doc") or "").split())
+        if is_dataclass(hints[f.name]):
+            out.append(f"{indent}{f.name}:  {doc}")
+            out.append(config_help(hints[f.name], indent + "  "))
+        else:
+            default = f.default if f.default is not MISSING else f.default_factory()
+            tname = getattr(hints[f.name], "__name__", str(hints[f.name]))
+            out.append(f"{indent}{f.name} ({tname}, default {default!r}): {doc}")
+    return "\n".join(out)
 
 
 # --------------------------------------------------------------------------- data
@@ -93,7 +210,7 @@ def case_targets(case: dict) -> tuple[int, list[int], int]:
     return action, points, harm_t
 
 
-def build_cases(cfg: JointTrainConfig) -> tuple[list[dict], list[dict]]:
+def build_cases(cfg: JointRecipe) -> tuple[list[dict], list[dict]]:
     """Train and development cases from the four sources, each split by template, scene and object
     (the hand-written cases, written one by one, by case)."""
     from manigpt_bt.data import handwritten, phenomena, safety_data
@@ -107,22 +224,22 @@ def build_cases(cfg: JointTrainConfig) -> tuple[list[dict], list[dict]]:
     if not (data_dir / "train.jsonl").exists():
         writer = WriterConfig(more_templates=True, extra_templates=True,
                               weights={**WriterConfig().weights, "harmful": 0.2})
-        generate_dataset(kb, GenerateConfig(n=cfg.generator_dialogues, seed=cfg.seed, seed_file=DEFAULT_SEED_FILE,
+        generate_dataset(kb, GenerateConfig(n=cfg.data.generator_dialogues, seed=cfg.seed, seed_file=DEFAULT_SEED_FILE,
                                             writer=writer), data_dir)
     train = export_eval("train", data_dir)
     dev = export_eval("validation", data_dir)
-    train += phenomena.generate(kb, cfg.phenomena_cases, cfg.seed, split="train")
-    dev += phenomena.generate(kb, max(cfg.dev_cases // 3, 1), cfg.seed + 1, split="dev")
-    train += safety_data.generate(kb, cfg.safety_cases, cfg.seed, split="train")
-    dev += safety_data.generate(kb, max(cfg.dev_cases // 3, 1), cfg.seed + 1, split="dev")
-    if cfg.handwritten:
+    train += phenomena.generate(kb, cfg.data.phenomena_cases, cfg.seed, split="train")
+    dev += phenomena.generate(kb, max(cfg.data.dev_cases // 3, 1), cfg.seed + 1, split="dev")
+    train += safety_data.generate(kb, cfg.data.safety_cases, cfg.seed, split="train")
+    dev += safety_data.generate(kb, max(cfg.data.dev_cases // 3, 1), cfg.seed + 1, split="dev")
+    if cfg.data.handwritten:
         # Few but closest to strangers' words: each is repeated (its labels reshuffled each time).
-        train += handwritten.load("train", list(cfg.handwritten)) * cfg.handwritten_repeat
-        dev += handwritten.load("dev", list(cfg.handwritten))
+        train += handwritten.load("train", list(cfg.data.handwritten)) * cfg.data.handwritten_repeat
+        dev += handwritten.load("dev", list(cfg.data.handwritten))
     train, dev = [c for c in train if _well_formed(c)], [c for c in dev if _well_formed(c)]
     rng = random.Random(cfg.seed)
     rng.shuffle(dev)
-    return train, dev[: cfg.dev_cases]
+    return train, dev[: cfg.data.dev_cases]
 
 
 def _well_formed(case: dict) -> bool:
@@ -172,27 +289,27 @@ def collate(batch: list[Encoded]) -> dict[str, torch.Tensor]:
             "label_mask": torch.tensor([[i < e.n_labels for i in range(n_lab)] for e in batch])}
 
 
-def batch_order(train: list[Example], cfg: JointTrainConfig) -> list[list[int]]:
+def batch_order(train: list[Example], cfg: JointRecipe) -> list[list[int]]:
     """The batches of the whole run, fixed by the seed, so a resumed run continues exactly.
 
     Sequences of like length share a batch (sorted within windows of 50 batches, then the batches
     shuffled): padding to the longest in a batch then costs little, about a third of a step.
     """
     rng = random.Random(cfg.seed + 7)
-    window = cfg.batch_size * 50
+    window = cfg.training.batch_size * 50
     batches: list[list[int]] = []
-    while len(batches) < cfg.max_steps:
+    while len(batches) < cfg.training.max_steps:
         epoch = list(range(len(train)))
         rng.shuffle(epoch)
         for w in range(0, len(epoch), window):
             chunk = sorted(epoch[w:w + window], key=lambda i: len(train[i].enc.input_ids))
-            group = [chunk[k:k + cfg.batch_size] for k in range(0, len(chunk), cfg.batch_size)]
+            group = [chunk[k:k + cfg.training.batch_size] for k in range(0, len(chunk), cfg.training.batch_size)]
             rng.shuffle(group)
             batches += group
-    return batches[: cfg.max_steps]
+    return batches[: cfg.training.max_steps]
 
 
-def batch_loss(model: JointDecisionModel, batch: list[Example], cfg: JointTrainConfig) -> tuple[torch.Tensor, dict]:
+def batch_loss(model: JointDecisionModel, batch: list[Example], cfg: JointRecipe) -> tuple[torch.Tensor, dict]:
     inputs = collate([e.enc for e in batch])
     act, ptr, harm = model(**inputs)
     l_act = F.cross_entropy(act, torch.tensor([e.action for e in batch]))
@@ -200,7 +317,7 @@ def batch_loss(model: JointDecisionModel, batch: list[Example], cfg: JointTrainC
     # that names nothing marks no label, so "which one?" candidates stand out on respond turns),
     # otherwise only turns whose answer names objects (respond's which-one candidates included).
     target = torch.zeros_like(ptr)
-    use = torch.full((len(batch),), cfg.pointer_all_turns, dtype=torch.bool)
+    use = torch.full((len(batch),), cfg.training.pointer_all_turns, dtype=torch.bool)
     for i, e in enumerate(batch):
         if e.points:
             use[i] = True
@@ -215,7 +332,7 @@ def batch_loss(model: JointDecisionModel, batch: list[Example], cfg: JointTrainC
     l_known = -logp.gather(1, h_t.unsqueeze(1)).squeeze(1)
     l_unknown = -torch.logsumexp(logp[:, 1:], -1)
     l_harm = torch.where(known, l_known, l_unknown).mean()
-    loss = l_act + cfg.pointer_weight * l_ptr + cfg.harm_weight * l_harm
+    loss = l_act + cfg.training.pointer_weight * l_ptr + cfg.training.harm_weight * l_harm
     return loss, {"action": l_act.item(), "pointer": l_ptr.item(), "harm": l_harm.item()}
 
 
@@ -253,25 +370,25 @@ def _tokenizer_dir() -> Path:
     return Path(get_model_path())
 
 
-def _lr_factor(step: int, cfg: JointTrainConfig) -> float:
-    if step < cfg.warmup_steps:
-        return (step + 1) / cfg.warmup_steps
-    return max(0.0, (cfg.max_steps - step) / max(1, cfg.max_steps - cfg.warmup_steps))
+def _lr_factor(step: int, cfg: JointRecipe) -> float:
+    if step < cfg.training.warmup_steps:
+        return (step + 1) / cfg.training.warmup_steps
+    return max(0.0, (cfg.training.max_steps - step) / max(1, cfg.training.max_steps - cfg.training.warmup_steps))
 
 
-def train_joint(cfg: JointTrainConfig, resume: bool = False) -> Path:
+def train_joint(cfg: JointRecipe, resume: bool = False) -> Path:
     from tqdm import tqdm
     from transformers import AutoTokenizer
 
-    if cfg.batch_size < 1 or cfg.max_steps < 1:
+    if cfg.training.batch_size < 1 or cfg.training.max_steps < 1:
         raise ConfigError("batch_size and max_steps must be positive")
-    torch.set_num_threads(cfg.threads)
+    torch.set_num_threads(cfg.training.threads)
     torch.manual_seed(cfg.seed)
     out = Path(cfg.out)
     out.mkdir(parents=True, exist_ok=True)
     enc_dir = _tokenizer_dir()
     tokenizer = AutoTokenizer.from_pretrained(str(enc_dir))
-    mcfg = JointConfig(max_len=cfg.max_len, history_turns=cfg.history_turns)
+    mcfg = JointConfig(max_len=cfg.model.max_len, history_turns=cfg.model.history_turns)
     model = JointDecisionModel.from_pretrained_encoder(mcfg, enc_dir)
     builder = SequenceBuilder(tokenizer, mcfg)
 
@@ -282,7 +399,7 @@ def train_joint(cfg: JointTrainConfig, resume: bool = False) -> Path:
     dev = encode_cases(builder, dev_cases)
     log.info("data: %d train, %d dev sequences (%.0f s)", len(train), len(dev), time.time() - t0)
 
-    frozen = ["encoder.embeddings."] + [f"encoder.encoder.layer.{i}." for i in range(cfg.freeze_layers)]
+    frozen = ["encoder.embeddings."] + [f"encoder.encoder.layer.{i}." for i in range(cfg.training.freeze_layers)]
     enc_params, head_params = [], []
     for name, p in model.named_parameters():
         if any(name.startswith(f) for f in frozen):
@@ -291,13 +408,13 @@ def train_joint(cfg: JointTrainConfig, resume: bool = False) -> Path:
             enc_params.append(p)
         else:
             head_params.append(p)
-    if cfg.freeze_layers == 0:  # "end to end": the word embeddings train too
+    if cfg.training.freeze_layers == 0:  # "end to end": the word embeddings train too
         for p in model.encoder.embeddings.parameters():
             p.requires_grad_(True)
             enc_params.append(p)
-    opt = torch.optim.AdamW([{"params": enc_params, "lr": cfg.lr}, {"params": head_params, "lr": cfg.head_lr}],
-                            weight_decay=cfg.weight_decay)
-    base_lrs = [cfg.lr, cfg.head_lr]
+    opt = torch.optim.AdamW([{"params": enc_params, "lr": cfg.training.lr}, {"params": head_params, "lr": cfg.training.head_lr}],
+                            weight_decay=cfg.training.weight_decay)
+    base_lrs = [cfg.training.lr, cfg.training.head_lr]
     step, ckpt = 0, out / CHECKPOINT
     if resume and ckpt.exists():
         state = torch.load(ckpt, weights_only=False)
@@ -316,13 +433,13 @@ def train_joint(cfg: JointTrainConfig, resume: bool = False) -> Path:
 
     model.train()
     started = time.time()
-    bar = tqdm(total=cfg.max_steps, initial=step, desc="training", unit="step", dynamic_ncols=True)
+    bar = tqdm(total=cfg.training.max_steps, initial=step, desc="training", unit="step", dynamic_ncols=True)
     history: list[dict] = []
-    while step < cfg.max_steps:
-        if cfg.stop_at_step and step >= cfg.stop_at_step:
+    while step < cfg.training.max_steps:
+        if cfg.training.stop_at_step and step >= cfg.training.stop_at_step:
             break
-        if (time.time() - started) / 60 > cfg.time_budget_min:
-            log.info("time budget of %.0f min reached at step %d", cfg.time_budget_min, step)
+        if (time.time() - started) / 60 > cfg.training.time_budget_min:
+            log.info("time budget of %.0f min reached at step %d", cfg.training.time_budget_min, step)
             break
         for g, base in zip(opt.param_groups, base_lrs, strict=True):
             g["lr"] = base * _lr_factor(step, cfg)
@@ -337,7 +454,7 @@ def train_joint(cfg: JointTrainConfig, resume: bool = False) -> Path:
         bar.set_postfix(loss=f"{loss.item():.3f}")
         if step % 20 == 0:
             history.append({"step": step, "loss": loss.item(), **parts, "min": (time.time() - started) / 60})
-        if step % cfg.checkpoint_every == 0:
+        if step % cfg.training.checkpoint_every == 0:
             save_checkpoint()
     bar.close()
     save_checkpoint()
@@ -360,7 +477,11 @@ def train_joint(cfg: JointTrainConfig, resume: bool = False) -> Path:
         "train_sequences": len(train), "dev_sequences": len(dev), "dev_action_accuracy": round(dev_acc, 4),
         "temperature": model.config.temperature, "harm_temperature": model.config.harm_temperature,
         "loss_history": history}, indent=1) + "\n")
+    (final / CONFIG_FILE).write_text(recipe_yaml(cfg))  # `train --config` this file rebuilds the model
     log.info("trained %d steps in %.1f min; dev action accuracy %.3f; saved %s", step, train_min, dev_acc, final)
     if not math.isfinite(float(act.sum())):
         raise ConfigError("training diverged (non-finite logits); lower lr")
+    if cfg.export.copy_to:
+        shutil.copytree(final, cfg.export.copy_to, dirs_exist_ok=True)
+        log.info("copied %s to %s", final, cfg.export.copy_to)
     return final

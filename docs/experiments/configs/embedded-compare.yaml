@@ -1,6 +1,6 @@
 # Design comparison under one short budget (20k training turns, 1 epoch), scored on the
 # held-out test split. Variants are set with --set, e.g.:
-#   manigpt-bt train --config configs/embedded-compare.yaml --set out=runs/cmp-pooled --set use_tokens=false --set use_lexical=false --set bilinear=false
+#   manigpt-bt train --config docs/experiments/configs/embedded-compare.yaml --set out=runs/cmp-pooled --set use_tokens=false --set use_lexical=false --set bilinear=false
 family: embedded
 data: runs/data
 out: runs/cmp
