@@ -53,7 +53,7 @@ class JointConfig:
     harm_temperature: float = 1.0  # harm-logit temperature, fitted the same way
     pointer_threshold: float = 0.5  # a label joins the action's objects above this probability
     # A respond asks "which one?" only about labels the pointer is this sure of; it depends on how
-    # the pointer was trained (see JointTrainConfig.pointer_all_turns), so it travels with the weights.
+    # the pointer was trained (see the training option pointer_all_turns), so it travels with the weights.
     which_one_threshold: float = 0.98
     # The calibrated harm probability at which the safety guard refuses (manigpt_bt/safety.py),
     # chosen on the development sets for these weights.
