@@ -205,3 +205,107 @@ def from_mapping(cls: type[T], data: Any, *, name: str | None = None) -> T:
 def load_config(cls: type[T], path: str | Path) -> T:
     """Load a YAML file into dataclass ``cls``."""
     return from_mapping(cls, load_yaml(path), name=Path(path).name)
+
+
+# --------------------------------------------------------------------------- nested training recipes
+# A recipe is a dataclass whose top level holds a few options and sections (dataclass-typed fields);
+# every option carries its meaning as ``metadata["doc"]`` (made with :func:`opt`).
+
+
+def opt(default: Any, doc: str) -> Any:
+    """A config field whose meaning is ``doc`` (printed by ``manigpt-bt train --help-config``)."""
+    if isinstance(default, list | dict):
+        return dataclasses.field(default_factory=lambda: type(default)(default), metadata={"doc": doc})
+    return dataclasses.field(default=default, metadata={"doc": doc})
+
+
+def section(cls: type) -> Any:
+    """A recipe field holding section ``cls`` (its docstring is the section's meaning)."""
+    return dataclasses.field(default_factory=cls, metadata={"doc": cls.__doc__})
+
+
+def recipe_sections(cls: type) -> dict[str, type]:
+    """Section name → section dataclass of recipe ``cls``, in field order."""
+    hints = typing.get_type_hints(cls)
+    return {f.name: hints[f.name] for f in dataclasses.fields(cls) if dataclasses.is_dataclass(hints[f.name])}
+
+
+def section_homes(cls: type) -> dict[str, str]:
+    """Option name → the section of recipe ``cls`` it lives in."""
+    return {f.name: sec for sec, scls in recipe_sections(cls).items() for f in dataclasses.fields(scls)}
+
+
+def recipe_from_mapping(cls: type[T], data: Any, name: str = "config") -> T:
+    """Recipe ``cls`` of a YAML mapping; a key in the wrong section (or an old flat key) is an error
+    that names its file:line and the section it belongs in."""
+    if isinstance(data, dict):
+        sections = recipe_sections(cls)
+        home = section_homes(cls)
+        top = {f.name for f in dataclasses.fields(cls)}
+        for key in data:
+            if key not in top and key in home:
+                raise ConfigError(f"{name}: {key!r} belongs in the {home[key]!r} section "
+                                  f"(as {home[key]}.{key})", where=_where(data, key))
+        for sec in sections:
+            part = data.get(sec)
+            if not isinstance(part, dict):
+                continue
+            for key in part:
+                if key in home and home[key] != sec:
+                    raise ConfigError(f"{name}: {sec}.{key} belongs in the {home[key]!r} section",
+                                      where=_where(part, key))
+                if key in top:
+                    raise ConfigError(f"{name}: {sec}.{key} belongs at the top level", where=_where(part, key))
+    return from_mapping(cls, data, name=name)
+
+
+def nest_flat(cls: type, flat: dict, renames: dict[str, str] | None = None) -> dict:
+    """The nested mapping of a flat one (an older flat config's keys, each put in its section;
+    ``renames`` maps an old flat key to its section's name for it, e.g. ``{"data": "folder"}``)."""
+    renames = renames or {}
+    home = section_homes(cls)
+    nested: dict = {}
+    for key, value in flat.items():
+        key = renames.get(key, key)
+        if key in home:
+            nested.setdefault(home[key], {})[key] = value
+        else:
+            nested[key] = value
+    return nested
+
+
+def recipe_yaml(cfg: Any, title: str, help_cmd: str = "manigpt-bt train --help-config") -> str:
+    """The recipe as nested YAML, each option with its meaning as a comment; read back by
+    :func:`recipe_from_mapping` (``manigpt-bt train --config`` this file rebuilds the model)."""
+
+    def scalar(value: Any) -> str:
+        value = list(value) if isinstance(value, tuple) else value
+        return yaml.safe_dump([value], default_flow_style=True, width=10_000).strip()[1:-1]
+
+    lines = [f"# {title}, resolved (every option written out).",
+             f"#   manigpt-bt train --config <this file>     (meanings: {help_cmd})"]
+    for f in dataclasses.fields(cfg):
+        value = getattr(cfg, f.name)
+        if dataclasses.is_dataclass(value):
+            lines.append(f"{f.name}:  # {' '.join(f.metadata['doc'].split())}")
+            for g in dataclasses.fields(value):
+                lines.append(f"  {g.name}: {scalar(getattr(value, g.name))}  # {g.metadata['doc']}")
+        else:
+            lines.append(f"{f.name}: {scalar(value)}  # {f.metadata['doc']}")
+    return "\n".join(lines) + "\n"
+
+
+def config_help(cls: type, indent: str = "") -> str:
+    """Every option of ``cls`` with its type, default and meaning (``--help-config``)."""
+    hints = typing.get_type_hints(cls)
+    out = []
+    for f in dataclasses.fields(cls):
+        doc = " ".join((f.metadata.get("doc") or "").split())
+        if dataclasses.is_dataclass(hints[f.name]):
+            out.append(f"{indent}{f.name}:  {doc}")
+            out.append(config_help(hints[f.name], indent + "  "))
+        else:
+            default = f.default if f.default is not dataclasses.MISSING else f.default_factory()
+            tname = getattr(hints[f.name], "__name__", str(hints[f.name]))
+            out.append(f"{indent}{f.name} ({tname}, default {default!r}): {doc}")
+    return "\n".join(out)

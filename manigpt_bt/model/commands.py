@@ -15,13 +15,14 @@ from manigpt_bt.errors import ConfigError, UsageError
 def add_commands(sub, bench) -> None:
     p = sub.add_parser("train", help="train a Mani-GPT model from a YAML config")
     p.add_argument("--config", help="YAML training config (family: joint, embedded or hf_causal); a trained "
-                                    "joint model's own <model>/train_config.yaml rebuilds it")
+                                    "joint or embedded model's own <model>/train_config.yaml rebuilds it")
     p.add_argument("--resume", action="store_true", help="continue from the checkpoint in the output folder")
     p.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
-                   help="override a config field (YAML value syntax); a joint config's fields are "
-                        "SECTION.KEY, e.g. --set training.max_steps=10 (embedded: --set epochs=1)")
-    p.add_argument("--help-config", action="store_true",
-                   help="print every option of the joint model's config (sections, types, defaults, meanings)")
+                   help="override a config field (YAML value syntax); a joint or embedded config's fields "
+                        "are SECTION.KEY, e.g. --set training.max_steps=10")
+    p.add_argument("--help-config", nargs="?", const="joint", choices=("joint", "embedded"), metavar="FAMILY",
+                   help="print every option of a family's config, joint (the default) or embedded "
+                        "(sections, types, defaults, meanings)")
     p.set_defaults(func=cmd_train)
 
     b = bench.add_parser("decide", help="latency of the decision and of the whole turn (decision + reply)")
@@ -56,9 +57,9 @@ def load_train_config(path: str, overrides: list[str]):
         node[leaf] = load_yaml_text(value, "--set")
     family = data.get("family", "embedded")
     if family == "embedded":
-        from manigpt_bt.model.train import EmbeddedTrainConfig
+        from manigpt_bt.model.train import recipe_from_mapping as embedded_recipe
 
-        return from_mapping(EmbeddedTrainConfig, data, name=Path(path).name)
+        return embedded_recipe(data, name=Path(path).name)
     if family == "joint":
         from manigpt_bt.model.train_joint import recipe_from_mapping
 
@@ -75,9 +76,13 @@ def cmd_train(args: argparse.Namespace) -> int:
     import dataclasses
 
     if args.help_config:
-        from manigpt_bt.model.train_joint import config_help
+        from manigpt_bt.config import config_help
 
-        print(config_help())
+        if args.help_config == "embedded":
+            from manigpt_bt.model.train import EmbeddedRecipe as recipe
+        else:
+            from manigpt_bt.model.train_joint import JointRecipe as recipe
+        print(config_help(recipe))
         return 0
     if not args.config:
         raise UsageError("train needs --config FILE (or --help-config)")

@@ -4,7 +4,9 @@
     → for each batch: L = L_a + λ·L_r → AdamW step → checkpoint each epoch → save_pretrained
 
 Run with ``manigpt-bt train --config configs/embedded.yaml``; every option is a field of
-:class:`EmbeddedTrainConfig` (documented there) and can be overridden on the command line.
+:class:`EmbeddedRecipe` (sections data, model, training; ``manigpt-bt train --help-config embedded``
+prints them), ``--set SECTION.KEY=VALUE`` overrides one, and the resolved recipe is saved as
+``train_config.yaml`` next to the weights (with the older flat ``train_config.json``).
 """
 
 from __future__ import annotations
@@ -16,13 +18,16 @@ import logging
 import math
 import random
 import time
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from pathlib import Path
 
 import torch
 from torch.nn.attention import SDPBackend, sdpa_kernel
 
 from manigpt_bt.actions import ACTION_NAMES
+from manigpt_bt.config import nest_flat, opt, section
+from manigpt_bt.config import recipe_from_mapping as shared_recipe_from_mapping
+from manigpt_bt.config import recipe_yaml as shared_recipe_yaml
 from manigpt_bt.dialogue import DONE
 from manigpt_bt.errors import ConfigError, DataError
 from manigpt_bt.evaluation.scoring import expected_calibration_error
@@ -38,58 +43,120 @@ log = logging.getLogger("manigpt_bt.train")
 
 
 @dataclass
-class EmbeddedTrainConfig:
-    """Options of embedded-model training (YAML keys; ``family: embedded``)."""
+class EmbeddedData:
+    """What the run trains and validates on (a folder made by `manigpt-bt data generate`)."""
 
-    family: str = "embedded"  # which model family this config trains
-    data: str = "runs/data"  # folder with train.jsonl and validation.jsonl from `manigpt-bt data generate`
-    out: str = "runs/manigpt-embedded"  # where checkpoints and the final model go
-    extra_train: list[str] = field(default_factory=list)  # more dialogue JSONL files to train on (e.g. the seed set)
-    epochs: int = 4  # passes over the training examples
-    batch_size: int = 64  # examples per step
-    lr: float = 1e-3  # peak AdamW learning rate (cosine decay, linear warm-up)
-    warmup_steps: int = 200  # linear warm-up steps
-    weight_decay: float = 0.01  # AdamW weight decay
-    reply_weight: float = 0.5  # λ in L = L_a + λ·L_r
-    max_train_examples: int = 0  # 0 = all; otherwise a random subset of this size
-    max_val_examples: int = 3000  # validation examples scored after each epoch
-    time_budget_min: float = 55.0  # stop training (and save) after this many minutes
-    stop_after_epoch: int = 0  # 0 = train all epochs; N = stop (and save) after epoch N, on the schedule of `epochs`
-    seed: int = 0  # shuffling and initialisation seed
-    threads: int = 1  # torch CPU threads (one is faster on a shared two-core machine: no spin-waiting)
-    d_model: int = 128  # head width
-    n_layers: int = 2  # head encoder layers
-    n_heads: int = 4  # attention heads
-    d_ff: int = 256  # feed-forward width
-    dec_layers: int = 1  # reply decoder layers
-    dropout: float = 0.0  # dropout in head and decoder (costly on CPU; the frozen encoder already regularises)
-    reply_vocab_size: int = 6000  # most WordPieces the decoder writes itself (the rest it copies)
-    use_tokens: bool = True  # ablation: feed the query's token states (False = sentence embedding only)
-    use_lexical: bool = True  # ablation: lexical/typo match features of labels in the query
-    use_similarity: bool = True  # ablation: frozen-encoder cosine of query and label
-    exclusion_feature: bool = True  # a label column: the query names it to rule it out ("not the fork")
-    exclusion_lr: float = 0.0  # peak learning rate of that column's vector (0 = lr); a head given the column by
-    # init_from starts it at zero, and at a fine-tune's small lr one epoch barely moves it
-    clause_feature: bool = True  # label columns from each part of a request that states two needs, compared with
-    # the knowledge index ("it's cold in here and the desk is too shiny for the mouse"); off without use_knowledge
-    clause_lr: float = 0.0  # peak learning rate of the map that reads them (0 = lr); init_from starts it at zero
-    bilinear: bool = True  # learned metric between query and label sentence embeddings in the object score
-    count_head: bool = True  # predict how many objects the action takes (False: a fixed p threshold adds extras)
-    use_knowledge: bool = True  # read the knowledge base's needs, names and attributes (index shipped with the model)
-    hide_closest_needs: int = 2  # need phrases closest to each training request that its features do not see
-    # (the request was made from one of them; a stranger's phrasing is in no knowledge base)
-    bf16: bool = False  # run the training forward under bfloat16 autocast (weights, optimiser and validation stay
-    # float32) and with the matrix-product attention kernel (`attention_kernel`): on cores with AVX512-BF16 a step is
-    # faster (the model card has the times)
-    tune_top_layer: bool = False  # the head gets its own copy of MiniLM's top layer over the query, trained
-    top_layer_lr: float = 1e-4  # peak learning rate of that copy (it starts from MiniLM's weights)
-    fallback_threshold: float = 0.0  # default confirm-fallback threshold stored with the model
-    log_every: int = 50  # steps between loss logs
-    encoding_cache: str = ""  # file of cached frozen-encoder outputs ("" = <data>/encodings.pt); reused across runs
-    init_from: str = ""  # a trained head's folder: start from its weights and architecture (the size and feature
-    # options above are then its own, but exclusion_feature and clause_feature give a head without them their
-    # weights, at zero)
-    # instead of random ones, to train a shipped head further on new data
+    folder: str = opt("runs/data", "folder with train.jsonl and validation.jsonl from `manigpt-bt data generate`")
+    extra_train: list[str] = opt([], "more dialogue JSONL files to train on (e.g. the seed set)")
+    max_train_examples: int = opt(0, "0 = all; otherwise a random subset of this size")
+    max_val_examples: int = opt(3000, "validation examples scored after each epoch")
+    encoding_cache: str = opt("", "file of cached frozen-encoder outputs (\"\" = <folder>/encodings.pt); reused across runs")
+
+
+@dataclass
+class EmbeddedModelOptions:
+    """The head's shape and inputs (saved in its config.json)."""
+
+    d_model: int = opt(128, "head width")
+    n_layers: int = opt(2, "head encoder layers")
+    n_heads: int = opt(4, "attention heads")
+    d_ff: int = opt(256, "feed-forward width")
+    dec_layers: int = opt(1, "reply decoder layers")
+    dropout: float = opt(0.0, "dropout in head and decoder (costly on CPU; the frozen encoder already regularises)")
+    reply_vocab_size: int = opt(6000, "most WordPieces the decoder writes itself (the rest it copies)")
+    use_tokens: bool = opt(True, "ablation: feed the query's token states (false = sentence embedding only)")
+    use_lexical: bool = opt(True, "ablation: lexical/typo match features of labels in the query")
+    use_similarity: bool = opt(True, "ablation: frozen-encoder cosine of query and label")
+    exclusion_feature: bool = opt(True, "a label column: the query names it to rule it out (\"not the fork\")")
+    clause_feature: bool = opt(True, "label columns from each part of a request that states two needs, compared "
+                                     "with the knowledge index (\"it's cold in here and the desk is too shiny for "
+                                     "the mouse\"); off without use_knowledge")
+    bilinear: bool = opt(True, "learned metric between query and label sentence embeddings in the object score")
+    count_head: bool = opt(True, "predict how many objects the action takes (false: a fixed p threshold adds extras)")
+    use_knowledge: bool = opt(True, "read the knowledge base's needs, names and attributes (index shipped with the model)")
+    tune_top_layer: bool = opt(False, "the head gets its own copy of MiniLM's top layer over the query, trained")
+    fallback_threshold: float = opt(0.0, "default confirm-fallback threshold stored with the model")
+    init_from: str = opt("", "a trained head's folder: start from its weights and architecture instead of random "
+                             "ones, to train a shipped head further on new data (the size and feature options "
+                             "above are then its own, but exclusion_feature and clause_feature give a head "
+                             "without them their weights, at zero)")
+
+
+@dataclass
+class EmbeddedTraining:
+    """The optimiser, the loss and the run's schedule."""
+
+    epochs: int = opt(4, "passes over the training examples (the cosine schedule's length)")
+    stop_after_epoch: int = opt(0, "0 = train all epochs; N = stop (and save) after epoch N, on the schedule of `epochs`")
+    time_budget_min: float = opt(55.0, "stop training (and save) after this many minutes")
+    batch_size: int = opt(64, "examples per step")
+    lr: float = opt(1e-3, "peak AdamW learning rate (cosine decay, linear warm-up)")
+    warmup_steps: int = opt(200, "linear warm-up steps")
+    weight_decay: float = opt(0.01, "AdamW weight decay")
+    reply_weight: float = opt(0.5, "λ in L = L_a + λ·L_r")
+    exclusion_lr: float = opt(0.0, "peak learning rate of the exclusion column's vector (0 = lr); a head given the "
+                                   "column by init_from starts it at zero, and at a fine-tune's small lr one epoch "
+                                   "barely moves it")
+    clause_lr: float = opt(0.0, "peak learning rate of the map that reads the clause columns (0 = lr); init_from "
+                                "starts it at zero")
+    top_layer_lr: float = opt(1e-4, "peak learning rate of the top-layer copy (tune_top_layer; it starts from "
+                                    "MiniLM's weights)")
+    hide_closest_needs: int = opt(2, "need phrases closest to each training request that its features do not see "
+                                     "(the request was made from one of them; a stranger's phrasing is in no "
+                                     "knowledge base)")
+    bf16: bool = opt(False, "run the training forward under bfloat16 autocast (weights, optimiser and validation "
+                            "stay float32) and with the matrix-product attention kernel (`attention_kernel`): on "
+                            "cores with AVX512-BF16 a step is faster (the model card has the times)")
+    threads: int = opt(1, "torch CPU threads (one is faster on a shared two-core machine: no spin-waiting)")
+    log_every: int = opt(50, "steps between loss logs")
+
+
+@dataclass
+class EmbeddedRecipe:
+    """Everything that rebuilds an embedded head (``family: embedded``)."""
+
+    family: str = opt("embedded", "which model family this config trains")
+    out: str = opt("runs/manigpt-embedded", "where checkpoints and the final model go")
+    seed: int = opt(0, "shuffling and initialisation seed")
+    data: EmbeddedData = section(EmbeddedData)
+    model: EmbeddedModelOptions = section(EmbeddedModelOptions)
+    training: EmbeddedTraining = section(EmbeddedTraining)
+
+
+#: The resolved recipe, nested, saved next to the weights (``train --config`` it rebuilds the head).
+CONFIG_FILE = "train_config.yaml"
+#: The old flat form of the same, also written: provenance reads its ``"data"``.
+FLAT_CONFIG_FILE = "train_config.json"
+#: The flat key of an option whose name changed when the config was nested.
+FLAT_RENAMES = {"data": "folder"}
+
+
+def recipe_from_mapping(data, name: str = "config") -> EmbeddedRecipe:
+    """The recipe of a YAML mapping; a key in the wrong section is a file:line error."""
+    return shared_recipe_from_mapping(EmbeddedRecipe, data, name=name)
+
+
+def recipe_from_flat(flat: dict, name: str = FLAT_CONFIG_FILE) -> EmbeddedRecipe:
+    """The recipe of an older flat config (a ``train_config.json``), options added since at their defaults."""
+    return recipe_from_mapping(nest_flat(EmbeddedRecipe, flat, FLAT_RENAMES), name)
+
+
+def flat_config(cfg: EmbeddedRecipe) -> dict:
+    """The recipe in the old flat form of ``train_config.json`` (inverse of :func:`recipe_from_flat`)."""
+    back = {v: k for k, v in FLAT_RENAMES.items()}
+    flat: dict = {}
+    for key, value in dataclasses.asdict(cfg).items():
+        if isinstance(value, dict):
+            flat.update({back.get(k, k): v for k, v in value.items()})
+        else:
+            flat[key] = value
+    return flat
+
+
+def recipe_yaml(cfg: EmbeddedRecipe) -> str:
+    """The recipe as nested YAML, each option with its meaning as a comment (rebuilds the head)."""
+    return shared_recipe_yaml(cfg, "The embedded head's training config",
+                              "manigpt-bt train --help-config embedded")
 
 
 def attention_kernel(bf16: bool):
@@ -118,31 +185,31 @@ def _strict_correct(pred_name: str, pred_objs: tuple[str, ...], ex: Example) -> 
 class Trainer:
     """Holds the data, the model and the optimiser; ``run()`` trains and saves."""
 
-    def __init__(self, cfg: EmbeddedTrainConfig, resume: bool = False):
+    def __init__(self, cfg: EmbeddedRecipe, resume: bool = False):
         self.cfg = cfg
         self.resume = resume
-        torch.set_num_threads(cfg.threads)
+        torch.set_num_threads(cfg.training.threads)
         random.seed(cfg.seed)
         torch.manual_seed(cfg.seed)
         self.out = Path(cfg.out)
-        data = Path(cfg.data)
-        train_files = [data / "train.jsonl", *map(Path, cfg.extra_train)]
+        data = Path(cfg.data.folder)
+        train_files = [data / "train.jsonl", *map(Path, cfg.data.extra_train)]
         for f in train_files + [data / "validation.jsonl"]:
             if not f.is_file():
                 raise DataError(f"training data not found: {f} (make it with `manigpt-bt data generate --out {data}`)")
         self.train = [ex for f in train_files for ex in read_examples(f)]
         self.val = read_examples(data / "validation.jsonl")
         rng = random.Random(cfg.seed)
-        if cfg.max_train_examples and len(self.train) > cfg.max_train_examples:
-            self.train = rng.sample(self.train, cfg.max_train_examples)
-        if len(self.val) > cfg.max_val_examples:
-            self.val = rng.sample(self.val, cfg.max_val_examples)
+        if cfg.data.max_train_examples and len(self.train) > cfg.data.max_train_examples:
+            self.train = rng.sample(self.train, cfg.data.max_train_examples)
+        if len(self.val) > cfg.data.max_val_examples:
+            self.val = rng.sample(self.val, cfg.data.max_val_examples)
         log.info("examples: %d train, %d validation", len(self.train), len(self.val))
 
         self.encoder = shared_encoder()
         self.embedder = Embedder(self.encoder, cache_size=10**9)
         self.tok = self.encoder.tokenizer
-        self.clauses = cfg.clause_feature and cfg.use_knowledge  # the columns come from the knowledge index
+        self.clauses = cfg.model.clause_feature and cfg.model.use_knowledge  # the columns come from the knowledge index
         t0 = time.time()
         self.train_feats = [featurize(ex.ctx) for ex in self.train]
         self.val_feats = [featurize(ex.ctx) for ex in self.val]
@@ -155,7 +222,7 @@ class Trainer:
         texts.add(DONE)
         log.info("featurised in %.0f s; %d distinct texts to encode", time.time() - t0, len(texts))
         t0 = time.time()
-        cache = Path(cfg.encoding_cache or data / "encodings.pt")
+        cache = Path(cfg.data.encoding_cache or data / "encodings.pt")
         if cache.is_file():
             log.info("read %d cached encodings from %s", self.embedder.load(cache), cache)
         missing = [t for t in texts if t not in self.embedder.cache]
@@ -163,10 +230,10 @@ class Trainer:
             self.embedder.add(sorted(missing), progress=True)
             self.embedder.save(cache)
         log.info("encoded %d new texts in %.0f s", len(missing), time.time() - t0)
-        if cfg.tune_top_layer:
+        if cfg.model.tune_top_layer:
             self._encode_below_top(cache.with_name(cache.stem + "-below-top.pt"))
         self.knowledge = None
-        if cfg.use_knowledge:
+        if cfg.model.use_knowledge:
             t0 = time.time()
             self.knowledge = KnowledgeIndex.build(self.encoder)
             self.embedder.knowledge = self.knowledge
@@ -182,21 +249,21 @@ class Trainer:
         if resume and (self.out / "checkpoint" / "config.json").is_file():
             self.model = ManiGptModel.from_pretrained(str(self.out / "checkpoint"))
             log.info("resuming from %s", self.out / "checkpoint")
-        elif cfg.init_from:
-            self.model = self._initial_head(Path(cfg.init_from))
+        elif cfg.model.init_from:
+            self.model = self._initial_head(Path(cfg.model.init_from))
         else:
-            vocab = build_reply_vocab(self.train_steps, max_size=cfg.reply_vocab_size)
-            mcfg = ManiGptConfig(d_model=cfg.d_model, n_heads=cfg.n_heads, n_layers=cfg.n_layers, d_ff=cfg.d_ff,
-                                 dec_layers=cfg.dec_layers, dropout=cfg.dropout, reply_vocab=vocab,
-                                 use_tokens=cfg.use_tokens, use_lexical=cfg.use_lexical,
-                                 use_similarity=cfg.use_similarity, fallback_threshold=cfg.fallback_threshold,
-                                 bilinear=cfg.bilinear, count_head=cfg.count_head,
-                                 tune_top_layer=cfg.tune_top_layer,
-                                 exclusion_feature=cfg.exclusion_feature, clause_feature=self.clauses,
-                                 label_features=LABEL_FEATURES + (KB_LABEL_FEATURES if cfg.use_knowledge else 0),
-                                 global_features=GLOBAL_FEATURES if cfg.use_knowledge else 0)
+            vocab = build_reply_vocab(self.train_steps, max_size=cfg.model.reply_vocab_size)
+            mcfg = ManiGptConfig(d_model=cfg.model.d_model, n_heads=cfg.model.n_heads, n_layers=cfg.model.n_layers, d_ff=cfg.model.d_ff,
+                                 dec_layers=cfg.model.dec_layers, dropout=cfg.model.dropout, reply_vocab=vocab,
+                                 use_tokens=cfg.model.use_tokens, use_lexical=cfg.model.use_lexical,
+                                 use_similarity=cfg.model.use_similarity, fallback_threshold=cfg.model.fallback_threshold,
+                                 bilinear=cfg.model.bilinear, count_head=cfg.model.count_head,
+                                 tune_top_layer=cfg.model.tune_top_layer,
+                                 exclusion_feature=cfg.model.exclusion_feature, clause_feature=self.clauses,
+                                 label_features=LABEL_FEATURES + (KB_LABEL_FEATURES if cfg.model.use_knowledge else 0),
+                                 global_features=GLOBAL_FEATURES if cfg.model.use_knowledge else 0)
             self.model = ManiGptModel(mcfg)
-            if cfg.tune_top_layer:
+            if cfg.model.tune_top_layer:
                 self.model.top_layer.load_state_dict(self.encoder.top_layer_state())
         self.model.attach_word_embeddings(self.encoder.word_embeddings)
         self.embedder.with_clauses = self.model.config.clause_feature
@@ -212,13 +279,13 @@ class Trainer:
             model = ManiGptModel.from_pretrained(str(path), local_files_only=True)
         except LOAD_ERRORS as exc:
             raise ConfigError(f"init_from: cannot load the head at {path}: {exc}") from None
-        wanted = {"tune_top_layer": self.cfg.tune_top_layer,
-                  "global_features": GLOBAL_FEATURES if self.cfg.use_knowledge else 0}
+        wanted = {"tune_top_layer": self.cfg.model.tune_top_layer,
+                  "global_features": GLOBAL_FEATURES if self.cfg.model.use_knowledge else 0}
         differ = [f"{k} is {getattr(model.config, k)!r} there, {v!r} here" for k, v in wanted.items()
                   if getattr(model.config, k) != v]
         if differ:
             raise ConfigError(f"init_from: the head at {path} does not match this run: {'; '.join(differ)}")
-        for name, wanted, what in (("exclusion_feature", self.cfg.exclusion_feature, "the exclusion column's vector"),
+        for name, wanted, what in (("exclusion_feature", self.cfg.model.exclusion_feature, "the exclusion column's vector"),
                                    ("clause_feature", self.clauses, "the clause columns' map")):
             if wanted and not getattr(model.config, name):
                 model.add_input(name)
@@ -240,10 +307,10 @@ class Trainer:
         log.info("below-top states of %d new queries in %.0f s", len(missing), time.time() - t0)
 
     def _param_groups(self) -> list[dict]:
-        own_lr = {"top_layer.": self.cfg.top_layer_lr, "excluded_emb": self.cfg.exclusion_lr or self.cfg.lr,
-                  "in_clause.": self.cfg.clause_lr or self.cfg.lr}
+        own_lr = {"top_layer.": self.cfg.training.top_layer_lr, "excluded_emb": self.cfg.training.exclusion_lr or self.cfg.training.lr,
+                  "in_clause.": self.cfg.training.clause_lr or self.cfg.training.lr}
         named = list(self.model.named_parameters())
-        groups = [{"params": [p for n, p in named if not n.startswith(tuple(own_lr))], "lr": self.cfg.lr}]
+        groups = [{"params": [p for n, p in named if not n.startswith(tuple(own_lr))], "lr": self.cfg.training.lr}]
         for prefix, lr in own_lr.items():
             params = [p for n, p in named if n.startswith(prefix)]
             if params:
@@ -252,7 +319,7 @@ class Trainer:
 
     def batch(self, idx: list[int]):
         exs = [self.train[i] for i in idx]
-        b = self.embedder.collate([self.train_feats[i] for i in idx], hide_closest_needs=self.cfg.hide_closest_needs)
+        b = self.embedder.collate([self.train_feats[i] for i in idx], hide_closest_needs=self.cfg.training.hide_closest_needs)
         gold = [_targets_of(ex) for ex in exs]
         N = b.labels.shape[1]
         gold_action = torch.tensor([g[0] for g in gold])
@@ -296,12 +363,13 @@ class Trainer:
     def run(self) -> Path:
         cfg = self.cfg
         self.out.mkdir(parents=True, exist_ok=True)
-        (self.out / "train_config.json").write_text(json.dumps(dataclasses.asdict(cfg), indent=2))
-        steps_per_epoch = math.ceil(len(self.train) / cfg.batch_size)
-        total = steps_per_epoch * cfg.epochs
-        opt = torch.optim.AdamW(self._param_groups(), lr=cfg.lr, weight_decay=cfg.weight_decay)
+        (self.out / FLAT_CONFIG_FILE).write_text(json.dumps(flat_config(cfg), indent=2))
+        (self.out / CONFIG_FILE).write_text(recipe_yaml(cfg))  # `train --config` this file rebuilds the head
+        steps_per_epoch = math.ceil(len(self.train) / cfg.training.batch_size)
+        total = steps_per_epoch * cfg.training.epochs
+        opt = torch.optim.AdamW(self._param_groups(), lr=cfg.training.lr, weight_decay=cfg.training.weight_decay)
         sched = torch.optim.lr_scheduler.LambdaLR(
-            opt, lambda s: min(1.0, (s + 1) / cfg.warmup_steps) * 0.5 * (1 + math.cos(math.pi * min(s / total, 1.0))))
+            opt, lambda s: min(1.0, (s + 1) / cfg.training.warmup_steps) * 0.5 * (1 + math.cos(math.pi * min(s / total, 1.0))))
         state_path = self.out / "checkpoint" / "training_state.pt"
         step, start_epoch, skip, history, minutes_before = 0, 0, 0, [], 0.0
         if self.resume and state_path.is_file():
@@ -319,16 +387,16 @@ class Trainer:
         t_start = time.time()
         self.model.train()
         stopped_early = False
-        for epoch in range(start_epoch, cfg.epochs):
+        for epoch in range(start_epoch, cfg.training.epochs):
             order = list(range(len(self.train)))
             random.Random(cfg.seed + epoch).shuffle(order)
-            starts = range(0, len(order), cfg.batch_size)[skip:]
+            starts = range(0, len(order), cfg.training.batch_size)[skip:]
             batches_done, skip = skip, 0
-            bar = tqdm(starts, desc=f"epoch {epoch + 1}/{cfg.epochs}", unit="step")
+            bar = tqdm(starts, desc=f"epoch {epoch + 1}/{cfg.training.epochs}", unit="step")
             for start in bar:
-                args = self._loss_args(order[start:start + cfg.batch_size])
-                with attention_kernel(cfg.bf16):
-                    with torch.autocast("cpu", dtype=torch.bfloat16, enabled=cfg.bf16):
+                args = self._loss_args(order[start:start + cfg.training.batch_size])
+                with attention_kernel(cfg.training.bf16):
+                    with torch.autocast("cpu", dtype=torch.bfloat16, enabled=cfg.training.bf16):
                         losses = self.model.loss(*args)
                     opt.zero_grad(set_to_none=True)
                     losses["loss"].backward()
@@ -337,10 +405,10 @@ class Trainer:
                 sched.step()
                 step += 1
                 batches_done += 1
-                if step % cfg.log_every == 0:
+                if step % cfg.training.log_every == 0:
                     bar.set_postfix(loss_a=f"{losses['loss_a'].item():.3f}",
                                     loss_r=f"{losses.get('loss_r', torch.tensor(0.0)).item():.3f}")
-                if (time.time() - t_start) / 60 > cfg.time_budget_min:
+                if (time.time() - t_start) / 60 > cfg.training.time_budget_min:
                     stopped_early = True
                     break
             metrics = self.validate()
@@ -354,10 +422,10 @@ class Trainer:
             else:
                 self._checkpoint(opt, sched, step, epoch + 1, history, minutes)
             if stopped_early:
-                log.info("time budget of %.0f min reached", cfg.time_budget_min)
+                log.info("time budget of %.0f min reached", cfg.training.time_budget_min)
                 break
-            if cfg.stop_after_epoch and epoch + 1 >= cfg.stop_after_epoch:
-                log.info("stopping after epoch %d of %d (stop_after_epoch)", epoch + 1, cfg.epochs)
+            if cfg.training.stop_after_epoch and epoch + 1 >= cfg.training.stop_after_epoch:
+                log.info("stopping after epoch %d of %d (stop_after_epoch)", epoch + 1, cfg.training.epochs)
                 break
         self._save(self.out, final=True)
         (self.out / "train_log.json").write_text(json.dumps(
@@ -371,7 +439,7 @@ class Trainer:
 
     def _loss_args(self, idx: list[int]):
         b, ga, go, tg, oc, fl = self.batch(idx)
-        return b, ga, go, tg, oc, fl, self.cfg.reply_weight
+        return b, ga, go, tg, oc, fl, self.cfg.training.reply_weight
 
     def _checkpoint(self, opt, sched, step: int, epoch: int, history: list, minutes: float,
                     batches_done: int = 0) -> None:
@@ -382,7 +450,7 @@ class Trainer:
                     "batches_done": batches_done, "history": history, "minutes": minutes}, ck / "training_state.pt")
 
 
-def train_embedded(cfg: EmbeddedTrainConfig, resume: bool = False) -> Path:
+def train_embedded(cfg: EmbeddedRecipe, resume: bool = False) -> Path:
     """Train (or resume) and return the folder of the saved model."""
     if cfg.family != "embedded":
         raise ConfigError(f"train_embedded got family {cfg.family!r}")

@@ -18,13 +18,17 @@ import math
 import random
 import shutil
 import time
-from dataclasses import MISSING, asdict, dataclass, field, fields, is_dataclass
+from dataclasses import asdict, dataclass
 from pathlib import Path
 
 import torch
 from torch.nn import functional as F
 
 from manigpt_bt.actions import ACTION_NAMES
+from manigpt_bt.config import config_help as shared_config_help
+from manigpt_bt.config import opt, recipe_sections, section
+from manigpt_bt.config import recipe_from_mapping as shared_recipe_from_mapping
+from manigpt_bt.config import recipe_yaml as shared_recipe_yaml
 from manigpt_bt.dialogue import DialogueContext, Turn
 from manigpt_bt.errors import ConfigError
 from manigpt_bt.model.joint_model import HARM_CATEGORIES, JointConfig, JointDecisionModel
@@ -37,11 +41,7 @@ HARM_UNKNOWN = -2
 TOKENIZER_FILES = ("tokenizer.json", "tokenizer_config.json", "vocab.txt", "special_tokens_map.json")
 
 
-def _opt(default, doc: str):
-    """A config field whose meaning is ``doc`` (printed by ``manigpt-bt train --help-config``)."""
-    if isinstance(default, list | dict):
-        return field(default_factory=lambda: type(default)(default), metadata={"doc": doc})
-    return field(default=default, metadata={"doc": doc})
+_opt = opt
 
 
 @dataclass
@@ -103,10 +103,10 @@ class JointRecipe:
     out: str = _opt("runs/manigpt-joint", "run folder: checkpoints, the data made for this run, "
                                           "and the final model in <out>/model")
     seed: int = _opt(0, "seed of the data, the label shuffling, the batch order and the initialisation")
-    data: JointData = field(default_factory=JointData, metadata={"doc": JointData.__doc__})
-    model: JointModelOptions = field(default_factory=JointModelOptions, metadata={"doc": JointModelOptions.__doc__})
-    training: JointTraining = field(default_factory=JointTraining, metadata={"doc": JointTraining.__doc__})
-    export: JointExport = field(default_factory=JointExport, metadata={"doc": JointExport.__doc__})
+    data: JointData = section(JointData)
+    model: JointModelOptions = section(JointModelOptions)
+    training: JointTraining = section(JointTraining)
+    export: JointExport = section(JointExport)
 
 
 SECTIONS = ("data", "model", "training", "export")
@@ -116,72 +116,21 @@ CONFIG_FILE = "train_config.yaml"
 def recipe_from_mapping(data, name: str = "config") -> JointRecipe:
     """The recipe of a YAML mapping; a key in the wrong section (or an old flat key) is an error
     that names its file:line and the section it belongs in."""
-    from manigpt_bt.config import from_mapping
-
-    if isinstance(data, dict):
-        home = {f.name: sec for sec in SECTIONS for f in fields(_section_type(sec))}
-        top = {f.name for f in fields(JointRecipe)}
-        where = data.where if hasattr(data, "where") else (lambda k=None: None)
-        for key in data:
-            if key not in top and key in home:
-                raise ConfigError(f"{name}: {key!r} belongs in the {home[key]!r} section "
-                                  f"(as {home[key]}.{key})", where=where(key))
-        for sec in SECTIONS:
-            part = data.get(sec)
-            if not isinstance(part, dict):
-                continue
-            pwhere = part.where if hasattr(part, "where") else (lambda k=None: None)
-            for key in part:
-                if key in home and home[key] != sec:
-                    raise ConfigError(f"{name}: {sec}.{key} belongs in the {home[key]!r} section",
-                                      where=pwhere(key))
-                if key in top:
-                    raise ConfigError(f"{name}: {sec}.{key} belongs at the top level", where=pwhere(key))
-    return from_mapping(JointRecipe, data, name=name)
+    return shared_recipe_from_mapping(JointRecipe, data, name=name)
 
 
 def _section_type(section: str) -> type:
-    return {"data": JointData, "model": JointModelOptions, "training": JointTraining, "export": JointExport}[section]
+    return recipe_sections(JointRecipe)[section]
 
 
 def recipe_yaml(cfg: JointRecipe) -> str:
-    """The recipe as nested YAML, each option with its meaning as a comment; read back by
-    :func:`recipe_from_mapping` (``manigpt-bt train --config`` this file rebuilds the model)."""
-    import yaml
-
-    def scalar(value) -> str:
-        value = list(value) if isinstance(value, tuple) else value
-        return yaml.safe_dump([value], default_flow_style=True, width=10_000).strip()[1:-1]
-
-    lines = ["# The joint decision model's training config, resolved (every option written out).",
-             "#   manigpt-bt train --config <this file>     (meanings: manigpt-bt train --help-config)"]
-    for f in fields(cfg):
-        value = getattr(cfg, f.name)
-        if is_dataclass(value):
-            lines.append(f"{f.name}:  # {' '.join(f.metadata['doc'].split())}")
-            for g in fields(value):
-                lines.append(f"  {g.name}: {scalar(getattr(value, g.name))}  # {g.metadata['doc']}")
-        else:
-            lines.append(f"{f.name}: {scalar(value)}  # {f.metadata['doc']}")
-    return "\n".join(lines) + "\n"
+    """The recipe as nested YAML, each option with its meaning as a comment (rebuilds the model)."""
+    return shared_recipe_yaml(cfg, "The joint decision model's training config")
 
 
 def config_help(cls: type = JointRecipe, indent: str = "") -> str:
     """Every option of ``cls`` with its type, default and meaning (``--help-config``)."""
-    import typing
-
-    hints = typing.get_type_hints(cls)
-    out = []
-    for f in fields(cls):
-        doc = " ".join((f.metadata.get("doc") or "").split())
-        if is_dataclass(hints[f.name]):
-            out.append(f"{indent}{f.name}:  {doc}")
-            out.append(config_help(hints[f.name], indent + "  "))
-        else:
-            default = f.default if f.default is not MISSING else f.default_factory()
-            tname = getattr(hints[f.name], "__name__", str(hints[f.name]))
-            out.append(f"{indent}{f.name} ({tname}, default {default!r}): {doc}")
-    return "\n".join(out)
+    return shared_config_help(cls, indent)
 
 
 # --------------------------------------------------------------------------- data

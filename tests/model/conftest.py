@@ -52,9 +52,16 @@ def tiny_data(tmp_path_factory):
 
 @pytest.fixture(scope="session")
 def tiny_model(tiny_data, tmp_path_factory):
-    from manigpt_bt.model.train import EmbeddedTrainConfig, train_embedded
+    from manigpt_bt.model.train import (
+        EmbeddedData,
+        EmbeddedModelOptions,
+        EmbeddedRecipe,
+        EmbeddedTraining,
+        train_embedded,
+    )
 
     out = tmp_path_factory.mktemp("tinymodel")
-    cfg = EmbeddedTrainConfig(data=str(tiny_data), out=str(out), epochs=4, batch_size=32, lr=3e-3, warmup_steps=5,
-                              d_model=32, n_layers=1, n_heads=2, d_ff=64, dec_layers=1)
+    cfg = EmbeddedRecipe(out=str(out), data=EmbeddedData(folder=str(tiny_data)),
+                         model=EmbeddedModelOptions(d_model=32, n_layers=1, n_heads=2, d_ff=64, dec_layers=1),
+                         training=EmbeddedTraining(epochs=4, batch_size=32, lr=3e-3, warmup_steps=5))
     return train_embedded(cfg)

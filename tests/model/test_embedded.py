@@ -226,28 +226,41 @@ def test_any_input_gives_a_valid_action_on_objects_in_view(policy, query, labels
 
 
 def test_stop_after_epoch_keeps_the_longer_schedule(tiny_data, tmp_path):
-    from manigpt_bt.model.train import EmbeddedTrainConfig, train_embedded
+    from manigpt_bt.model.commands import load_train_config
+    from manigpt_bt.model.train import (
+        CONFIG_FILE,
+        EmbeddedData,
+        EmbeddedModelOptions,
+        EmbeddedRecipe,
+        EmbeddedTraining,
+        train_embedded,
+    )
 
-    cfg = EmbeddedTrainConfig(data=str(tiny_data), out=str(tmp_path / "m"), epochs=3, stop_after_epoch=1,
-                              batch_size=64, warmup_steps=2, d_model=16, n_layers=1, n_heads=2, d_ff=32,
-                              dec_layers=1, use_knowledge=False)
+    cfg = EmbeddedRecipe(out=str(tmp_path / "m"), data=EmbeddedData(folder=str(tiny_data)),
+                         model=EmbeddedModelOptions(d_model=16, n_layers=1, n_heads=2, d_ff=32, dec_layers=1,
+                                                    use_knowledge=False),
+                         training=EmbeddedTraining(epochs=3, stop_after_epoch=1, batch_size=64, warmup_steps=2))
     out = train_embedded(cfg)
     log = json.loads((out / "train_log.json").read_text())
     assert [h["epoch"] for h in log["history"]] == [1]
     assert (out / "model.safetensors").is_file()
+    # The resolved recipe lies next to the weights (`train --config` on it is the same run), and the
+    # flat train_config.json still names the data folder (provenance reads it).
+    assert load_train_config(str(out / CONFIG_FILE), []) == cfg
+    assert json.loads((out / "train_config.json").read_text())["data"] == str(tiny_data)
 
 
 def test_resume_after_the_time_budget_finishes_the_interrupted_epoch(tiny_data, tmp_path):
     import math
 
-    from manigpt_bt.model.train import EmbeddedTrainConfig, train_embedded
+    from manigpt_bt.model.train import recipe_from_flat, train_embedded
 
     kw = dict(data=str(tiny_data), out=str(tmp_path / "m"), epochs=2, batch_size=64, warmup_steps=2, d_model=16,
               n_layers=1, n_heads=2, d_ff=32, dec_layers=1, use_knowledge=False)
-    out = train_embedded(EmbeddedTrainConfig(**kw, time_budget_min=0.0))  # stops after the first batch
+    out = train_embedded(recipe_from_flat(dict(**kw, time_budget_min=0.0)))  # stops after the first batch
     first = json.loads((out / "train_log.json").read_text())
     assert [h["step"] for h in first["history"]] == [1]
-    out = train_embedded(EmbeddedTrainConfig(**kw), resume=True)
+    out = train_embedded(recipe_from_flat(kw), resume=True)
     log = json.loads((out / "train_log.json").read_text())
     per_epoch = math.ceil(log["train_examples"] / 64)
     # every batch of both epochs ran once: none of the interrupted epoch was skipped, none repeated
@@ -287,27 +300,27 @@ def test_init_from_starts_at_a_trained_heads_weights(tiny_data, tiny_model, tmp_
     from safetensors.torch import load_file
 
     from manigpt_bt.errors import ConfigError
-    from manigpt_bt.model.train import EmbeddedTrainConfig, train_embedded
+    from manigpt_bt.model.train import recipe_from_flat, train_embedded
 
     # lr 0: one epoch from the trained head must give back exactly its weights, not the random ones
     # of a new head of the run's own size (d_model 16 here, 32 there: init_from's architecture wins)
     kw = dict(data=str(tiny_data), epochs=1, batch_size=64, warmup_steps=2, d_model=16, n_layers=1, n_heads=2,
               d_ff=32, dec_layers=1, lr=0.0)
-    out = train_embedded(EmbeddedTrainConfig(**kw, out=str(tmp_path / "ft"), init_from=str(tiny_model)))
+    out = train_embedded(recipe_from_flat(dict(**kw, out=str(tmp_path / "ft"), init_from=str(tiny_model))))
     before, after = load_file(tiny_model / "model.safetensors"), load_file(out / "model.safetensors")
     assert before.keys() == after.keys()
     assert all(torch.equal(before[k], after[k]) for k in before)
     with pytest.raises(ConfigError, match="use_knowledge|global_features"):
-        train_embedded(EmbeddedTrainConfig(**kw, out=str(tmp_path / "x"), init_from=str(tiny_model),
-                                           use_knowledge=False))
+        train_embedded(recipe_from_flat(dict(**kw, out=str(tmp_path / "x"), init_from=str(tiny_model),
+                                                     use_knowledge=False)))
     with pytest.raises(ConfigError, match="no trained head"):
-        train_embedded(EmbeddedTrainConfig(**kw, out=str(tmp_path / "y"), init_from=str(tmp_path / "none")))
+        train_embedded(recipe_from_flat(dict(**kw, out=str(tmp_path / "y"), init_from=str(tmp_path / "none"))))
     broken = tmp_path / "broken"
     broken.mkdir()
     (broken / "config.json").write_text((tiny_model / "config.json").read_text())
     (broken / "model.safetensors").write_bytes(b"not weights")
     with pytest.raises(ConfigError, match="cannot load the head"):
-        train_embedded(EmbeddedTrainConfig(**kw, out=str(tmp_path / "z"), init_from=str(broken)))
+        train_embedded(recipe_from_flat(dict(**kw, out=str(tmp_path / "z"), init_from=str(broken))))
 
 
 def test_a_corrupt_weights_file_is_a_model_error_that_names_the_folder(tiny_model, tmp_path):

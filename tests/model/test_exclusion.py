@@ -96,15 +96,15 @@ def test_init_from_gives_a_head_without_an_input_zero_weights_with_their_own_rat
                                                                                   added):
     from safetensors.torch import load_file
 
-    from manigpt_bt.model.train import EmbeddedTrainConfig, train_embedded
+    from manigpt_bt.model.train import recipe_from_flat, train_embedded
 
     data = _with_exclusions(tiny_data, tmp_path / "data")
     kw = dict(data=str(data), epochs=1, batch_size=64, warmup_steps=2, d_model=16, n_layers=1, n_heads=2,
               d_ff=32, dec_layers=1)
-    old = train_embedded(EmbeddedTrainConfig(**kw, out=str(tmp_path / "old"), **{name: False}))
+    old = train_embedded(recipe_from_flat(dict(**kw, out=str(tmp_path / "old"), **{name: False})))
     # lr 0 for every weight but the new ones: the old weights come back unchanged, the new ones move
-    new = train_embedded(EmbeddedTrainConfig(**kw, out=str(tmp_path / "new"), init_from=str(old), lr=0.0,
-                                             **{rate: 1e-2}))
+    new = train_embedded(recipe_from_flat(dict(**kw, out=str(tmp_path / "new"), init_from=str(old), lr=0.0,
+                                                       **{rate: 1e-2})))
     w_old, w_new = load_file(old / "model.safetensors"), load_file(new / "model.safetensors")
     assert set(w_new) - set(w_old) == added
     assert all(torch.equal(w_old[k], w_new[k]) for k in w_old)

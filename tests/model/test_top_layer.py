@@ -79,11 +79,19 @@ def test_a_decision_encodes_its_new_texts_in_one_pass_and_keeps_below_top_states
 
 def test_training_tunes_the_copy_and_an_ensemble_can_mix_it_with_a_plain_head(tiny_data, tiny_model, tmp_path):
     from manigpt_bt.model import load_policy
-    from manigpt_bt.model.train import EmbeddedTrainConfig, train_embedded
+    from manigpt_bt.model.train import (
+        EmbeddedData,
+        EmbeddedModelOptions,
+        EmbeddedRecipe,
+        EmbeddedTraining,
+        train_embedded,
+    )
 
-    cfg = EmbeddedTrainConfig(data=str(tiny_data), out=str(tmp_path / "m"), epochs=1, batch_size=64, warmup_steps=2,
-                              d_model=16, n_layers=1, n_heads=2, d_ff=32, dec_layers=1,
-                              tune_top_layer=True, top_layer_lr=1e-3, encoding_cache=str(tmp_path / "enc.pt"))
+    cfg = EmbeddedRecipe(out=str(tmp_path / "m"),
+                         data=EmbeddedData(folder=str(tiny_data), encoding_cache=str(tmp_path / "enc.pt")),
+                         model=EmbeddedModelOptions(d_model=16, n_layers=1, n_heads=2, d_ff=32, dec_layers=1,
+                                                    tune_top_layer=True),
+                         training=EmbeddedTraining(epochs=1, batch_size=64, warmup_steps=2, top_layer_lr=1e-3))
     out = train_embedded(cfg)
     assert (tmp_path / "enc-below-top.pt").is_file()
     policy = load_policy(out)
