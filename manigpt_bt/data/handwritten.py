@@ -21,11 +21,11 @@ written one by one, a case shares no template with another, so a split by case i
 
 from __future__ import annotations
 
-import json
 import zlib
 from pathlib import Path
 from typing import Any
 
+from manigpt_bt.data.records import json_lines
 from manigpt_bt.errors import DataError
 
 HANDWRITTEN_DIR = Path(__file__).resolve().parent / "handwritten"
@@ -66,14 +66,9 @@ def load(split: str = "train", names: list[str] | None = None,
         raise DataError(f"no hand-written case file {', '.join(missing)} in {folder}")
     cases, seen = [], set()
     for path in paths:
-        for n, line in enumerate(path.read_text(encoding="utf-8").splitlines(), 1):
-            if not line.strip():
-                continue
-            where = f"{path.name}:{n}"
-            try:
-                case = json.loads(line)
-            except json.JSONDecodeError as exc:
-                raise DataError(f"{where}: not JSON ({exc.msg})") from None
+        for where, case in json_lines(path):
+            if not isinstance(case, dict):
+                raise DataError(f"{where}: expected a JSON object")
             check_case(case, where)
             if case["id"] in seen:
                 raise DataError(f"{where}: duplicate id {case['id']!r}")

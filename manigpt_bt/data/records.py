@@ -254,3 +254,23 @@ def write_dialogues(path: str | Path, dialogues: Iterable[Dialogue]) -> int:
             fh.write(json.dumps(d.to_json(), ensure_ascii=False) + "\n")
             count += 1
     return count
+
+
+def json_lines(path: str | Path) -> Iterator[tuple[str, object]]:
+    """``(where, record)`` for each non-blank line of a JSONL file, ``where`` = ``file:line``;
+    a missing, unreadable or non-JSON file raises :class:`DataError` saying where."""
+    path = Path(path)
+    try:
+        text = path.read_text(encoding="utf-8")
+    except FileNotFoundError:
+        raise DataError(f"no such file: {path}") from None
+    except (OSError, UnicodeDecodeError) as exc:
+        raise DataError(f"cannot read {path}: {exc}") from None
+    for lineno, line in enumerate(text.splitlines(), start=1):
+        if not line.strip():
+            continue
+        where = f"{path}:{lineno}"
+        try:
+            yield where, json.loads(line)
+        except json.JSONDecodeError as exc:
+            raise DataError(f"bad JSON ({exc.msg} at column {exc.colno})", where=where) from None

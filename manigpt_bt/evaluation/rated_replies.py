@@ -14,10 +14,10 @@ differently (those need rating again).
 
 from __future__ import annotations
 
-import json
 import subprocess
 from pathlib import Path
 
+from manigpt_bt.data.records import json_lines
 from manigpt_bt.errors import DataError
 
 RATINGS = ("sensible", "not sensible")
@@ -28,20 +28,9 @@ FIELDS = ("id", "model", "query", "action", "reply", "rating", "note")
 def load_rated(path: str | Path) -> list[dict]:
     """The rated lines of ``path``, checked: the fields, a known rating, a note for each not sensible."""
     file = Path(path)
-    try:
-        lines = file.read_text(encoding="utf-8").splitlines()
-    except OSError as exc:
-        raise DataError(f"cannot read the rated sheet {file}: {exc}") from None
     rows: list[dict] = []
     seen: set[str] = set()
-    for n, line in enumerate(lines, 1):
-        if not line.strip():
-            continue
-        where = f"{file}:{n}"
-        try:
-            row = json.loads(line)
-        except json.JSONDecodeError as exc:
-            raise DataError(f"not JSON: {exc}", where=where) from None
+    for where, row in json_lines(file):
         if not isinstance(row, dict):
             raise DataError("expected a JSON object", where=where)
         missing = [f for f in FIELDS if f not in row]

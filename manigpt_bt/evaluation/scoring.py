@@ -20,11 +20,12 @@ from __future__ import annotations
 
 import json
 import re
-from collections.abc import Iterable, Iterator
+from collections.abc import Iterable
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
 
 from manigpt_bt.actions import ACTION_NAMES, OBJECT_ACTIONS, parse_action
+from manigpt_bt.data.records import json_lines
 from manigpt_bt.dialogue import DialogueContext, Turn
 from manigpt_bt.errors import DataError, ManiGptError
 
@@ -160,29 +161,12 @@ def parse_case(record: object, where: str) -> EvalCase:
         expect=[_parse_expectation(item, k, objects, where) for k, item in enumerate(expect)], where=where)
 
 
-def _json_lines(path: Path) -> Iterator[tuple[str, object]]:
-    try:
-        text = path.read_text(encoding="utf-8")
-    except FileNotFoundError:
-        raise DataError(f"no such file: {path}") from None
-    except (OSError, UnicodeDecodeError) as exc:
-        raise DataError(f"cannot read {path}: {exc}") from None
-    for lineno, line in enumerate(text.splitlines(), start=1):
-        if not line.strip():
-            continue
-        where = f"{path}:{lineno}"
-        try:
-            yield where, json.loads(line)
-        except json.JSONDecodeError as exc:
-            raise DataError(f"bad JSON ({exc.msg} at column {exc.colno})", where=where) from None
-
-
 def load_cases(path: str | Path) -> list[EvalCase]:
     """All cases of an eval-format JSONL file (blank lines skipped, ids unique)."""
     path = Path(path)
     cases: list[EvalCase] = []
     seen: dict[str, str] = {}
-    for where, record in _json_lines(path):
+    for where, record in json_lines(path):
         case = parse_case(record, where)
         if case.id in seen:
             raise DataError(f"duplicate id {case.id!r} (first at {seen[case.id]})", where=where)
@@ -196,7 +180,7 @@ def load_cases(path: str | Path) -> list[EvalCase]:
 def load_predictions(path: str | Path) -> list[Prediction]:
     """Predictions written by ``eval intents --out``, one JSON object per line."""
     out = []
-    for where, record in _json_lines(Path(path)):
+    for where, record in json_lines(Path(path)):
         if not isinstance(record, dict) or not {"id", "action", "objects"} <= set(record):
             raise DataError("a prediction needs 'id', 'action' and 'objects'", where=where)
         out.append(Prediction(str(record["id"]), str(record["action"]), list(record["objects"]),
