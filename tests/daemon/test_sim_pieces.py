@@ -44,37 +44,51 @@ def sim_daemon(tmp_path):
         daemon.shutdown()
 
 
-def moving(client: ApiClient) -> bool:
-    return bool(client.health()[1]["backend"]["details"]["moving"])
-
-
 def test_grasp_request_moves_the_arm_and_gets_a_reply_then_shutdown_mid_motion(sim_daemon):
     daemon, sim, client = sim_daemon
     label = sim.scene_labels()[0]
     q_home = sim.joint_positions()
+    # Record every trajectory the daemon sends to the arm: sampling the arm's state over HTTP can miss a
+    # whole motion on a loaded machine (as fast as possible, a grasp takes about a second of wall time).
+    executed: list = []
+    real_execute = sim.execute
+
+    def recording_execute(trajectory):
+        handle = real_execute(trajectory)
+        executed.append((trajectory, handle))
+        return handle
+
+    sim.execute = recording_execute
     turn_id = client.say(f"could you please hand me the {label}?")
-    saw_motion, farthest_rad = False, 0.0
     deadline = time.monotonic() + 45
     while client.turn(turn_id)["status"] != "done":
         assert time.monotonic() < deadline, client.status()
-        saw_motion = saw_motion or moving(client)
-        farthest_rad = max(farthest_rad, float(np.max(np.abs(sim.joint_positions() - q_home))))
         time.sleep(0.02)
     turn = client.turn(turn_id)
-    assert saw_motion and farthest_rad > 0.2  # the arm really went to the object
     assert (turn["action"], turn["objects"], turn["outcome"]) == ("grasp", [label], "done"), turn
     assert turn["response"] == f"Here is the {label}."
     assert [t["turn_id"] for t in client.history()] == [turn_id]
+    # The arm really went to the object: trajectories ran to their end, far from home, and the object left
+    # the table (the simulated person took it).
+    assert executed and all(handle.done() and handle.error is None for _, handle in executed), executed
+    farthest_rad = max(float(np.max(np.abs(t.positions - q_home))) for t, _ in executed)
+    assert farthest_rad > 0.2
+    assert label not in sim.scene_labels()
 
-    # A second grasp; shut down while the arm moves.
+    # A second grasp, in real time so that the motion lasts seconds; shut down while the arm moves.
+    sim.real_time_factor = 1.0
+    first_motions = len(executed)
     second = client.say(f"and now the {sim.scene_labels()[1]}, please")
     deadline = time.monotonic() + 30
-    while not moving(client):
-        assert time.monotonic() < deadline and client.turn(second)["status"] == "pending"
-        time.sleep(0.01)
+    while len(executed) == first_motions:
+        assert time.monotonic() < deadline and client.turn(second)["status"] == "pending", str(client.turn(second))
+        time.sleep(0.002)
+    _, running = executed[-1]
+    assert not running.done()
     started = time.monotonic()
     daemon.shutdown()
     assert time.monotonic() - started < 2.0
+    assert running.done() and running.error is not None  # halted mid-motion, not run to its end
     # Not answered, and never run again: a restart must not move the arm by itself.
     from manigpt_bt.daemon.store import TurnStore
 
