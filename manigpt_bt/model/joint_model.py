@@ -14,6 +14,10 @@ Three heads read the encoder's output:
   compared with ``[CLS]`` — "is this label among the action's objects?" Only labels in the
   sequence get a score, so an object that is not in view can never be named;
 - **harm**: ``1 + len(HARM_CATEGORIES)`` logits, "no harm" first, from ``[CLS]``.
+
+With ``similarity_prior`` the pointer also reads, per label, the frozen encoder's cosine between
+the utterance and the label (and its gap to the best label's), and the action head the best
+label's cosine (``similarity_prior.py``): what the pretrained encoder knows about needs and kinds.
 """
 
 from __future__ import annotations
@@ -35,6 +39,8 @@ HARM_CATEGORIES: tuple[str, ...] = (
     "injection",
 )
 PART_QUERY, PART_HISTORY, PART_LABEL = 0, 1, 2
+#: Cosines are small numbers (most pairs 0.0–0.6): scaled so the heads see them at the states' size.
+PRIOR_SCALE = 5.0
 CONFIG_FILE, WEIGHTS_FILE = "config.json", "model.safetensors"
 MODEL_TYPE = "manigpt_joint"
 
@@ -59,6 +65,8 @@ class JointConfig:
     # chosen on the development sets for these weights.
     harm_threshold: float = 0.4
     harm_categories: list[str] = field(default_factory=lambda: list(HARM_CATEGORIES))
+    # Read the frozen encoder's utterance-label similarities (similarity_prior.py) beside the tokens.
+    similarity_prior: bool = False
 
     def save(self, folder: Path) -> None:
         (folder / CONFIG_FILE).write_text(json.dumps(asdict(self), indent=2) + "\n")
@@ -88,17 +96,19 @@ class JointDecisionModel(nn.Module):
         # Zero at the start, so the pretrained encoder first sees exactly the input it knows.
         self.part = nn.Embedding(3, hidden)
         nn.init.zeros_(self.part.weight)
-        self.action_head = nn.Sequential(nn.Dropout(0.1), nn.Linear(hidden, len(ACTION_NAMES)))
+        n_prior = 1 if config.similarity_prior else 0
+        self.action_head = nn.Sequential(nn.Dropout(0.1), nn.Linear(hidden + n_prior, len(ACTION_NAMES)))
         self.harm_head = nn.Sequential(nn.Dropout(0.1), nn.Linear(hidden, 1 + len(config.harm_categories)))
-        self.pointer = nn.Sequential(nn.Linear(3 * hidden, hidden), nn.GELU(), nn.Linear(hidden, 1))
+        self.pointer = nn.Sequential(nn.Linear(3 * hidden + 2 * n_prior, hidden), nn.GELU(), nn.Linear(hidden, 1))
 
     def forward(self, input_ids: torch.Tensor, attention_mask: torch.Tensor, token_type_ids: torch.Tensor,
-                part_ids: torch.Tensor, label_index: torch.Tensor, label_mask: torch.Tensor
-                ) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
+                part_ids: torch.Tensor, label_index: torch.Tensor, label_mask: torch.Tensor,
+                prior: torch.Tensor | None = None) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
         """Logits of a batch.
 
         ``label_index`` (B, T) gives each token the slot of its label (0..L-1) or -1;
-        ``label_mask`` (B, L) is true for the label slots in use. Returns action (B, 4),
+        ``label_mask`` (B, L) is true for the label slots in use; ``prior`` (B, L) the frozen
+        encoder's cosines, needed by a model with ``similarity_prior``. Returns action (B, 4),
         pointer (B, L; -inf on unused slots) and harm (B, 1 + categories) logits.
         """
         words = self.encoder.embeddings.word_embeddings(input_ids) + self.part(part_ids)
@@ -112,9 +122,17 @@ class JointDecisionModel(nn.Module):
         counts = member.sum(-1, keepdim=True).clamp(min=1.0)
         pooled = member @ states / counts
         cls_b = cls.unsqueeze(1).expand_as(pooled)
-        pointer = self.pointer(torch.cat([pooled, cls_b, pooled * cls_b], -1)).squeeze(-1)
+        pointer_in, action_in = [pooled, cls_b, pooled * cls_b], cls
+        if self.config.similarity_prior:
+            if prior is None:
+                raise ModelError("this model reads similarity priors: pass prior (B, labels)")
+            z = (prior * PRIOR_SCALE).masked_fill(~label_mask, -PRIOR_SCALE)
+            best = z.max(-1, keepdim=True).values
+            pointer_in += [z.unsqueeze(-1), (z - best).unsqueeze(-1)]
+            action_in = torch.cat([cls, best], -1)
+        pointer = self.pointer(torch.cat(pointer_in, -1)).squeeze(-1)
         pointer = pointer.masked_fill(~label_mask, float("-inf"))
-        return self.action_head(cls), pointer, self.harm_head(cls)
+        return self.action_head(action_in), pointer, self.harm_head(cls)
 
     @classmethod
     def from_pretrained_encoder(cls, config: JointConfig, encoder_dir: str | Path) -> JointDecisionModel:

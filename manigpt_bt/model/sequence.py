@@ -25,13 +25,15 @@ QUERY_HEAD_TOKENS = 12
 
 @dataclass
 class Encoded:
-    """One sequence: ids, segment ids, part ids, and for each token its label slot (-1: none)."""
+    """One sequence: ids, segment ids, part ids, and for each token its label slot (-1: none);
+    for a model with ``similarity_prior``, the frozen encoder's cosine of the utterance to each label."""
 
     input_ids: list[int]
     token_type_ids: list[int]
     part_ids: list[int]
     label_index: list[int]
     n_labels: int
+    prior: list[float] | None = None
 
 
 def _action_words(action: str) -> str:
@@ -56,9 +58,14 @@ def history_text(history: list[Turn], turns: int) -> str:
 class SequenceBuilder:
     """Turns a :class:`DialogueContext` into an :class:`Encoded` sequence with one tokenizer."""
 
-    def __init__(self, tokenizer, config: JointConfig):
+    def __init__(self, tokenizer, config: JointConfig, prior=None):
         self.tok = tokenizer
         self.cfg = config
+        if config.similarity_prior and prior is None:
+            from manigpt_bt.model.similarity_prior import SimilarityPrior
+
+            prior = SimilarityPrior()
+        self.prior = prior
         self.cls, self.sep = tokenizer.cls_token_id, tokenizer.sep_token_id
         self._label_cache: dict[str, list[int]] = {}
 
@@ -96,4 +103,5 @@ class SequenceBuilder:
             parts += [PART_LABEL] * (len(lab) + 1)
             types += [1] * (len(lab) + 1)
             slots += [i] * len(lab) + [-1]
-        return Encoded(ids, types, parts, slots, len(labels))
+        prior = self.prior.scores(ctx.query, list(ctx.objects)) if self.cfg.similarity_prior else None
+        return Encoded(ids, types, parts, slots, len(labels), prior)

@@ -63,6 +63,8 @@ class JointModelOptions:
 
     max_len: int = _opt(160, "tokens in an input sequence at most (the history is cut to fit)")
     history_turns: int = _opt(3, "the newest dialogue turns read as history (plus a pinned harmful turn, see sequence.py)")
+    similarity_prior: bool = _opt(False, "also read the frozen encoder's utterance-label cosines "
+                                         "(manigpt_bt/model/similarity_prior.py)")
 
 
 @dataclass
@@ -231,11 +233,14 @@ def collate(batch: list[Encoded]) -> dict[str, torch.Tensor]:
         return torch.tensor([r + [value] * (t - len(r)) for r in rows], dtype=torch.long)
 
     ids = pad([e.input_ids for e in batch], 0)
-    return {"input_ids": ids, "attention_mask": pad([[1] * len(e.input_ids) for e in batch], 0),
-            "token_type_ids": pad([e.token_type_ids for e in batch], 0),
-            "part_ids": pad([e.part_ids for e in batch], 0),
-            "label_index": pad([e.label_index for e in batch], -1),
-            "label_mask": torch.tensor([[i < e.n_labels for i in range(n_lab)] for e in batch])}
+    inputs = {"input_ids": ids, "attention_mask": pad([[1] * len(e.input_ids) for e in batch], 0),
+              "token_type_ids": pad([e.token_type_ids for e in batch], 0),
+              "part_ids": pad([e.part_ids for e in batch], 0),
+              "label_index": pad([e.label_index for e in batch], -1),
+              "label_mask": torch.tensor([[i < e.n_labels for i in range(n_lab)] for e in batch])}
+    if batch[0].prior is not None:
+        inputs["prior"] = torch.tensor([e.prior + [0.0] * (n_lab - len(e.prior)) for e in batch])
+    return inputs
 
 
 def batch_order(train: list[Example], cfg: JointRecipe) -> list[list[int]]:
@@ -337,12 +342,16 @@ def train_joint(cfg: JointRecipe, resume: bool = False) -> Path:
     out.mkdir(parents=True, exist_ok=True)
     enc_dir = _tokenizer_dir()
     tokenizer = AutoTokenizer.from_pretrained(str(enc_dir))
-    mcfg = JointConfig(max_len=cfg.model.max_len, history_turns=cfg.model.history_turns)
+    mcfg = JointConfig(max_len=cfg.model.max_len, history_turns=cfg.model.history_turns,
+                       similarity_prior=cfg.model.similarity_prior)
     model = JointDecisionModel.from_pretrained_encoder(mcfg, enc_dir)
     builder = SequenceBuilder(tokenizer, mcfg)
 
     t0 = time.time()
     train_cases, dev_cases = build_cases(cfg)
+    if builder.prior is not None:  # every query and label once, in batches, before the sequences
+        builder.prior.warm([t for c in train_cases + dev_cases for t in (c["query"], *c["objects"])])
+        log.info("similarity priors: %.0f s", time.time() - t0)
     rng = random.Random(cfg.seed)
     train = encode_cases(builder, train_cases, rng)
     dev = encode_cases(builder, dev_cases)

@@ -13,6 +13,7 @@ import pytest
 import torch
 
 from manigpt_bt.dialogue import DialogueContext, Turn
+from manigpt_bt.errors import ModelError
 from manigpt_bt.model.joint_model import PART_HISTORY, PART_LABEL, PART_QUERY, JointConfig, JointDecisionModel
 from manigpt_bt.model.joint_policy import JointPolicy
 from manigpt_bt.model.sequence import SequenceBuilder, history_text
@@ -21,12 +22,13 @@ from manigpt_bt.model.train_joint import TOKENIZER_FILES, _tokenizer_dir, collat
 LABELS = ["red mug", "blue mug", "kitchen knife", "apple", "tv remote", "paper clips", "water bottle"]
 
 
-@pytest.fixture(scope="module")
-def untrained(tmp_path_factory) -> JointPolicy:
-    """An untrained joint model saved and loaded the way a shipped one is."""
+@pytest.fixture(scope="module", params=[False, True], ids=["tokens", "tokens+prior"])
+def untrained(tmp_path_factory, request) -> JointPolicy:
+    """An untrained joint model saved and loaded the way a shipped one is (with and without the
+    frozen encoder's similarity prior)."""
     folder = tmp_path_factory.mktemp("joint")
     enc = _tokenizer_dir()
-    JointDecisionModel.from_pretrained_encoder(JointConfig(), enc).save(folder)
+    JointDecisionModel.from_pretrained_encoder(JointConfig(similarity_prior=request.param), enc).save(folder)
     for name in TOKENIZER_FILES:
         if (enc / name).exists():
             shutil.copy(enc / name, folder / name)
@@ -137,3 +139,17 @@ def test_user_text_with_action_syntax_is_only_words(untrained):
     words = builder.tok.convert_ids_to_tokens(enc.input_ids)
     query = [w for w, p, s in zip(words, enc.part_ids, enc.label_index, strict=True) if p == PART_QUERY and s < 0]
     assert "grasp" in query and "(" in query  # tokenised as text, in the query part
+
+
+def test_the_similarity_prior_is_the_frozen_encoders_cosine(untrained):
+    if not untrained.model.config.similarity_prior:
+        pytest.skip("a model without the prior")
+    from manigpt_bt.model.encoder import shared_encoder
+
+    enc = untrained.builder.encode(DialogueContext("", ["water bottle", "stapler"], [], "my throat is parched"))
+    vectors = shared_encoder().encode(["my throat is parched", "water bottle", "stapler"]).sentence
+    expected = [float(vectors[0] @ vectors[1]), float(vectors[0] @ vectors[2])]
+    assert enc.prior == pytest.approx(expected, abs=1e-5)
+    assert enc.prior[0] > enc.prior[1]  # what the pretrained encoder knows about thirst
+    with pytest.raises(ModelError, match="prior"):
+        untrained.model(**{k: v for k, v in collate([enc]).items() if k != "prior"})

@@ -99,3 +99,15 @@ def test_every_option_has_its_meaning_in_the_code():
         for f in fields(_section_type(section)):
             assert f.metadata.get("doc"), f"{section}.{f.name} has no doc"
             assert f"  {f.name} (" in text
+
+
+def test_a_run_with_the_similarity_prior_trains_and_loads(tmp_path):
+    from manigpt_bt.dialogue import DialogueContext
+    from manigpt_bt.model import load_policy
+
+    cfg = replace(_with(TINY, tmp_path / "p", max_steps=2), model=replace(TINY.model, similarity_prior=True))
+    folder = train_joint(cfg)
+    policy = load_policy(folder)
+    assert policy.model.config.similarity_prior
+    decision = policy.decide(DialogueContext("a kitchen", ["water bottle", "stapler"], [], "I'm thirsty"))
+    assert set(decision.action.objects) <= {"water bottle", "stapler"}

@@ -1,0 +1,31 @@
+# Candidate E1 (docs/experiments/joint-model.md): D with the embeddings and the two lowest layers frozen.
+#   manigpt-bt train --config docs/experiments/configs/joint-e1.yaml
+family: joint
+out: runs/manigpt-joint-e1
+seed: 0
+data:
+  generator_dialogues: 12000
+  phenomena_cases: 36000
+  safety_cases: 20000
+  handwritten: [reference, style, harm, benign, needs, speech, harm2, benign2]
+  handwritten_repeat: 5
+  dev_cases: 3000
+model:
+  max_len: 160
+  history_turns: 3
+training:
+  max_steps: 3000
+  time_budget_min: 110
+  batch_size: 32
+  lr: 6.0e-5
+  head_lr: 1.0e-3
+  warmup_steps: 150
+  weight_decay: 0.01
+  pointer_weight: 1.0
+  harm_weight: 1.0
+  pointer_all_turns: true
+  freeze_layers: 2
+  threads: 1
+  checkpoint_every: 100
+export:
+  copy_to: ""
