@@ -33,6 +33,8 @@ class SimilarityPrior:
         todo = list(dict.fromkeys(t for t in texts if t not in self._cache))
         if len(self._cache) + len(todo) > MAX_CACHED:
             self._cache.clear()
+        # Texts of like length share a batch: padding to the longest would cost up to three times more.
+        todo.sort(key=len)
         for i in range(0, len(todo), WARM_BATCH):
             part = todo[i: i + WARM_BATCH]
             vectors = self.encoder.encode(part, max_tokens=self.max_tokens).sentence
