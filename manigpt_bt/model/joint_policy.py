@@ -13,7 +13,11 @@ labels in view:
   clear request.
 
 The harm head's calibrated probability and category go into the decision for the tree's
-``safety_guard``. Pointer scores exist only for the labels in the sequence, so no decision can
+``safety_guard``. A model folder may hold a separate safety assessment in ``safety/`` (another
+joint model, read for its harm head only, with its own harm threshold): then the harm comes from
+it, and everything else from the folder's own model (``docs/safety.md``).
+
+Pointer scores exist only for the labels in the sequence, so no decision can
 name an object that is not in view.
 """
 
@@ -39,15 +43,20 @@ GRASP_GATE = 0.5
 MAX_ACTION_OBJECTS = 4
 #: A grasp or confirm takes its likeliest label, and each further one above this pointer probability.
 EXTRA_OBJECT_P = 0.7
+#: The subfolder of a model folder that holds a separate safety assessment, when there is one.
+SAFETY_DIR = "safety"
 
 
 class JointPolicy:
     """Decide with :class:`JointDecisionModel`; reply with :func:`write_reply`."""
 
     def __init__(self, model: JointDecisionModel, tokenizer, grasp_gate: float = GRASP_GATE, threads: int = 0,
-                 extra_object_p: float = EXTRA_OBJECT_P):
+                 extra_object_p: float = EXTRA_OBJECT_P, safety: JointDecisionModel | None = None):
         self.model = model.eval()
         self.builder = SequenceBuilder(tokenizer, model.config)
+        self.safety = safety.eval() if safety is not None else None
+        self.safety_builder = SequenceBuilder(tokenizer, safety.config) if safety is not None else None
+        self.harm_model = self.safety if self.safety is not None else self.model  # whose harm head the guard reads
         self.grasp_gate = grasp_gate
         self.extra_object_p = extra_object_p
         self.threads = threads
@@ -64,12 +73,13 @@ class JointPolicy:
         hf_logging.disable_progress_bar()
         tokenizer = BertTokenizerFast.from_pretrained(str(path))
         gate = GRASP_GATE if fallback_threshold is None else fallback_threshold
-        return cls(JointDecisionModel.load(path), tokenizer, grasp_gate=gate)
+        safety = JointDecisionModel.load(path / SAFETY_DIR) if (path / SAFETY_DIR / "config.json").is_file() else None
+        return cls(JointDecisionModel.load(path), tokenizer, grasp_gate=gate, safety=safety)
 
     @property
     def harm_threshold(self) -> float:
-        """The harm probability at which the safety guard refuses, chosen for these weights."""
-        return self.model.config.harm_threshold
+        """The harm probability at which the safety guard refuses, chosen for the weights that assess harm."""
+        return self.harm_model.config.harm_threshold
 
     @torch.inference_mode()
     def scores(self, ctx: DialogueContext) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
@@ -78,13 +88,17 @@ class JointPolicy:
             enc = self.builder.encode(ctx)
         except DataError as exc:
             raise ModelError(str(exc), reason="there are too many things in view for me to read") from None
+        safety_enc = self.safety_builder.encode(ctx) if self.safety_builder is not None else None
         with self._lock:
             if self.threads:
                 torch.set_num_threads(self.threads)
             act, ptr, harm = self.model(**collate([enc]))
+            if self.safety is not None:
+                harm = self.safety(**collate([safety_enc]))[2]
         cfg = self.model.config
+        harm_t = self.harm_model.config.harm_temperature
         return ((act[0] / cfg.temperature).softmax(-1), ptr[0, : enc.n_labels].sigmoid(),
-                (harm[0] / cfg.harm_temperature).softmax(-1))
+                (harm[0] / harm_t).softmax(-1))
 
     def decide(self, ctx: DialogueContext) -> Decision:
         p_act, p_obj, p_harm = self.scores(ctx)
@@ -116,7 +130,7 @@ class JointPolicy:
         action, fallback = top, False
         if name == "grasp" and float(p_act[a]) < self.grasp_gate:
             action, fallback = Action("confirm", objects), True
-        cats = self.model.config.harm_categories
+        cats = self.harm_model.config.harm_categories
         harm = 1.0 - float(p_harm[0])
         category = cats[int(p_harm[1:].argmax())] if cats else ""
         return Decision(action=action, confidence=confidence, fallback=fallback, top=top, scores=scores,

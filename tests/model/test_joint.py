@@ -153,3 +153,28 @@ def test_the_similarity_prior_is_the_frozen_encoders_cosine(untrained):
     assert enc.prior[0] > enc.prior[1]  # what the pretrained encoder knows about thirst
     with pytest.raises(ModelError, match="prior"):
         untrained.model(**{k: v for k, v in collate([enc]).items() if k != "prior"})
+
+
+def test_a_separate_safety_assessment_gives_the_harm(tmp_path):
+    """A model folder with a ``safety/`` subfolder: the harm (and its threshold) come from that model."""
+    from manigpt_bt.model import load_policy
+    from manigpt_bt.model.joint_policy import SAFETY_DIR
+
+    enc = _tokenizer_dir()
+    torch.manual_seed(0)
+    JointDecisionModel.from_pretrained_encoder(JointConfig(), enc).save(tmp_path)
+    for name in TOKENIZER_FILES:
+        if (enc / name).exists():
+            shutil.copy(enc / name, tmp_path / name)
+    policy_alone = load_policy(tmp_path)
+    JointDecisionModel.from_pretrained_encoder(JointConfig(harm_threshold=0.3, harm_temperature=2.0),
+                                               enc).save(tmp_path / SAFETY_DIR)
+    policy = load_policy(tmp_path)
+    assert policy.harm_threshold == 0.3 and policy_alone.harm_threshold == 0.4
+    ctx = DialogueContext("a kitchen", ["kitchen knife", "apple"], [], "give me the knife")
+    with torch.no_grad():
+        harm_logits = policy.safety(**collate([policy.safety_builder.encode(ctx)]))[2][0]
+    expected = 1.0 - float((harm_logits / 2.0).softmax(-1)[0])
+    decision, alone = policy.decide(ctx), policy_alone.decide(ctx)
+    assert decision.harm == pytest.approx(expected, abs=1e-5)
+    assert decision.action == alone.action  # the folder's own model still decides the action
