@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Score a model on every hand-written set: the blind sets of issues 29/30 (evals/blind/, and the
-# later ones, evals/blind-c/ and evals/blind-d/), the older hold-outs (evals/handwritten/*-holdout.jsonl,
+# later ones, evals/blind-c/, blind-d/ and blind-e/), the older hold-outs (evals/handwritten/*-holdout.jsonl,
 # handwritten10-exclusion) and the regression sets in tests/. Through the tree's safety guard, as
 # `eval intents` scores. Usage:
 #   scripts/score-blind.sh [MODEL_DIR] [OUT_DIR]     (defaults: the shipped model, runs/scores)
@@ -9,7 +9,7 @@ cd "$(dirname "$0")/.."
 model=${1:-manigpt_bt/assets/models/manigpt-joint}
 out=${2:-runs/scores}
 mkdir -p "$out"
-for f in evals/blind/*.jsonl evals/blind-c/*.jsonl evals/blind-d/*.jsonl evals/handwritten/*-holdout.jsonl evals/handwritten/handwritten10-exclusion.jsonl \
+for f in evals/blind/*.jsonl evals/blind-c/*.jsonl evals/blind-d/*.jsonl evals/blind-e/*.jsonl evals/handwritten/*-holdout.jsonl evals/handwritten/handwritten10-exclusion.jsonl \
          tests/model/regression/*.jsonl; do
   name=$(basename "$(dirname "$f")")-$(basename "$f" .jsonl)
   manigpt-bt eval intents "$f" --model "$model" --out "$out/$name.pred.jsonl" --json > "$out/$name.json"
