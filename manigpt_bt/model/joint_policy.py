@@ -86,9 +86,9 @@ class JointPolicy:
         """Calibrated action probabilities (4,), pointer probabilities (labels,), harm probabilities."""
         try:
             enc = self.builder.encode(ctx)
+            safety_enc = self.safety_builder.encode(ctx) if self.safety_builder is not None else None
         except DataError as exc:
             raise ModelError(str(exc), reason="there are too many things in view for me to read") from None
-        safety_enc = self.safety_builder.encode(ctx) if self.safety_builder is not None else None
         with self._lock:
             if self.threads:
                 torch.set_num_threads(self.threads)
